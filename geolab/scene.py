@@ -21,6 +21,7 @@ from __future__ import annotations
 
 import contextlib
 import ctypes.util
+import importlib
 import os
 import sys
 
@@ -41,9 +42,11 @@ def _prefer_egl_without_display():
 _prefer_egl_without_display()
 
 import numpy as np  # noqa: E402
-import pyvista as pv  # noqa: E402
 
 from ._checks import as_faces, as_float_array, as_vertices  # noqa: E402
+from ._optional import require as _require  # noqa: E402
+
+pv = _require("pyvista", "plot", "geolab.scene")
 
 #: The backend for a person in a live Jupyter session: trame with client-side (vtk.js)
 #: rendering, which rotates and zooms in the browser without a round trip per frame.
@@ -247,11 +250,25 @@ def choose_backend(backend=None):
         return chosen
     if not _in_jupyter_kernel():
         return None
-    try:
-        import trame_pyvista  # noqa: F401, PLC0415
-    except ImportError:
-        return "static"
-    return INTERACTIVE_BACKEND
+    return INTERACTIVE_BACKEND if _trame_available() else "static"
+
+
+def _trame_available():
+    """True when pyvista can draw through trame (``pip install 'pyvista[jupyter]'``).
+
+    pyvista 0.49 moved its trame integration into the separate package ``trame_pyvista``;
+    older versions ship it as ``pyvista.trame``, which imports only when trame is installed.
+    Newer versions keep ``pyvista.trame`` as a shim over ``trame_pyvista``, so trying the new
+    name first and the old one second answers rightly for every version, and never imports
+    the deprecated shim where the new package exists.
+    """
+    for name in ("trame_pyvista", "pyvista.trame"):
+        try:
+            importlib.import_module(name)
+        except ImportError:
+            continue
+        return True
+    return False
 
 
 def show(plotter, backend=None, **kwargs):

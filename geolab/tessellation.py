@@ -16,9 +16,6 @@ the triangles that collapse, which leaves a watertight mesh.
 from __future__ import annotations
 
 import numpy as np
-from scipy.sparse import coo_matrix
-from scipy.sparse.csgraph import connected_components
-from scipy.spatial import cKDTree
 
 from ._checks import WELD_RTOL, as_faces, as_float_array, as_int, as_vertices
 
@@ -131,6 +128,9 @@ def weld_vertices(V, F, tol=None, return_index=False):
     if tol < 0:
         raise ValueError(f"tol must be >= 0, got {tol!r}")
     n = V.shape[0]
+    from scipy.sparse import coo_matrix
+    from scipy.sparse.csgraph import connected_components
+    from scipy.spatial import cKDTree
     pairs = cKDTree(V).query_pairs(tol, output_type="ndarray")
     graph = coo_matrix((np.ones(len(pairs)), (pairs[:, 0], pairs[:, 1])), shape=(n, n))
     _, labels = connected_components(graph, directed=False)

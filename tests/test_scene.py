@@ -118,7 +118,29 @@ def test_backend_choice(monkeypatch):
     # pytest is not a Jupyter kernel: pyvista's own window (or off-screen rendering)
     assert scene.choose_backend() is None
     monkeypatch.setattr(scene, "_in_jupyter_kernel", lambda: True)
-    assert scene.choose_backend() == scene.INTERACTIVE_BACKEND
+    expected = scene.INTERACTIVE_BACKEND if scene._trame_available() else "static"
+    assert scene.choose_backend() == expected
+
+
+@pytest.mark.parametrize(
+    "new_package, old_module, expected",
+    [
+        (True, True, "client"),     # pyvista >= 0.49 with trame-pyvista (and its shim)
+        (False, True, "client"),    # pyvista < 0.49: the integration is pyvista.trame
+        (False, False, "static"),   # no trame at all: static pictures
+    ],
+)
+def test_live_backend_with_every_pyvista_layout(monkeypatch, new_package, old_module, expected):
+    # A module set to None in sys.modules fails to import, as a missing package does; a bare
+    # module object imports. So every layout of pyvista's trame support can be tried here.
+    import types
+
+    for name, present in (("trame_pyvista", new_package), ("pyvista.trame", old_module)):
+        monkeypatch.setitem(sys.modules, name, types.ModuleType(name) if present else None)
+    monkeypatch.delenv("PYVISTA_JUPYTER_BACKEND", raising=False)
+    monkeypatch.setattr(scene, "_in_jupyter_kernel", lambda: True)
+    assert scene.INTERACTIVE_BACKEND == "client"
+    assert scene.choose_backend() == expected
 
 
 def test_trame_server_starts_without_the_wasm_views():

@@ -18,6 +18,10 @@ can share one figure. Figures come from pyplot and show inline in a notebook;
 place.
 """
 
+from .._optional import require as _require
+
+_require("matplotlib", "plot", "geolab.plot")  # a clear message when the extra is missing
+
 from .style import (SAMPLES_PER_INTERVAL, STYLE, basis_label, color, new_figure, point_label,
                     shade_interval, style_axes)
 from .curves import (

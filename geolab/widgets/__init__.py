@@ -15,6 +15,10 @@ by setting ``slider.value``. Nothing is printed into the cell while a slider mov
 outputs do not depend on how many redraws happened and strict nbval compares them reliably.
 """
 
+from .._optional import require as _require
+
+_require("ipywidgets", "plot", "geolab.widgets")  # a clear message when the extra is missing
+
 from .base import SLIDER_STEPS, CurveControl, FigureView, float_slider
 from .curves import SLIDER_MARGIN, ControlPointMover, control_point_mover
 from .nurbs import (
