@@ -2,19 +2,22 @@
 
 * Headless 3D and a non-interactive matplotlib, whoever runs pytest: the notebook kernels that
   nbval starts inherit this environment, so VTK renders through EGL and never looks for an X
-  display (whose warning on stderr would break strict nbval).
-* A deterministic hypothesis profile, so that CI and a student's machine draw the same examples.
+  display (whose warning on stderr would break strict nbval). The settings are written once,
+  in ``geolab/_headless.py``, which is loaded here by its path (standard library only; the
+  package's ``__init__`` is not run, so nothing is imported before pytest's own set-up).
+* Hypothesis profiles. ``geolab`` (the default) is deterministic, so that CI and a student's
+  machine draw the same examples; ``thorough`` draws many more, fresh ones on every run, for
+  developers hunting for counterexamples: ``pytest --hypothesis-profile=thorough``.
 """
 
-import os
+import importlib.util
+from pathlib import Path
 
-for _key, _value in {
-    "PYVISTA_OFF_SCREEN": "true",
-    "PYVISTA_JUPYTER_BACKEND": "static",
-    "VTK_DEFAULT_OPENGL_WINDOW": "vtkEGLRenderWindow",
-    "MPLBACKEND": "Agg",
-}.items():
-    os.environ.setdefault(_key, _value)
+_spec = importlib.util.spec_from_file_location(
+    "_geolab_headless", Path(__file__).resolve().parent / "geolab" / "_headless.py")
+_headless = importlib.util.module_from_spec(_spec)
+_spec.loader.exec_module(_headless)
+_headless.apply_headless()
 
 try:
     from hypothesis import HealthCheck, settings
@@ -28,4 +31,13 @@ else:
         max_examples=60,
         suppress_health_check=[HealthCheck.too_slow],
     )
+    settings.register_profile(
+        "thorough",
+        derandomize=False,
+        deadline=None,
+        max_examples=2000,
+        suppress_health_check=[HealthCheck.too_slow],
+    )
+    # `--hypothesis-profile=NAME` (hypothesis' own pytest option) loads its profile after this
+    # file, so this default applies only when none is asked for.
     settings.load_profile("geolab")

@@ -4,43 +4,43 @@
     python3 course.py lab      # install everything, open the lessons in JupyterLab
     python3 course.py test     # install everything, run every test (unit, property,
                                # cross-check, browser, and every notebook under strict nbval)
+    python3 course.py freeze   # developers: rewrite constraints.txt from the .venv's versions
 
-Everything is installed into ``.venv`` beside this file (or ``$GEOLAB_VENV``); the install is
-redone only when ``pyproject.toml`` changes. Extra arguments go to JupyterLab or pytest, e.g.
-``python3 course.py lab --no-browser --port 8888`` on a machine without a browser, or
-``python3 course.py test -k basis``.
+Everything is installed into ``.venv`` beside this file (or ``$GEOLAB_VENV``), at the exact
+versions of ``constraints.txt`` (those the committed notebook outputs were made with); the
+install is redone only when ``pyproject.toml`` or ``constraints.txt`` changes. Extra arguments
+go to JupyterLab or pytest, e.g. ``python3 course.py lab --no-browser --port 8888`` on a machine
+without a browser, or ``python3 course.py test -k basis``.
 
-This script uses the standard library only, so it runs before anything is installed.
+This script uses the standard library only, so it runs before anything is installed, and it
+keeps to syntax old Pythons can read, so that they reach the version check and its message.
 """
-
-from __future__ import annotations
 
 import ctypes.util
 import hashlib
+import importlib.util
 import os
+import re
 import shutil
 import subprocess
 import sys
 import venv
 from pathlib import Path
 
+#: The oldest Python geolab supports (pyproject.toml's requires-python says the same).
+MIN_PYTHON = (3, 10)
+
 ROOT = Path(__file__).resolve().parent
 VENV = Path(os.environ.get("GEOLAB_VENV", ROOT / ".venv"))
-BIN = VENV / ("Scripts" if os.name == "nt" else "bin")
-PYTHON = BIN / ("python.exe" if os.name == "nt" else "python")
+CONSTRAINTS = ROOT / "constraints.txt"
 
-# Off-screen 3D for the tests: VTK renders through EGL with no display, and prints no X
-# warning (which strict nbval would see on stderr).
-HEADLESS_3D = {
-    "PYVISTA_OFF_SCREEN": "true",
-    "PYVISTA_JUPYTER_BACKEND": "static",
-    "VTK_DEFAULT_OPENGL_WINDOW": "vtkEGLRenderWindow",
-    "MPLBACKEND": "Agg",
-}
+
+class SetupError(Exception):
+    """A problem the person running the script must fix; the message says how."""
 
 
 def say(message):
-    print(f"[geolab] {message}", flush=True)
+    print("[geolab] {}".format(message), flush=True)
 
 
 def run(cmd, **kwargs):
@@ -48,27 +48,148 @@ def run(cmd, **kwargs):
     subprocess.run([str(c) for c in cmd], check=True, **kwargs)
 
 
-def ensure_venv():
-    if not PYTHON.exists():
-        say(f"creating the virtual environment {VENV}")
-        venv.EnvBuilder(with_pip=True, clear=False).create(VENV)
+# -- the Python running this script ----------------------------------------------------------
+def check_python(version_info=None):
+    """Stop with a clear message unless this is Python MIN_PYTHON or newer."""
+    version = tuple(sys.version_info if version_info is None else version_info)
+    if version[:2] < MIN_PYTHON:
+        raise SetupError(
+            "geolab needs Python {}.{} or newer; this is Python {}.{}.{} ({}). Install a newer "
+            "Python (python.org, or your system's package manager, e.g. "
+            "'sudo apt-get install python3.11 python3.11-venv') and run this script with it, "
+            "e.g. 'python3.11 course.py lab'.".format(
+                *MIN_PYTHON, *version[:3], sys.executable)
+        )
 
 
-def ensure_installed(extra):
-    """pip-install geolab (editable) with an extra, unless this very pyproject is installed."""
+def _headless_settings():
+    """The headless 3D settings, read from ``geolab/_headless.py`` (stdlib only) by its path.
+
+    ``import geolab`` would need numpy, which this script installs, so the file is loaded on
+    its own: it is the one place where these variables are written down.
+    """
+    spec = importlib.util.spec_from_file_location("_geolab_headless",
+                                                  ROOT / "geolab" / "_headless.py")
+    module = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(module)
+    return module
+
+
+# -- the virtual environment -----------------------------------------------------------------
+def bin_dir(path=None):
+    path = Path(VENV if path is None else path)
+    return path / ("Scripts" if os.name == "nt" else "bin")
+
+
+def venv_python(path=None):
+    return bin_dir(path) / ("python.exe" if os.name == "nt" else "python")
+
+
+def venv_is_healthy(path=None):
+    """True when the environment's Python starts and can import pip."""
+    python = venv_python(path)
+    if not python.exists():
+        return False
+    try:
+        result = subprocess.run([str(python), "-c", "import pip"], capture_output=True,
+                                timeout=120)
+    except (OSError, subprocess.TimeoutExpired):
+        return False
+    return result.returncode == 0
+
+
+def ensurepip_available():
+    """Can this Python put pip into a new virtual environment (the ``ensurepip`` module)?"""
+    try:
+        import ensurepip  # noqa: F401
+    except ImportError:
+        return False
+    return True
+
+
+def venv_advice():
+    minor = "python3.{}-venv".format(sys.version_info[1])
+    return ("This Python cannot create a virtual environment with pip in it: its 'venv' or "
+            "'ensurepip' module is missing. On Debian or Ubuntu install it with "
+            "'sudo apt-get install python3-venv' (or '{}' for this Python 3.{}), then run "
+            "this script again. Elsewhere, install Python from python.org, whose installers "
+            "include both.".format(minor, sys.version_info[1]))
+
+
+def _create_venv(path):
+    venv.EnvBuilder(with_pip=True, clear=False).create(str(path))
+
+
+def ensure_venv(path=None):
+    """A working virtual environment at ``path`` (default ``VENV``), made if need be.
+
+    A half-made environment (no Python, or no pip: what ``venv`` leaves behind where
+    ``ensurepip`` is missing) is removed and made again; a folder that is no virtual
+    environment at all is never deleted.
+    """
+    path = Path(VENV if path is None else path)
+    if path.exists():
+        if venv_is_healthy(path):
+            return
+        if not (path / "pyvenv.cfg").exists() and any(path.iterdir()):
+            raise SetupError("{} exists but is not a virtual environment; move it away, or set "
+                             "GEOLAB_VENV to another folder".format(path))
+        say("{} is incomplete (no working Python or pip in it): removing it and making it "
+            "again".format(path))
+        shutil.rmtree(str(path))
+    if not ensurepip_available():
+        raise SetupError(venv_advice())
+    say("creating the virtual environment {}".format(path))
+    try:
+        _create_venv(path)
+    except (subprocess.CalledProcessError, OSError) as exc:
+        shutil.rmtree(str(path), ignore_errors=True)
+        raise SetupError("creating {} failed ({}). {}".format(path, exc, venv_advice()))
+    if not venv_is_healthy(path):
+        shutil.rmtree(str(path), ignore_errors=True)
+        raise SetupError("{} was created without a working pip. {}".format(path, venv_advice()))
+
+
+# -- installing geolab -----------------------------------------------------------------------
+def install_digest(root=None):
+    """What the install depends on: pyproject.toml and constraints.txt, hashed together."""
+    root = Path(ROOT if root is None else root)
+    digest = hashlib.sha256()
+    for name in ("pyproject.toml", "constraints.txt"):
+        file = root / name
+        digest.update(name.encode() + b"\0")
+        digest.update(file.read_bytes() if file.exists() else b"(missing)")
+        digest.update(b"\0")
+    return digest.hexdigest()
+
+
+def install_command(extra, path=None, root=None):
+    """The pip command that installs geolab (editable) with ``extra`` at the pinned versions."""
+    root = Path(ROOT if root is None else root)
+    cmd = [venv_python(path), "-m", "pip", "install", "--quiet"]
+    if (root / "constraints.txt").exists():
+        cmd += ["-c", root / "constraints.txt"]
+    return cmd + ["-e", "{}[{}]".format(root, extra)]
+
+
+def ensure_installed(extra, path=None):
+    """pip-install geolab with an extra, unless this very pyproject and constraints are."""
     if os.environ.get("GEOLAB_NO_INSTALL"):
         return  # the caller runs inside a ready environment (the browser test does)
-    stamp = VENV / f".geolab-{extra}.stamp"
-    digest = hashlib.sha256((ROOT / "pyproject.toml").read_bytes()).hexdigest()
+    path = Path(VENV if path is None else path)
+    digest = install_digest()
     # the test extra contains the course extra, so after `course.py test` the lab starts at once
     covering = (extra, "test") if extra == "course" else (extra,)
     for name in covering:
-        done = VENV / f".geolab-{name}.stamp"
+        done = path / ".geolab-{}.stamp".format(name)
         if done.exists() and done.read_text() == digest:
             return
-    run([PYTHON, "-m", "pip", "install", "--quiet", "--upgrade", "pip"])
-    run([PYTHON, "-m", "pip", "install", "--quiet", "-e", f"{ROOT}[{extra}]"])
-    stamp.write_text(digest)
+    note = constraints_note()
+    if note:
+        say(note)
+    run([venv_python(path), "-m", "pip", "install", "--quiet", "--upgrade", "pip"])
+    run(install_command(extra, path))
+    (path / ".geolab-{}.stamp".format(extra)).write_text(digest)
 
 
 def check_system_libraries():
@@ -83,10 +204,89 @@ def check_system_libraries():
             "sudo apt-get install libegl1 libgl1-mesa-dri)")
 
 
+# -- constraints.txt -------------------------------------------------------------------------
+CONSTRAINTS_HEADER = """\
+# The exact version of every package in the environment the committed notebook outputs were
+# made with: `python3 course.py lab` and `test` and binder/requirements.txt install with
+# `-c constraints.txt`, so every student, CI run and Binder image gets these versions.
+# Generated by `python3 course.py freeze` (from .venv, or $GEOLAB_VENV); do not edit by hand.
+# Each pin holds only for the Python it was made with (the marker): on another Python pip
+# picks versions within pyproject.toml's bounds instead.
+# python: {python}
+"""
+
+
+def _normalize(name):
+    return re.sub(r"[-_.]+", "-", name).lower()
+
+
+def format_constraints(freeze_lines, python):
+    """constraints.txt's text from ``pip freeze`` lines, pinned for Python ``python`` ("3.11").
+
+    geolab itself is left out, and so is any line that is not ``name==version`` (a package
+    installed from a path or a URL cannot be pinned by version).
+    """
+    marker = ' ; python_version == "{}"'.format(python)
+    pins, skipped = [], []
+    for line in freeze_lines:
+        line = line.strip()
+        if not line or line.startswith("#"):
+            continue
+        name, sep, version = line.partition("==")
+        if not sep or not version or " " in line:
+            skipped.append(line)
+            continue
+        if _normalize(name) == "geolab":
+            continue
+        pins.append(name + "==" + version + marker)
+    for line in skipped:
+        say("not pinned (not name==version): {}".format(line))
+    return CONSTRAINTS_HEADER.format(python=python) + "\n".join(pins) + "\n"
+
+
+def constraints_python(text=None):
+    """The Python version constraints.txt was made with ("3.11"), or None."""
+    if text is None:
+        if not CONSTRAINTS.exists():
+            return None
+        text = CONSTRAINTS.read_text()
+    for line in text.splitlines():
+        if line.startswith("# python:"):
+            return line.split(":", 1)[1].strip()
+    return None
+
+
+def constraints_note():
+    made_with = constraints_python()
+    here = "{}.{}".format(*sys.version_info[:2])
+    if made_with and made_with != here:
+        return ("note: constraints.txt pins the versions of Python {}; this is Python {}, so "
+                "pip chooses versions within pyproject.toml's bounds (the notebooks' saved "
+                "outputs were made with Python {})".format(made_with, here, made_with))
+    return None
+
+
+def freeze(args):
+    """Rewrite constraints.txt from the packages installed in the virtual environment."""
+    python = venv_python()
+    if not python.exists():
+        raise SetupError("no virtual environment at {}: run 'python3 course.py test' first, or "
+                         "set GEOLAB_VENV to the environment to freeze".format(VENV))
+    listing = subprocess.run([str(python), "-m", "pip", "freeze", "--exclude-editable"],
+                             check=True, capture_output=True, text=True).stdout
+    version = subprocess.run([str(python), "-c", "import sys; print('%d.%d' % sys.version_info[:2])"],
+                             check=True, capture_output=True, text=True).stdout.strip()
+    output = Path(args[0]) if args else CONSTRAINTS
+    output.write_text(format_constraints(listing.splitlines(), version))
+    count = sum(1 for line in output.read_text().splitlines() if line and line[0] != "#")
+    say("wrote {} ({} packages pinned, Python {}, from {})".format(output, count, version, VENV))
+
+
+# -- the commands ----------------------------------------------------------------------------
 def lab(args):
     ensure_venv()
     ensure_installed("course")
-    cmd = [BIN / "jupyter", "lab", f"--ServerApp.root_dir={ROOT}",
+    cmd = [bin_dir() / "jupyter", "lab", "--ServerApp.root_dir={}".format(ROOT),
            "--LabApp.default_url=/lab/tree/notebooks"]
     if hasattr(os, "geteuid") and os.geteuid() == 0:
         cmd.append("--allow-root")  # JupyterLab refuses root otherwise
@@ -102,21 +302,25 @@ def test(args):
     ensure_venv()
     ensure_installed("test")
     check_system_libraries()
-    env = dict(os.environ, **HEADLESS_3D)
-    cmd = [PYTHON, "-m", "pytest"] + list(args)
+    env = _headless_settings().headless_environ(override=True)
+    cmd = [venv_python(), "-m", "pytest"] + list(args)
     say(" ".join(str(c) for c in cmd))
     sys.exit(subprocess.run([str(c) for c in cmd], cwd=ROOT, env=env).returncode)
 
 
 def main(argv):
-    commands = {"lab": lab, "test": test}
-    if not argv or argv[0] not in commands:
-        print(__doc__)
-        return 2
+    commands = {"lab": lab, "test": test, "freeze": freeze}
     try:
+        check_python()
+        if not argv or argv[0] not in commands:
+            print(__doc__)
+            return 2
         commands[argv[0]](argv[1:])
+    except SetupError as exc:
+        say("error: {}".format(exc))
+        return 1
     except subprocess.CalledProcessError as exc:
-        say(f"failed: {exc}")
+        say("failed: {}".format(exc))
         return exc.returncode or 1
     except KeyboardInterrupt:
         return 130

@@ -1,0 +1,156 @@
+"""course.py, the script of the README's two commands, on the machines that go wrong.
+
+Its functions run here with stand-ins for the slow parts (creating a virtual environment with
+pip takes seconds, installing takes minutes): an old Python, a Python without ``ensurepip``
+(Debian without ``python3-venv``), a half-made ``.venv``, a folder that is no ``.venv``, the
+install command and its stamp, and the writing of constraints.txt.
+"""
+
+import importlib.util
+import subprocess
+import sys
+import venv
+from pathlib import Path
+
+import pytest
+
+ROOT = Path(__file__).resolve().parents[1]
+
+
+@pytest.fixture
+def course():
+    spec = importlib.util.spec_from_file_location("_geolab_course_script", ROOT / "course.py")
+    module = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(module)
+    return module
+
+
+def fast_venv(path):
+    """A working stand-in for a new .venv in a tenth of a second: the base Python's pip shows
+    through (system site packages) instead of a fresh copy installed by ensurepip."""
+    venv.EnvBuilder(with_pip=False, system_site_packages=True).create(str(path))
+
+
+pip_in_base = pytest.mark.skipif(
+    subprocess.run([getattr(sys, "_base_executable", sys.executable), "-c", "import pip"],
+                   capture_output=True).returncode != 0,
+    reason="the base Python has no pip for the stand-in environment")
+
+
+def test_old_python_is_refused_with_what_to_do(course):
+    with pytest.raises(course.SetupError, match=r"needs Python 3\.10 or newer; this is Python 3\.9"):
+        course.check_python((3, 9, 18))
+    course.check_python((3, 10, 0))
+    course.check_python(sys.version_info)
+
+
+def test_main_reports_an_old_python_without_a_traceback(course, monkeypatch, capsys):
+    monkeypatch.setattr(course, "MIN_PYTHON", (99, 0))
+    assert course.main(["lab"]) == 1
+    assert "needs Python 99.0 or newer" in capsys.readouterr().out
+
+
+def test_missing_ensurepip_says_what_to_install(course, monkeypatch, tmp_path):
+    monkeypatch.setitem(sys.modules, "ensurepip", None)  # as on Debian without python3-venv
+    target = tmp_path / ".venv"
+    with pytest.raises(course.SetupError) as info:
+        course.ensure_venv(target)
+    message = str(info.value)
+    assert "sudo apt-get install python3-venv" in message
+    assert f"python3.{sys.version_info[1]}-venv" in message
+    assert not target.exists()  # nothing half-made is left behind
+
+
+def test_a_failed_creation_leaves_nothing(course, monkeypatch, tmp_path):
+    def failing(path):  # what venv does where ensurepip exists but cannot run
+        venv.EnvBuilder(with_pip=False).create(str(path))
+        raise subprocess.CalledProcessError(1, ["python", "-m", "ensurepip"])
+
+    monkeypatch.setattr(course, "_create_venv", failing)
+    target = tmp_path / ".venv"
+    with pytest.raises(course.SetupError, match="python3-venv"):
+        course.ensure_venv(target)
+    assert not target.exists()
+
+
+@pip_in_base
+def test_a_half_made_venv_is_made_again(course, monkeypatch, tmp_path):
+    target = tmp_path / ".venv"
+    venv.EnvBuilder(with_pip=False).create(str(target))  # a Python without pip
+    (target / "left-over").write_text("from the failed attempt")
+    assert not course.venv_is_healthy(target)
+    made = []
+    monkeypatch.setattr(course, "_create_venv", lambda path: (made.append(path), fast_venv(path)))
+    course.ensure_venv(target)
+    assert made == [target]
+    assert course.venv_is_healthy(target)
+    assert not (target / "left-over").exists()
+    # a healthy one is kept as it is
+    course.ensure_venv(target)
+    assert made == [target]
+
+
+def test_a_venv_whose_python_is_gone_is_not_healthy(course, tmp_path):
+    target = tmp_path / ".venv"
+    venv.EnvBuilder(with_pip=False).create(str(target))
+    course.venv_python(target).unlink()
+    assert not course.venv_is_healthy(target)
+
+
+def test_a_folder_that_is_no_venv_is_never_deleted(course, tmp_path):
+    target = tmp_path / "work"
+    target.mkdir()
+    (target / "thesis.tex").write_text("precious")
+    with pytest.raises(course.SetupError, match="not a virtual environment"):
+        course.ensure_venv(target)
+    assert (target / "thesis.tex").read_text() == "precious"
+
+
+def test_install_uses_the_constraints_and_stamps(course, monkeypatch, tmp_path):
+    commands = []
+    monkeypatch.setattr(course, "run", lambda cmd, **kw: commands.append([str(c) for c in cmd]))
+    monkeypatch.delenv("GEOLAB_NO_INSTALL", raising=False)
+    course.ensure_installed("test", path=tmp_path)
+    install = commands[-1]
+    assert install[install.index("-c") + 1] == str(ROOT / "constraints.txt")
+    assert install[-2:] == ["-e", f"{ROOT}[test]"]
+    assert (tmp_path / ".geolab-test.stamp").read_text() == course.install_digest()
+    # done once: neither the test nor the course extra installs again
+    commands.clear()
+    course.ensure_installed("test", path=tmp_path)
+    course.ensure_installed("course", path=tmp_path)
+    assert commands == []
+
+
+def test_the_stamp_changes_with_the_constraints(course, tmp_path):
+    (tmp_path / "pyproject.toml").write_text("[project]\nname = 'x'\n")
+    (tmp_path / "constraints.txt").write_text("numpy==2.0.0\n")
+    before = course.install_digest(tmp_path)
+    (tmp_path / "constraints.txt").write_text("numpy==2.0.1\n")
+    after = course.install_digest(tmp_path)
+    (tmp_path / "pyproject.toml").write_text("[project]\nname = 'y'\n")
+    assert len({before, after, course.install_digest(tmp_path)}) == 3
+
+
+def test_constraints_from_pip_freeze(course, capsys):
+    text = course.format_constraints(
+        ["numpy==2.4.6", "geolab==0.1.0", "Jinja2==3.1.6", "thing @ file:///tmp/thing", ""],
+        "3.11")
+    pins = [line for line in text.splitlines() if line and not line.startswith("#")]
+    assert pins == ['numpy==2.4.6 ; python_version == "3.11"',
+                    'Jinja2==3.1.6 ; python_version == "3.11"']
+    assert course.constraints_python(text) == "3.11"
+    assert "thing @ file" in capsys.readouterr().out  # said, not silently dropped
+
+
+def test_the_committed_constraints_were_made_for_binders_python(course):
+    runtime = (ROOT / "binder" / "runtime.txt").read_text().strip()
+    assert runtime == f"python-{course.constraints_python()}"
+
+
+def test_headless_settings_come_from_the_one_file(course):
+    settings = course._headless_settings()
+    env = settings.headless_environ({"PYVISTA_JUPYTER_BACKEND": "client"})
+    assert env["PYVISTA_JUPYTER_BACKEND"] == "static"  # the tests always render static images
+    assert set(settings.HEADLESS_3D) == {"PYVISTA_OFF_SCREEN", "PYVISTA_JUPYTER_BACKEND",
+                                         "VTK_DEFAULT_OPENGL_WINDOW", "MPLBACKEND"}

@@ -1,0 +1,262 @@
+"""Packaging: a light ``import geolab``, the layering of imports, extras and pinned versions.
+
+* ``import geolab`` (the mathematics) loads no plotting, widget, 3D, symbolic or sparse/spatial
+  package: it is measured in a fresh interpreter, whose ``sys.modules`` tells the truth.
+* Every module of the mathematics layer imports only the standard library, numpy, scipy and
+  geolab's own mathematics (read from the source with ``ast``, imports inside functions too),
+  so the three layers of the design (mathematics, presentation, course tooling) stay in order.
+* pyproject.toml's core dependencies are numpy and scipy only; every package an extra names is
+  pinned in constraints.txt (so a package added without regenerating it is noticed).
+* A missing optional package fails with a message naming the extra to install.
+"""
+
+import ast
+import doctest
+import json
+import re
+import subprocess
+import sys
+from pathlib import Path
+
+import pytest
+
+from geolab import _headless, _optional
+
+ROOT = Path(__file__).resolve().parents[1]
+PACKAGE = ROOT / "geolab"
+
+#: Packages ``import geolab`` must not load (nor anything under them).
+HEAVY = ("matplotlib", "pyvista", "vtk", "ipywidgets", "sympy", "scipy.sparse", "scipy.spatial",
+         "nbformat", "nbclient", "IPython")
+
+#: The presentation layer and the course tooling: everything else in geolab/ is mathematics.
+NOT_MATHEMATICS = ("plot", "widgets", "scene", "grading", "grade", "exercises", "_grading_kernel")
+
+#: What a mathematics module may import: numpy, scipy and the standard library.
+ALLOWED_THIRD_PARTY = ("numpy", "scipy")
+
+#: Imports that are allowed only inside a function (they are slow to import, or optional).
+LAZY_ONLY = {"scipy.sparse", "scipy.spatial", "sympy"}
+
+
+def _modules_after(code):
+    out = subprocess.run([sys.executable, "-c", code + "; import sys, json; "
+                          "print(json.dumps(sorted(sys.modules)))"],
+                         capture_output=True, text=True, check=True, cwd=ROOT)
+    return json.loads(out.stdout.splitlines()[-1])
+
+
+def _loaded(modules, name):
+    return [m for m in modules if m == name or m.startswith(name + ".")]
+
+
+def test_import_geolab_is_light():
+    modules = _modules_after("import geolab")
+    assert "geolab" in modules and "numpy" in modules
+    loaded = {name: _loaded(modules, name)[:3] for name in HEAVY if _loaded(modules, name)}
+    assert not loaded, f"import geolab loaded {loaded}"
+
+
+def test_the_lazy_imports_still_work():
+    # the lazily imported packages load when the function that needs them runs
+    modules = _modules_after(
+        "import numpy as np, geolab; "
+        "geolab.weld_vertices(np.eye(3), [[0, 1, 2]])")
+    assert _loaded(modules, "scipy.spatial") and _loaded(modules, "scipy.sparse")
+
+
+# -- the layering, read from the source --------------------------------------------------------
+def _mathematics_modules():
+    for path in sorted(PACKAGE.rglob("*.py")):
+        parts = path.relative_to(PACKAGE).with_suffix("").parts
+        if parts[0] in NOT_MATHEMATICS or "__pycache__" in parts:
+            continue
+        yield path
+
+
+def _imports(path, package=None):
+    """(imported module, line, inside a function?) for every import in a module's source."""
+    tree = ast.parse(path.read_text(encoding="utf-8"), filename=str(path))
+    if package is None:
+        package = ".".join(("geolab",) + path.relative_to(PACKAGE).parent.parts)
+    found = []
+
+    def visit(node, in_function):
+        for child in ast.iter_child_nodes(node):
+            nested = in_function or isinstance(child, (ast.FunctionDef, ast.AsyncFunctionDef,
+                                                       ast.Lambda))
+            if isinstance(child, ast.Import):
+                found.extend((alias.name, child.lineno, in_function) for alias in child.names)
+            elif isinstance(child, ast.ImportFrom):
+                if child.level:  # relative: resolve against the module's package
+                    base = package.split(".")[: len(package.split(".")) - child.level + 1]
+                    name = ".".join(base + ([child.module] if child.module else []))
+                else:
+                    name = child.module
+                found.append((name, child.lineno, in_function))
+                found.extend((f"{name}.{alias.name}", child.lineno, in_function)
+                             for alias in child.names if f"{name}.{alias.name}" in LAZY_ONLY)
+            visit(child, nested)
+
+    visit(tree, False)
+    return found
+
+
+def test_the_mathematics_modules_are_found():
+    names = {p.stem for p in _mathematics_modules()}
+    assert {"__init__", "_checks", "knots", "basis", "bspline_curve", "tessellation"} <= names
+    assert not names & {"scene", "grade", "exercises"}
+
+
+@pytest.mark.parametrize("path", list(_mathematics_modules()), ids=lambda p: p.stem)
+def test_mathematics_imports_only_numpy_scipy_and_the_standard_library(path):
+    stdlib = set(sys.stdlib_module_names)
+    problems = []
+    for name, line, in_function in _imports(path):
+        top = name.split(".")[0]
+        where = f"{path.relative_to(ROOT)}:{line} imports {name}"
+        if top == "geolab":
+            if name.split(".")[1:2] and name.split(".")[1] in NOT_MATHEMATICS:
+                problems.append(f"{where}: the mathematics imports a layer above it")
+        elif top in ALLOWED_THIRD_PARTY:
+            if not in_function and any(name == m or name.startswith(m + ".") for m in LAZY_ONLY):
+                problems.append(f"{where} at the top: import it inside the function using it")
+        elif top not in stdlib and top != "__future__":
+            if name in LAZY_ONLY and in_function:
+                continue  # sympy, for exact pieces, is loaded only when asked for
+            problems.append(f"{where}: not numpy, scipy or the standard library")
+    assert not problems, "\n".join(problems)
+
+
+def test_the_layering_check_can_fail(tmp_path):
+    # the scan above sees top-level and nested imports, relative ones resolved
+    fake = tmp_path / "probe.py"
+    fake.write_text("import numpy as np\nfrom scipy.spatial import cKDTree\nfrom .plot import STYLE\n"
+                    "from scipy import sparse\ndef f():\n    import sympy\n    import matplotlib\n")
+    found = {(name, inside) for name, _, inside in _imports(fake, package="geolab")}
+    assert ("numpy", False) in found
+    assert ("scipy.spatial", False) in found
+    assert ("geolab.plot", False) in found
+    assert ("scipy.sparse", False) in found
+    assert ("sympy", True) in found and ("matplotlib", True) in found
+
+
+# -- pyproject.toml and constraints.txt -------------------------------------------------------
+tomllib = pytest.importorskip("tomllib")  # Python >= 3.11; the checks below need a TOML parser
+
+
+def _normalize(name):
+    return re.sub(r"[-_.]+", "-", name).lower()
+
+
+def _requirement_name(spec):
+    return _normalize(re.match(r"[A-Za-z0-9._-]+", spec).group(0))
+
+
+@pytest.fixture(scope="module")
+def project():
+    return tomllib.loads((ROOT / "pyproject.toml").read_text())["project"]
+
+
+def test_core_dependencies_are_numpy_and_scipy(project):
+    assert sorted(_requirement_name(s) for s in project["dependencies"]) == ["numpy", "scipy"]
+
+
+def test_the_extras(project):
+    extras = project["optional-dependencies"]
+    names = {extra: {_requirement_name(s) for s in specs} for extra, specs in extras.items()}
+    assert {"matplotlib", "ipywidgets", "pyvista", "sympy"} <= names["plot"]
+    assert {"nbformat", "nbclient", "jupyter-client", "ipykernel"} <= names["grade"]
+    assert {"jupyterlab", "pyvista", "nbgrader"} <= names["course"]
+    # the course holds plot and grade, the tests hold everything
+    assert re.search(r"geolab\[.*plot.*\]", " ".join(extras["course"]))
+    test_spec = " ".join(extras["test"])
+    for extra in ("plot", "grade", "course"):
+        assert re.search(rf"geolab\[[^\]]*\b{extra}\b", test_spec), extra
+
+
+def _pins():
+    pins = {}
+    for line in (ROOT / "constraints.txt").read_text().splitlines():
+        if not line.strip() or line.startswith("#"):
+            continue
+        match = re.fullmatch(r'([A-Za-z0-9._-]+)==(\S+) ; python_version == "(\d+\.\d+)"', line)
+        assert match, f"constraints.txt: {line!r} is not 'name==version ; python_version == ...'"
+        pins[_normalize(match.group(1))] = match.group(2)
+    return pins
+
+
+def test_constraints_pin_every_package_pyproject_names(project):
+    pins = _pins()
+    assert "geolab" not in pins
+    wanted = {_requirement_name(s) for s in project["dependencies"]}
+    for specs in project["optional-dependencies"].values():
+        wanted |= {_requirement_name(s) for s in specs}
+    missing = sorted(wanted - {"geolab"} - set(pins))
+    assert not missing, (f"not in constraints.txt: {missing}; regenerate it with "
+                         f"'python3 course.py freeze'")
+
+
+def test_binder_installs_with_the_constraints():
+    lines = [line.strip() for line in (ROOT / "binder" / "requirements.txt").read_text()
+             .splitlines() if line.strip() and not line.startswith("#")]
+    assert ".[course]" in lines
+    constraint = [line for line in lines if line.startswith("-c ")]
+    assert len(constraint) == 1
+    # pip reads a nested -c path relative to the requirements file
+    assert (ROOT / "binder" / constraint[0][3:].strip()).resolve() == ROOT / "constraints.txt"
+
+
+# -- optional packages and the headless settings -------------------------------------------------
+def test_a_missing_extra_is_named(monkeypatch):
+    monkeypatch.setitem(sys.modules, "matplotlib", None)  # as if it were not installed
+    with pytest.raises(ImportError, match=r"pip install 'geolab\[plot\]'"):
+        _optional.require("matplotlib", "plot", "geolab.plot")
+
+
+def test_a_missing_extra_is_named_when_importing_the_presentation_layer():
+    code = ("import sys; sys.modules['pyvista'] = None\n"
+            "try:\n    import geolab.scene\n"
+            "except ImportError as exc:\n    print(exc)\n")
+    out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True,
+                         check=True, cwd=ROOT)
+    assert "geolab.scene needs pyvista" in out.stdout
+    assert "pip install 'geolab[plot]'" in out.stdout
+
+
+def test_a_broken_dependency_is_not_mistaken_for_a_missing_extra(monkeypatch, tmp_path):
+    # the package is there but fails importing something of its own: that error shows as it is
+    (tmp_path / "_geolab_probe_pkg").mkdir()
+    (tmp_path / "_geolab_probe_pkg" / "__init__.py").write_text("import _geolab_absent_dep\n")
+    monkeypatch.syspath_prepend(str(tmp_path))
+    with pytest.raises(ModuleNotFoundError) as info:
+        _optional.require("_geolab_probe_pkg", "plot", "geolab.plot")
+    assert info.value.name == "_geolab_absent_dep"
+    assert "geolab[plot]" not in str(info.value)
+    sys.modules.pop("_geolab_probe_pkg", None)
+
+
+def test_headless_settings():
+    env = _headless.headless_environ({"MPLBACKEND": "svg"}, override=False)
+    assert env["MPLBACKEND"] == "svg"
+    assert env["VTK_DEFAULT_OPENGL_WINDOW"] == "vtkEGLRenderWindow"
+    assert _headless.headless_environ({"MPLBACKEND": "svg"})["MPLBACKEND"] == "Agg"
+    target = {}
+    _headless.apply_headless(target)
+    assert target == _headless.HEADLESS_3D
+    # course.py reads this file before anything is installed: the standard library only
+    assert {name for name, _, _ in _imports(PACKAGE / "_headless.py")} == {"os"}
+
+
+@pytest.mark.parametrize("module", [_headless, _optional], ids=lambda m: m.__name__)
+def test_doctests_of_the_module(module):
+    result = doctest.testmod(module, optionflags=doctest.NORMALIZE_WHITESPACE)
+    assert result.attempted > 0 and result.failed == 0
+
+
+def test_hypothesis_profiles():
+    hypothesis = pytest.importorskip("hypothesis")
+    default = hypothesis.settings.get_profile("geolab")
+    thorough = hypothesis.settings.get_profile("thorough")
+    assert default.derandomize and not thorough.derandomize
+    assert thorough.max_examples >= 10 * default.max_examples
