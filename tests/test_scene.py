@@ -148,9 +148,11 @@ def test_trame_server_starts_without_the_wasm_views():
     # geolab.scene starts a live view the import fails as for a missing package, and after
     # it the module is back, the very same object.
     widgets = pytest.importorskip("trame.widgets")
+    # trame-vtklocal comes with pyvista[jupyter] from pyvista 0.44 on; without it there is
+    # nothing to hide
+    before = pytest.importorskip("trame.widgets.vtklocal")
     from importlib import import_module
 
-    before = import_module("trame.widgets.vtklocal")
     with scene._without_wasm_views():
         with pytest.raises(ImportError):
             from trame.widgets import vtklocal  # noqa: F401
