@@ -142,9 +142,6 @@ def test_the_layering_check_can_fail(tmp_path):
 
 
 # -- pyproject.toml and constraints.txt -------------------------------------------------------
-tomllib = pytest.importorskip("tomllib")  # Python >= 3.11; the checks below need a TOML parser
-
-
 def _normalize(name):
     return re.sub(r"[-_.]+", "-", name).lower()
 
@@ -155,6 +152,7 @@ def _requirement_name(spec):
 
 @pytest.fixture(scope="module")
 def project():
+    tomllib = pytest.importorskip("tomllib")  # Python >= 3.11 reads TOML
     return tomllib.loads((ROOT / "pyproject.toml").read_text())["project"]
 
 
