@@ -13,6 +13,11 @@ from .knot_insertion import insert_knot, refine_knots, insertion_coefficients
 from .nurbs_surface import NurbsSurface
 from .tessellation import grid_quads, quads_to_triangles, weld_vertices
 from .revolution import revolve, nurbs_cylinder, nurbs_sphere, nurbs_torus
+# lessons 6-10: the mesh core (connectivity and generated meshes)
+from .mesh import (edges, edge_topology, boundary_edges, boundary_vertices, boundary_loops,
+                   valence, adjacency_matrix, one_rings, vertex_face_counts, euler_characteristic)
+from .primitives import tetrahedron, octahedron, icosahedron, icosphere, grid_patch, torus
+from ._checks import check_mesh
 
 __version__ = "0.1.0"
 
@@ -43,4 +48,22 @@ __all__ = [
     "nurbs_cylinder",
     "nurbs_sphere",
     "nurbs_torus",
+    # lessons 6-10: the mesh core
+    "check_mesh",
+    "edges",
+    "edge_topology",
+    "boundary_edges",
+    "boundary_vertices",
+    "boundary_loops",
+    "valence",
+    "adjacency_matrix",
+    "one_rings",
+    "vertex_face_counts",
+    "euler_characteristic",
+    "tetrahedron",
+    "octahedron",
+    "icosahedron",
+    "icosphere",
+    "grid_patch",
+    "torus",
 ]

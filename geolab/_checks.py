@@ -248,3 +248,101 @@ def as_faces(F, n_vertices, name="F"):
         raise ValueError(f"{name}[{f}] = {arr[f].tolist()} is degenerate: a triangle needs "
                          f"three different vertices")
     return arr
+
+
+#: Relative tolerance (times the bounding-box diagonal of a mesh) for geometric tests on meshes:
+#: a length, distance or area below ``MESH_RTOL * diagonal`` (``... * diagonal**2`` for an area)
+#: counts as zero.
+MESH_RTOL = 1e-12
+
+
+def mesh_scale(V):
+    """The length of the bounding-box diagonal of V, the scale that mesh tolerances are relative to."""
+    V = np.asarray(V, dtype=float)
+    if V.size == 0:
+        return 1.0
+    diagonal = float(np.linalg.norm(V.max(axis=0) - V.min(axis=0)))
+    return diagonal if diagonal > 0 else 1.0
+
+
+def check_mesh(V, F, name_V="V", name_F="F"):
+    """A valid triangle mesh: returns ``(V, F)`` as float64 (#V, 3) and int64 (#F, 3).
+
+    Refused, each with a ``ValueError`` naming the argument and the offending face or edge:
+    faces that are not triangles; indices out of range or negative; degenerate faces (a repeated
+    index); duplicate faces (the same three vertices twice, in any order); non-manifold edges
+    (shared by three or more faces); inconsistent orientation (an edge run twice in the same
+    direction, so two neighbouring faces disagree on which side is out); vertices that belong to
+    no face; and bowtie vertices, where two fans of faces touch at a single vertex. Meshes with
+    boundaries are valid.
+    """
+    from .mesh import edge_topology  # the connectivity module sits above the checks
+
+    V = as_vertices(V, name_V)
+    n = V.shape[0]
+    F = as_faces(F, n, name_F)
+    # duplicate faces: equal sorted triples
+    tri = np.sort(F, axis=1)
+    keys = (tri[:, 0] * n + tri[:, 1]) * n + tri[:, 2]
+    order = np.argsort(keys, kind="stable")
+    same = np.flatnonzero(keys[order][1:] == keys[order][:-1])
+    if same.size:
+        f0, f1 = sorted((int(order[same[0]]), int(order[same[0] + 1])))
+        raise ValueError(f"{name_F}[{f1}] = {F[f1].tolist()} duplicates {name_F}[{f0}] = "
+                         f"{F[f0].tolist()}: each triangle may appear once")
+    tails = F.reshape(-1)
+    heads = F[:, [1, 2, 0]].reshape(-1)
+    directed = tails * n + heads
+    dsorted = np.sort(directed)
+    twice = np.flatnonzero(dsorted[1:] == dsorted[:-1])
+    if twice.size:
+        # three faces on an edge run it at least twice one way: name it non-manifold first
+        lo, hi = np.minimum(tails, heads), np.maximum(tails, heads)
+        undirected = np.sort(lo * n + hi)
+        thrice = np.flatnonzero(undirected[2:] == undirected[:-2])
+        if thrice.size:
+            key = undirected[thrice[0]]
+            a, b = int(key // n), int(key % n)
+            on_edge = (lo * n + hi == key).reshape(-1, 3).any(axis=1)
+            faces = np.flatnonzero(on_edge).tolist()
+            raise ValueError(f"{name_F} has a non-manifold edge ({a}, {b}), shared by the "
+                             f"{len(faces)} faces {faces}; an edge may belong to at most two "
+                             f"faces")
+        key = dsorted[twice[0]]
+        a, b = int(key // n), int(key % n)
+        faces = np.flatnonzero((directed == key).reshape(-1, 3).any(axis=1)).tolist()
+        raise ValueError(f"{name_F} is inconsistently oriented: faces {faces} both run the edge "
+                         f"{a} -> {b} in the same direction; neighbouring faces must run a "
+                         f"shared edge in opposite directions")
+    used = np.bincount(F.reshape(-1), minlength=n)
+    if np.any(used == 0):
+        v = int(np.flatnonzero(used == 0)[0])
+        raise ValueError(f"{name_V}[{v}] belongs to no face of {name_F}; remove unreferenced "
+                         f"vertices")
+    # bowtie vertices: the corners at a vertex must form one fan. Join the two corners at each
+    # end of every interior edge and count the fans (connected components) per vertex.
+    from scipy.sparse import coo_matrix
+    from scipy.sparse.csgraph import connected_components
+
+    E, face_edges, edge_faces = edge_topology(F)
+    interior = np.flatnonzero(edge_faces[:, 1] >= 0)
+    f0, f1 = edge_faces[interior, 0], edge_faces[interior, 1]
+    corners_a, corners_b = [], []
+    for end in (0, 1):
+        v = E[interior, end]
+        c0 = np.argmax(F[f0] == v[:, None], axis=1)
+        c1 = np.argmax(F[f1] == v[:, None], axis=1)
+        corners_a.append(3 * f0 + c0)
+        corners_b.append(3 * f1 + c1)
+    a = np.concatenate(corners_a)
+    b = np.concatenate(corners_b)
+    n_corners = 3 * F.shape[0]
+    graph = coo_matrix((np.ones(a.size), (a, b)), shape=(n_corners, n_corners))
+    _, label = connected_components(graph, directed=False)
+    fan_keys = np.unique(F.reshape(-1) * n_corners + label)
+    fans = np.bincount(fan_keys // n_corners, minlength=n)
+    if np.any(fans > 1):
+        v = int(np.flatnonzero(fans > 1)[0])
+        raise ValueError(f"{name_F} has a bowtie (non-manifold) vertex {v}: {fans[v]} separate "
+                         f"fans of faces meet there; every vertex needs one fan")
+    return V, F

@@ -330,3 +330,75 @@ def show_mesh(V, F, backend=None, **kwargs):
     >>> show_mesh(V, [[0, 1, 2]], title="one triangle")  # doctest: +SKIP
     """
     return show(surface_plotter(V, F, **kwargs), backend=backend)
+
+
+#: The triangle meshes that the pyvista wheel itself ships (in ``pyvista/examples/``), so that
+#: loading them needs no download. (The wheel's ``airplane.ply`` has non-manifold edges, which
+#: the mesh lessons refuse, so it is not offered.) ``ant`` is 15 closed pieces, ``nut`` has
+#: genus 1, ``sphere`` genus 0.
+EXAMPLE_MESHES = ("ant", "nut", "sphere")
+
+
+def from_polydata(mesh):
+    """A :class:`pyvista.PolyData` as plain arrays ``(V, F)``, polygons split into triangles.
+
+    Returns
+    -------
+    V : (#V, 3) float64 array
+    F : (#F, 3) int64 array
+        The triangles, in the order of VTK's cells (each polygon fanned into triangles by
+        VTK's own triangulation). Lines and vertices are dropped.
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> from geolab.scene import from_polydata, to_polydata
+    >>> V = np.array([[0.0, 0, 0], [1, 0, 0], [0, 1, 0]])
+    >>> V1, F1 = from_polydata(to_polydata(V, np.array([[0, 1, 2]])))
+    >>> F1.tolist()
+    [[0, 1, 2]]
+    """
+    if not isinstance(mesh, pv.PolyData):
+        raise ValueError(f"mesh must be a pyvista.PolyData, got {type(mesh).__name__}")
+    tri = mesh if mesh.is_all_triangles else mesh.triangulate()
+    V = np.asarray(tri.points, dtype=np.float64)
+    faces = np.asarray(tri.faces, dtype=np.int64)
+    if faces.size == 0:
+        raise ValueError("mesh has no polygons to turn into triangles")
+    F = faces.reshape(-1, 4)[:, 1:]
+    return V, np.ascontiguousarray(F)
+
+
+def load_example_mesh(name):
+    """One of the meshes shipped inside the pyvista wheel, as ``(V, F)``, cleaned and checked.
+
+    Parameters
+    ----------
+    name : {"ant", "nut", "sphere"}
+        The file ``pyvista/examples/<name>.ply``; nothing is downloaded.
+
+    Returns
+    -------
+    V : (#V, 3) float64 array
+    F : (#F, 3) int64 array
+        Triangles, with coincident points merged and unused points dropped (VTK's ``clean``),
+        so that the result passes :func:`geolab._checks.check_mesh`.
+
+    Examples
+    --------
+    >>> from geolab.scene import load_example_mesh
+    >>> V, F = load_example_mesh("ant")
+    >>> V.shape[1], F.shape[1]
+    (3, 3)
+    """
+    from pathlib import Path
+
+    import pyvista.examples
+
+    from ._checks import as_choice, check_mesh
+
+    name = as_choice(name, "name", EXAMPLE_MESHES)
+    path = Path(pyvista.examples.__file__).parent / f"{name}.ply"
+    mesh = pv.read(path).clean()
+    V, F = from_polydata(mesh)
+    return check_mesh(V, F)

@@ -1,0 +1,203 @@
+"""The mesh core: connectivity (geolab.mesh), the mesh checks, the generated meshes.
+
+Cross-checks are against libigl and trimesh, which build their own connectivity; property tests
+draw random valid meshes (connected patches of an icosphere and of a grid).
+"""
+
+import numpy as np
+import pytest
+from hypothesis import given, strategies as st
+
+import geolab
+from geolab import mesh as gm
+from geolab._checks import check_mesh
+from geolab.primitives import grid_patch, icosahedron, icosphere, octahedron, tetrahedron, torus
+
+igl = pytest.importorskip("igl")
+trimesh = pytest.importorskip("trimesh")
+
+GENERATORS = {
+    "tetrahedron": (tetrahedron, 2),
+    "octahedron": (octahedron, 2),
+    "icosahedron": (icosahedron, 2),
+    "icosphere2": (lambda: icosphere(2), 2),
+    "grid": (lambda: grid_patch(5, 3), 1),
+    "torus": (lambda: torus(1.0, 0.3, 12, 8), 0),
+}
+
+
+def signed_volume(V, F):
+    return np.einsum("ij,ij->i", V[F[:, 0]], np.cross(V[F[:, 1]], V[F[:, 2]])).sum() / 6
+
+
+@pytest.mark.parametrize("name", sorted(GENERATORS))
+def test_generators_are_valid_and_have_the_expected_topology(name):
+    make, chi = GENERATORS[name]
+    V, F = make()
+    V1, F1 = check_mesh(V, F)
+    assert V1.dtype == np.float64 and F1.dtype == np.int64
+    assert gm.euler_characteristic(F, len(V)) == chi
+    if chi != 1:  # closed: outward orientation gives a positive volume
+        assert signed_volume(V, F) > 0, "faces must run counter-clockwise seen from outside"
+
+
+def test_platonic_solids_are_regular_and_icosphere_counts():
+    for make, n in ((tetrahedron, 3), (octahedron, 4), (icosahedron, 5)):
+        V, F = make()
+        np.testing.assert_allclose(np.linalg.norm(V, axis=1), 1.0, atol=1e-15)
+        E = gm.edges(F)
+        lengths = np.linalg.norm(V[E[:, 0]] - V[E[:, 1]], axis=1)
+        np.testing.assert_allclose(lengths, lengths[0], rtol=1e-14)
+        assert set(gm.valence(F, len(V)).tolist()) == {n}
+    for n in range(4):
+        V, F = icosphere(n, radius=2.5)
+        assert (len(V), len(F), len(gm.edges(F))) == (10 * 4**n + 2, 20 * 4**n, 30 * 4**n)
+        np.testing.assert_allclose(np.linalg.norm(V, axis=1), 2.5, rtol=1e-14)
+        assert np.bincount(gm.valence(F, len(V)))[5] == 12
+
+
+def test_edges_and_topology_against_trimesh():
+    V, F = torus(1.0, 0.4, 9, 7)
+    E, FE, EF = gm.edge_topology(F)
+    tm = trimesh.Trimesh(V, F, process=False)
+    ref = np.unique(np.sort(tm.edges_unique, axis=1), axis=0)
+    np.testing.assert_array_equal(E, ref)
+    # every face edge points at an edge with the right end points, and that edge lists the face
+    tails, heads = F.reshape(-1), F[:, [1, 2, 0]].reshape(-1)
+    ends = E[FE.reshape(-1)]
+    np.testing.assert_array_equal(ends, np.sort(np.stack([tails, heads], 1), axis=1))
+    faces = np.repeat(np.arange(len(F)), 3)
+    assert np.all((EF[FE.reshape(-1), 0] == faces) | (EF[FE.reshape(-1), 1] == faces))
+    assert np.all(EF >= 0)  # closed: two faces on every edge
+
+
+def test_adjacency_and_valence_against_libigl():
+    V, F = grid_patch(4, 3)
+    A = gm.adjacency_matrix(F, len(V))
+    ref = igl.adjacency_matrix(F)
+    np.testing.assert_array_equal(A.toarray(), (ref.toarray() != 0).astype(float))
+    np.testing.assert_array_equal(gm.valence(F, len(V)), np.asarray((ref != 0).sum(axis=1)).ravel())
+    indptr, indices = gm.one_rings(F, len(V))
+    for i in (0, 7, len(V) - 1):
+        assert set(indices[indptr[i]:indptr[i + 1]].tolist()) == set(np.flatnonzero(ref[[i]].toarray()).tolist())
+
+
+def test_boundary_of_a_grid_and_an_annulus():
+    V, F = grid_patch(4, 3)
+    loops = gm.boundary_loops(F)
+    assert len(loops) == 1
+    loop = loops[0]
+    ref = np.asarray(igl.boundary_loop(F))
+    assert len(loop) == len(ref) == 2 * (4 + 3)
+    # the same cycle as libigl's, up to the starting point (and libigl may run it either way)
+    start = int(np.flatnonzero(ref == loop[0])[0])
+    rolled = np.roll(ref, -start)
+    assert np.array_equal(rolled, loop) or np.array_equal(np.roll(rolled[::-1], 1), loop)
+    # the mesh is on the left: each boundary edge runs as its face does
+    B = gm.boundary_edges(F)
+    face_dir = set(map(tuple, np.concatenate([F[:, [0, 1]], F[:, [1, 2]], F[:, [2, 0]]]).tolist()))
+    assert all(tuple(e) in face_dir for e in B.tolist())
+    assert set(zip(loop.tolist(), np.roll(loop, -1).tolist())) == set(map(tuple, B.tolist()))
+    # an annulus: a grid with its middle square removed has two boundary loops
+    V, F = grid_patch(3, 3)
+    keep = np.ones(len(F), bool)
+    keep[[4, 13]] = False  # both triangles of the centre square
+    F2 = F[keep]
+    loops = gm.boundary_loops(F2)
+    assert sorted(len(x) for x in loops) == [4, 12]
+    assert gm.euler_characteristic(F2, len(V)) == 0
+    assert gm.boundary_loops(icosahedron()[1]) == []
+    assert gm.boundary_vertices(F2, len(V)).sum() == 16
+
+
+@st.composite
+def patches(draw):
+    """A connected, valid patch: faces of an icosphere or a grid reached by growing from a seed."""
+    V, F = draw(st.sampled_from([icosphere(1), grid_patch(5, 4), torus(1, 0.3, 6, 5)]))
+    n_faces = draw(st.integers(1, len(F)))
+    seed = draw(st.integers(0, len(F) - 1))
+    _, FE, EF = gm.edge_topology(F)
+    chosen = np.zeros(len(F), bool)
+    chosen[seed] = True
+    for _ in range(n_faces):  # grow by whole rings of neighbours until big enough
+        nb = EF[FE[chosen].ravel()].ravel()
+        nb = nb[nb >= 0]
+        new = chosen.copy()
+        new[nb] = True
+        if new.sum() > n_faces or new.sum() == chosen.sum():
+            break
+        chosen = new
+    Fp = F[chosen]
+    used = np.unique(Fp)
+    remap = np.full(len(V), -1)
+    remap[used] = np.arange(used.size)
+    return V[used], remap[Fp]
+
+
+@given(patches())
+def test_counts_agree_on_random_patches(mesh):
+    V, Fp = mesh
+    try:
+        V, Fp = check_mesh(V, Fp)
+    except ValueError as exc:  # growing rings can pinch a vertex: a bowtie, refused by name
+        assert "bowtie" in str(exc)
+        return
+    n = len(V)
+    E, FE, EF = gm.edge_topology(Fp)
+    assert gm.valence(Fp, n).sum() == 2 * len(E)
+    interior = EF[:, 1] >= 0
+    assert 3 * len(Fp) == 2 * interior.sum() + (~interior).sum()
+    assert len(gm.boundary_edges(Fp)) == (~interior).sum()
+    assert sum(len(x) for x in gm.boundary_loops(Fp)) == (~interior).sum()
+    tm = trimesh.Trimesh(V, Fp, process=False)
+    assert len(E) == len(tm.edges_unique)
+    assert gm.vertex_face_counts(Fp, n).sum() == 3 * len(Fp)
+
+
+BAD_MESHES = [
+    (np.zeros((4, 3)), [[0, 1, 2, 3]], "F", "shape"),
+    (np.zeros((4, 3)), [[0, 1, 4]], "F", "missing vertex"),
+    (np.zeros((4, 3)), [[0, 1, -1]], "F", "missing vertex"),
+    (np.zeros((4, 3)), [[0, 1, 1]], "F", "degenerate"),
+    (np.zeros((4, 3)), [[0, 1, 2], [3, 0, 1], [2, 1, 0]], "F", "duplicates"),
+    (np.zeros((5, 3)), [[0, 1, 2], [1, 0, 3], [0, 1, 4]], "F", "non-manifold edge"),
+    (np.zeros((4, 3)), [[0, 1, 2], [0, 1, 3]], "F", "inconsistently oriented"),
+    (np.zeros((5, 3)), [[0, 1, 2], [0, 2, 3]], "V", "belongs to no face"),
+    (np.zeros((5, 3)), [[0, 1, 2], [0, 3, 4]], "F", "bowtie"),
+    (np.zeros((3, 2)), [[0, 1, 2]], "V", "shape"),
+    (np.full((3, 3), np.nan), [[0, 1, 2]], "V", "finite"),
+    (np.zeros((3, 3)), [[0.5, 1, 2]], "F", "integer"),
+    (np.zeros((3, 3)), np.zeros((0, 3), int), "F", "at least one"),
+]
+
+
+@pytest.mark.parametrize("V, F, name, words", BAD_MESHES)
+def test_bad_meshes_are_refused_by_name(V, F, name, words):
+    with pytest.raises(ValueError) as info:
+        check_mesh(V, np.asarray(F))
+    message = str(info.value)
+    assert message.startswith(name), message
+    assert words in message, message
+
+
+def test_offending_face_and_edge_are_named():
+    with pytest.raises(ValueError, match=r"non-manifold edge \(0, 1\).*\[0, 1, 2\]"):
+        check_mesh(np.zeros((5, 3)), np.array([[0, 1, 2], [1, 0, 3], [0, 1, 4]]))
+    with pytest.raises(ValueError, match=r"F\[2\] = \[2, 1, 0\] duplicates F\[0\]"):
+        check_mesh(np.zeros((4, 3)), np.array([[0, 1, 2], [3, 0, 1], [2, 1, 0]]))
+    with pytest.raises(ValueError, match=r"faces \[0, 1\].*0 -> 1"):
+        check_mesh(np.zeros((4, 3)), np.array([[0, 1, 2], [0, 1, 3]]))
+
+
+def test_generator_arguments_are_checked():
+    for call, name in ((lambda: icosphere(-1), "n"), (lambda: icosphere(1, 0), "radius"),
+                       (lambda: grid_patch(0, 2), "nx"), (lambda: torus(1, 2), "r"),
+                       (lambda: torus(1, 0.2, 2, 8), "nu")):
+        with pytest.raises(ValueError, match=rf"^{name}\b"):
+            call()
+
+
+def test_flat_exports():
+    for name in ("edges", "boundary_loops", "valence", "adjacency_matrix", "icosphere",
+                 "check_mesh", "euler_characteristic"):
+        assert hasattr(geolab, name)
