@@ -13,6 +13,10 @@ from .knot_insertion import insert_knot, refine_knots, insertion_coefficients
 from .nurbs_surface import NurbsSurface
 from .tessellation import grid_quads, quads_to_triangles, weld_vertices
 from .revolution import revolve, nurbs_cylinder, nurbs_sphere, nurbs_torus
+# lesson 6: subdivision curves
+from .subdivision_curves import (CURVE_SCHEMES, curve_subdivision_matrix, subdivide_curve,
+                                 subdivided_point_count, subdivision_limit_curve,
+                                 subdivision_parameters)
 
 __version__ = "0.1.0"
 
@@ -43,4 +47,11 @@ __all__ = [
     "nurbs_cylinder",
     "nurbs_sphere",
     "nurbs_torus",
+    # lesson 6: subdivision curves
+    "CURVE_SCHEMES",
+    "subdivide_curve",
+    "curve_subdivision_matrix",
+    "subdivided_point_count",
+    "subdivision_limit_curve",
+    "subdivision_parameters",
 ]

@@ -248,3 +248,16 @@ def as_faces(F, n_vertices, name="F"):
         raise ValueError(f"{name}[{f}] = {arr[f].tolist()} is degenerate: a triangle needs "
                          f"three different vertices")
     return arr
+
+
+def as_bool(value, name):
+    """A flag given as a real boolean (``True``/``False``, numpy's too), nothing else."""
+    if not isinstance(value, (bool, np.bool_)):
+        raise ValueError(f"{name} must be True or False, got {_show(value)}")
+    return bool(value)
+
+
+def check_enough_polygon_points(n_points, needed, what, name="P"):
+    """A subdivision rule needs at least ``needed`` points; ``what`` says which rule and why."""
+    if n_points < needed:
+        raise ValueError(f"{name} has {n_points} points, but {what} needs at least {needed}")
