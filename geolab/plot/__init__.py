@@ -69,3 +69,7 @@ __all__ = [
     "plot_mesh3d",
     "limits3d",
 ]
+# lesson 6: subdivision curves
+from .subdivision import plot_subdivision_levels, plot_subdivision_matrix, plot_subdivision_step  # noqa: E402
+
+__all__ += ["plot_subdivision_step", "plot_subdivision_levels", "plot_subdivision_matrix"]
