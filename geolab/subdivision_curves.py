@@ -39,7 +39,7 @@ On an open polygon the end points are kept by all three schemes, as modelling to
 
 - ``"chaikin"`` (needs 3 points or more): the first and the last edge get only their midpoint,
   the inner edges the two points above; the result is
-  ``P_0, (P_0+P_1)/2, ¾P_1+¼P_2, ¼P_1+¾P_2, …, (P_{n-1}+P_n)/2, P_n``, 2n points. This is
+  ``P_0, (P_0+P_1)/2, 3/4 P_1 + 1/4 P_2, 1/4 P_1 + 3/4 P_2, …, (P_{n-1}+P_n)/2, P_n``, 2n points. This is
   midpoint knot insertion for the *clamped* quadratic B-spline on the knots
   0, 0, 0, 1, 2, …, n−1, n−1, n−1, which the polygons converge to over its whole domain
   [0, n−1]; on [1, n−2], all segments but the first and last, it is the uniform quadratic
@@ -52,9 +52,9 @@ On an open polygon the end points are kept by all three schemes, as modelling to
   P_{-1}, P_0, …, P_n, P_{n+1} over its whole trimmed domain: it starts at P_0, ends at P_n,
   and on its n−2 middle segments it is the uniform cubic B-spline of P itself.
 - ``"four_point"`` (needs 3 points or more): the first and the last new point come from the
-  parabola through the three end points, Q_1 = ⅜P_0 + ⁶⁄₈P_1 − ⅛P_2 and
-  Q_{2n−1} = −⅛P_{n−2} + ⁶⁄₈P_{n−1} + ⅜P_n; the other edges use the four-point rule; 2n+1
-  points.
+  parabola through the three end points, Q_1 = 3/8 P_0 + 6/8 P_1 − 1/8 P_2 and
+  Q_{2n−1} = −1/8 P_{n−2} + 6/8 P_{n−1} + 3/8 P_n (the 3-point rule, exact for
+  quadratics); the other edges use the four-point rule; 2n+1 points.
 
 A closed polygon needs 3 points for ``"chaikin"`` and ``"cubic"`` and 4 for ``"four_point"``
 (its stencil spans four different points); it doubles its number of points at every step.
