@@ -39,8 +39,8 @@ On an open polygon the end points are kept by all three schemes, as modelling to
 
 - ``"chaikin"`` (needs 3 points or more): the first and the last edge get only their midpoint,
   the inner edges the two points above; the result is
-  ``P_0, (P_0+P_1)/2, 3/4 P_1 + 1/4 P_2, 1/4 P_1 + 3/4 P_2, …, (P_{n-1}+P_n)/2, P_n``, 2n points. This is
-  midpoint knot insertion for the *clamped* quadratic B-spline on the knots
+  ``P_0, (P_0+P_1)/2, 3/4 P_1 + 1/4 P_2, 1/4 P_1 + 3/4 P_2, …, (P_{n-1}+P_n)/2, P_n``,
+  2n points. This is midpoint knot insertion for the *clamped* quadratic B-spline on the knots
   0, 0, 0, 1, 2, …, n−1, n−1, n−1, which the polygons converge to over its whole domain
   [0, n−1]; on [1, n−2], all segments but the first and last, it is the uniform quadratic
   B-spline of P.

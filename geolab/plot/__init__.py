@@ -70,6 +70,7 @@ __all__ = [
     "limits3d",
 ]
 # lesson 6: subdivision curves
-from .subdivision import plot_subdivision_levels, plot_subdivision_matrix, plot_subdivision_step  # noqa: E402
+from .subdivision import (plot_subdivision_levels, plot_subdivision_matrix,  # noqa: E402
+                          plot_subdivision_step)
 
 __all__ += ["plot_subdivision_step", "plot_subdivision_levels", "plot_subdivision_matrix"]
