@@ -18,6 +18,10 @@ from .mesh import (edges, edge_topology, boundary_edges, boundary_vertices, boun
                    valence, adjacency_matrix, one_rings, vertex_face_counts, euler_characteristic)
 from .primitives import tetrahedron, octahedron, icosahedron, icosphere, grid_patch, torus
 from ._checks import check_mesh
+# lesson 6: subdivision curves
+from .subdivision_curves import (CURVE_SCHEMES, curve_subdivision_matrix, subdivide_curve,
+                                 subdivided_point_count, subdivision_limit_curve,
+                                 subdivision_parameters)
 
 __version__ = "0.1.0"
 
@@ -66,4 +70,11 @@ __all__ = [
     "icosphere",
     "grid_patch",
     "torus",
+    # lesson 6: subdivision curves
+    "CURVE_SCHEMES",
+    "subdivide_curve",
+    "curve_subdivision_matrix",
+    "subdivided_point_count",
+    "subdivision_limit_curve",
+    "subdivision_parameters",
 ]

@@ -346,3 +346,14 @@ def check_mesh(V, F, name_V="V", name_F="F"):
         raise ValueError(f"{name_F} has a bowtie (non-manifold) vertex {v}: {fans[v]} separate "
                          f"fans of faces meet there; every vertex needs one fan")
     return V, F
+def as_bool(value, name):
+    """A flag given as a real boolean (``True``/``False``, numpy's too), nothing else."""
+    if not isinstance(value, (bool, np.bool_)):
+        raise ValueError(f"{name} must be True or False, got {_show(value)}")
+    return bool(value)
+
+
+def check_enough_polygon_points(n_points, needed, what, name="P"):
+    """A subdivision rule needs at least ``needed`` points; ``what`` says which rule and why."""
+    if n_points < needed:
+        raise ValueError(f"{name} has {n_points} points, but {what} needs at least {needed}")
