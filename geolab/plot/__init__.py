@@ -73,3 +73,8 @@ __all__ = [
     "plot_mesh3d",
     "limits3d",
 ]
+# lesson 6: subdivision curves
+from .subdivision import (plot_subdivision_levels, plot_subdivision_matrix,  # noqa: E402
+                          plot_subdivision_step)
+
+__all__ += ["plot_subdivision_step", "plot_subdivision_levels", "plot_subdivision_matrix"]
