@@ -71,7 +71,6 @@ A 4-point interpolatory subdivision scheme for curve design, CAGD 4 (1987) 257â€
 from __future__ import annotations
 
 import numpy as np
-import scipy.sparse as sp
 
 from ._checks import (
     as_bool,
@@ -229,6 +228,8 @@ def curve_subdivision_matrix(n_points, scheme, closed=True):
     rows, cols, vals = (np.concatenate(a) for a in zip(*parts))
     if closed:
         cols %= n_points
+    import scipy.sparse as sp
+
     S = sp.csr_matrix((vals, (rows, cols)), shape=(n_new, n_points))
     S.sum_duplicates()
     return S
