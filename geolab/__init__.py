@@ -67,3 +67,7 @@ __all__ = [
     "grid_patch",
     "torus",
 ]
+# lesson 10: procedural deformation (Barr 1984) and the bar they are shown on
+from .deformation import twist, bend, taper, stretch, signed_volume
+from .primitives import bar
+__all__ += ["twist", "bend", "taper", "stretch", "signed_volume", "bar"]

@@ -168,3 +168,59 @@ def torus(R=1.0, r=0.35, nu=32, nv=16):
     F = np.concatenate([np.stack([v00, v10, v11], axis=-1).reshape(-1, 3),
                         np.stack([v00, v11, v01], axis=-1).reshape(-1, 3)])
     return V, F.astype(np.int64)
+
+
+__all__ += ["bar"]
+
+
+def bar(size=(1.0, 1.0, 4.0), n=(2, 2, 8)):
+    """A closed box centred at the origin, its six sides split into grids of triangles.
+
+    The box spans ``[-size[i]/2, size[i]/2]`` along axis i and is cut into ``n[i]`` equal steps
+    along it: the lattice points of an (n_x+1) × (n_y+1) × (n_z+1) grid that lie on the box's
+    surface are the vertices (numbered in lattice order, x slowest), and each side's squares
+    are cut into two triangles, counter-clockwise seen from outside. With the default size it is
+    a bar along z, the test body of the procedural deformations (lesson 10): many steps along
+    the axis let it bend and twist smoothly. It is closed, of genus 0 (Euler characteristic 2),
+    with 4·(n_x n_y + n_y n_z + n_z n_x) faces.
+
+    Parameters
+    ----------
+    size : (float, float, float), each > 0
+        The edge lengths along x, y, z.
+    n : (int, int, int), each >= 1
+        The number of steps along x, y, z.
+
+    Examples
+    --------
+    >>> V, F = bar(size=(1.0, 1.0, 4.0), n=(1, 1, 4))
+    >>> V.shape, F.shape
+    ((20, 3), (36, 3))
+    >>> V.min(axis=0).tolist(), V.max(axis=0).tolist()
+    ([-0.5, -0.5, -2.0], [0.5, 0.5, 2.0])
+    """
+    sizes = as_float_array(size, "size", ndim=1)
+    if sizes.shape != (3,):
+        raise ValueError(f"size must be three edge lengths (x, y, z), got shape {sizes.shape}")
+    sizes = np.array([_positive(s, "size") for s in sizes])
+    counts = np.asarray(n)
+    if counts.shape != (3,):
+        raise ValueError(f"n must be three step counts (x, y, z), got {n!r}")
+    counts = np.array([as_int(m, "n", minimum=1) for m in counts])
+    shape = tuple(counts + 1)
+    lattice = np.arange(np.prod(shape)).reshape(shape)
+    quads = []
+    for f in range(3):
+        g, h = (f + 1) % 3, (f + 2) % 3  # e_g x e_h = e_f
+        side = np.moveaxis(lattice, (f, g, h), (0, 1, 2))  # side[i_f, i_g, i_h]
+        for end, outward in ((0, False), (-1, True)):
+            grid = side[end]
+            q = np.stack([grid[:-1, :-1], grid[1:, :-1], grid[1:, 1:], grid[:-1, 1:]],
+                         axis=-1).reshape(-1, 4)
+            quads.append(q if outward else q[:, ::-1])
+    Q = np.concatenate(quads)
+    T = np.concatenate([Q[:, [0, 1, 2]], Q[:, [0, 2, 3]]])
+    used, F = np.unique(T, return_inverse=True)
+    ijk = np.stack(np.unravel_index(used, shape), axis=1)
+    V = (ijk / counts - 0.5) * sizes
+    return V.astype(np.float64), F.reshape(-1, 3).astype(np.int64)
