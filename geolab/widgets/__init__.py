@@ -40,3 +40,6 @@ __all__ = [
     "SurfaceWeightSlider",
     "surface_weight_slider",
 ]
+# lesson 10: procedural deformation
+from .deformation import DeformationSliders, deformation_sliders  # noqa: E402
+__all__ += ["DeformationSliders", "deformation_sliders"]
