@@ -18,6 +18,9 @@ from .mesh import (edges, edge_topology, boundary_edges, boundary_vertices, boun
                    valence, adjacency_matrix, one_rings, vertex_face_counts, euler_characteristic)
 from .primitives import tetrahedron, octahedron, icosahedron, icosphere, grid_patch, torus
 from ._checks import check_mesh
+# lessons 8-9: differential coordinates and Laplacians
+from .laplacian import (uniform_laplacian, differential_coordinates, cotangent_laplacian,
+                        cotangent_weights, face_normals, vertex_normals)
 
 __version__ = "0.1.0"
 
@@ -66,4 +69,11 @@ __all__ = [
     "icosphere",
     "grid_patch",
     "torus",
+    # lessons 8-9: differential coordinates and Laplacians
+    "uniform_laplacian",
+    "differential_coordinates",
+    "cotangent_laplacian",
+    "cotangent_weights",
+    "face_normals",
+    "vertex_normals",
 ]
