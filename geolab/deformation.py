@@ -79,23 +79,23 @@ def twist(V, amount, axis="z", center=None):
 
     .. math::
 
-        \theta(t) = k\,t, \qquad
+        \theta(t) = \tau\,t, \qquad
         \begin{pmatrix} s_b' \\ s_c' \end{pmatrix} =
         \begin{pmatrix} \cos\theta & -\sin\theta \\ \sin\theta & \cos\theta \end{pmatrix}
         \begin{pmatrix} s_b \\ s_c \end{pmatrix}, \qquad t' = t,
 
-    with k = ``amount``: a rotation angle **per unit length** along the axis (radians per unit).
-    The cross-section through ``center`` stays put; the one at height t turns by k·t, counter-
+    with τ = ``amount``: a rotation angle **per unit length** along the axis (radians per unit).
+    The cross-section through ``center`` stays put; the one at height t turns by τ·t, counter-
     clockwise seen from the axis' positive end. To twist by a total angle Θ over a mesh of
     length ℓ along the axis, pass ``amount = Θ / ℓ``. Distances to the axis and heights along it
-    are kept, and ``twist(twist(V, k, center=c), -k, center=c)`` is V again.
+    are kept, and ``twist(twist(V, tau, center=c), -tau, center=c)`` is V again.
 
     Parameters
     ----------
     V : array_like, shape (#V, 3)
         Points (a mesh's vertices), one per row.
     amount : float
-        k, the twist rate in radians per unit length.
+        τ, the twist rate in radians per unit length.
     axis : {"x", "y", "z"}
     center : array_like, shape (3,), optional
         A point of the axis, where the twist angle is zero; the bounding-box centre of V if None.
@@ -112,11 +112,11 @@ def twist(V, amount, axis="z", center=None):
     >>> np.round(twist(V, np.pi / 2, axis="z", center=[0, 0, 0]), 12).tolist()
     [[1.0, 0.0, 0.0], [0.0, 1.0, 1.0]]
     """
-    V, k, (a, b, c), center = _setup(V, amount, axis, center)
-    if k == 0.0:
+    V, tau, (a, b, c), center = _setup(V, amount, axis, center)
+    if tau == 0.0:
         return V.copy()
     S = V - center
-    theta = k * S[:, a]
+    theta = tau * S[:, a]
     cos, sin = np.cos(theta), np.sin(theta)
     out = S.copy()
     out[:, b] = cos * S[:, b] - sin * S[:, c]
@@ -195,22 +195,22 @@ def taper(V, amount, axis="z", center=None):
 
     .. math::
 
-        r(t) = 1 + k\,t, \qquad (s_b', s_c') = r(t)\,(s_b, s_c), \qquad t' = t,
+        \rho(t) = 1 + \alpha\,t, \qquad (s_b', s_c') = \rho(t)\,(s_b, s_c), \qquad t' = t,
 
-    with k = ``amount`` the relative change of the cross-section per unit length: the
+    with α = ``amount`` the relative change of the cross-section per unit length: the
     cross-section through ``center`` keeps its size, the one at height t is scaled by
-    1 + k·t (Barr's taper with a linear scaling function). Points on the axis do not move.
-    r(t) must stay positive on V (else the cross-section would shrink to a point or turn
+    1 + α·t (Barr's taper with a linear scaling function). Points on the axis do not move.
+    ρ(t) must stay positive on V (else the cross-section would shrink to a point or turn
     over), which is checked.
 
     Parameters
     ----------
     V : array_like, shape (#V, 3)
     amount : float
-        k, the taper rate (per unit length).
+        α, the taper rate (per unit length).
     axis : {"x", "y", "z"}
     center : array_like, shape (3,), optional
-        Where r = 1; the bounding-box centre of V if None.
+        Where ρ = 1; the bounding-box centre of V if None.
 
     Returns
     -------
@@ -223,14 +223,14 @@ def taper(V, amount, axis="z", center=None):
     >>> taper(V, 0.5, center=[0, 0, 0]).tolist()
     [[0.5, 0.0, -1.0], [1.0, 0.0, 0.0], [1.5, 0.0, 1.0]]
     """
-    V, k, (a, b, c), center = _setup(V, amount, axis, center)
-    if k == 0.0:
+    V, alpha, (a, b, c), center = _setup(V, amount, axis, center)
+    if alpha == 0.0:
         return V.copy()
     S = V - center
-    r = 1.0 + k * S[:, a]
+    r = 1.0 + alpha * S[:, a]
     if not np.all(r > 0):
         i = int(np.argmin(r))
-        raise ValueError(f"amount = {k!r} makes the scale factor 1 + amount*t = {r[i]:.6g} <= 0 "
+        raise ValueError(f"amount = {alpha!r} makes the scale factor 1 + amount*t = {r[i]:.6g} <= 0 "
                          f"at V[{i}] (t = {S[i, a]:.6g} from the centre): the cross-section "
                          f"would collapse or turn over; use |amount| < 1/max|t|")
     S[:, b] *= r
@@ -255,40 +255,41 @@ def bend(V, amount, axis="z", center=None, direction=None, region=None):
     r"""Bend V: the part of it in a region along the axis is bent around a circle (Barr 1984).
 
     Coordinates are measured from ``center``: t along ``axis``, u along ``direction`` (the way
-    the bend turns) and w along the third axis, which is kept. With k = ``amount`` the bending
+    the bend turns) and w along the third axis, which is kept. With κ = ``amount`` the bending
     rate (the curvature, 1/radius) and the region [lo, hi] of positions along the axis
     (absolute coordinates, converted to t), let
 
     .. math::
 
-        \hat t = \min(\max(t, t_{lo}), t_{hi}), \qquad \theta = k\,\hat t .
+        \hat t = \min(\max(t, t_{lo}), t_{hi}), \qquad \theta = \kappa\,\hat t .
 
-    Inside the region (t = t̂) the point turns by θ about the line of centres at u = 1/k:
+    Inside the region (t = t̂) the point turns by θ about the line of centres at u = 1/κ:
 
     .. math::
 
-        t' = \frac{\sin\theta}{k} - u\,\sin\theta, \qquad
-        u' = u\,\cos\theta + \frac{1 - \cos\theta}{k},
+        t' = \frac{\sin\theta}{\kappa} - u\,\sin\theta, \qquad
+        u' = u\,\cos\theta + \frac{1 - \cos\theta}{\kappa},
 
     and beyond the region each end continues rigidly along the tangent of the arc's end:
     t' += (t - t̂) cos θ, u' += (t - t̂) sin θ. So the axis line (u = w = 0) becomes a circular
-    arc of radius 1/k about (t, u) = (0, 1/k) on [t_lo, t_hi], then straight lines; its length
+    arc of radius 1/|κ| about (t, u) = (0, 1/κ) on [t_lo, t_hi], then straight lines; its length
     is kept (the bend is an isometry of the centre line), the cross-section through ``center``
-    stays put, and k < 0 bends towards -u. The map is evaluated without dividing by k, through
-    sin θ / k = t̂ sinc(θ) and (1 - cos θ)/k = t̂ sinc(θ/2) sin(θ/2), so small k are accurate.
+    stays put, and κ < 0 bends towards -u. The map is evaluated without dividing by κ, through
+    sin θ / κ = t̂ sinc(θ) and (1 - cos θ)/κ = t̂ sinc(θ/2) sin(θ/2) (sinc x = sin x / x), so
+    small κ are accurate.
 
     Parameters
     ----------
     V : array_like, shape (#V, 3)
     amount : float
-        k, the bending rate: curvature 1/R of the bent axis, radians per unit length.
+        κ, the bending rate: curvature 1/R of the bent axis, radians per unit length.
     axis : {"x", "y", "z"}
         The axis that gets bent (the long direction of a bar).
     center : array_like, shape (3,), optional
         Where the bend angle is zero; the bounding-box centre of V if None.
     direction : {"x", "y", "z"}, optional
         The direction towards which the axis bends (the centre of curvature lies at
-        ``center + direction / k``); it must differ from ``axis``. Default: the next axis in
+        ``center + direction / κ``); it must differ from ``axis``. Default: the next axis in
         cyclic order (z -> x, x -> y, y -> z).
     region : (float, float), optional
         (lo, hi), the positions along the axis (absolute coordinates) between which V is bent;
@@ -306,7 +307,7 @@ def bend(V, amount, axis="z", center=None, direction=None, region=None):
     >>> np.round(bend(V, 1.0, axis="z", center=[0, 0, 0]), 12).tolist()  # a quarter circle
     [[0.0, 0.0, 0.0], [1.0, 0.0, 1.0]]
     """
-    V, k, (a, b, c), center = _setup(V, amount, axis, center)
+    V, kappa, (a, b, c), center = _setup(V, amount, axis, center)
     if direction is None:
         d = b
     else:
@@ -314,19 +315,19 @@ def bend(V, amount, axis="z", center=None, direction=None, region=None):
         if d == a:
             raise ValueError(f"direction must differ from axis ({axis!r}), got {direction!r}")
     lo, hi = _region(region, V, a)
-    if k == 0.0:
+    if kappa == 0.0:
         return V.copy()
     S = V - center
     t, u = S[:, a], S[:, d]
     t_hat = np.clip(t, lo - center[a], hi - center[a])
-    theta = k * t_hat
+    theta = kappa * t_hat
     cos, sin = np.cos(theta), np.sin(theta)
-    sin_over_k = t_hat * np.sinc(theta / np.pi)                       # sin θ / k
-    versine_over_k = t_hat * np.sinc(theta / (2 * np.pi)) * np.sin(theta / 2)  # (1 - cos θ)/k
+    sin_over_kappa = t_hat * np.sinc(theta / np.pi)                       # sin θ / κ
+    versine_over_kappa = t_hat * np.sinc(theta / (2 * np.pi)) * np.sin(theta / 2)  # (1 - cos θ)/κ
     beyond = t - t_hat
     out = S.copy()
-    out[:, a] = sin_over_k - u * sin + beyond * cos
-    out[:, d] = u * cos + versine_over_k + beyond * sin
+    out[:, a] = sin_over_kappa - u * sin + beyond * cos
+    out[:, d] = u * cos + versine_over_kappa + beyond * sin
     return out + center
 
 

@@ -44,6 +44,11 @@ def test_composition_order_region_and_volume(mesh):
     expected = bend(twist(taper(stretch(V, 0.3, "z", c, True), 0.1, "z", c), 0.5, "z", c),
                     0.6, "z", c, region=(0.0, 2.0))
     np.testing.assert_allclose(d.V, expected, rtol=0, atol=1e-14)
+    # the region slider at its full range bends the whole, stretched, mesh
+    d.region.value = (d.region.min, d.region.max)
+    expected = bend(twist(taper(stretch(V, 0.3, "z", c, True), 0.1, "z", c), 0.5, "z", c),
+                    0.6, "z", c)
+    np.testing.assert_allclose(d.V, expected, rtol=0, atol=1e-14)
     d.set_amounts(taper=0.0, twist=0.0, bend=0.0)
     assert signed_volume(d.V, F) == pytest.approx(signed_volume(V, F), rel=1e-13)
     assert "stretch = 0.300" in d.status.value

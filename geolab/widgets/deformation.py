@@ -63,7 +63,9 @@ class DeformationSliders:
         bending rate (1/radius), ``"taper"`` the taper rate, ``"stretch"`` the relative change
         in length e.
     region : ipywidgets.FloatRangeSlider
-        The positions (lo, hi) along the axis between which the mesh is bent.
+        The positions (lo, hi) along the axis between which the mesh is bent (absolute
+        coordinates, after the stretch, taper and twist). At its full range (the default)
+        the whole mesh is bent, however far a stretch has lengthened it.
     preserve_volume : ipywidgets.Checkbox
         Stretch with the cross-section scaled by 1/sqrt(1 + e), keeping the volume.
     reset : ipywidgets.Button
@@ -127,10 +129,17 @@ class DeformationSliders:
         return {name: float(self.sliders[name].value) for name in DEFORMATION_ORDER}
 
     def deformed(self, amounts=None, region=None, preserve_volume=None):
-        """The original vertices with the given (default: current) settings applied."""
+        """The original vertices with the given (default: current) settings applied.
+
+        ``region=None`` takes the region slider's value, or the whole mesh when the slider
+        spans its full range.
+        """
         amounts = self.amounts if amounts is None else {**dict.fromkeys(DEFORMATION_ORDER, 0.0),
                                                         **amounts}
-        region = tuple(self.region.value) if region is None else region
+        if region is None:
+            region = tuple(self.region.value)
+            if region == (self.region.min, self.region.max):
+                region = None  # the whole range: bend all of the (stretched) mesh
         keep = self.preserve_volume.value if preserve_volume is None else preserve_volume
         X = self.original
         X = deformation.stretch(X, amounts["stretch"], self.axis, self.center, keep)

@@ -1,0 +1,36 @@
+"""Several meshes in one pyvista scene (geolab.scene_panels), rendered off screen."""
+
+import numpy as np
+import pytest
+
+pytest.importorskip("pyvista")
+
+from geolab import bar, bend, twist  # noqa: E402
+from geolab.scene_panels import panels_plotter  # noqa: E402
+
+
+def test_one_panel_per_mesh_each_drawn():
+    V, F = bar()
+    plotter = panels_plotter([(V, F), (twist(V, 0.5), F), (bend(V, 0.5), F)],
+                             ["bar", "twist", "bend"], panel_size=(120, 160), off_screen=True)
+    try:
+        assert plotter.shape == (1, 3)
+        image = plotter.screenshot(return_img=True)
+        assert image.shape == (160, 360, 3)
+        for j in range(3):  # every panel has something darker than its white background
+            panel = image[:, 120 * j:120 * (j + 1)]
+            assert np.count_nonzero(panel.min(axis=-1) < 200) > 100, f"panel {j} is empty"
+    finally:
+        plotter.close()
+
+
+def test_bad_arguments():
+    V, F = bar()
+    with pytest.raises(ValueError, match="^meshes"):
+        panels_plotter([])
+    with pytest.raises(ValueError, match=r"^meshes\[0\]"):
+        panels_plotter([V])
+    with pytest.raises(ValueError, match="^titles"):
+        panels_plotter([(V, F)], ["a", "b"])
+    with pytest.raises(ValueError, match="^shape"):
+        panels_plotter([(V, F), (V, F)], shape=(1, 1))
