@@ -136,6 +136,15 @@ def test_stretch_preserving_volume_keeps_the_bars_volume():
     second_order = (kept / v0 - 1) / amounts**2
     assert np.max(np.abs(kept / v0 - 1)) < 1e-13
     assert np.max(np.abs(second_order)) < 1e-9
+    # the measurement does see a second-order term where there is one: the linearised
+    # cross-section 1 - e/2 keeps the volume to first order only, (1+e)(1-e/2)^2 = 1 - 3e^2/4 + ...
+    linear = []
+    for e in amounts:
+        W = stretch(V, e)
+        W[:, :2] *= 1 - e / 2
+        linear.append(signed_volume(W, F) / v0 - 1)
+    c2, c3 = np.linalg.lstsq(np.column_stack([amounts**2, amounts**3]), linear, rcond=None)[0]
+    assert c2 == pytest.approx(-0.75, abs=1e-9) and c3 == pytest.approx(0.25, abs=1e-9)
     # the cross-section shrinks by 1/sqrt(1+e)
     W = stretch(V, 0.44, preserve_volume=True)
     assert np.ptp(W[:, 0]) == pytest.approx(1 / 1.2, rel=1e-14)

@@ -104,7 +104,8 @@ class DeformationSliders:
                         for name in DEFORMATION_ORDER}
         self.region = ipywidgets.FloatRangeSlider(
             description="bend region", value=(lo, hi), min=lo, max=hi,
-            step=self.length / 200, readout_format=".2f", **slider_look())
+            step=self.length / 200, readout_format=".2f",
+            **{**slider_look(), "layout": ipywidgets.Layout(width="340px")})  # two readouts
         self.preserve_volume = ipywidgets.Checkbox(value=False, description="preserve volume",
                                                    indent=False)
         self.reset = ipywidgets.Button(description="reset", layout=ipywidgets.Layout(width="80px"))
