@@ -22,6 +22,9 @@ from ._checks import check_mesh
 from .subdivision_curves import (CURVE_SCHEMES, curve_subdivision_matrix, subdivide_curve,
                                  subdivided_point_count, subdivision_limit_curve,
                                  subdivision_parameters)
+# lessons 8-9: differential coordinates and Laplacians
+from .laplacian import (uniform_laplacian, differential_coordinates, cotangent_laplacian,
+                        cotangent_weights, face_normals, vertex_normals)
 
 __version__ = "0.1.0"
 
@@ -77,4 +80,15 @@ __all__ = [
     "subdivided_point_count",
     "subdivision_limit_curve",
     "subdivision_parameters",
+    # lessons 8-9: differential coordinates and Laplacians
+    "uniform_laplacian",
+    "differential_coordinates",
+    "cotangent_laplacian",
+    "cotangent_weights",
+    "face_normals",
+    "vertex_normals",
 ]
+# lesson 10: procedural deformation (Barr 1984) and the bar they are shown on
+from .deformation import twist, bend, taper, stretch, signed_volume
+from .primitives import bar
+__all__ += ["twist", "bend", "taper", "stretch", "signed_volume", "bar"]

@@ -30,7 +30,12 @@ HEAVY = ("matplotlib", "pyvista", "vtk", "ipywidgets", "sympy", "scipy.sparse", 
          "nbformat", "nbclient", "IPython")
 
 #: The presentation layer and the course tooling: everything else in geolab/ is mathematics.
+#: (The pyvista scenes are ``scene.py`` and its companions ``scene_*.py``.)
 NOT_MATHEMATICS = ("plot", "widgets", "scene", "grading", "grade", "exercises", "_grading_kernel")
+
+
+def _is_presentation(module):
+    return module in NOT_MATHEMATICS or module.startswith("scene_")
 
 #: What a mathematics module may import: numpy, scipy and the standard library.
 ALLOWED_THIRD_PARTY = ("numpy", "scipy")
@@ -69,7 +74,7 @@ def test_the_lazy_imports_still_work():
 def _mathematics_modules():
     for path in sorted(PACKAGE.rglob("*.py")):
         parts = path.relative_to(PACKAGE).with_suffix("").parts
-        if parts[0] in NOT_MATHEMATICS or "__pycache__" in parts:
+        if _is_presentation(parts[0]) or "__pycache__" in parts:
             continue
         yield path
 
@@ -116,7 +121,7 @@ def test_mathematics_imports_only_numpy_scipy_and_the_standard_library(path):
         top = name.split(".")[0]
         where = f"{path.relative_to(ROOT)}:{line} imports {name}"
         if top == "geolab":
-            if name.split(".")[1:2] and name.split(".")[1] in NOT_MATHEMATICS:
+            if name.split(".")[1:2] and _is_presentation(name.split(".")[1]):
                 problems.append(f"{where}: the mathematics imports a layer above it")
         elif top in ALLOWED_THIRD_PARTY:
             if not in_function and any(name == m or name.startswith(m + ".") for m in LAZY_ONLY):
