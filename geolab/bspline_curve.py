@@ -59,6 +59,27 @@ the p+1 control points that shape it."""
 #: is small, small enough that the block's work arrays stay in the processor's cache.
 _BLOCK = 8192
 
+#: An interval is evaluated in the power form only if that form's rounding-error bound,
+#: Σ_m Σ_r |h^m N^(m)_{j-p+r,p}(x_s) / m!| |P_{j-p+r}|, is at most this many times the largest
+#: control point; beyond it (high degrees with oscillating points, very uneven knots) the
+#: B-spline form Σ_r N_{j-p+r,p}(u) P_{j-p+r} is used, which loses only about one rounding.
+POWER_FORM_KAPPA = 16.0
+
+_TINY = np.finfo(float).tiny
+
+_PowerForm = namedtuple(
+    "_PowerForm", ["coefficients", "folded", "end", "direct", "values", "derivative"]
+)
+
+
+def _bspline_form(knots, p, u, spans, values, derivative):
+    """Σ_r N^(derivative)_{j-p+r,p}(u) values_{j-p+r} on the given spans: (N, e)."""
+    B = nonzero_basis(knots, p, u, spans, derivative)
+    out = B[0][:, None] * values[spans - p]
+    for r in range(1, p + 1):
+        out += B[r][:, None] * values[spans - p + r]
+    return out
+
 
 class _KnotTables:
     """What evaluation needs from the knots and the degree alone, computed once.
@@ -75,21 +96,63 @@ class _KnotTables:
         self.locator = IntervalLocator(self.breaks)
         #: the control-point indices j-p .. j of each interval, shape (m, p+1)
         self.windows = self.spans[:, None] - p + np.arange(p + 1)
-        # taylor[s, m, r] = N^(m)_{j-p+r,p}(x_s) / m!: multiplying it with the interval's
-        # p+1 control points gives the Taylor coefficients c_{s,m}.
-        left = self.breaks[:-1]
+        #: the width h_s of each interval and its reciprocal
+        self.widths = np.diff(self.breaks)
+        self.inverse_widths = 1.0 / self.widths
+        # The knots u_{j-p} .. u_{j+p+1} around each interval, in the interval's own coordinate
+        # t = (u - x_s) / h_s (so the interval is [0, 1] whatever the knots' scale and offset),
+        # laid end to end: interval s owns entries s*(2p+2) .. s*(2p+2) + 2p+1, its span is at
+        # s*(2p+2) + p.
+        m = self.spans.size
+        around = self.spans[:, None] - p + np.arange(2 * p + 2)
+        local = (knots[around] - self.breaks[:-1, None]) / self.widths[:, None]
+        local_spans = np.arange(m) * (2 * p + 2) + p
+        zero = np.zeros(m)
+        # taylor[s, m, r] = h_s^m N^(m)_{j-p+r,p}(x_s) / m!: the m-th Taylor coefficient in t.
+        # Multiplying it with the interval's p+1 control points gives the coefficients a_{s,m}
+        # of C(u) = sum_m a_{s,m} t^m.
         self.taylor = np.stack(
             [
-                nonzero_basis(knots, p, left, self.spans, m).T / factorial(m)
-                for m in range(p + 1)
+                nonzero_basis(local.ravel(), p, zero, local_spans, d).T / factorial(d)
+                for d in range(p + 1)
             ],
             axis=1,
         )
+        self._derived = {}
         #: the basis functions (row m: m-th derivatives) at the right end, from the left
         end = self.breaks[-1:]
-        self.end_basis = np.stack(
-            [nonzero_basis(knots, p, end, self.spans[-1:], m)[:, 0] for m in range(p + 1)]
-        )
+        with np.errstate(over="ignore", invalid="ignore"):
+            self.end_basis = np.stack(
+                [nonzero_basis(knots, p, end, self.spans[-1:], d)[:, 0] for d in range(p + 1)]
+            )
+
+
+    def derived(self, derivative):
+        """The tables of the ``derivative``-th derivative's power form (cached).
+
+        ``taylor`` (m, p+1-r, p+1): the Taylor table times m!/(m-r)! (powers m >= r) and
+        h^-r, so that it gives the derivative's coefficients in t; ``fold`` (m, p+1-r): the
+        factors h^-(m-r) that turn coefficients in t into coefficients in u - x_s, and
+        ``unfold`` (m,) the factors h^-r alone; ``bound`` and ``gain`` (m, 1, p+1): the sums
+        over m of |taylor| m!/(m-r)!, and r! |taylor[:, r]|, for the error bounds.
+        """
+        if derivative not in self._derived:
+            p = self.taylor.shape[1] - 1
+            orders = np.arange(derivative, p + 1)
+            falling = np.array(
+                [factorial(m) // factorial(m - derivative) for m in orders], float
+            )
+            table = self.taylor[:, orders] * falling[None, :, None]
+            with np.errstate(over="ignore", under="ignore", invalid="ignore"):
+                unfold = self.inverse_widths**derivative
+                fold = unfold[:, None] * self.inverse_widths[:, None] ** (orders - derivative)
+            bound = np.abs(table).sum(axis=1)[:, None, :]
+            gain = factorial(derivative) * np.abs(self.taylor[:, derivative])[:, None, :]
+            self._derived[derivative] = _Derived(table, fold, unfold, bound, gain)
+        return self._derived[derivative]
+
+
+_Derived = namedtuple("_Derived", ["taylor", "fold", "unfold", "bound", "gain"])
 
 
 class BSplineCurve:
@@ -244,36 +307,63 @@ class BSplineCurve:
         return self._tables
 
     def _power_form(self, values, derivative):
-        """Σ_i N^(derivative)_{i,p}(u) values_i as one polynomial in (u - x_s) per interval.
+        """Σ_i N^(derivative)_{i,p}(u) values_i as one polynomial per interval.
 
-        Returns (coefficients, end): a (p+1-derivative, d, m) array, highest power first (the
-        order Horner's rule reads them), and the exact (d,) value at the domain's right end;
-        or None if the derivative exceeds p (the result is then zero).
+        Returns a :class:`_PowerForm`, or None if the derivative exceeds p (the result is then
+        zero). The coefficients are stored highest power first (the order Horner's rule reads
+        them), as a (p+1-derivative, e, m) array, in the interval's own coordinate
+        t = (u - x_s)/h_s or, when that scaling is representable without overflow or
+        underflow, folded into the coefficients so that s = u - x_s is used directly. The
+        intervals where the power form would lose more than ``POWER_FORM_KAPPA`` times the
+        rounding of the values are marked for the B-spline form instead.
         """
         if derivative > self._p:
             return None
         tables = self._knot_tables()
-        end = tables.end_basis[derivative] @ values[tables.windows[-1]]
-        # c[s, m, :] = Σ_r taylor[s, m, r] values[j_s - p + r, :]: shape (m_intervals, p+1, d)
-        c = np.matmul(tables.taylor, values[tables.windows])
-        # Differentiating Σ_m c_m x^m `derivative` times: c_m -> c_m m!/(m - derivative)!
-        orders = np.arange(derivative, self._p + 1)
-        scale = np.array([factorial(m) // factorial(m - derivative) for m in orders], float)
-        c = c[:, orders] * scale[None, :, None]
-        return np.ascontiguousarray(c[:, ::-1].transpose(1, 2, 0)), end
+        p = self._p
+        with np.errstate(over="ignore", invalid="ignore"):
+            end = tables.end_basis[derivative] @ values[tables.windows[-1]]
+        window = values[tables.windows]  # (m, p+1, e)
+        # a[s, m, :] = Σ_r taylor[s, m, r] values[j_s - p + r, :]: C(u) = Σ_m a_m t^m, and
+        # differentiated r times, a_m t^m -> a_m m!/(m - r)! t^(m-r) / h^r; the table holds
+        # these factors already.
+        derived = tables.derived(derivative)
+        b = np.matmul(derived.taylor, window)
+        with np.errstate(over="ignore", under="ignore", invalid="ignore"):
+            c = b * derived.fold[:, :, None]
+        folded = bool(np.isfinite(c).all() and np.all((np.abs(c) >= _TINY) | (b == 0)))
+        coefficients = c if folded else b * derived.unfold[:, None, None]
+        # Rounding-error bound of the power form: Σ_m Σ_r |coefficient table| |values|, in
+        # the interval's coordinate t. The B-spline form's error is about one rounding of the
+        # larger of the largest value and Σ_r |N^(r)| |values|; where the power form's bound
+        # exceeds POWER_FORM_KAPPA of those, that interval uses the B-spline form.
+        size = float(np.abs(values).max()) if values.size else 0.0
+        direct = None
+        if size > 0:
+            magnitude = np.abs(window)
+            bound = np.matmul(derived.bound, magnitude)[:, 0].max(axis=1)
+            gain = np.matmul(derived.gain, magnitude)[:, 0].max(axis=1)
+            marked = bound > POWER_FORM_KAPPA * np.maximum(size, gain)
+            if marked.any():
+                direct = marked
+        coefficients = np.ascontiguousarray(coefficients[:, ::-1].transpose(1, 2, 0))
+        return _PowerForm(coefficients, folded, end, direct, values, derivative)
 
     def _evaluate(self, u, power_form, dimension):
         """Evaluate a power form (from :meth:`_power_form`) at the 1-D float array ``u``."""
         if power_form is None or u.size == 0:
             return np.zeros((u.size, dimension))
-        coefficients, end_value = power_form
+        coefficients = power_form.coefficients
         out = np.empty((u.size, dimension))
         tables = self._knot_tables()
         locate, left, b = tables.locator.locate, tables.breaks, self._domain[1]
+        inverse_widths = None if power_form.folded else tables.inverse_widths
+        direct = power_form.direct
         n_terms = coefficients.shape[0]
         rows = coefficients.reshape(n_terms * dimension, -1)  # one row per (power, coordinate)
         block = min(_BLOCK, u.size)
-        s = np.empty(block)  # u - x_s, the offset of u in its interval
+        s = np.empty(block)  # u - x_s (or (u - x_s)/h_s), the offset of u in its interval
+        scratch = np.empty(block) if inverse_widths is not None else None
         terms = np.empty((n_terms, dimension, block))  # gathered coefficients, then the sum
         for start in range(0, u.size, block):
             stop = min(start + block, u.size)
@@ -284,6 +374,8 @@ class BSplineCurve:
             # (mode="raise") is skipped: mode="clip" gathers about twice as fast.
             left.take(intervals, out=sb, mode="clip")
             np.subtract(ub, sb, out=sb)
+            if inverse_widths is not None:
+                sb *= inverse_widths.take(intervals, out=scratch[:n], mode="clip")
             for row, dest in zip(rows, tb.reshape(n_terms * dimension, n)):
                 row.take(intervals, out=dest, mode="clip")
             acc = tb[0]  # Horner: ((c_p s + c_{p-1}) s + ...) s + c_0, in place
@@ -292,9 +384,16 @@ class BSplineCurve:
                 acc += tb[r]
             for k in range(dimension):  # column by column: faster than copying acc.T at once
                 out[start:stop, k] = acc[k]
+            if direct is not None:
+                picked = np.flatnonzero(direct[intervals])
+                if picked.size:
+                    spans = tables.spans[intervals[picked]]
+                    out[start + picked] = _bspline_form(
+                        self._knots, self._p, ub[picked], spans, power_form.values,
+                        power_form.derivative)
             at_end = ub == b
             if at_end.any():
-                out[start:stop][at_end] = end_value
+                out[start:stop][at_end] = power_form.end
         return out
 
     def _combine(self, u, derivative, values):
