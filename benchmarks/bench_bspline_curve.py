@@ -49,7 +49,7 @@ def bspline_form(curve, u, block=8192):
     out = np.empty((u.size, curve.dimension))
     for start in range(0, u.size, block):
         ub = u[start : start + block]
-        spans, B = curve.basis(ub)
+        spans, B = curve._basis(ub)  # the unchecked fast path: (spans, (p+1, N))
         acc = out[start : start + block]
         acc[:] = B[0][:, None] * curve.P[spans - curve.p]
         for r in range(1, curve.p + 1):

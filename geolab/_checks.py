@@ -23,6 +23,63 @@ def _show(value):
 #: ``np.linspace`` producing ``b + 1e-16``. Anything farther out is an error, never extrapolated.
 DOMAIN_RTOL = 1e-12
 
+#: ... and at least this many units in the last place of the domain's ends, so that knots far
+#: from zero (time stamps such as 1.7e9) still accept the round-off of a parameter near an end.
+DOMAIN_ULPS = 4
+
+#: Relative tolerance of the degeneracy tests (a tangent, a principal normal, a surface normal
+#: that vanishes). A product of r first derivatives of a curve or surface is taken as zero where
+#: its length is at most ``DEGENERATE_RTOL * size**r / (h_1 ... h_r)``: ``size`` is the
+#: bounding-box diagonal of the control points and h_k the width of the domain in the direction
+#: of the k-th derivative, which is how such a product scales when the shape is scaled or
+#: reparametrised. See :func:`degeneracy_tolerance`.
+DEGENERATE_RTOL = 1e-10
+
+
+def degeneracy_tolerance(points, widths):
+    """The length below which a product of derivatives counts as zero (``DEGENERATE_RTOL``).
+
+    Parameters
+    ----------
+    points : (..., d) float array
+        The control points (any leading shape).
+    widths : sequence of float
+        The domain widths of the derivatives multiplied: ``(b - a,)`` for a tangent C',
+        ``(b - a, b - a)`` for C' x C'', ``(wu, wv)`` for S_u x S_v.
+
+    Returns
+    -------
+    float
+    """
+    pts = np.asarray(points, dtype=float)
+    pts = pts.reshape(-1, pts.shape[-1])
+    size = float(np.linalg.norm(np.ptp(pts, axis=0)))
+    tol = DEGENERATE_RTOL
+    for h in widths:
+        tol = tol * size / float(h)
+    return tol
+
+
+def _element_kind(value, arr):
+    """'booleans' or 'complex numbers' if ``value`` holds any (numpy would silently convert
+    True to 1.0 and drop an imaginary part), else ''."""
+    if arr.dtype.kind == "b":
+        return "booleans"
+    if arr.dtype.kind == "c":
+        return "complex numbers"
+    if arr.dtype == object or isinstance(value, (list, tuple)):
+        # a list mixing booleans with numbers becomes a float array: look at the elements
+        try:
+            items = np.asarray(value, dtype=object).ravel()
+        except ValueError:  # ragged: the float conversion reports it
+            return ""
+        for x in items:
+            if isinstance(x, (bool, np.bool_)):
+                return "booleans"
+            if isinstance(x, (complex, np.complexfloating)):
+                return "complex numbers"
+    return ""
+
 
 def as_int(value, name, minimum=None):
     """Return ``value`` as a Python int, or raise ``ValueError`` naming ``name``."""
@@ -52,8 +109,13 @@ def as_float_array(value, name, ndim=None, finite=True):
             raise TypeError("text is not a number")
         if arr.dtype == object and any(x is None for x in arr.ravel()):
             raise TypeError("None is not a number")  # numpy would turn None into NaN
+        kind = _element_kind(value, arr)
+        if kind:
+            raise ValueError(f"{name} must be real numbers, got {kind} {_show(value)}")
         arr = np.asarray(arr, dtype=float)
     except (TypeError, ValueError) as exc:
+        if str(exc).startswith(f"{name} must be real numbers"):
+            raise
         raise ValueError(f"{name} must be numeric, got {_show(value)}") from exc
     if ndim is not None and arr.ndim != ndim:
         raise ValueError(f"{name} must be a {ndim}-dimensional array, got shape {arr.shape}")
@@ -92,6 +154,17 @@ def check_knots_for_degree(knots, p, name="knots", degree_name="p"):
             f"{name} has {knots.size} knots, but degree {degree_name}={p} needs at least "
             f"{degree_name}+2 = {p + 2}"
         )
+    # a run of equal knots longer than p+1 makes a basis function vanish identically
+    if knots.size > p + 1:
+        same = knots[p + 1 :] == knots[: knots.size - p - 1]
+        if np.any(same):
+            j = int(np.flatnonzero(same)[0])
+            count = int(np.count_nonzero(knots == knots[j]))
+            raise ValueError(
+                f"{name} repeats the knot {_show(knots[j])} {count} times, but degree "
+                f"{degree_name}={p} allows a multiplicity of at most {degree_name}+1 = {p + 1} "
+                f"(N_{{{j},{p}}} would vanish identically and its control point be ignored)"
+            )
 
 
 def check_domain(knots, p, name="knots", degree_name="p"):
@@ -132,19 +205,40 @@ def check_point_count(n_points, knots, p, name="P", knots_name="knots", degree_n
         )
 
 
-def check_enough_points(n_points, p, name="P"):
-    """A curve of degree p needs at least p+1 control points (else its domain is empty)."""
+def check_enough_points(n_points, p, name="P", degree_name="p"):
+    """A spline of degree p needs at least p+1 control points (else its domain is empty)."""
     if n_points < p + 1:
+        d = degree_name
+        where = "" if d == "p" else f" in the {'v' if d == 'q' else d} direction"
         raise ValueError(
-            f"{name} has {n_points} control points, but a curve of degree p={p} needs at least "
-            f"p+1 = {p + 1} (with fewer, the trimmed domain [u_p, u_(k-p)] is empty)"
+            f"{name} has {n_points} control points{where}, but degree {d}={p} needs at least "
+            f"{d}+1 = {p + 1} (with fewer, the trimmed domain [u_{d}, u_(k-{d})] is empty)"
         )
+
+
+def as_spline_knots(knots, n_points, p, name="knots", degree_name="p", points_name="P"):
+    """Check the knots of a spline with ``n_points`` control points of degree p: (knots, domain).
+
+    The one check shared by curves and by each direction of a surface: enough control points
+    for the degree, the knots valid (:func:`as_knots`, :func:`check_knots_for_degree`), one
+    control point per basis function and a non-empty trimmed domain. ``knots=None`` stands for
+    the notes' uniform knots 0, 1, ..., n_points + p. Returns the float knots and the domain
+    ``(u_p, u_{k-p})``.
+    """
+    check_enough_points(n_points, p, points_name, degree_name)
+    if knots is None:
+        knots = np.arange(n_points + p + 1, dtype=float)
+    t = as_knots(knots, name)
+    check_knots_for_degree(t, p, name, degree_name)
+    check_point_count(n_points, t, p, points_name, name, degree_name)
+    return t, check_domain(t, p, name, degree_name)
 
 
 def as_parameters(u, interval, name="u"):
     """Parameters as a float array inside the closed ``interval`` (a, b).
 
-    Values within ``DOMAIN_RTOL * (b - a)`` of an end are snapped onto it; anything else outside
+    Values within ``DOMAIN_RTOL * (b - a)`` (at least ``DOMAIN_ULPS`` units in the last place of
+    the ends) of an end are snapped onto it; anything else outside
     is an error (no extrapolation), as is a NaN or an infinity.
     """
     a, b = interval
@@ -155,7 +249,7 @@ def as_parameters(u, interval, name="u"):
         if not (np.isfinite(lo) and np.isfinite(hi)):
             raise ValueError(f"{name} must contain only finite numbers (no NaN or infinity)")
         if lo < a or hi > b:
-            slack = DOMAIN_RTOL * (b - a)
+            slack = max(DOMAIN_RTOL * (b - a), DOMAIN_ULPS * float(np.spacing(max(abs(a), abs(b)))))
             if lo < a - slack or hi > b + slack:
                 bad = lo if lo < a - slack else hi
                 raise ValueError(

@@ -44,7 +44,8 @@ import numpy as np
 from ._checks import as_degree, as_int, as_knots, as_parameters, check_knots_for_degree
 from .knots import find_spans, nonempty_span_range
 
-__all__ = ["basis_function", "basis_functions", "basis_pieces", "Piece"]
+__all__ = ["basis_function", "basis_functions", "basis_pieces", "Piece", "nonzero_basis",
+           "span_basis", "basis_matrix", "dense_basis"]
 
 
 def _check_basis_args(knots, p):
@@ -252,15 +253,39 @@ def basis_functions(knots, p, u, derivative=0):
     derivative = as_int(derivative, "derivative", minimum=0)
     x_in = as_parameters(u, (t[0], t[-1]))
     x = np.ascontiguousarray(x_in.ravel())
-    n_basis = t.size - p - 1
-    lo, hi = nonempty_span_range(t, 0, t.size - 1)
-    spans = find_spans(t, x, lo, hi)
-    # Pad with p copies of each end knot so that every span has the knots the scheme reads;
-    # the extra functions this creates are dropped below.
-    padded = np.concatenate([np.full(p, t[0]), t, np.full(p, t[-1])])
-    B = nonzero_basis(padded, p, x, spans + p, derivative)
-    out = dense_basis(B, spans, p, n_basis)
-    return out.reshape(x_in.shape + (n_basis,))
+    out = basis_matrix(t, p, x, derivative, full=True)
+    return out.reshape(x_in.shape + (t.size - p - 1,))
+
+
+def span_basis(knots, p, x, derivative=0, full=False):
+    """Find each parameter's knot span, then the p+1 basis functions nonzero there: (spans, B).
+
+    The one "spans, then nonzero basis" path of geolab: the curves, the surfaces and
+    :func:`basis_functions` all go through it. ``x`` must be a checked 1-D float array on the
+    trimmed domain ``[u_p, u_{k-p}]`` (or, with ``full``, on the whole knot range
+    ``[u_0, u_k]``, where the knots are padded at both ends so that the scheme has the knots
+    it reads). ``B[r, a]`` is N^(derivative)_{spans[a]-p+r, p}(x[a]), shape (p+1, N); with
+    ``full``, rows naming a function outside 0 .. k-p-1 are zero and :func:`dense_basis`
+    drops them.
+    """
+    k = knots.size - 1
+    if full:
+        lo, hi = nonempty_span_range(knots, 0, k)
+        spans = find_spans(knots, x, lo, hi)
+        padded = np.concatenate([np.full(p, knots[0]), knots, np.full(p, knots[-1])])
+        return spans, nonzero_basis(padded, p, x, spans + p, derivative)
+    lo, hi = nonempty_span_range(knots, p, k - p)
+    spans = find_spans(knots, x, lo, hi)
+    return spans, nonzero_basis(knots, p, x, spans, derivative)
+
+
+def basis_matrix(knots, p, x, derivative=0, full=False):
+    """The dense matrix ``N[a, i] = N^(derivative)_{i,p}(x[a])``, shape (N, k-p).
+
+    :func:`span_basis` scattered by :func:`dense_basis`; ``x`` as there (checked, 1-D).
+    """
+    spans, B = span_basis(knots, p, x, derivative, full)
+    return dense_basis(B, spans, p, knots.size - p - 1)
 
 
 def dense_basis(B, spans, p, n_basis):

@@ -5,26 +5,37 @@ curve needs exactly k−p control points P_0 … P_n (n+1 = k−p). The curve is
 the trimmed domain [u_p, u_{k−p}], where p+1 basis functions overlap on every interval and sum
 to one; the p first and p last intervals are left out.
 
-How a curve is evaluated fast
------------------------------
-On one knot interval a B-spline curve is a single polynomial of degree p. The first time a
-curve is evaluated it converts itself, interval by interval, from the B-spline form to a
-Taylor polynomial about the interval's left end x_s,
+How a curve is evaluated fast, and accurately
+---------------------------------------------
+On one knot interval [x_s, x_s + h_s] a B-spline curve is a single polynomial of degree p. The
+first time a curve is evaluated it converts itself, interval by interval, from the B-spline
+form to a Taylor polynomial in the interval's own coordinate t = (u − x_s)/h_s ∈ [0, 1],
 
-.. math:: C(u) = \sum_{m=0}^{p} c_{s,m} (u - x_s)^m, \qquad
-          c_{s,m} = \frac{1}{m!} \sum_{r=0}^{p} N^{(m)}_{j-p+r,p}(x_s)\, P_{j-p+r},
+.. math:: C(u) = \sum_{m=0}^{p} a_{s,m}\, t^m, \qquad
+          a_{s,m} = \frac{h_s^m}{m!} \sum_{r=0}^{p} N^{(m)}_{j-p+r,p}(x_s)\, P_{j-p+r},
 
-where j is the knot span of interval s and the right-hand derivatives N^{(m)} come from
-:func:`geolab.basis.nonzero_basis` (the Cox–de Boor engine). This is the piecewise power form
-that scipy's ``PPoly`` uses. Evaluating then takes an interval look-up, a gather of the
-coefficients and p Horner steps, processed in blocks of parameters whose work arrays are
-allocated once and stay in the processor's cache. At a knot the result is exactly the
-B-spline sum there (u - x_s is 0), so a control point has exactly no effect outside its
-support; the right end of the domain, the one point taken from the left, is stored exactly
-too. Elsewhere the result matches the naive sum Σ_i N_{i,p}(u) P_i (with
-:func:`geolab.basis.basis_function`) to rounding: about 1e-15 times the size of the control
-points, up to about 1e-14 when neighbouring intervals differ in length by factors of 1e4 or
-more; the tests check this against scipy's ``BSpline`` too.
+where j is the knot span of interval s. The table h^m N^(m)/m! is computed by the Cox–de
+Boor engine :func:`geolab.basis.nonzero_basis` on the knots around the interval mapped to t,
+so it depends neither on the knots' scale (1e-110 or 1e110 apart) nor on their offset (time
+stamps near 1.7e9). Where the factors h^-m are representable they are folded into the
+coefficients (then u − x_s is used directly, saving a multiplication). Evaluating takes an
+interval look-up, a gather of the coefficients and p Horner steps, processed in blocks of
+parameters whose work arrays are allocated once and stay in the processor's cache.
+
+The power form is ill-conditioned when its coefficients are much larger than the curve (high
+degree with oscillating points, very uneven knots). Horner's rule then loses about
+Σ_m |a_{s,m}| roundings, where the B-spline form Σ_r N_{j-p+r,p}(u) P_{j-p+r} (a sum of
+nonnegative weights) loses about one. So each interval carries the bound
+Σ_m Σ_r |h^m N^(m)_{j-p+r,p}(x_s)/m!| |P_{j-p+r}|; where it exceeds ``POWER_FORM_KAPPA`` times
+the largest control point, the parameters of that interval are evaluated in the B-spline form
+instead (derivatives alike, with the factors m!/(m−r)!). With this, values and derivatives stay
+within a few times scipy's ``BSpline`` error measured against exact rational arithmetic, for
+degrees 0–10 and knot spacings from 1e-100 to 1e100 (the tests check it with
+``fractions.Fraction``), while the common case (a cubic) keeps the fast power form.
+
+At a knot the result is exactly the B-spline sum there (t is 0), so a control point has
+exactly no effect outside its support; the right end of the domain, the one point taken from
+the left, is stored exactly too.
 """
 
 from __future__ import annotations
@@ -34,26 +45,13 @@ from math import factorial
 
 import numpy as np
 
-from ._checks import (
-    as_degree,
-    as_index,
-    as_int,
-    as_knots,
-    as_parameters,
-    as_points,
-    check_domain,
-    check_enough_points,
-    check_knots_for_degree,
-    check_point_count,
-)
+from ._checks import as_degree, as_points, as_spline_knots
+from ._curve import Curve, Segment
 from .basis import nonzero_basis
-from .knots import IntervalLocator, find_spans, nonempty_span_range, uniform_knots
+from .knots import IntervalLocator, nonempty_span_range
 
 __all__ = ["BSplineCurve", "Segment"]
 
-Segment = namedtuple("Segment", ["interval", "indices"])
-Segment.__doc__ = """A curve segment s_j: its parameter ``interval`` (a, b) and the ``indices`` of
-the p+1 control points that shape it."""
 
 #: Parameters are evaluated in blocks of this many: large enough that numpy's per-call overhead
 #: is small, small enough that the block's work arrays stay in the processor's cache.
@@ -65,7 +63,9 @@ _BLOCK = 8192
 #: B-spline form Σ_r N_{j-p+r,p}(u) P_{j-p+r} is used, which loses only about one rounding.
 POWER_FORM_KAPPA = 16.0
 
-_TINY = np.finfo(float).tiny
+#: The factors h^-m are folded into the coefficients only if all lie in this range (so that
+#: folding neither overflows nor pushes coefficients towards the subnormal numbers).
+_FOLD_RANGE = (1e-200, 1e200)
 
 _PowerForm = namedtuple(
     "_PowerForm", ["coefficients", "folded", "end", "direct", "values", "derivative"]
@@ -134,7 +134,8 @@ class _KnotTables:
         h^-r, so that it gives the derivative's coefficients in t; ``fold`` (m, p+1-r): the
         factors h^-(m-r) that turn coefficients in t into coefficients in u - x_s, and
         ``unfold`` (m,) the factors h^-r alone; ``bound`` and ``gain`` (m, 1, p+1): the sums
-        over m of |taylor| m!/(m-r)!, and r! |taylor[:, r]|, for the error bounds.
+        over m of |taylor| m!/(m-r)!, and r! |taylor[:, r]|, for the error bounds;
+        ``foldable``: whether every factor of ``fold`` lies in ``_FOLD_RANGE``.
         """
         if derivative not in self._derived:
             p = self.taylor.shape[1] - 1
@@ -148,14 +149,16 @@ class _KnotTables:
                 fold = unfold[:, None] * self.inverse_widths[:, None] ** (orders - derivative)
             bound = np.abs(table).sum(axis=1)[:, None, :]
             gain = factorial(derivative) * np.abs(self.taylor[:, derivative])[:, None, :]
-            self._derived[derivative] = _Derived(table, fold, unfold, bound, gain)
+            foldable = bool(np.all(np.isfinite(fold)) and np.all(fold >= _FOLD_RANGE[0])
+                            and np.all(fold <= _FOLD_RANGE[1]))
+            self._derived[derivative] = _Derived(table, fold, unfold, bound, gain, foldable)
         return self._derived[derivative]
 
 
-_Derived = namedtuple("_Derived", ["taylor", "fold", "unfold", "bound", "gain"])
+_Derived = namedtuple("_Derived", ["taylor", "fold", "unfold", "bound", "gain", "foldable"])
 
 
-class BSplineCurve:
+class BSplineCurve(Curve):
     r"""A B-spline curve C(u) = Σ_{i=0}^{n} N_{i,p}(u) P_i.
 
     Parameters
@@ -202,58 +205,16 @@ class BSplineCurve:
     def __init__(self, P, p, knots=None):
         self._p = as_degree(p)
         pts = as_points(P)
-        check_enough_points(pts.shape[0], self._p)
-        if knots is None:
-            knots = uniform_knots(pts.shape[0] + self._p)
-        t = as_knots(knots)
-        check_knots_for_degree(t, self._p)
-        check_point_count(pts.shape[0], t, self._p)
-        self._domain = check_domain(t, self._p)
+        t, self._domain = as_spline_knots(knots, pts.shape[0], self._p)
         self._P = pts.copy()
         self._knots = t.copy()
         self._P.flags.writeable = False
         self._knots.flags.writeable = False
         k = t.size - 1
         self._spans = nonempty_span_range(t, self._p, k - self._p)
+        self._spline = self  # the curve owning the knots and tables (see Curve)
         self._tables = None  # _KnotTables, built on first evaluation
-        self._coefficients = {}  # derivative order -> power-form coefficients of C
-
-    # -- read-only data -------------------------------------------------------------------
-    @property
-    def P(self):
-        """(n+1, d) float array: the control points (read-only)."""
-        return self._P
-
-    @property
-    def p(self):
-        """int: the degree."""
-        return self._p
-
-    @property
-    def knots(self):
-        """(k+1,) float array: the knots (read-only)."""
-        return self._knots
-
-    @property
-    def domain(self):
-        """(float, float): the trimmed domain (u_p, u_{k-p})."""
-        return self._domain
-
-    @property
-    def dimension(self):
-        """int: the dimension d of the control points."""
-        return self._P.shape[1]
-
-    @property
-    def n_segments(self):
-        """int: the number of non-empty knot intervals in the domain."""
-        return int(self._knot_tables().spans.size)
-
-    def __repr__(self):
-        return (
-            f"{type(self).__name__}(n_points={self._P.shape[0]}, p={self._p}, "
-            f"domain={self._domain})"
-        )
+        self._coefficients = {}  # derivative order -> power form of C
 
     def with_points(self, P):
         """The same curve (degree, knots) with other control points of the same count.
@@ -261,45 +222,10 @@ class BSplineCurve:
         The tables that depend only on the knots are shared with this curve, so dragging a
         control point (a new curve per frame) costs only the new points' coefficients.
         """
-        curve = type(self)(P, self._p, self._knots)
+        pts = as_points(P, n_expected=self._P.shape[0])
+        curve = type(self)(pts, self._p, self._knots)
         curve._tables = self._tables
         return curve
-
-    def segment(self, j):
-        """The parameter interval of segment s_j and the indices of the p+1 points shaping it.
-
-        Segment s_0 is the first non-empty knot interval of the domain. With the notes' cubic
-        on 10 uniform intervals, s_0 is [3, 4] and is shaped by P_0 … P_3.
-
-        Parameters
-        ----------
-        j : int
-            ``0 <= j < n_segments``.
-
-        Returns
-        -------
-        Segment(interval=(a, b), indices=(p+1,) int array)
-
-        Examples
-        --------
-        >>> BSplineCurve([[float(i), 0.0] for i in range(7)], 3).segment(0)
-        Segment(interval=(3.0, 4.0), indices=array([0, 1, 2, 3]))
-        """
-        tables = self._knot_tables()
-        j = as_index(j, "j", tables.spans.size)
-        interval = (float(tables.breaks[j]), float(tables.breaks[j + 1]))
-        return Segment(interval, tables.windows[j].copy())
-
-    # -- evaluation -----------------------------------------------------------------------
-    def basis(self, u, derivative=0):
-        """The nonzero basis functions at u: (spans, B) with B of shape (p+1, N).
-
-        ``B[r, a]`` is N_{spans[a]-p+r, p}(u[a]) (or its derivative), from
-        :func:`geolab.basis.nonzero_basis`. ``u`` must already be a checked 1-D float array on
-        the domain.
-        """
-        spans = find_spans(self._knots, u, *self._spans)
-        return spans, nonzero_basis(self._knots, self._p, u, spans, derivative)
 
     def _knot_tables(self):
         if self._tables is None:
@@ -331,19 +257,23 @@ class BSplineCurve:
         b = np.matmul(derived.taylor, window)
         with np.errstate(over="ignore", under="ignore", invalid="ignore"):
             c = b * derived.fold[:, :, None]
-        folded = bool(np.isfinite(c).all() and np.all((np.abs(c) >= _TINY) | (b == 0)))
+        # (whether to fold depends on the knots alone, so a change of one control point
+        # changes nothing outside its support; overflowing values fall back to t)
+        folded = derived.foldable and bool(np.isfinite(c).all())
         coefficients = c if folded else b * derived.unfold[:, None, None]
         # Rounding-error bound of the power form: Σ_m Σ_r |coefficient table| |values|, in
         # the interval's coordinate t. The B-spline form's error is about one rounding of the
-        # larger of the largest value and Σ_r |N^(r)| |values|; where the power form's bound
-        # exceeds POWER_FORM_KAPPA of those, that interval uses the B-spline form.
-        size = float(np.abs(values).max()) if values.size else 0.0
+        # larger of the interval's largest value and Σ_r |N^(r)| |values|; where the power
+        # form's bound exceeds POWER_FORM_KAPPA of those, that interval uses the B-spline form.
+        # (Each interval decides from its own p+1 values, so that moving a control point
+        # changes nothing outside its support, not even the rounding.)
         direct = None
-        if size > 0:
+        if values.size:
             magnitude = np.abs(window)
-            bound = np.matmul(derived.bound, magnitude)[:, 0].max(axis=1)
-            gain = np.matmul(derived.gain, magnitude)[:, 0].max(axis=1)
-            marked = bound > POWER_FORM_KAPPA * np.maximum(size, gain)
+            size = magnitude.max(axis=1)  # (m, e)
+            bound = np.matmul(derived.bound, magnitude)[:, 0]
+            gain = np.matmul(derived.gain, magnitude)[:, 0]
+            marked = np.any(bound > POWER_FORM_KAPPA * np.maximum(size, gain), axis=1)
             if marked.any():
                 direct = marked
         coefficients = np.ascontiguousarray(coefficients[:, ::-1].transpose(1, 2, 0))
@@ -396,60 +326,17 @@ class BSplineCurve:
                 out[start:stop][at_end] = power_form.end
         return out
 
-    def _combine(self, u, derivative, values):
-        """Σ_i N^(derivative)_{i,p}(u) values_i for a checked 1-D ``u`` and any (n+1, e) values.
-
-        Used for quantities other than P on the same knots (for instance the homogeneous
-        coordinates of a rational curve); ``values`` must have one row per control point.
-        """
-        values = np.asarray(values, dtype=float)
-        return self._evaluate(u, self._power_form(values, derivative), values.shape[1])
-
-    def __call__(self, u, derivative=0):
-        r"""Evaluate C(u), or its ``derivative``-th derivative, on the trimmed domain.
-
-        .. math:: C^{(r)}(u) = \sum_{i=0}^{n} N^{(r)}_{i,p}(u) P_i,
-                  \qquad u_p \le u \le u_{k-p}.
-
-        Parameters
-        ----------
-        u : float or array_like
-            Parameters with ``domain[0] <= u <= domain[1]``; anything outside, or NaN, is a
-            ``ValueError`` (no extrapolation).
-        derivative : int, optional
-            0 for the point, 1 for C'(u), 2 for C''(u), ...; above p the result is 0.
-
-        Returns
-        -------
-        C : (d,) float array for a scalar u, else array of shape ``u.shape + (d,)``
-
-        Examples
-        --------
-        >>> line = BSplineCurve([[0.0], [1.0], [2.0]], p=1, knots=[0, 0, 1, 2, 2])
-        >>> line([0.5, 1.5]), line(0.5, derivative=1)
-        (array([[0.5],
-               [1.5]]), array([1.]))
-        """
-        derivative = as_int(derivative, "derivative", minimum=0)
-        x = as_parameters(u, self._domain)
-        flat = np.ascontiguousarray(x.ravel())
+    def _values(self, x, derivative):
+        """C^(derivative) at the checked 1-D float array x: (N, d), from the cached power form."""
         if derivative not in self._coefficients:
             self._coefficients[derivative] = self._power_form(self._P, derivative)
-        out = self._evaluate(flat, self._coefficients[derivative], self.dimension)
-        return out.reshape(x.shape + (self.dimension,))
+        return self._evaluate(x, self._coefficients[derivative], self.dimension)
 
-    def derivative(self, u, order=1):
-        """C^(order)(u): shorthand for ``curve(u, derivative=order)``."""
-        return self(u, derivative=order)
+    def _combine(self, x, derivative, values):
+        """Σ_i N^(derivative)_{i,p}(x) values_i for a checked 1-D ``x`` and any (n+1, e) values.
 
-    def sample(self, n=200):
-        """``n`` parameters evenly spread over the domain and the curve points there.
-
-        Returns
-        -------
-        u : (n,) float array
-        C : (n, d) float array
+        Used for quantities other than P on the same knots; ``values`` must have one row per
+        control point. Not cached (the call's own P is).
         """
-        n = as_int(n, "n", minimum=2)
-        u = np.linspace(*self._domain, n)
-        return u, self(u)
+        values = np.asarray(values, dtype=float)
+        return self._evaluate(x, self._power_form(values, derivative), values.shape[1])

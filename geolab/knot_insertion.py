@@ -48,10 +48,10 @@ InsertionStep.__doc__ = """One Boehm step: the span ``k`` with u_k <= u < u_{k+1
 (p,) of α_i for i = k-p+1 .. k, so that Q_i = α_i P_i + (1 - α_i) P_{i-1} there."""
 
 
-def _prepare(knots, p, u):
+def _prepare(knots, p, u, name="u"):
     """Snap u onto a nearby knot, find its span k and its current multiplicity s."""
     a, b = check_domain(knots, p)
-    x = float(as_parameters(u, (a, b)))
+    x = float(as_parameters(u, (a, b), name))
     near = np.abs(knots - x) <= KNOT_RTOL * (b - a)
     if np.any(near):
         x = float(knots[np.flatnonzero(near)[0]])
@@ -62,11 +62,22 @@ def _prepare(knots, p, u):
     return x, k, s
 
 
-def _check_multiplicity(x, s, times, p, degree_name="p"):
+def _check_degree(p, name, degree_name="p"):
+    """Degree 0 has no interior knot insertion: a knot may appear at most p = 0 times inside."""
+    if p == 0:
+        raise ValueError(
+            f"{name} has degree {degree_name}=0, and degree 0 has no interior knot insertion: an "
+            f"interior knot may have multiplicity at most {degree_name} = 0 (a piecewise "
+            f"constant is already cut at every knot it has)"
+        )
+
+
+def _check_multiplicity(x, s, times, p, degree_name="p", name="u"):
     if s + times > p:
         raise ValueError(
-            f"u = {x!r} already has multiplicity {s} in the knots; inserting it {times} more "
-            f"time(s) would exceed the degree {degree_name} = {p} (the largest multiplicity allowed here)"
+            f"{name} = {x!r} already has multiplicity {s} in the knots; inserting it {times} more "
+            f"time(s) would exceed the degree {degree_name} = {p} (the largest multiplicity "
+            f"allowed here)"
         )
 
 
@@ -75,10 +86,10 @@ def _alphas(knots, p, x, k):
     return (x - knots[i]) / (knots[i + p] - knots[i])
 
 
-def _insert_array(knots, p, Pw, u, times, degree_name="p"):
+def _insert_array(knots, p, Pw, u, times, degree_name="p", name="u"):
     """Insert u ``times`` times into (knots, Pw); Pw has the control points along axis 0."""
-    x, k, s = _prepare(knots, p, u)
-    _check_multiplicity(x, s, times, p, degree_name)
+    x, k, s = _prepare(knots, p, u, name)
+    _check_multiplicity(x, s, times, p, degree_name, name)
     for step in range(times):
         if step:  # the span of x in the grown knot vector
             x, k, _ = _prepare(knots, p, x)
@@ -124,6 +135,7 @@ def insertion_coefficients(knots, p, u):
     p = as_degree(p)
     t = as_knots(knots)
     check_knots_for_degree(t, p)
+    _check_degree(p, "p")
     u = as_float_array(u, "u", ndim=0, finite=False)
     x, k, s = _prepare(t, p, u)
     _check_multiplicity(x, s, 1, p)
@@ -149,15 +161,19 @@ def _direction_of(shape, direction):
 def _apply(shape, direction, inserts):
     """Run ``inserts(knots, p, Pw, degree_name) -> (knots, Pw)`` and rebuild the shape."""
     if isinstance(shape, BSplineCurve):
+        _check_degree(shape.p, "shape")
         t, Q = inserts(shape.knots, shape.p, shape.P, "p")
         return BSplineCurve(Q, shape.p, t)
     if isinstance(shape, NurbsCurve):
-        t, Q = inserts(shape.knots, shape.p, shape.homogeneous.P, "p")
+        _check_degree(shape.p, "shape")
+        t, Q = inserts(shape.knots, shape.p, shape.homogeneous_points, "p")
         return NurbsCurve.from_homogeneous(Q, shape.p, t)
     Pw = shape.homogeneous_points  # (n+1, m+1, d+1)
     if direction == "u":
+        _check_degree(shape.p, "shape")
         t, Q = inserts(shape.knots_u, shape.p, Pw, "p")
         return type(shape).from_homogeneous(Q, shape.p, shape.q, t, shape.knots_v)
+    _check_degree(shape.q, "shape", "q")
     t, Q = inserts(shape.knots_v, shape.q, np.swapaxes(Pw, 0, 1), "q")
     return type(shape).from_homogeneous(np.swapaxes(Q, 0, 1), shape.p, shape.q, shape.knots_u, t)
 
@@ -223,8 +239,19 @@ def refine_knots(shape, new_knots, direction=None):
     def inserts(t, p, Pw, name):
         a, b = check_domain(t, p)
         as_parameters(x, (a, b), name="new_knots")
+        # every multiplicity first, so the error names the whole request, not one step of it
+        snapped = np.array([_prepare(t, p, value, "new_knots")[0] for value in x])
+        values, counts = np.unique(snapped, return_counts=True)
+        for value, count in zip(values, counts):
+            s = int(np.count_nonzero(t == value))
+            if s + count > p:
+                raise ValueError(
+                    f"new_knots holds {value!r} {count} time(s) and the knots already "
+                    f"{s} time(s): its multiplicity {s + count} would exceed the degree "
+                    f"{name} = {p} (the largest multiplicity allowed here)"
+                )
         for value in np.sort(x):
-            t, Pw = _insert_array(t, p, Pw, value, 1, name)
+            t, Pw = _insert_array(t, p, Pw, value, 1, name, "new_knots")
         return t, Pw
 
     return _apply(shape, direction, inserts)

@@ -23,20 +23,19 @@ from math import comb
 
 import numpy as np
 
-from ._checks import as_float_array, as_int, as_parameters, as_points, as_weights
+from ._checks import as_float_array, as_points, as_weights
+from ._curve import Curve
+from .basis import dense_basis
 from .bspline_curve import BSplineCurve
 
-__all__ = ["NurbsCurve", "nurbs_circle"]
-
-#: Below this length (relative to the curve's size) a derivative is taken as zero, and the
-#: tangent or normal built from it is undefined.
-_DEGENERATE_RTOL = 1e-12
+__all__ = ["NurbsCurve", "nurbs_circle", "circle_table"]
 
 
-class NurbsCurve:
+class NurbsCurve(Curve):
     r"""A NURBS curve C(u) = Σ_i R_{i,p}(u) P_i, with R_{i,p} = w_i N_{i,p} / Σ_k w_k N_{k,p}.
 
-    The interface is that of :class:`~geolab.bspline_curve.BSplineCurve` plus the weights.
+    The interface is that of :class:`~geolab.bspline_curve.BSplineCurve` (both share
+    :class:`geolab._curve.Curve`) plus the weights.
 
     Parameters
     ----------
@@ -55,8 +54,8 @@ class NurbsCurve:
     P, w, p, knots : as given (read-only copies)
     domain : (float, float)
         The trimmed domain ``(u_p, u_{k-p})``; ``curve(u)`` accepts exactly that closed interval.
-    homogeneous : BSplineCurve
-        The polynomial curve of the weighted points (w_i P_i, w_i), of dimension d + 1.
+    homogeneous_points : (n+1, d+1) float array
+        The weighted points (w_i P_i, w_i), the control points of the polynomial curve A(u).
 
     Notes
     -----
@@ -83,91 +82,64 @@ class NurbsCurve:
                 f"w has shape {weights.shape}"
             )
         homogeneous = np.hstack([pts * weights[:, None], weights[:, None]])
-        self._bspline = BSplineCurve(homogeneous, p, knots)  # checks p, knots and counts
+        self._spline = BSplineCurve(homogeneous, p, knots)  # checks p, knots and counts
         self._P = pts.copy()
         self._w = weights.copy()
         self._P.flags.writeable = False
         self._w.flags.writeable = False
-        self._scale = max(float(np.ptp(pts, axis=0).max()), float(np.abs(pts).max()), 1.0)
 
     @classmethod
-    def from_homogeneous(cls, Pw, p, knots):
-        """The curve whose homogeneous control points (w_i P_i, w_i) are the rows of ``Pw``."""
+    def from_homogeneous(cls, Pw, p, knots=None):
+        """The curve whose homogeneous control points (w_i P_i, w_i) are the rows of ``Pw``.
+
+        The inverse of :attr:`homogeneous_points`: ``Pw`` has shape (n+1, d+1).
+        """
         Pw = as_points(Pw, "Pw")
         if Pw.shape[1] < 2:
             raise ValueError(f"Pw must have at least two columns (w P, w), got shape {Pw.shape}")
         w = as_weights(Pw[:, -1], "Pw[:, -1] (the weights)")
         return cls(Pw[:, :-1] / w[:, None], w, p, knots)
 
-    # -- read-only data -------------------------------------------------------------------
-    @property
-    def P(self):
-        return self._P
-
+    # -- read-only data (P, p, knots, domain, dimension, n_segments: see Curve) -----------
     @property
     def w(self):
+        """(n+1,) float array: the weights (read-only)."""
         return self._w
 
     @property
-    def p(self):
-        return self._bspline.p
+    def homogeneous_points(self):
+        """(n+1, d+1) float array: the weighted points (w_i P_i, w_i) (read-only)."""
+        return self._spline.P
 
-    @property
-    def knots(self):
-        return self._bspline.knots
-
-    @property
-    def domain(self):
-        return self._bspline.domain
-
-    @property
-    def dimension(self):
-        return self._P.shape[1]
-
-    @property
-    def n_segments(self):
-        return self._bspline.n_segments
-
-    @property
-    def homogeneous(self):
-        return self._bspline
-
-    def __repr__(self):
-        return (
-            f"{type(self).__name__}(n_points={self._P.shape[0]}, p={self.p}, "
-            f"domain={self.domain})"
-        )
-
-    def segment(self, j):
-        """The interval of segment s_j and the indices of the p+1 points (and weights) shaping it."""
-        return self._bspline.segment(j)
+    def _share(self, curve):
+        """Give ``curve`` (same degree and knots) this curve's knot tables; return it."""
+        curve._spline._tables = self._spline._tables
+        return curve
 
     def with_points(self, P):
-        """The same curve (weights, degree, knots) with other control points of the same count."""
+        """The same curve (weights, degree, knots) with other control points of the same count.
+
+        As :meth:`BSplineCurve.with_points`, the tables that depend only on the knots are
+        shared with this curve.
+        """
         pts = as_points(P, n_expected=self._P.shape[0])
-        return type(self)(pts, self._w, self.p, self.knots)
+        return self._share(type(self)(pts, self._w, self.p, self.knots))
 
     def with_weights(self, w):
-        """The same control points, degree and knots with other weights."""
-        return type(self)(self._P, w, self.p, self.knots)
+        """The same control points, degree and knots with other weights (tables shared)."""
+        return self._share(type(self)(self._P, w, self.p, self.knots))
 
     def to_bspline(self):
         """The polynomial B-spline on the same points and knots (the weights forgotten)."""
         return BSplineCurve(self._P, self.p, self.knots)
 
     # -- evaluation -----------------------------------------------------------------------
-    def basis(self, u, derivative=0):
-        """The nonzero (polynomial) B-spline basis functions at u: (spans, B), B (p+1, N).
-
-        As :meth:`BSplineCurve.basis`; the rational ones are :meth:`rational_basis`.
-        """
-        derivative = as_int(derivative, "derivative", minimum=0)
-        x = np.atleast_1d(as_parameters(u, self.domain)).ravel()
-        return self._bspline.basis(x, derivative)
-
     def _derivatives(self, x, order):
-        """[C, C', ..., C^(order)] at the 1-D checked parameters x, each of shape (N, d)."""
-        A = [self._bspline(x, derivative=k) for k in range(order + 1)]
+        """[C, C', ..., C^(order)] at the 1-D checked parameters x, each of shape (N, d).
+
+        The quotient rule on the homogeneous derivatives (The NURBS Book, algorithm A4.2).
+        """
+        A = [self._spline._values(x, k) for k in range(order + 1)]
         W = [a[:, -1:] for a in A]
         C = []
         for k in range(order + 1):
@@ -177,93 +149,40 @@ class NurbsCurve:
             C.append(num / W[0])
         return C
 
-    def __call__(self, u, derivative=0):
-        """Evaluate C(u), or its ``derivative``-th derivative, on the trimmed domain.
+    def _values(self, x, derivative):
+        return self._derivatives(x, derivative)[derivative]
 
-        Parameters
-        ----------
-        u : float or (N,) array_like
-            Parameters with ``domain[0] <= u <= domain[1]``; anything outside, or NaN, is a
-            ``ValueError``.
-        derivative : int, optional
-            0 for the point, 1 for C'(u), 2 for C''(u), ... (quotient rule, A4.2).
+    def weight(self, u):
+        """The denominator w(u) = Σ_k w_k N_{k,p}(u) at u, of the shape of u.
+
+        Examples
+        --------
+        >>> float(nurbs_circle().weight(0.125))
+        0.8535533905932737
+        """
+        x, flat = self._check(u)
+        return self._spline._values(flat, 0)[:, -1].reshape(x.shape)
+
+    def rational_basis(self, u):
+        r"""All rational basis functions R_{i,p}(u) = w_i N_{i,p}(u) / Σ_k w_k N_{k,p}(u).
 
         Returns
         -------
-        C : (d,) or (N, d) float array
+        R : float array of shape ``u.shape + (n+1,)``
+            Dense, like :meth:`basis`; on the domain each row sums to one.
+
+        Examples
+        --------
+        >>> R = nurbs_circle().rational_basis([0.0, 0.125])
+        >>> R.shape, bool(np.allclose(R.sum(axis=1), 1.0))
+        ((2, 9), True)
         """
-        derivative = as_int(derivative, "derivative", minimum=0)
-        x = as_parameters(u, self.domain)
-        flat = np.atleast_1d(x).ravel()
-        out = self._derivatives(flat, derivative)[derivative]
-        return out[0] if x.ndim == 0 else out.reshape(x.shape + (self.dimension,))
-
-    def derivative(self, u, order=1):
-        """C^(order)(u): shorthand for ``curve(u, derivative=order)``."""
-        return self(u, derivative=order)
-
-    def weight(self, u):
-        """The denominator w(u) = Σ_k w_k N_{k,p}(u) at u (shape of u)."""
-        x = as_parameters(u, self.domain)
-        out = self._bspline(np.atleast_1d(x).ravel())[:, -1]
-        return out[0] if x.ndim == 0 else out.reshape(x.shape)
-
-    def rational_basis(self, u):
-        """All rational basis functions R_{i,p}(u): shape (N, n+1), rows summing to one."""
-        x = np.atleast_1d(as_parameters(u, self.domain)).ravel()
-        spans, B = self._bspline.basis(x)
-        R = np.zeros((x.size, self._w.size))
-        cols = spans[None, :] - self.p + np.arange(self.p + 1)[:, None]
-        rows = np.broadcast_to(np.arange(x.size), cols.shape)
-        R[rows, cols] = B * self._w[cols]
-        R /= R.sum(axis=1, keepdims=True)
-        return R
-
-    def tangent(self, u):
-        """The unit tangent C'(u) / |C'(u)|: shape (d,) or (N, d).
-
-        A ``ValueError`` where C'(u) vanishes (the tangent is then undefined).
-        """
-        x = as_parameters(u, self.domain)
-        d1 = self._derivatives(np.atleast_1d(x).ravel(), 1)[1]
-        T = _unit(d1, self._scale, "u", "C'(u) vanishes, so the tangent is undefined")
-        return T[0] if x.ndim == 0 else T.reshape(x.shape + (self.dimension,))
-
-    def normal(self, u):
-        """The unit normal at u: shape (d,) or (N, d).
-
-        For a plane curve (d = 2) it is the unit tangent turned by +90°, (−T_y, T_x), which is
-        defined wherever the tangent is. For a space curve (d = 3) it is the principal normal,
-        the part of C''(u) orthogonal to C'(u), normalised; it is undefined (``ValueError``)
-        where the curve is straight (zero curvature).
-        """
-        if self.dimension not in (2, 3):
-            raise ValueError(f"normal needs a curve in 2-D or 3-D, this one has d={self.dimension}")
-        x = as_parameters(u, self.domain)
-        flat = np.atleast_1d(x).ravel()
-        _, d1, d2 = self._derivatives(flat, 2)
-        T = _unit(d1, self._scale, "u", "C'(u) vanishes, so the normal is undefined")
-        if self.dimension == 2:
-            Nrm = np.stack([-T[:, 1], T[:, 0]], axis=1)
-        else:
-            perp = d2 - np.sum(d2 * T, axis=1, keepdims=True) * T
-            Nrm = _unit(perp, self._scale, "u", "the curvature vanishes, so the principal "
-                        "normal is undefined")
-        return Nrm[0] if x.ndim == 0 else Nrm.reshape(x.shape + (self.dimension,))
-
-    def sample(self, n=200):
-        """``n`` parameters evenly spread over the domain and the curve points there."""
-        n = as_int(n, "n", minimum=2)
-        u = np.linspace(*self.domain, n)
-        return u, self(u)
-
-
-def _unit(vectors, scale, name, why):
-    """Rows of ``vectors`` normalised, or a ValueError if one is (numerically) zero."""
-    length = np.linalg.norm(vectors, axis=1, keepdims=True)
-    if np.any(length <= _DEGENERATE_RTOL * scale):
-        raise ValueError(f"{name}: {why} at some of the given parameters")
-    return vectors / length
+        x, flat = self._check(u)
+        spans, B = self._basis(flat)
+        weighted = B * self._w[spans[None, :] - self.p + np.arange(self.p + 1)[:, None]]
+        weighted /= weighted.sum(axis=0, keepdims=True)
+        R = dense_basis(weighted, spans, self.p, self._w.size)
+        return R.reshape(x.shape + (self._w.size,))
 
 
 def nurbs_circle(radius=1.0, center=(0, 0)):
@@ -300,12 +219,30 @@ def nurbs_circle(radius=1.0, center=(0, 0)):
     c = as_float_array(center, "center", ndim=1)
     if c.size < 2:
         raise ValueError(f"center must have at least two coordinates, got {c.size}")
+    square, w, knots = circle_table()
+    P = np.tile(c, (9, 1))
+    P[:, :2] += float(r) * square
+    return NurbsCurve(P, w, 2, knots)
+
+
+def circle_table():
+    """The unit circle's quadratic NURBS data: (square (9, 2), w (9,), knots (12,)).
+
+    The corners and edge midpoints of the square [-1, 1]², anticlockwise from (1, 0) back to
+    it; weight 1 on the circle and cos 45° = √2/2 at the corners; knots
+    0,0,0, ¼,¼, ½,½, ¾,¾, 1,1,1. Shared by :func:`nurbs_circle` and
+    :func:`geolab.revolution.nurbs_torus`.
+
+    Examples
+    --------
+    >>> square, w, knots = circle_table()
+    >>> square[:3].tolist(), w[:3].round(4).tolist()
+    ([[1.0, 0.0], [1.0, 1.0], [0.0, 1.0]], [1.0, 0.7071, 1.0])
+    """
     square = np.array(
         [[1, 0], [1, 1], [0, 1], [-1, 1], [-1, 0], [-1, -1], [0, -1], [1, -1], [1, 0]], float
     )
-    P = np.tile(c, (9, 1))
-    P[:, :2] += float(r) * square
     w = np.ones(9)
     w[1::2] = np.sqrt(0.5)
-    knots = [0, 0, 0, 0.25, 0.25, 0.5, 0.5, 0.75, 0.75, 1, 1, 1]
-    return NurbsCurve(P, w, 2, knots)
+    knots = np.array([0, 0, 0, 0.25, 0.25, 0.5, 0.5, 0.75, 0.75, 1, 1, 1])
+    return square, w, knots

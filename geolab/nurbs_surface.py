@@ -27,46 +27,21 @@ from math import comb
 
 import numpy as np
 
-from ._checks import (
-    as_degree,
-    as_float_array,
-    as_int,
-    as_knots,
-    as_parameters,
-    as_weights,
-    check_domain,
-    check_knots_for_degree,
-    check_point_count,
-)
-from .basis import dense_basis, nonzero_basis
-from .knots import find_spans, nonempty_span_range, uniform_knots
+from ._checks import as_degree, as_float_array, as_int, as_parameters, as_spline_knots, as_weights
+from ._checks import degeneracy_tolerance
+from .basis import basis_matrix
 from .tessellation import grid_quads, quads_to_triangles, weld_vertices
 
 __all__ = ["NurbsSurface"]
 
-#: A normal is taken as undefined where |S_u × S_v| falls below this fraction of the size
-#: scale squared (over the parameter widths); at such points (poles) the limit is used.
-_DEGENERATE_RTOL = 1e-10
 
-
-def _knots_for(knots, n_points, p, name, degree_name):
-    if knots is None:
-        knots = uniform_knots(n_points + p)
-    t = as_knots(knots, name)
-    check_knots_for_degree(t, p, name, degree_name)
-    check_point_count(n_points, t, p, name="P", knots_name=name, degree_name=degree_name)
-    return t, check_domain(t, p, name, degree_name)
-
-
-def basis_matrix(knots, p, x, derivative=0):
-    """The dense matrix N[r, i] = N_{i,p}^{(derivative)}(x[r]) on the trimmed domain.
-
-    ``x`` must be a checked 1-D array in the domain. Shape (len(x), len(knots) - p - 1).
-    """
-    m = knots.size - 1
-    lo, hi = nonempty_span_range(knots, p, m - p)
-    spans = find_spans(knots, x, lo, hi)
-    return dense_basis(nonzero_basis(knots, p, x, spans, derivative), spans, p, m - p)
+def _as_derivative_pair(derivative):
+    """The orders (k, l) of a partial derivative ∂^{k+l}/∂u^k ∂v^l: a pair of ints >= 0."""
+    if isinstance(derivative, (str, bytes)) or np.ndim(derivative) != 1 or len(derivative) != 2:
+        raise ValueError(
+            f"derivative must be a pair (k, l) of orders in u and v, got {derivative!r}"
+        )
+    return tuple(as_int(k, "derivative", minimum=0) for k in derivative)
 
 
 class NurbsSurface:
@@ -119,14 +94,15 @@ class NurbsSurface:
                 f"w must hold one weight per control point, shape {net.shape[:2]}, "
                 f"got shape {weights.shape}"
             )
-        self._knots_u, self._domain_u = _knots_for(knots_u, net.shape[0], self._p, "knots_u", "p")
-        self._knots_v, self._domain_v = _knots_for(knots_v, net.shape[1], self._q, "knots_v", "q")
+        self._knots_u, self._domain_u = as_spline_knots(knots_u, net.shape[0], self._p,
+                                                        "knots_u", "p")
+        self._knots_v, self._domain_v = as_spline_knots(knots_v, net.shape[1], self._q,
+                                                        "knots_v", "q")
         self._P = net.copy()
         self._w = weights.copy()
         self._Pw = np.concatenate([net * weights[..., None], weights[..., None]], axis=2)
         for arr in (self._P, self._w, self._Pw, self._knots_u, self._knots_v):
             arr.flags.writeable = False
-        self._scale = max(float(np.ptp(net.reshape(-1, net.shape[2]), axis=0).max()), 1e-300)
 
     @classmethod
     def from_homogeneous(cls, Pw, p, q, knots_u=None, knots_v=None):
@@ -138,16 +114,55 @@ class NurbsSurface:
         return cls(Pw[..., :-1] / w[..., None], w, p, q, knots_u, knots_v)
 
     # -- read-only data -------------------------------------------------------------------
-    P = property(lambda self: self._P)
-    w = property(lambda self: self._w)
-    p = property(lambda self: self._p)
-    q = property(lambda self: self._q)
-    knots_u = property(lambda self: self._knots_u)
-    knots_v = property(lambda self: self._knots_v)
-    domain_u = property(lambda self: self._domain_u)
-    domain_v = property(lambda self: self._domain_v)
-    homogeneous_points = property(lambda self: self._Pw)
-    dimension = property(lambda self: self._P.shape[2])
+    @property
+    def P(self):
+        """(n+1, m+1, d) float array: the control net (read-only)."""
+        return self._P
+
+    @property
+    def w(self):
+        """(n+1, m+1) float array: the weights (read-only)."""
+        return self._w
+
+    @property
+    def p(self):
+        """int: the degree in u."""
+        return self._p
+
+    @property
+    def q(self):
+        """int: the degree in v."""
+        return self._q
+
+    @property
+    def knots_u(self):
+        """(k+1,) float array: the knots in u (read-only)."""
+        return self._knots_u
+
+    @property
+    def knots_v(self):
+        """(l+1,) float array: the knots in v (read-only)."""
+        return self._knots_v
+
+    @property
+    def domain_u(self):
+        """(float, float): the closed trimmed domain in u."""
+        return self._domain_u
+
+    @property
+    def domain_v(self):
+        """(float, float): the closed trimmed domain in v."""
+        return self._domain_v
+
+    @property
+    def homogeneous_points(self):
+        """(n+1, m+1, d+1) float array: the weighted net (w P, w) (read-only)."""
+        return self._Pw
+
+    @property
+    def dimension(self):
+        """int: the dimension d of the control points."""
+        return self._P.shape[2]
 
     def __repr__(self):
         n1, m1 = self._P.shape[:2]
@@ -157,30 +172,45 @@ class NurbsSurface:
         )
 
     def with_points(self, P):
-        """The same surface (weights, degrees, knots) with another net of the same shape."""
+        """The same surface (weights, degrees, knots) with another net of the same shape.
+
+        Like the curves' ``with_points``: the knots are not copied or checked again (the new
+        surface shares this one's read-only knot arrays).
+        """
         net = as_float_array(P, "P")
-        if net.shape[:2] != self._P.shape[:2]:
+        if net.ndim != 3 or net.shape[:2] != self._P.shape[:2]:
             raise ValueError(f"P must have shape {self._P.shape[:2]} + (d,), got {net.shape}")
-        return type(self)(net, self._w, self._p, self._q, self._knots_u, self._knots_v)
+        return self._share(type(self)(net, self._w, self._p, self._q, self._knots_u,
+                                      self._knots_v))
 
     def with_weights(self, w):
-        """The same net, degrees and knots with other weights."""
-        return type(self)(self._P, w, self._p, self._q, self._knots_u, self._knots_v)
+        """The same net, degrees and knots with other weights (knot arrays shared)."""
+        return self._share(type(self)(self._P, w, self._p, self._q, self._knots_u,
+                                      self._knots_v))
+
+    def _share(self, surface):
+        surface._knots_u, surface._knots_v = self._knots_u, self._knots_v
+        return surface
 
     # -- evaluation -----------------------------------------------------------------------
     def _params(self, u, v):
+        """Checked parameters (of any shape) and the same as contiguous 1-D arrays."""
         x = as_parameters(u, self._domain_u, "u")
         y = as_parameters(v, self._domain_v, "v")
-        for arr, name in ((x, "u"), (y, "v")):
-            if arr.ndim > 1:
-                raise ValueError(f"{name} must be a number or a 1-D array, got shape {arr.shape}")
-        return x, y
+        return x, y, np.ascontiguousarray(x.ravel()), np.ascontiguousarray(y.ravel())
 
-    def basis(self, u, v, du=0, dv=0):
-        """The basis matrices on the grid: Nu (len(u), n+1) and Nv (len(v), m+1).
+    def _grid(self, out, x, y):
+        """Reshape a (len(x), len(y), ...) grid to x.shape + y.shape + (...)."""
+        return out.reshape(x.shape + y.shape + out.shape[2:])
 
-        ``Nu[r, i] = N_{i,p}(u_r)`` (its ``du``-th derivative) and likewise for v, so that
-        ``S = (Nu @ (w P) @ Nv.T) / (Nu @ w @ Nv.T)`` coordinate by coordinate.
+    def basis(self, u, v, derivative=(0, 0)):
+        """The basis matrices on the grid u × v: ``(Nu, Nv)``, dense.
+
+        ``Nu[..., i] = N^(k)_{i,p}(u)`` of shape ``u.shape + (n+1,)`` and
+        ``Nv[..., j] = N^(l)_{j,q}(v)`` of shape ``v.shape + (m+1,)``, with
+        ``(k, l) = derivative``; for 1-D u and v,
+        ``S = (Nu @ (w P) @ Nv.T) / (Nu @ w @ Nv.T)`` coordinate by coordinate. The same
+        dense convention as the curves' ``basis``.
 
         Examples
         --------
@@ -192,11 +222,11 @@ class NurbsSurface:
         >>> bool(np.allclose(num / (Nu @ S.w @ Nv.T)[..., None], S(u, v)))
         True
         """
-        du = as_int(du, "du", minimum=0)
-        dv = as_int(dv, "dv", minimum=0)
-        x, y = self._params(u, v)
-        return (basis_matrix(self._knots_u, self._p, np.atleast_1d(x), du),
-                basis_matrix(self._knots_v, self._q, np.atleast_1d(y), dv))
+        k, l = _as_derivative_pair(derivative)
+        x, y, fx, fy = self._params(u, v)
+        Nu = basis_matrix(self._knots_u, self._p, fx, k)
+        Nv = basis_matrix(self._knots_v, self._q, fy, l)
+        return Nu.reshape(x.shape + Nu.shape[1:]), Nv.reshape(y.shape + Nv.shape[1:])
 
     def _homogeneous(self, x, y, du, dv):
         """A[(k, l)] = ∂^{k+l}/∂u^k ∂v^l of the homogeneous surface, (len(x), len(y), d+1)."""
@@ -225,42 +255,47 @@ class NurbsSurface:
                 S[k, l] = num / W[0, 0]
         return S
 
-    def __call__(self, u, v, du=0, dv=0):
-        """S(u, v) (or ∂^{du+dv} S / ∂u^du ∂v^dv) on the grid u × v.
+    def __call__(self, u, v, derivative=(0, 0)):
+        """S(u, v), or the partial derivative ∂^{k+l} S / ∂u^k ∂v^l, on the grid u × v.
 
         Parameters
         ----------
-        u, v : float or 1-D array_like
+        u, v : float or array_like of any shape
             Parameters in the closed domains; anything outside, or NaN, is a ``ValueError``.
-        du, dv : int, optional
-            Orders of the partial derivatives.
+        derivative : (int, int), optional
+            The orders (k, l) of the partial derivative; (0, 0) for the point.
 
         Returns
         -------
-        S : (len(u), len(v), d) float array
-            ``S[r, s] = S(u[r], v[s])``; a scalar u or v drops its axis.
+        S : float array of shape ``u.shape + v.shape + (d,)``
+            ``S[r, s] = S(u[r], v[s])`` for 1-D u and v; a scalar u or v contributes no axis,
+            so two scalars give one point (d,).
+
+        Examples
+        --------
+        >>> P = [[[0, 0, 0], [0, 1, 0]], [[1, 0, 0], [1, 1, 1]]]
+        >>> S = NurbsSurface(P, [[1, 1], [1, 1]], 1, 1, [0, 0, 1, 1], [0, 0, 1, 1])
+        >>> S(0.5, 0.5), S(0.5, 0.5, derivative=(1, 0))
+        (array([0.5 , 0.5 , 0.25]), array([1. , 0. , 0.5]))
         """
-        du = as_int(du, "du", minimum=0)
-        dv = as_int(dv, "dv", minimum=0)
-        x, y = self._params(u, v)
+        du, dv = _as_derivative_pair(derivative)
+        x, y, fx, fy = self._params(u, v)
         if du == 0 and dv == 0:
-            A = self._homogeneous(np.atleast_1d(x), np.atleast_1d(y), 0, 0)[0, 0]
+            A = self._homogeneous(fx, fy, 0, 0)[0, 0]
             d = self.dimension
             out = A[..., :d] / A[..., d:]
         else:
-            out = self._derivatives(np.atleast_1d(x), np.atleast_1d(y), du, dv)[du, dv]
-        return out[(0 if x.ndim == 0 else slice(None), 0 if y.ndim == 0 else slice(None))]
+            out = self._derivatives(fx, fy, du, dv)[du, dv]
+        return self._grid(out, x, y)
 
     def _unit_normals(self, x, y):
         """Unit normals (S_u × S_v normalised) on the grid, with the limit used at poles."""
-        if self.dimension != 3:
-            raise ValueError(f"normals need a surface in 3-D, this one has d={self.dimension}")
         S = self._derivatives(x, y, 1, 1)
         Su, Sv, Suv = S[1, 0], S[0, 1], S[1, 1]
         n = np.cross(Su, Sv)
         wu = self._domain_u[1] - self._domain_u[0]
         wv = self._domain_v[1] - self._domain_v[0]
-        small = _DEGENERATE_RTOL * self._scale**2 / (wu * wv)
+        small = degeneracy_tolerance(self._P, (wu, wv))
         length = np.linalg.norm(n, axis=-1)
         bad = length <= small
         if np.any(bad):
@@ -284,14 +319,22 @@ class NurbsSurface:
         return n / length[..., None]
 
     def normal(self, u, v):
-        """Unit normals (S_u × S_v)/|S_u × S_v| on the grid u × v: (len(u), len(v), 3).
+        """Unit normals (S_u × S_v)/|S_u × S_v| on the grid u × v: ``u.shape + v.shape + (3,)``.
 
-        Where the cross product vanishes (a pole of a surface of revolution) the limit from
-        inside the domain is returned; if that vanishes too, a ``ValueError``.
+        Where the cross product vanishes (below :func:`geolab._checks.degeneracy_tolerance`,
+        e.g. a pole of a surface of revolution) the limit from inside the domain is returned;
+        if that vanishes too, a ``ValueError``. Only for surfaces in 3-D.
+
+        Examples
+        --------
+        >>> from geolab import nurbs_sphere
+        >>> nurbs_sphere().normal(0.5, 0.0).round(12)
+        array([ 1.,  0., -0.])
         """
-        x, y = self._params(u, v)
-        out = self._unit_normals(np.atleast_1d(x), np.atleast_1d(y))
-        return out[(0 if x.ndim == 0 else slice(None), 0 if y.ndim == 0 else slice(None))]
+        if self.dimension != 3:
+            raise ValueError(f"normal needs a surface in 3-D, this one has d={self.dimension}")
+        x, y, fx, fy = self._params(u, v)
+        return self._grid(self._unit_normals(fx, fy), x, y)
 
     def sample(self, nu=20, nv=20):
         """An nu × nv grid of parameters over the domains and the points there: (u, v, S)."""
@@ -326,6 +369,10 @@ class NurbsSurface:
             ``2 (nu-1)(nv-1)`` triangles unless welded.
         N : (#V, 3) float array, only if ``normals``
         """
+        if (normals or weld) and self.dimension != 3:
+            name = "normals" if normals else "weld"
+            raise ValueError(f"{name}=True needs a surface in 3-D, this one has "
+                             f"d={self.dimension}")
         u, v, S = self.sample(nu, nv)
         V = S.reshape(-1, self.dimension)
         F = quads_to_triangles(grid_quads(nu, nv))

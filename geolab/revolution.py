@@ -25,7 +25,7 @@ import numpy as np
 
 from ._checks import DOMAIN_RTOL, as_choice, as_float_array
 from .bspline_curve import BSplineCurve
-from .nurbs_curve import NurbsCurve
+from .nurbs_curve import NurbsCurve, circle_table
 from .nurbs_surface import NurbsSurface
 
 __all__ = ["revolve", "nurbs_cylinder", "nurbs_sphere", "nurbs_torus"]
@@ -119,12 +119,6 @@ def revolve(profile, axis="z", angle=2 * np.pi):
     return NurbsSurface(net, w, profile.p, 2, profile.knots, knots_v)
 
 
-def _quarter_weights(n):
-    w = np.ones(n)
-    w[1::2] = np.sqrt(0.5)
-    return w
-
-
 def nurbs_cylinder(radius=1.0, height=1.0):
     """The exact (open) cylinder x² + y² = radius², 0 <= z <= height, normals outwards.
 
@@ -158,8 +152,12 @@ def nurbs_sphere(radius=1.0):
     True
     """
     r = _positive(radius, "radius")
-    P = r * np.array([[0, 0, 1], [1, 0, 1], [1, 0, 0], [1, 0, -1], [0, 0, -1]], float)
-    half = NurbsCurve(P, _quarter_weights(5), 2, [0, 0, 0, 0.5, 0.5, 1, 1, 1])
+    # the circle table's left half (points 2 .. 6, from (0, 1) down to (0, -1)) mirrored to
+    # the right, read as (x, z): (0, 1), (1, 1), (1, 0), (1, -1), (0, -1)
+    square, w, _ = circle_table()
+    half2d = square[2:7] * [-1.0, 1.0]
+    P = r * np.column_stack([half2d[:, 0], np.zeros(5), half2d[:, 1]])
+    half = NurbsCurve(P, w[2:7], 2, [0, 0, 0, 0.5, 0.5, 1, 1, 1])
     return revolve(half, "z")
 
 
@@ -181,9 +179,6 @@ def nurbs_torus(R=2.0, r=0.5):
     r = _positive(r, "r")
     if not r < R:
         raise ValueError(f"r must be smaller than R for a ring torus, got r={r!r}, R={R!r}")
-    square = np.array(
-        [[1, 0], [1, 1], [0, 1], [-1, 1], [-1, 0], [-1, -1], [0, -1], [1, -1], [1, 0]], float
-    )
+    square, w, knots = circle_table()
     P = np.column_stack([R + r * square[:, 0], np.zeros(9), -r * square[:, 1]])
-    knots = [0, 0, 0, 0.25, 0.25, 0.5, 0.5, 0.75, 0.75, 1, 1, 1]
-    return revolve(NurbsCurve(P, _quarter_weights(9), 2, knots), "z")
+    return revolve(NurbsCurve(P, w, 2, knots), "z")

@@ -222,8 +222,11 @@ def test_shapes():
     assert curve(np.full((3, 4), a)).shape == (3, 4, 2)
     assert curve(np.array([])).shape == (0, 2)
     assert curve(a, derivative=5).shape == (2,)
-    u, C = curve.sample(7)
-    assert u.shape == (7,) and C.shape == (7, 2) and (u[0], u[-1]) == (a, b)
+    u, C = curve.sample(7)  # 7 per segment, counted like the plots
+    n = 7 * curve.n_segments
+    assert u.shape == (n,) and C.shape == (n, 2) and (u[0], u[-1]) == (a, b)
+    assert curve.basis(np.full((3, 4), a)).shape == (3, 4, 6)
+    assert curve.basis(a).shape == (6,)
 
 
 def test_many_parameters_in_several_blocks_and_in_any_order():
@@ -269,3 +272,13 @@ def test_read_only_data():
 def test_doctests_of_the_module():
     result = doctest.testmod(geolab.bspline_curve, optionflags=doctest.NORMALIZE_WHITESPACE)
     assert result.attempted > 0 and result.failed == 0
+
+
+def test_support_interval_is_clipped_to_the_domain():
+    curve = BSplineCurve(np.zeros((7, 2)), 3)  # the notes' cubic on 0..10
+    # N_{i,3} lives on [i, i+4]; the domain is [3, 7]
+    assert [curve.support_interval(i) for i in range(7)] == [
+        (3.0, 4.0), (3.0, 5.0), (3.0, 6.0), (3.0, 7.0), (4.0, 7.0), (5.0, 7.0), (6.0, 7.0)
+    ]
+    with pytest.raises(ValueError, match="^i"):
+        curve.support_interval(7)

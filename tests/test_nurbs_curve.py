@@ -134,13 +134,25 @@ def test_circle_normals_point_to_the_center():
     circle = nurbs_circle(3.0, (1, 1))
     u = np.linspace(0, 1, 101)
     to_center = np.array([1, 1]) - circle(u)
+    # anticlockwise, so the plane normal (the tangent turned left) points to the centre
     assert np.allclose(circle.normal(u), to_center / 3.0, atol=1e-12)
+    assert np.allclose(circle.principal_normal(u), to_center / 3.0, atol=1e-12)
     T = circle.tangent(u)
     assert np.allclose(np.linalg.norm(T, axis=1), 1)
     assert np.abs(np.sum(T * circle.normal(u), axis=1)).max() < 1e-14
-    # in 3-D the principal normal of a circle points to its centre too
+    # in 3-D the principal normal of a circle points to its centre too; the plane normal
+    # does not exist there
     circle3 = nurbs_circle(3.0, (1, 1, 2))
-    assert np.allclose(circle3.normal(u), np.c_[to_center / 3.0, np.zeros(len(u))], atol=1e-9)
+    assert np.allclose(circle3.principal_normal(u), np.c_[to_center / 3.0, np.zeros(len(u))],
+                       atol=1e-9)
+    with pytest.raises(ValueError, match="^normal .*principal_normal"):
+        circle3.normal(u)
+    # clockwise: the plane normal points away from the centre, the principal one still in
+    reverse = nurbs_circle(3.0, (1, 1)).with_points(nurbs_circle(3.0, (1, 1)).P * [1, -1]
+                                                    + [0, 2])
+    assert np.allclose(reverse.principal_normal(u), (np.array([1, 1]) - reverse(u)) / 3.0,
+                       atol=1e-12)
+    assert np.allclose(reverse.normal(u), -(np.array([1, 1]) - reverse(u)) / 3.0, atol=1e-12)
 
 
 def test_scalar_and_shapes():
@@ -151,8 +163,12 @@ def test_scalar_and_shapes():
     assert curve.tangent(0.2).shape == (2,)
     R = curve.rational_basis(np.linspace(0, 1, 9))
     assert R.shape == (9, 9) and np.allclose(R.sum(axis=1), 1)
-    u, C = curve.sample(50)
-    assert u.shape == (50,) and C.shape == (50, 2)
+    u, C = curve.sample(50)  # 50 per segment
+    assert u.shape == (200,) and C.shape == (200, 2)
+    assert curve.basis(np.zeros((2, 3))).shape == (2, 3, 9)
+    assert curve.rational_basis(np.zeros((2, 3))).shape == (2, 3, 9)
+    assert curve.weight(np.zeros((2, 3))).shape == (2, 3)
+    assert curve.principal_normal(np.zeros((2, 3))).shape == (2, 3, 2)
     assert curve.segment(0).interval == (0.0, 0.25)
     moved = curve.with_points(curve.P * 2)
     assert np.allclose(moved(0.1), 2 * curve(0.1))
@@ -205,7 +221,7 @@ def test_bad_input():
         nurbs_circle(1, center=(1,))
     flat = NurbsCurve([[0, 0, 0], [1, 0, 0], [2, 0, 0], [3, 0, 0]], [1, 2, 1, 1], 3)
     with pytest.raises(ValueError, match="^u: the curvature vanishes"):
-        flat.normal(3.5)
+        flat.principal_normal(3.5)
     still = NurbsCurve([[1, 1], [1, 1], [1, 1], [1, 1]], [1, 2, 1, 1], 3)
     with pytest.raises(ValueError, match="^u: C'"):
         still.tangent(3.5)
@@ -214,6 +230,7 @@ def test_bad_input():
 def test_basis_is_the_polynomial_one():
     curve = nurbs_circle()
     u = np.linspace(0, 1, 11)
-    spans, B = curve.basis(u)
-    ref_spans, ref_B = curve.to_bspline().basis(u)
-    assert np.array_equal(spans, ref_spans) and np.array_equal(B, ref_B)
+    # the polynomial N_{i,p}, column by column the recursion (an independent evaluator)
+    N = curve.basis(u)
+    ref = np.stack([basis_function(curve.knots, i, curve.p, u) for i in range(9)], axis=1)
+    np.testing.assert_allclose(N, ref, rtol=0, atol=1e-15)

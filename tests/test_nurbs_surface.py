@@ -68,13 +68,13 @@ def test_partial_derivatives_match_finite_differences(S):
     mask = far_u[:, None] & far_v[None, :]
     Su = (S(u + h, v) - S(u - h, v)) / (2 * h)
     Sv = (S(u, v + h) - S(u, v - h)) / (2 * h)
-    Suv = (S(u + h, v, dv=1) - S(u - h, v, dv=1)) / (2 * h)
-    for exact, approx in ((S(u, v, du=1), Su), (S(u, v, dv=1), Sv), (S(u, v, 1, 1), Suv)):
+    Suv = (S(u + h, v, derivative=(0, 1)) - S(u - h, v, derivative=(0, 1))) / (2 * h)
+    for exact, approx in ((S(u, v, derivative=(1, 0)), Su), (S(u, v, derivative=(0, 1)), Sv), (S(u, v, derivative=(1, 1)), Suv)):
         scale = 1 + np.abs(exact).max()
         assert np.abs(exact - approx)[mask].max(initial=0) < 1e-4 * scale
     if S.p >= 2:
-        Suu = (S(u + h, v, du=1) - S(u - h, v, du=1)) / (2 * h)
-        exact = S(u, v, du=2)
+        Suu = (S(u + h, v, derivative=(1, 0)) - S(u - h, v, derivative=(1, 0))) / (2 * h)
+        exact = S(u, v, derivative=(2, 0))
         assert np.abs(exact - Suu)[mask].max(initial=0) < 1e-4 * (1 + np.abs(exact).max())
 
 
@@ -96,22 +96,40 @@ def test_cross_check_with_geomdl():
     expected = np.array(ref.evaluate_list(pairs)).reshape(6, 7, 3)
     assert np.abs(S(u, v) - expected).max() < 1e-12
     d = ref.derivatives(0.3, 0.6, order=1)
-    assert np.allclose(S(0.3, 0.6, du=1), d[1][0], atol=1e-10)
-    assert np.allclose(S(0.3, 0.6, dv=1), d[0][1], atol=1e-10)
+    assert np.allclose(S(0.3, 0.6, derivative=(1, 0)), d[1][0], atol=1e-10)
+    assert np.allclose(S(0.3, 0.6, derivative=(0, 1)), d[0][1], atol=1e-10)
 
 
-@given(surfaces())
+@st.composite
+def graph_surfaces(draw):
+    """Height fields: P_ij = (x_i, y_j, z_ij) with increasing x_i, y_j and weights a_i b_j.
+
+    x then depends on u alone and y on v alone, both strictly increasing (variation
+    diminishing), so S_u × S_v = (…, …, x_u y_v) never vanishes and points up: the normal is
+    defined everywhere and has a positive z component.
+    """
+    S = draw(surfaces())
+    rng = np.random.default_rng(draw(st.integers(0, 2**31)))
+    n1, m1 = S.P.shape[:2]
+    x = np.cumsum(rng.uniform(0.2, 2.0, n1))
+    y = np.cumsum(rng.uniform(0.2, 2.0, m1))
+    P = np.empty((n1, m1, 3))
+    P[..., 0], P[..., 1] = x[:, None], y[None, :]
+    P[..., 2] = rng.uniform(-3, 3, (n1, m1))
+    w = np.outer(rng.uniform(0.3, 3.0, n1), rng.uniform(0.3, 3.0, m1))
+    return NurbsSurface(P, w, S.p, S.q, S.knots_u, S.knots_v)
+
+
+@given(graph_surfaces())
 def test_normals_are_unit_and_orthogonal_to_the_partials(S):
     u, v = grid(S, 6, 6)
-    try:
-        N = S.normal(u, v)
-    except ValueError:
-        return  # a random net may fold (S_u ∥ S_v somewhere): then the error is right
+    N = S.normal(u, v)  # defined everywhere on a height field: no error allowed
+    assert np.all(N[..., 2] > 0)
     assert np.allclose(np.linalg.norm(N, axis=-1), 1)
-    for partial in (S(u, v, du=1), S(u, v, dv=1)):
+    for partial in (S(u, v, derivative=(1, 0)), S(u, v, derivative=(0, 1))):
         unit = partial / np.linalg.norm(partial, axis=-1, keepdims=True)
         assert np.abs(np.sum(N * unit, axis=-1)).max() < 1e-9
-    cross = np.cross(S(u, v, du=1), S(u, v, dv=1))
+    cross = np.cross(S(u, v, derivative=(1, 0)), S(u, v, derivative=(0, 1)))
     assert np.all(np.sum(cross * N, axis=-1) > 0)
 
 
@@ -136,6 +154,10 @@ def test_shapes():
     assert np.allclose(same(u, v), G)
     moved = S.with_points(S.P + [1, 0, 0])
     assert np.allclose(moved(u, v), G + [1, 0, 0])
+    assert S(np.full((2, 2), 0.5), [0.1, 0.2, 0.3]).shape == (2, 2, 3, 3)
+    assert S.normal(np.full((2, 2), 0.5), 0.3).shape == (2, 2, 3)
+    Nu, Nv = S.basis(np.full((2, 2), 0.5), 0.3)
+    assert Nu.shape == (2, 2, 5) and Nv.shape == (9,)
     flat = NurbsSurface(np.zeros((3, 3, 2)), np.ones((3, 3)), 1, 1)
     assert flat(np.linspace(1, 2, 3), np.linspace(1, 2, 4)).shape == (3, 4, 2)
 
@@ -177,13 +199,19 @@ def test_bad_input():
         S([3.0], [5.5])
     with pytest.raises(ValueError, match="^v"):
         S([3.0], [np.nan])
-    with pytest.raises(ValueError, match="^u"):
-        S(np.full((2, 2), 3.0), [3.0])
-    with pytest.raises(ValueError, match="^du"):
-        S(3.0, 3.0, du=-1)
+    with pytest.raises(ValueError, match="^derivative"):
+        S(3.0, 3.0, derivative=1)
+    with pytest.raises(ValueError, match="^P has 2 control points in the v direction"):
+        NurbsSurface(P[:, :2], w[:, :2], 2, 2)
+    with pytest.raises(ValueError, match="^weld"):
+        NurbsSurface(P[..., :2], w, 2, 2).tessellate(4, 4, weld=True)
+    with pytest.raises(ValueError, match="^normals"):
+        NurbsSurface(P[..., :2], w, 2, 2).tessellate(4, 4, normals=True)
+    with pytest.raises(ValueError, match="^derivative"):
+        S(3.0, 3.0, derivative=(-1, 0))
     with pytest.raises(ValueError, match="^P"):
         S.with_points(P[:3])
-    with pytest.raises(ValueError, match="^normals need"):
+    with pytest.raises(ValueError, match="^normal needs"):
         NurbsSurface(P[..., :2], w, 2, 2).normal(3.0, 3.0)
     collapsed = NurbsSurface(np.zeros((4, 5, 3)), w, 2, 2)
     with pytest.raises(ValueError, match="normal is undefined"):
@@ -201,5 +229,5 @@ def test_basis_matrices_give_the_tensor_product_formula():
     assert np.allclose(Nu.sum(axis=1), 1) and np.allclose(Nv.sum(axis=1), 1)
     num = np.stack([Nu @ (S.w * S.P[..., c]) @ Nv.T for c in range(3)], axis=-1)
     assert np.abs(num / (Nu @ S.w @ Nv.T)[..., None] - S(u, v)).max() < 1e-14
-    dNu, _ = S.basis(u, v, du=1)
+    dNu, _ = S.basis(u, v, derivative=(1, 0))
     assert np.allclose(dNu, basis_functions(S.knots_u, 2, u, derivative=1))

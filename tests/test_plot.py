@@ -170,16 +170,6 @@ def test_plot_curve_rejects_non_planar():
         plot.plot_curve(curve)
 
 
-def test_support_interval_is_clipped_to_domain():
-    curve = notes_cubic()
-    # N_{i,3} lives on [i, i+4]; the domain is [3, 7]
-    assert [plot.support_interval(curve, i) for i in range(7)] == [
-        (3.0, 4.0), (3.0, 5.0), (3.0, 6.0), (3.0, 7.0), (4.0, 7.0), (5.0, 7.0), (6.0, 7.0)
-    ]
-    with pytest.raises(ValueError, match="i"):
-        plot.support_interval(curve, 7)
-
-
 def test_local_control_figure():
     before = notes_cubic()
     P = before.P.copy()

@@ -27,7 +27,6 @@ from .curves import (
     plot_control_polygon,
     plot_curve,
     plot_local_control,
-    support_interval,
     update_local_control,
 )
 from .nurbs import (
@@ -53,7 +52,6 @@ __all__ = [
     "plot_control_polygon",
     "plot_curve",
     "highlight_parameter_interval",
-    "support_interval",
     "plot_local_control",
     "draw_local_control",
     "update_local_control",

@@ -215,21 +215,6 @@ def plot_curve(curve, ax=None, control_polygon=True, segments=False, n=None, lab
     return fig, ax
 
 
-def support_interval(curve, i):
-    """Where moving P_i can change the curve: ``[u_i, u_{i+p+1}]`` clipped to the domain.
-
-    N_{i,p} is zero outside ``[u_i, u_{i+p+1}]``, so C(u) there does not depend on P_i.
-
-    Returns
-    -------
-    (a, b) : tuple of float
-    """
-    i = as_index(i, "i", curve.P.shape[0])
-    t, p = curve.knots, curve.p
-    lo, hi = curve.domain
-    return max(float(t[i]), lo), min(float(t[i + p + 1]), hi)
-
-
 def highlight_parameter_interval(curve, a, b, ax=None, label=None, n=200):
     """Draw the part of a planar curve with ``a <= u <= b`` as a wide translucent band."""
     fig, ax = _figure_for(ax)
@@ -296,7 +281,7 @@ def draw_local_control(before, after, i, axes=None, fig=None):
         fig = axes[0].figure if fig is None else fig
     ax_c, ax_b = axes
     p, t = after.p, after.knots
-    a, b = support_interval(after, i)
+    a, b = after.support_interval(i)
     u = _local_samples(after)
     C0 = before(u)
     ax_c.plot(C0[:, 0], C0[:, 1], color=STYLE["reference_color"], lw=STYLE["linewidth"],
@@ -343,7 +328,7 @@ def update_local_control(artists, after, i):
     u = _local_samples(after)
     C1 = after(u)
     artists["curve"].set_data(C1[:, 0], C1[:, 1])
-    a, b = support_interval(after, i)
+    a, b = after.support_interval(i)
     Ch = after(np.linspace(a, b, 200))
     artists["highlight"].set_data(Ch[:, 0], Ch[:, 1])
     artists["polygon"].set_data(after.P[:, 0], after.P[:, 1])

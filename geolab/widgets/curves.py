@@ -95,7 +95,7 @@ class ControlPointMover(CurveControl):
 
     @property
     def changed_interval(self):
-        return plot.support_interval(self.curve, self.index)
+        return self.curve.support_interval(self.index)
 
     def move(self, x, y):
         """Move P_i to (x, y) (clipped to the sliders' ranges) with a single redraw."""

@@ -128,7 +128,7 @@ class WeightSliders(CurveControl):
     def distance(self, i=None):
         """The smallest distance from the current curve to P_i (sampled; i: the last moved)."""
         i = self.index if i is None else as_index(i, "i", self.curve.P.shape[0])
-        _, C = self.curve.sample(_DISTANCE_SAMPLES * max(self.curve.n_segments, 1))
+        _, C = self.curve.sample(_DISTANCE_SAMPLES)
         return distance_to_point(C, self.curve.P[i])
 
     def set_weights(self, w):
@@ -251,7 +251,7 @@ class WeightSliders(CurveControl):
 
     def _original_distance(self, i):
         if i not in self._original_distances:
-            _, C = self.original.sample(_DISTANCE_SAMPLES * max(self.original.n_segments, 1))
+            _, C = self.original.sample(_DISTANCE_SAMPLES)
             self._original_distances[i] = distance_to_point(C, self.original.P[i])
         return self._original_distances[i]
 
