@@ -78,6 +78,26 @@ CASES = {
     "derivative negative, curve": ("derivative", lambda: BSplineCurve(P4, 3)(3.5, -1)),
     "derivative fractional": ("derivative", lambda: BSplineCurve(P4, 3)(3.5, 0.5)),
     "sample too few": ("n", lambda: BSplineCurve(P4, 3).sample(1)),
+    # multiplicity above p+1 (it would drop a control point)
+    "knot repeated p+2 times": ("knots", lambda: BSplineCurve(np.zeros((5, 2)), 1,
+                                                               [0, 1, 2, 2, 2, 3, 4])),
+    "end knot repeated p+2 times": ("knots", lambda: BSplineCurve(np.zeros((3, 2)), 1,
+                                                                   [0, 0, 0, 1, 2, 2])),
+    "basis knot repeated p+2 times": ("knots", lambda: basis_functions([0, 1, 1, 1, 2], 1, 0.5)),
+    # complex numbers and booleans where real numbers are meant
+    "complex P": ("P", lambda: BSplineCurve([[0, 0], [1, 1j], [2, 0], [3, 0]], 3)),
+    "complex u": ("u", lambda: BSplineCurve(P4, 3)(3.5 + 0j)),
+    "complex knots": ("knots", lambda: valid_domain(np.arange(8) + 0j, 3)),
+    "boolean P": ("P", lambda: BSplineCurve(np.ones((4, 2), dtype=bool), 3)),
+    "boolean in a list of P": ("P", lambda: BSplineCurve([[0, 0], [1, True], [2, 0], [3, 0]], 3)),
+    "boolean u": ("u", lambda: BSplineCurve(P4, 3)(True)),
+    "boolean knots": ("knots", lambda: basis_functions([False, True, True], 0, 0.5)),
+    "boolean derivative": ("derivative", lambda: BSplineCurve(P4, 3)(3.5, derivative=True)),
+    # the curve's basis is checked like the call
+    "basis u outside": ("u", lambda: BSplineCurve(P4, 3).basis(2.0)),
+    "basis u list outside": ("u", lambda: BSplineCurve(P4, 3).basis([3.5, 4.5])),
+    "basis u NaN": ("u", lambda: BSplineCurve(P4, 3).basis([np.nan])),
+    "basis derivative": ("derivative", lambda: BSplineCurve(P4, 3).basis(3.5, -1)),
 }
 
 
@@ -86,7 +106,8 @@ def test_bad_input_gets_a_value_error_naming_the_argument(case):
     name, call = CASES[case]
     with pytest.raises(ValueError, match=rf"^{name}\b") as info:
         call()
-    assert not isinstance(info.value, IndexError)
+    # raised by geolab's checks, not by numpy (whose AxisError is a ValueError subclass too)
+    assert type(info.value) is ValueError
 
 
 def test_parameters_a_rounding_error_past_the_end_are_accepted():
@@ -105,3 +126,40 @@ def test_inputs_are_not_modified_and_knots_are_never_sorted():
     assert curve.P[0, 0] == 0.0
     with pytest.raises(ValueError, match="knots"):
         BSplineCurve(P, 3, knots[::-1])
+
+
+def test_the_curve_basis_takes_scalars_lists_and_any_shape():
+    curve = BSplineCurve(P4, 3)  # knots 0..7, domain [3, 4]
+    ref = basis_functions(GOOD, 3, [3.0, 3.5, 4.0])
+    np.testing.assert_allclose(curve.basis([3.0, 3.5, 4.0]), ref, rtol=0, atol=1e-15)
+    np.testing.assert_allclose(curve.basis(3.5), ref[1], rtol=0, atol=1e-15)
+    assert curve.basis(np.full((2, 3), 3.25)).shape == (2, 3, 4)
+
+
+def test_knot_insertion_errors_name_the_argument_the_caller_passed():
+    from geolab import insert_knot, insertion_coefficients, refine_knots
+
+    curve = BSplineCurve(np.zeros((7, 2)), 3)  # knots 0..10, domain [3, 7]
+    with pytest.raises(ValueError, match="^new_knots .*4.0.* 3 time"):
+        refine_knots(curve, [4, 4, 4])
+    constant = BSplineCurve(np.zeros((3, 2)), 0)
+    with pytest.raises(ValueError, match="^shape .*degree 0 has no interior"):
+        insert_knot(constant, 1.5)
+    with pytest.raises(ValueError, match="^shape .*degree 0 has no interior"):
+        refine_knots(constant, [1.5])
+    with pytest.raises(ValueError, match="^p .*degree 0 has no interior"):
+        insertion_coefficients([0, 1, 2, 3], 0, 1.5)
+
+
+def test_surface_errors_name_the_argument_the_caller_passed():
+    from geolab import NurbsSurface
+
+    with pytest.raises(ValueError, match="^P has 2 control points, but degree p=2"):
+        NurbsSurface(np.zeros((2, 4, 3)), np.ones((2, 4)), 2, 2)
+    with pytest.raises(ValueError, match="^P has 1 control points in the v direction"):
+        NurbsSurface(np.zeros((4, 1, 3)), np.ones((4, 1)), 2, 1)
+    flat = NurbsSurface(np.zeros((3, 3, 2)), np.ones((3, 3)), 1, 1)
+    with pytest.raises(ValueError, match="^weld"):
+        flat.tessellate(4, 4, weld=True)
+    with pytest.raises(ValueError, match="^knots_u repeats"):
+        NurbsSurface(np.zeros((4, 3, 3)), np.ones((4, 3)), 1, 1, [0, 1, 1, 1, 2, 3])

@@ -190,9 +190,13 @@ def test_first_derivative_agrees_with_central_differences(curve):
 def test_other_values_on_the_same_knots(curve, e):
     # the combination used for quantities other than P (e.g. homogeneous coordinates)
     u = np.sort(parameters(curve))
+    u = u[u < curve.domain[1]]  # scipy gives 0 at the end when the knot there is repeated
     values = np.random.default_rng(e).standard_normal((curve.P.shape[0], e))
-    expected = curve.with_points(values)(u, derivative=1)
-    np.testing.assert_allclose(curve._combine(u, 1, values), expected, rtol=0, atol=1e-12)
+    # independent reference: scipy's derivative of the B-spline with these coefficients
+    expected = BSpline(curve.knots, values, curve.p, extrapolate=False)(u, nu=1)
+    scale = max(1.0, np.abs(expected).max())
+    np.testing.assert_allclose(curve._combine(u, 1, values), expected, rtol=0,
+                               atol=1e-12 * scale)
 
 
 # -- evaluation details ---------------------------------------------------------------------

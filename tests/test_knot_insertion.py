@@ -7,6 +7,7 @@ from scipy.interpolate import BSpline
 
 from geolab import (
     BSplineCurve,
+    basis_functions,
     NurbsCurve,
     clamped_knots,
     insert_knot,
@@ -148,7 +149,7 @@ def test_insertion_coefficients_at_existing_and_end_knots():
 
 
 @given(curves(), st.data())
-def test_refinement_keeps_the_shape_and_matches_repeated_insertion(curve, data):
+def test_refinement_keeps_the_shape_and_matches_least_squares(curve, data):
     a, b = curve.domain
     new = data.draw(st.lists(st.floats(a, b, allow_nan=False), min_size=1, max_size=6))
     new = [snap(curve, x) for x in new]
@@ -162,11 +163,22 @@ def test_refinement_keeps_the_shape_and_matches_repeated_insertion(curve, data):
     finer = refine_knots(curve, new)
     assert len(finer.P) == len(curve.P) + len(new)
     assert max_deviation(curve, finer) < 1e-12
-    one_by_one = curve
-    for x in new[::-1]:
-        one_by_one = insert_knot(one_by_one, x)
-    assert np.array_equal(finer.knots, one_by_one.knots)
-    assert np.allclose(finer.P, one_by_one.P, atol=1e-12)
+    # independent reference: the refined knots are the old ones and the new ones, sorted, and
+    # the refined (homogeneous) control points are the unique coefficients that reproduce the
+    # old curve in the refined basis (the old space lies in the new one): least squares on a
+    # dense sample, with the basis from basis_functions, not from Boehm's rule
+    assert np.array_equal(finer.knots, np.sort(np.r_[curve.knots, new]))
+    u = np.linspace(*curve.domain, 40 * len(finer.P))
+    N = basis_functions(finer.knots, curve.p, u)
+    homogeneous = isinstance(curve, NurbsCurve)
+    old = curve.homogeneous_points if homogeneous else curve.P
+    target = basis_functions(curve.knots, curve.p, u) @ old
+    # (a function whose support misses the domain, after inserting an end of unclamped
+    # knots, does not act on the curve: its coefficient is free, so it is left out)
+    acts = np.abs(N).max(axis=0) > 0
+    Q = np.linalg.lstsq(N[:, acts], target, rcond=None)[0]
+    got = finer.homogeneous_points if homogeneous else finer.P
+    assert np.allclose(got[acts], Q, atol=1e-8 * max(1.0, np.abs(old).max()))
 
 
 def test_refined_circle_is_still_exact():

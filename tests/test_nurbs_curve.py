@@ -3,6 +3,7 @@
 import numpy as np
 import pytest
 from hypothesis import given, strategies as st
+from scipy.interpolate import BSpline
 
 from geolab import BSplineCurve, NurbsCurve, basis_function, clamped_knots, nurbs_circle
 
@@ -47,7 +48,9 @@ def test_equal_weights_give_the_bspline(data, c):
     u = np.linspace(*bspline.domain, 51)
     assert np.abs(nurbs(u) - bspline(u)).max() < 1e-12
     assert np.abs(nurbs(u, 1) - bspline(u, 1)).max() < 1e-9
-    assert np.abs(nurbs.to_bspline()(u) - bspline(u)).max() == 0
+    # to_bspline forgets the weights: compare with scipy's B-spline on the same data
+    ref = BSpline(knots, P, p, extrapolate=False)(u)
+    assert np.abs(nurbs.with_weights(np.linspace(1, 3, len(P))).to_bspline()(u) - ref).max() < 1e-12
 
 
 def peak_parameter(curve, i):
