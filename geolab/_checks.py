@@ -50,6 +50,13 @@ def degeneracy_tolerance(points, widths):
     Returns
     -------
     float
+
+    Examples
+    --------
+    A tangent of a curve 3 units across on a domain of width 0.5 is zero below:
+
+    >>> degeneracy_tolerance([[0.0, 0.0], [3.0, 0.0]], (0.5,))
+    6e-10
     """
     pts = np.asarray(points, dtype=float)
     pts = pts.reshape(-1, pts.shape[-1])
@@ -129,6 +136,15 @@ def as_knots(knots, name="knots"):
 
     Knots are never sorted or normalised behind the caller's back: decreasing knots are an
     error.
+
+    Examples
+    --------
+    >>> as_knots([0, 1, 2])
+    array([0., 1., 2.])
+    >>> as_knots([0, 2, 1])
+    Traceback (most recent call last):
+    ...
+    ValueError: knots must be non-decreasing, but knots[2] = 1.0 < knots[1] = 2.0
     """
     u = as_float_array(knots, name, ndim=1)
     if u.size < 2:

@@ -269,8 +269,8 @@ class Curve:
         Examples
         --------
         >>> from geolab import BSplineCurve
-        >>> BSplineCurve([[0.0, 0.0], [1.0, 0.0]], 1, [0, 0, 1, 1]).normal(0.5)
-        array([-0.,  1.])
+        >>> BSplineCurve([[0.0, 0.0], [1.0, 0.0]], 1, [0, 0, 1, 1]).normal(0.5) + 0.0
+        array([0., 1.])
         """
         if self.dimension != 2:
             raise ValueError(

@@ -328,8 +328,8 @@ class NurbsSurface:
         Examples
         --------
         >>> from geolab import nurbs_sphere
-        >>> nurbs_sphere().normal(0.5, 0.0).round(12)
-        array([ 1.,  0., -0.])
+        >>> nurbs_sphere().normal(0.5, 0.0).round(12) + 0.0  # (+ 0.0 turns -0. into 0.)
+        array([1., 0., 0.])
         """
         if self.dimension != 3:
             raise ValueError(f"normal needs a surface in 3-D, this one has d={self.dimension}")

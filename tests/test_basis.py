@@ -5,7 +5,6 @@ out literally), scipy's ``BSpline`` (``design_matrix``, ``basis_element``, deriv
 sympy's ``bspline_basis`` (exact pieces).
 """
 
-import doctest
 from fractions import Fraction
 
 import numpy as np
@@ -14,7 +13,6 @@ import sympy
 from hypothesis import given, settings, strategies as st
 from scipy.interpolate import BSpline
 
-import geolab.basis
 from geolab import basis_function, basis_functions, basis_pieces, uniform_knots
 
 u = sympy.Symbol("u")
@@ -295,6 +293,3 @@ def test_the_last_interval_is_closed_at_the_end_of_the_knot_range():
     assert basis_function(t, 1, 1, 2.0) == 1.0
 
 
-def test_doctests_of_the_module():
-    result = doctest.testmod(geolab.basis, optionflags=doctest.NORMALIZE_WHITESPACE)
-    assert result.attempted > 0 and result.failed == 0

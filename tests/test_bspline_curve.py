@@ -5,7 +5,6 @@ The fast evaluation (piecewise power form, in blocks) is compared with the naive
 ``BSpline`` (values and derivatives) and with finite differences.
 """
 
-import doctest
 from fractions import Fraction
 
 import numpy as np
@@ -13,7 +12,6 @@ import pytest
 from hypothesis import given, strategies as st
 from scipy.interpolate import BSpline
 
-import geolab.bspline_curve
 from geolab import BSplineCurve, basis_function, clamped_knots, uniform_knots
 from geolab.bspline_curve import _BLOCK
 
@@ -271,11 +269,6 @@ def test_read_only_data():
     with pytest.raises(ValueError):
         curve.knots[0] = 1.0
     assert "BSplineCurve" in repr(curve) and curve.dimension == 2
-
-
-def test_doctests_of_the_module():
-    result = doctest.testmod(geolab.bspline_curve, optionflags=doctest.NORMALIZE_WHITESPACE)
-    assert result.attempted > 0 and result.failed == 0
 
 
 def test_support_interval_is_clipped_to_the_domain():

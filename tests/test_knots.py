@@ -1,12 +1,10 @@
 """Knot vectors: the notes' uniform knots, counting, overlap table, domain, span look-up."""
 
-import doctest
 
 import numpy as np
 import pytest
 from hypothesis import given, strategies as st
 
-import geolab.knots
 from geolab import basis_functions, clamped_knots, overlap_counts, uniform_knots, valid_domain
 from geolab.knots import IntervalLocator, find_spans, nonempty_span_range
 
@@ -134,11 +132,6 @@ def test_interval_locator_falls_back_for_extreme_clusters():
     u = np.concatenate([x, [0.5, 1e-299]])
     ref = np.clip(np.searchsorted(x, u, side="right") - 1, 0, x.size - 2)
     np.testing.assert_array_equal(loc.locate(u), ref)
-
-
-def test_doctests_of_the_module():
-    result = doctest.testmod(geolab.knots, optionflags=doctest.NORMALIZE_WHITESPACE)
-    assert result.attempted > 0 and result.failed == 0
 
 
 def test_nonempty_span_range_skips_repeated_knots():
