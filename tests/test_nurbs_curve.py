@@ -237,3 +237,40 @@ def test_basis_is_the_polynomial_one():
     N = curve.basis(u)
     ref = np.stack([basis_function(curve.knots, i, curve.p, u) for i in range(9)], axis=1)
     np.testing.assert_allclose(N, ref, rtol=0, atol=1e-15)
+
+
+# -- properties of the rational basis -------------------------------------------------------
+@given(nurbs_data(dim=3), st.integers(0, 2**31))
+def test_affine_invariance(data, seed):
+    """Mapping the control points by x -> A x + t maps the curve the same way (the rational
+    basis sums to one), and its derivatives by A alone."""
+    P, w, p, knots = data
+    rng = np.random.default_rng(seed)
+    A = rng.uniform(-2, 2, (3, 3))
+    t = rng.uniform(-10, 10, 3)
+    curve = NurbsCurve(P, w, p, knots)
+    mapped = curve.with_points(P @ A.T + t)
+    u = np.linspace(*curve.domain, 41)
+    scale = max(1.0, np.abs(P).max()) * max(1.0, np.abs(A).max()) + np.abs(t).max()
+    np.testing.assert_allclose(mapped(u), curve(u) @ A.T + t, rtol=0, atol=1e-12 * scale)
+    d1 = curve(u, derivative=1)
+    np.testing.assert_allclose(mapped(u, derivative=1), d1 @ A.T, rtol=0,
+                               atol=1e-10 * scale * max(1.0, np.abs(d1).max()))
+
+
+@given(nurbs_data())
+def test_the_rational_basis_is_a_nonnegative_partition_of_unity_with_local_support(data):
+    P, w, p, knots = data
+    curve = NurbsCurve(P, w, p, knots)
+    u = np.linspace(*curve.domain, 57)
+    R = curve.rational_basis(u)
+    assert np.all(R >= 0)
+    np.testing.assert_allclose(R.sum(axis=1), 1.0, rtol=0, atol=1e-14)
+    # R_{i,p} vanishes outside [u_i, u_{i+p+1}], like N_{i,p}
+    t = curve.knots
+    for i in range(len(P)):
+        outside = (u < t[i]) | (u > t[i + p + 1])
+        assert np.all(R[outside, i] == 0)
+    # and it is the rational formula of the recursion (independent of the fast engine)
+    N = np.stack([basis_function(t, i, p, u) for i in range(len(P))], axis=1)
+    np.testing.assert_allclose(R, N * w / (N @ w)[:, None], rtol=0, atol=1e-14)

@@ -231,3 +231,45 @@ def test_basis_matrices_give_the_tensor_product_formula():
     assert np.abs(num / (Nu @ S.w @ Nv.T)[..., None] - S(u, v)).max() < 1e-14
     dNu, _ = S.basis(u, v, derivative=(1, 0))
     assert np.allclose(dNu, basis_functions(S.knots_u, 2, u, derivative=1))
+
+
+# -- properties of the tensor-product basis ---------------------------------------------------
+@given(surfaces())
+def test_rational_basis_is_a_partition_of_unity(S):
+    """Σ_ij R_ij(u, v) = 1: a surface whose net is constant is that constant point, and
+    translating the net translates the surface."""
+    u, v = grid(S, 7, 8)
+    c = np.array([1.5, -2.0, 0.25])
+    constant = S.with_points(np.broadcast_to(c, S.P.shape))
+    np.testing.assert_allclose(constant(u, v), np.broadcast_to(c, (7, 8, 3)), rtol=0,
+                               atol=1e-13)
+    moved = S.with_points(S.P + c)
+    np.testing.assert_allclose(moved(u, v), S(u, v) + c, rtol=0, atol=1e-12)
+    # the basis matrices themselves: each row of Nu and of Nv sums to one
+    Nu, Nv = S.basis(u, v)
+    np.testing.assert_allclose(Nu.sum(axis=1), 1.0, rtol=0, atol=1e-14)
+    np.testing.assert_allclose(Nv.sum(axis=1), 1.0, rtol=0, atol=1e-14)
+
+
+@given(surfaces(), st.data())
+def test_local_support_of_each_control_point(S, data):
+    """Moving P_ij (or changing w_ij) changes S only on [u_i, u_{i+p+1}] × [v_j, v_{j+q+1}]."""
+    n1, m1 = S.P.shape[:2]
+    i = data.draw(st.integers(0, n1 - 1))
+    j = data.draw(st.integers(0, m1 - 1))
+    u, v = grid(S, 13, 15)
+    Q = S.P.copy()
+    Q[i, j] += [1.0, -2.0, 0.5]
+    w = S.w.copy()
+    w[i, j] *= 3.0
+    tu, tv = S.knots_u, S.knots_v
+    outside = ((u < tu[i]) | (u > tu[i + S.p + 1]))[:, None] | (
+        (v < tv[j]) | (v > tv[j + S.q + 1]))[None, :]
+    for other in (S.with_points(Q), S.with_weights(w)):
+        changed = np.any(np.abs(other(u, v) - S(u, v)) > 1e-12, axis=-1)
+        assert not np.any(changed & outside)
+    # and it does change somewhere inside (the test can fail)
+    inside = ((u > tu[i]) & (u < tu[i + S.p + 1]))[:, None] & (
+        (v > tv[j]) & (v < tv[j + S.q + 1]))[None, :]
+    if inside.any():
+        assert np.any(np.abs(S.with_points(Q)(u, v) - S(u, v))[inside] > 0)
