@@ -1,0 +1,152 @@
+"""One API across BSplineCurve, NurbsCurve and NurbsSurface: the conventions, tested alike.
+
+* derivatives: the keyword ``derivative`` of the call (an int on curves, a pair (k, l) on
+  surfaces), and no method of that name;
+* ``.basis``: the dense polynomial basis, checked like the call, shape ``u.shape + (n+1,)``
+  (a pair of such matrices on a surface);
+* parameter shapes: a scalar gives one point (d,), any array shape gives that shape plus (d,)
+  (on a surface ``u.shape + v.shape + (d,)``, the grid u × v);
+* homogeneous forms: ``homogeneous_points``, an array (w P, w), the inverse of
+  ``from_homogeneous``;
+* read-only data: documented ``@property`` everywhere;
+* ``with_points`` / ``with_weights`` keep degree and knots and share the knot tables;
+* ``sample(n)`` counts n per segment, as the plots do;
+* ``normal`` of a plane curve and ``principal_normal`` of any curve are two names.
+"""
+
+import inspect
+
+import numpy as np
+import pytest
+
+from geolab import BSplineCurve, NurbsCurve, NurbsSurface, nurbs_circle, nurbs_sphere
+
+
+def curves():
+    rng = np.random.default_rng(1)
+    P = rng.standard_normal((6, 2))
+    return [BSplineCurve(P, 3), NurbsCurve(P, rng.uniform(0.5, 2, 6), 3), nurbs_circle()]
+
+
+@pytest.mark.parametrize("cls", [BSplineCurve, NurbsCurve, NurbsSurface])
+def test_read_only_data_are_documented_properties(cls):
+    names = ["P", "p", "dimension"] + (
+        ["q", "w", "knots_u", "knots_v", "domain_u", "domain_v", "homogeneous_points"]
+        if cls is NurbsSurface else ["knots", "domain", "n_segments"])
+    if cls is NurbsCurve:
+        names += ["w", "homogeneous_points"]
+    for name in names:
+        attr = inspect.getattr_static(cls, name, None)
+        if attr is None:  # inherited from the shared curve base
+            attr = next(vars(k)[name] for k in cls.__mro__ if name in vars(k))
+        assert isinstance(attr, property), f"{cls.__name__}.{name} is not a property"
+        assert attr.__doc__ and attr.__doc__.strip(), f"{cls.__name__}.{name} has no docstring"
+
+
+@pytest.mark.parametrize("cls", [BSplineCurve, NurbsCurve, NurbsSurface])
+def test_derivatives_are_a_keyword_of_the_call_and_not_a_method(cls):
+    assert not hasattr(cls, "derivative")
+    assert "derivative" in inspect.signature(cls.__call__).parameters
+    assert "derivative" in inspect.signature(cls.basis).parameters
+
+
+@pytest.mark.parametrize("curve", curves(), ids=["bspline", "nurbs", "circle"])
+def test_curve_shapes(curve):
+    a, b = curve.domain
+    d, n1 = curve.dimension, len(curve.P)
+    u = np.linspace(a, b, 12).reshape(3, 4)
+    for f, tail in ((curve, (d,)), (curve.tangent, (d,)), (curve.normal, (2,)),
+                    (curve.principal_normal, (d,)), (curve.basis, (n1,))):
+        assert f(a).shape == tail
+        assert f([a, b]).shape == (2,) + tail
+        assert f(u).shape == (3, 4) + tail
+    assert curve(u, derivative=2).shape == (3, 4, d)
+    assert curve.basis(u, derivative=1).shape == (3, 4, n1)
+    if isinstance(curve, NurbsCurve):
+        assert curve.rational_basis(u).shape == (3, 4, n1)
+        assert curve.weight(u).shape == (3, 4)
+        assert curve.homogeneous_points.shape == (n1, d + 1)
+
+
+def test_surface_shapes():
+    S = nurbs_sphere()
+    n1, m1 = S.P.shape[:2]
+    u = np.full((2, 3), 0.4)
+    v = np.linspace(0, 1, 5)
+    assert S(0.4, 0.2).shape == (3,)
+    assert S(u, v).shape == (2, 3, 5, 3)
+    assert S(u, 0.2, derivative=(1, 1)).shape == (2, 3, 3)
+    assert S.normal(u, v).shape == (2, 3, 5, 3)
+    Nu, Nv = S.basis(u, v, derivative=(1, 0))
+    assert Nu.shape == (2, 3, n1) and Nv.shape == (5, m1)
+    assert S.homogeneous_points.shape == (n1, m1, 4)
+    # the grid convention: S[r, s] = S(u_r, v_s)
+    np.testing.assert_array_equal(S(u, v)[1, 2, 3], S(0.4, v[3]))
+
+
+@pytest.mark.parametrize("curve", curves(), ids=["bspline", "nurbs", "circle"])
+def test_the_basis_is_checked_like_the_call(curve):
+    a, b = curve.domain
+    for bad in (b + 1.0, [a, np.nan], "0.5"):
+        with pytest.raises(ValueError, match="^u"):
+            curve.basis(bad)
+        with pytest.raises(ValueError, match="^u"):
+            curve(bad)
+    N = curve.basis(np.linspace(a, b, 9))
+    np.testing.assert_allclose(N.sum(axis=1), 1.0, rtol=0, atol=1e-14)
+
+
+def test_homogeneous_points_round_trip_on_curves_and_surfaces():
+    circle = nurbs_circle(2.0)
+    again = NurbsCurve.from_homogeneous(circle.homogeneous_points, circle.p, circle.knots)
+    np.testing.assert_allclose(again.P, circle.P, rtol=0, atol=1e-15)
+    np.testing.assert_allclose(circle.homogeneous_points[:, :2],
+                               circle.P * circle.w[:, None], rtol=0, atol=0)
+    S = nurbs_sphere()
+    same = NurbsSurface.from_homogeneous(S.homogeneous_points, S.p, S.q, S.knots_u, S.knots_v)
+    np.testing.assert_allclose(same.P, S.P, rtol=0, atol=1e-15)
+    assert type(circle.homogeneous_points) is type(S.homogeneous_points) is np.ndarray
+
+
+@pytest.mark.parametrize("curve", curves(), ids=["bspline", "nurbs", "circle"])
+def test_with_points_and_with_weights_share_the_knot_tables(curve):
+    curve(curve.domain[0])  # build the tables
+    spline = curve._spline
+    others = [curve.with_points(curve.P + 1.0)]
+    if isinstance(curve, NurbsCurve):
+        others.append(curve.with_weights(curve.w * 2.0))
+    for other in others:
+        assert other._spline._tables is spline._tables
+        assert other.p == curve.p and np.array_equal(other.knots, curve.knots)
+    S = nurbs_sphere()
+    for other in (S.with_points(S.P * 2.0), S.with_weights(S.w * 2.0)):
+        assert other.knots_u is S.knots_u and other.knots_v is S.knots_v
+
+
+@pytest.mark.parametrize("curve", curves(), ids=["bspline", "nurbs", "circle"])
+def test_sample_counts_per_segment_as_the_plots_do(curve):
+    import matplotlib
+
+    matplotlib.use("Agg")
+    from geolab import plot
+
+    u, C = curve.sample(10)
+    assert u.shape == (10 * curve.n_segments,) and C.shape == u.shape + (curve.dimension,)
+    assert (u[0], u[-1]) == curve.domain
+    fig, ax = plot.plot_curve(curve, n=10, control_polygon=False)
+    drawn = ax.get_lines()[-1].get_xydata()
+    np.testing.assert_allclose(drawn, C, rtol=0, atol=1e-15)
+    matplotlib.pyplot.close(fig)
+
+
+def test_normal_and_principal_normal_are_two_things():
+    circle = nurbs_circle()  # anticlockwise
+    mirrored = circle.with_points(circle.P * [1, -1])  # clockwise
+    u = np.linspace(0, 1, 7)
+    # the plane normal turns the tangent left; the principal normal points to the centre
+    np.testing.assert_allclose(circle.normal(u), circle.principal_normal(u), atol=1e-12)
+    np.testing.assert_allclose(mirrored.normal(u), -mirrored.principal_normal(u), atol=1e-12)
+    space = nurbs_circle(1.0, (0, 0, 0))
+    assert space.principal_normal(u).shape == (7, 3)
+    with pytest.raises(ValueError, match="^normal"):
+        space.normal(u)
