@@ -3,7 +3,9 @@ r"""B-spline curves C(u) = Σ_i N_{i,p}(u) P_i on the trimmed domain.
 Counting, as in the notes: k intervals (k+1 knots) carry k−p basis functions of degree p, so a
 curve needs exactly k−p control points P_0 … P_n (n+1 = k−p). The curve is evaluated only on
 the trimmed domain [u_p, u_{k−p}], where p+1 basis functions overlap on every interval and sum
-to one; the p first and p last intervals are left out.
+to one; the p first and p last intervals are left out. The interface (properties, the call
+``curve(u, derivative=r)``, ``basis``, ``sample``, tangent and normals) is the one shared with
+NURBS curves, documented in :mod:`geolab._curve`.
 
 How a curve is evaluated fast, and accurately
 ---------------------------------------------

@@ -27,6 +27,7 @@ from collections import namedtuple
 import numpy as np
 
 from ._checks import (
+    DOMAIN_ULPS,
     KNOT_RTOL,
     as_choice,
     as_degree,
@@ -52,7 +53,9 @@ def _prepare(knots, p, u, name="u"):
     """Snap u onto a nearby knot, find its span k and its current multiplicity s."""
     a, b = check_domain(knots, p)
     x = float(as_parameters(u, (a, b), name))
-    near = np.abs(knots - x) <= KNOT_RTOL * (b - a)
+    # (at least a few units in the last place, for knots far from zero such as time stamps)
+    tol = max(KNOT_RTOL * (b - a), DOMAIN_ULPS * float(np.spacing(max(abs(a), abs(b)))))
+    near = np.abs(knots - x) <= tol
     if np.any(near):
         x = float(knots[np.flatnonzero(near)[0]])
     m = knots.size - 1

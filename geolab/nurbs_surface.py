@@ -19,6 +19,12 @@ two-variable quotient rule (The NURBS Book, algorithm A4.4):
 
     S^{(k,l)} = \frac{1}{w}\Big(A^{(k,l)} - \sum_{(i,j) \ne (0,0)}^{i \le k,\ j \le l}
                 \binom{k}{i}\binom{l}{j} w^{(i,j)} S^{(k-i,\,l-j)}\Big).
+
+Conventions (shared with the curves, see :mod:`geolab._curve`): ``S(u, v, derivative=(k, l))``
+takes parameters of any shape and returns ``u.shape + v.shape + (d,)``, the grid u × v (a
+scalar contributes no axis); ``basis(u, v, derivative=(k, l))`` returns the dense pair
+``(Nu, Nv)``; ``homogeneous_points`` is the array (w P, w); ``normal(u, v)`` is the unit
+S_u × S_v, with the degeneracy tolerance of :func:`geolab._checks.degeneracy_tolerance`.
 """
 
 from __future__ import annotations

@@ -275,3 +275,13 @@ def test_surface_refinement_and_bad_directions():
         insert_knot(S, 0.5, direction="v")
     with pytest.raises(ValueError, match="^u = .* lies outside"):
         insert_knot(S, 1.5, direction="v")
+
+
+def test_a_knot_one_ulp_from_an_existing_one_far_from_zero_is_that_knot():
+    knots = 1.7e9 + np.arange(11.0)  # time stamps: one ulp is 2.4e-7 here
+    curve = BSplineCurve(np.random.default_rng(2).normal(size=(7, 2)), 3, knots)
+    x = np.nextafter(knots[5], np.inf)
+    finer = insert_knot(curve, x)
+    assert np.count_nonzero(finer.knots == knots[5]) == 2  # no sliver interval of one ulp
+    u = np.linspace(*curve.domain, 51)
+    assert np.abs(finer(u) - curve(u)).max() < 1e-12 * np.abs(curve.P).max()
