@@ -29,8 +29,9 @@ degree with oscillating points, very uneven knots). Horner's rule then loses abo
 Σ_m |a_{s,m}| roundings, where the B-spline form Σ_r N_{j-p+r,p}(u) P_{j-p+r} (a sum of
 nonnegative weights) loses about one. So each interval carries the bound
 Σ_m Σ_r |h^m N^(m)_{j-p+r,p}(x_s)/m!| |P_{j-p+r}|; where it exceeds ``POWER_FORM_KAPPA`` times
-the largest control point, the parameters of that interval are evaluated in the B-spline form
-instead (derivatives alike, with the factors m!/(m−r)!). With this, values and derivatives stay
+the interval's largest control point, the parameters of that interval are evaluated in the
+B-spline form instead (derivatives alike, with the factors m!/(m−r)!). The choice depends on
+the interval's own p+1 points only, so moving a point changes nothing outside its support. With this, values and derivatives stay
 within a few times scipy's ``BSpline`` error measured against exact rational arithmetic, for
 degrees 0–10 and knot spacings from 1e-100 to 1e100 (the tests check it with
 ``fractions.Fraction``), while the common case (a cubic) keeps the fast power form.
@@ -60,9 +61,11 @@ __all__ = ["BSplineCurve", "Segment"]
 _BLOCK = 8192
 
 #: An interval is evaluated in the power form only if that form's rounding-error bound,
-#: Σ_m Σ_r |h^m N^(m)_{j-p+r,p}(x_s) / m!| |P_{j-p+r}|, is at most this many times the largest
-#: control point; beyond it (high degrees with oscillating points, very uneven knots) the
-#: B-spline form Σ_r N_{j-p+r,p}(u) P_{j-p+r} is used, which loses only about one rounding.
+#: Σ_m Σ_r |h^m N^(m)_{j-p+r,p}(x_s) / m!| |P_{j-p+r}|, is at most this many times the
+#: largest of the interval's p+1 control points (coordinate by coordinate); beyond it (high
+#: degrees with oscillating points, very uneven knots) the B-spline form
+#: Σ_r N_{j-p+r,p}(u) P_{j-p+r} is used, which loses only about one rounding. 16 keeps every
+#: interval of a cubic on uniform knots (bound 16/3) in the fast form.
 POWER_FORM_KAPPA = 16.0
 
 #: The factors h^-m are folded into the coefficients only if all lie in this range (so that
