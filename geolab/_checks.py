@@ -170,7 +170,15 @@ def check_knots_for_degree(knots, p, name="knots", degree_name="p"):
             f"{name} has {knots.size} knots, but degree {degree_name}={p} needs at least "
             f"{degree_name}+2 = {p + 2}"
         )
-    # a run of equal knots longer than p+1 makes a basis function vanish identically
+
+
+def check_multiplicity(knots, p, name="knots", degree_name="p"):
+    """No knot of a spline may repeat more than p+1 times.
+
+    A run of p+2 equal knots makes a basis function vanish identically, so its control point
+    would be silently ignored. (The basis functions alone may be drawn on such knots: there
+    the zero function is the lesson, and this check is not made.)
+    """
     if knots.size > p + 1:
         same = knots[p + 1 :] == knots[: knots.size - p - 1]
         if np.any(same):
@@ -246,6 +254,7 @@ def as_spline_knots(knots, n_points, p, name="knots", degree_name="p", points_na
         knots = np.arange(n_points + p + 1, dtype=float)
     t = as_knots(knots, name)
     check_knots_for_degree(t, p, name, degree_name)
+    check_multiplicity(t, p, name, degree_name)
     check_point_count(n_points, t, p, points_name, name, degree_name)
     return t, check_domain(t, p, name, degree_name)
 

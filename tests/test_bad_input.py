@@ -83,7 +83,6 @@ CASES = {
                                                                [0, 1, 2, 2, 2, 3, 4])),
     "end knot repeated p+2 times": ("knots", lambda: BSplineCurve(np.zeros((3, 2)), 1,
                                                                    [0, 0, 0, 1, 2, 2])),
-    "basis knot repeated p+2 times": ("knots", lambda: basis_functions([0, 1, 1, 1, 2], 1, 0.5)),
     # complex numbers and booleans where real numbers are meant
     "complex P": ("P", lambda: BSplineCurve([[0, 0], [1, 1j], [2, 0], [3, 0]], 3)),
     "complex u": ("u", lambda: BSplineCurve(P4, 3)(3.5 + 0j)),
@@ -163,3 +162,12 @@ def test_surface_errors_name_the_argument_the_caller_passed():
         flat.tessellate(4, 4, weld=True)
     with pytest.raises(ValueError, match="^knots_u repeats"):
         NurbsSurface(np.zeros((4, 3, 3)), np.ones((4, 3)), 1, 1, [0, 1, 1, 1, 2, 3])
+
+
+def test_basis_functions_alone_may_be_drawn_on_knots_repeated_more_than_p_plus_1_times():
+    # lesson 1 draws N_{i,0} on clamped cubic knots: a zero-length interval gives N = 0
+    knots = [0, 0, 0, 1, 2, 2, 2]
+    N = basis_functions(knots, 0, [0.0, 0.5, 1.5, 2.0])
+    assert N.shape == (4, 6)
+    np.testing.assert_array_equal(N[:, [0, 1, 4, 5]], 0.0)
+    np.testing.assert_array_equal(N[:, 2], [1, 1, 0, 0])
