@@ -44,13 +44,14 @@ def test_matches_the_rational_formula(data):
 def test_equal_weights_give_the_bspline(data, c):
     P, _, p, knots = data
     nurbs = NurbsCurve(P, np.full(len(P), c), p, knots)
-    bspline = BSplineCurve(P, p, knots)
-    u = np.linspace(*bspline.domain, 51)
-    assert np.abs(nurbs(u) - bspline(u)).max() < 1e-12
-    assert np.abs(nurbs(u, 1) - bspline(u, 1)).max() < 1e-9
-    # to_bspline forgets the weights: compare with scipy's B-spline on the same data
-    ref = BSpline(knots, P, p, extrapolate=False)(u)
-    assert np.abs(nurbs.with_weights(np.linspace(1, 3, len(P))).to_bspline()(u) - ref).max() < 1e-12
+    t = BSplineCurve(P, p, knots).knots  # (the default knots when knots is None)
+    u = np.linspace(*nurbs.domain, 51)[:-1]  # (scipy's end value is off on repeated end knots)
+    # the reference is scipy's B-spline on the same data, not geolab's
+    ref = BSpline(t, P, p, extrapolate=False)
+    assert np.abs(nurbs(u) - ref(u)).max() < 1e-12
+    assert np.abs(nurbs(u, 1) - ref(u, nu=1)).max() < 1e-9
+    # to_bspline forgets the weights
+    assert np.abs(nurbs.with_weights(np.linspace(1, 3, len(P))).to_bspline()(u) - ref(u)).max() < 1e-12
 
 
 def peak_parameter(curve, i):
