@@ -11,12 +11,16 @@ parameters spread over its domain:
 Each time is the best of several repeats. The results are compared (max deviation) before any
 time is printed. Also shown: the same parameters in random order, the first derivative, a
 "drag" (replace one control point and evaluate 1,000 points, as a slider does), and geolab's
-B-spline-form engine (``nonzero_basis`` then a gather of P) for reference.
+B-spline-form engine (``nonzero_basis`` then a gather of P, through the unchecked
+``curve._basis``) for reference, and the error of both libraries against exact rational
+arithmetic on knots where a naive power form loses accuracy (high degree, extreme scales,
+large offsets).
 
 Run with ``python benchmarks/bench_bspline_curve.py``.
 """
 
 import time
+from fractions import Fraction
 
 import numpy as np
 from scipy.interpolate import BSpline
@@ -55,6 +59,52 @@ def bspline_form(curve, u, block=8192):
         for r in range(1, curve.p + 1):
             acc += B[r][:, None] * curve.P[spans - curve.p + r]
     return out
+
+
+def exact_value(knots, P, p, x):
+    """C(x) in exact rational arithmetic (de Boor on the floats read as Fractions)."""
+    t = [Fraction(float(v)) for v in knots]
+    x = Fraction(float(x))
+    k = len(t) - 1
+    j = max(s for s in range(p, k - p) if t[s] < t[s + 1] and (t[s] <= x or s == p))
+    d = [[Fraction(float(c)) for c in P[j - p + r]] for r in range(p + 1)]
+    for level in range(1, p + 1):
+        for r in range(p, level - 1, -1):
+            i = j - p + r
+            a = (x - t[i]) / (t[i + p + 1 - level] - t[i])
+            d[r] = [(1 - a) * c0 + a * c1 for c0, c1 in zip(d[r - 1], d[r])]
+    return d[p]
+
+
+def hard_cases():
+    """Error against exact arithmetic (relative to max |P|) where the power form struggles."""
+    rng = np.random.default_rng(1)
+    P4 = rng.standard_normal((4, 2))
+    cases = [
+        ("p=9, knots 0 (x10), 0.01, 1 (x10), u=0.999",
+         np.array([[(-1.0) ** i] for i in range(11)]), 9,
+         np.r_[np.zeros(10), [0.01], np.ones(10)], np.array([0.999])),
+        ("p=3, knots 1e-110 * 0..7", P4, 3, 1e-110 * np.arange(8.0),
+         1e-110 * np.linspace(3, 4, 9)),
+        ("p=3, knots 1e110 * 0..7", P4, 3, 1e110 * np.arange(8.0), 1e110 * np.linspace(3, 4, 9)),
+        ("p=3, knots 1.7e9 + 0..7", P4, 3, 1.7e9 + np.arange(8.0), 1.7e9 + np.linspace(3, 4, 9)),
+    ]
+    print("accuracy on hard knots (max |C - exact| / max |P|, exact = rational arithmetic):")
+    print(f"  {'':<44}{'geolab':>10}{'scipy':>10}")
+    for name, P, p, knots, u in cases:
+        exact = [exact_value(knots, P, p, x) for x in u]
+        size = Fraction(float(np.abs(P).max()))
+
+        def err(values):
+            if not np.all(np.isfinite(values)):
+                return float("nan")
+            return float(max(abs(Fraction(float(a)) - e) for row, ex in zip(values, exact)
+                             for a, e in zip(row, ex)) / size)
+
+        ours = err(BSplineCurve(P, p, knots)(u))
+        theirs = err(BSpline(knots, P, p, extrapolate=False)(u))
+        print(f"  {name:<44}{ours:>10.1e}{theirs:>10.1e}")
+    print()
 
 
 def main():
@@ -100,6 +150,8 @@ def main():
     for name, value in deviation.items():
         print(f"  {name:<40} {value:.1e}")
     print()
+
+    hard_cases()
 
     # times
     t_geolab, t_scipy = best_times(lambda: curve(u), lambda: reference(u))
