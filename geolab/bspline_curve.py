@@ -138,9 +138,10 @@ class _KnotTables:
         ``taylor`` (m, p+1-r, p+1): the Taylor table times m!/(m-r)! (powers m >= r) and
         h^-r, so that it gives the derivative's coefficients in t; ``fold`` (m, p+1-r): the
         factors h^-(m-r) that turn coefficients in t into coefficients in u - x_s, and
-        ``unfold`` (m,) the factors h^-r alone; ``bound`` and ``gain`` (m, 1, p+1): the sums
-        over m of |taylor| m!/(m-r)!, and r! |taylor[:, r]|, for the error bounds;
-        ``foldable``: whether every factor of ``fold`` lies in ``_FOLD_RANGE``.
+        ``unfold`` (m,) the factors h^-r alone; ``bound_gain`` (m, 2, p+1): the sums over m
+        of |taylor| m!/(m-r)!, and r! |taylor[:, r]|, for the error bounds;
+        ``foldable``: whether every factor of ``fold`` lies in ``_FOLD_RANGE``;
+        ``never_direct``: whether no values can make an interval need the B-spline form.
         """
         if derivative not in self._derived:
             p = self.taylor.shape[1] - 1
@@ -156,11 +157,18 @@ class _KnotTables:
             gain = factorial(derivative) * np.abs(self.taylor[:, derivative])[:, None, :]
             foldable = bool(np.all(np.isfinite(fold)) and np.all(fold >= _FOLD_RANGE[0])
                             and np.all(fold <= _FOLD_RANGE[1]))
-            self._derived[derivative] = _Derived(table, fold, unfold, bound, gain, foldable)
+            # bound <= Σ_r bound[s, r] * (the interval's largest value): if that sum stays
+            # within POWER_FORM_KAPPA on every interval, no values can make one ill-conditioned
+            never_direct = bool(np.all(bound.sum(axis=-1) <= POWER_FORM_KAPPA))
+            bound_gain = np.concatenate([bound, gain], axis=1)
+            self._derived[derivative] = _Derived(table, fold, unfold, bound_gain, foldable,
+                                                 never_direct)
         return self._derived[derivative]
 
 
-_Derived = namedtuple("_Derived", ["taylor", "fold", "unfold", "bound", "gain", "foldable"])
+_Derived = namedtuple(
+    "_Derived", ["taylor", "fold", "unfold", "bound_gain", "foldable", "never_direct"]
+)
 
 
 class BSplineCurve(Curve):
@@ -228,8 +236,17 @@ class BSplineCurve(Curve):
         control point (a new curve per frame) costs only the new points' coefficients.
         """
         pts = as_points(P, n_expected=self._P.shape[0])
-        curve = type(self)(pts, self._p, self._knots)
-        curve._tables = self._tables
+        return self._replace_points(pts)
+
+    def _replace_points(self, pts):
+        """This curve with the checked (n+1, e) points ``pts``: the knots, their checks and
+        their tables are shared, not redone."""
+        curve = object.__new__(type(self))
+        curve.__dict__.update(self.__dict__)
+        curve._P = pts.copy()
+        curve._P.flags.writeable = False
+        curve._spline = curve
+        curve._coefficients = {}
         return curve
 
     def _knot_tables(self):
@@ -273,11 +290,10 @@ class BSplineCurve(Curve):
         # (Each interval decides from its own p+1 values, so that moving a control point
         # changes nothing outside its support, not even the rounding.)
         direct = None
-        if values.size:
+        if values.size and not derived.never_direct:
             magnitude = np.abs(window)
             size = magnitude.max(axis=1)  # (m, e)
-            bound = np.matmul(derived.bound, magnitude)[:, 0]
-            gain = np.matmul(derived.gain, magnitude)[:, 0]
+            bound, gain = np.matmul(derived.bound_gain, magnitude).transpose(1, 0, 2)
             marked = np.any(bound > POWER_FORM_KAPPA * np.maximum(size, gain), axis=1)
             if marked.any():
                 direct = marked

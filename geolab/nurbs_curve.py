@@ -111,9 +111,16 @@ class NurbsCurve(Curve):
         """(n+1, d+1) float array: the weighted points (w_i P_i, w_i) (read-only)."""
         return self._spline.P
 
-    def _share(self, curve):
-        """Give ``curve`` (same degree and knots) this curve's knot tables; return it."""
-        curve._spline._tables = self._spline._tables
+    def _replace(self, pts, weights):
+        """This curve with checked points and weights: the knots, their checks and their
+        tables are shared (through the homogeneous B-spline's ``_replace_points``)."""
+        curve = object.__new__(type(self))
+        homogeneous = np.hstack([pts * weights[:, None], weights[:, None]])
+        curve._spline = self._spline._replace_points(homogeneous)
+        curve._P = pts.copy()
+        curve._w = weights.copy()
+        curve._P.flags.writeable = False
+        curve._w.flags.writeable = False
         return curve
 
     def with_points(self, P):
@@ -122,12 +129,11 @@ class NurbsCurve(Curve):
         As :meth:`BSplineCurve.with_points`, the tables that depend only on the knots are
         shared with this curve.
         """
-        pts = as_points(P, n_expected=self._P.shape[0])
-        return self._share(type(self)(pts, self._w, self.p, self.knots))
+        return self._replace(as_points(P, n_expected=self._P.shape[0]), self._w)
 
     def with_weights(self, w):
         """The same control points, degree and knots with other weights (tables shared)."""
-        return self._share(type(self)(self._P, w, self.p, self.knots))
+        return self._replace(self._P, as_weights(w, "w", shape=self._w.shape))
 
     def to_bspline(self):
         """The polynomial B-spline on the same points and knots (the weights forgotten)."""

@@ -150,3 +150,19 @@ def test_normal_and_principal_normal_are_two_things():
     assert space.principal_normal(u).shape == (7, 3)
     with pytest.raises(ValueError, match="^normal"):
         space.normal(u)
+
+
+def test_with_points_and_with_weights_still_check_their_argument():
+    circle = nurbs_circle()
+    with pytest.raises(ValueError, match="^P"):
+        circle.with_points(circle.P[:5])
+    with pytest.raises(ValueError, match="^w .*shape"):
+        circle.with_weights(np.ones(8))
+    with pytest.raises(ValueError, match="^w .*positive"):
+        circle.with_weights(np.r_[0.0, np.ones(8)])
+    curve = BSplineCurve(np.zeros((5, 2)), 2)
+    with pytest.raises(ValueError, match="^P"):
+        curve.with_points(np.zeros((5, 2, 1)))
+    moved = curve.with_points(np.ones((5, 3)))  # another dimension is allowed
+    np.testing.assert_allclose(moved(np.linspace(*curve.domain, 4)), 1.0, rtol=0, atol=1e-15)
+    assert moved.P.flags.writeable is False and curve(curve.domain[0]).shape == (2,)
