@@ -3,28 +3,42 @@ r"""B-spline curves C(u) = Σ_i N_{i,p}(u) P_i on the trimmed domain.
 Counting, as in the notes: k intervals (k+1 knots) carry k−p basis functions of degree p, so a
 curve needs exactly k−p control points P_0 … P_n (n+1 = k−p). The curve is evaluated only on
 the trimmed domain [u_p, u_{k−p}], where p+1 basis functions overlap on every interval and sum
-to one; the p first and p last intervals are left out.
+to one; the p first and p last intervals are left out. The interface (properties, the call
+``curve(u, derivative=r)``, ``basis``, ``sample``, tangent and normals) is the one shared with
+NURBS curves, documented in :mod:`geolab._curve`.
 
-How a curve is evaluated fast
------------------------------
-On one knot interval a B-spline curve is a single polynomial of degree p. The first time a
-curve is evaluated it converts itself, interval by interval, from the B-spline form to a
-Taylor polynomial about the interval's left end x_s,
+How a curve is evaluated fast, and accurately
+---------------------------------------------
+On one knot interval [x_s, x_s + h_s] a B-spline curve is a single polynomial of degree p. The
+first time a curve is evaluated it converts itself, interval by interval, from the B-spline
+form to a Taylor polynomial in the interval's own coordinate t = (u − x_s)/h_s ∈ [0, 1],
 
-.. math:: C(u) = \sum_{m=0}^{p} c_{s,m} (u - x_s)^m, \qquad
-          c_{s,m} = \frac{1}{m!} \sum_{r=0}^{p} N^{(m)}_{j-p+r,p}(x_s)\, P_{j-p+r},
+.. math:: C(u) = \sum_{m=0}^{p} a_{s,m}\, t^m, \qquad
+          a_{s,m} = \frac{h_s^m}{m!} \sum_{r=0}^{p} N^{(m)}_{j-p+r,p}(x_s)\, P_{j-p+r},
 
-where j is the knot span of interval s and the right-hand derivatives N^{(m)} come from
-:func:`geolab.basis.nonzero_basis` (the Cox–de Boor engine). This is the piecewise power form
-that scipy's ``PPoly`` uses. Evaluating then takes an interval look-up, a gather of the
-coefficients and p Horner steps, processed in blocks of parameters whose work arrays are
-allocated once and stay in the processor's cache. At a knot the result is exactly the
-B-spline sum there (u - x_s is 0), so a control point has exactly no effect outside its
-support; the right end of the domain, the one point taken from the left, is stored exactly
-too. Elsewhere the result matches the naive sum Σ_i N_{i,p}(u) P_i (with
-:func:`geolab.basis.basis_function`) to rounding: about 1e-15 times the size of the control
-points, up to about 1e-14 when neighbouring intervals differ in length by factors of 1e4 or
-more; the tests check this against scipy's ``BSpline`` too.
+where j is the knot span of interval s. The table h^m N^(m)/m! is computed by the Cox–de
+Boor engine :func:`geolab.basis.nonzero_basis` on the knots around the interval mapped to t,
+so it depends neither on the knots' scale (1e-110 or 1e110 apart) nor on their offset (time
+stamps near 1.7e9). Where the factors h^-m are representable they are folded into the
+coefficients (then u − x_s is used directly, saving a multiplication). Evaluating takes an
+interval look-up, a gather of the coefficients and p Horner steps, processed in blocks of
+parameters whose work arrays are allocated once and stay in the processor's cache.
+
+The power form is ill-conditioned when its coefficients are much larger than the curve (high
+degree with oscillating points, very uneven knots). Horner's rule then loses about
+Σ_m |a_{s,m}| roundings, where the B-spline form Σ_r N_{j-p+r,p}(u) P_{j-p+r} (a sum of
+nonnegative weights) loses about one. So each interval carries the bound
+Σ_m Σ_r |h^m N^(m)_{j-p+r,p}(x_s)/m!| |P_{j-p+r}|; where it exceeds ``POWER_FORM_KAPPA`` times
+the interval's largest control point, the parameters of that interval are evaluated in the
+B-spline form instead (derivatives alike, with the factors m!/(m−r)!). The choice depends on
+the interval's own p+1 points only, so moving a point changes nothing outside its support. With this, values and derivatives stay
+within a few times scipy's ``BSpline`` error measured against exact rational arithmetic, for
+degrees 0–10 and knot spacings from 1e-100 to 1e100 (the tests check it with
+``fractions.Fraction``), while the common case (a cubic) keeps the fast power form.
+
+At a knot the result is exactly the B-spline sum there (t is 0), so a control point has
+exactly no effect outside its support; the right end of the domain, the one point taken from
+the left, is stored exactly too.
 """
 
 from __future__ import annotations
@@ -34,30 +48,42 @@ from math import factorial
 
 import numpy as np
 
-from ._checks import (
-    as_degree,
-    as_index,
-    as_int,
-    as_knots,
-    as_parameters,
-    as_points,
-    check_domain,
-    check_enough_points,
-    check_knots_for_degree,
-    check_point_count,
-)
+from ._checks import as_degree, as_points, as_spline_knots
+from ._curve import Curve, Segment
 from .basis import nonzero_basis
-from .knots import IntervalLocator, find_spans, nonempty_span_range, uniform_knots
+from .knots import IntervalLocator, nonempty_span_range
 
 __all__ = ["BSplineCurve", "Segment"]
 
-Segment = namedtuple("Segment", ["interval", "indices"])
-Segment.__doc__ = """A curve segment s_j: its parameter ``interval`` (a, b) and the ``indices`` of
-the p+1 control points that shape it."""
 
 #: Parameters are evaluated in blocks of this many: large enough that numpy's per-call overhead
 #: is small, small enough that the block's work arrays stay in the processor's cache.
 _BLOCK = 8192
+
+#: An interval is evaluated in the power form only if that form's rounding-error bound,
+#: Σ_m Σ_r |h^m N^(m)_{j-p+r,p}(x_s) / m!| |P_{j-p+r}|, is at most this many times the
+#: largest of the interval's p+1 control points (coordinate by coordinate); beyond it (high
+#: degrees with oscillating points, very uneven knots) the B-spline form
+#: Σ_r N_{j-p+r,p}(u) P_{j-p+r} is used, which loses only about one rounding. 16 keeps every
+#: interval of a cubic on uniform knots (bound 16/3) in the fast form.
+POWER_FORM_KAPPA = 16.0
+
+#: The factors h^-m are folded into the coefficients only if all lie in this range (so that
+#: folding neither overflows nor pushes coefficients towards the subnormal numbers).
+_FOLD_RANGE = (1e-200, 1e200)
+
+_PowerForm = namedtuple(
+    "_PowerForm", ["coefficients", "folded", "end", "direct", "values", "derivative"]
+)
+
+
+def _bspline_form(knots, p, u, spans, values, derivative):
+    """Σ_r N^(derivative)_{j-p+r,p}(u) values_{j-p+r} on the given spans: (N, e)."""
+    B = nonzero_basis(knots, p, u, spans, derivative)
+    out = B[0][:, None] * values[spans - p]
+    for r in range(1, p + 1):
+        out += B[r][:, None] * values[spans - p + r]
+    return out
 
 
 class _KnotTables:
@@ -75,24 +101,77 @@ class _KnotTables:
         self.locator = IntervalLocator(self.breaks)
         #: the control-point indices j-p .. j of each interval, shape (m, p+1)
         self.windows = self.spans[:, None] - p + np.arange(p + 1)
-        # taylor[s, m, r] = N^(m)_{j-p+r,p}(x_s) / m!: multiplying it with the interval's
-        # p+1 control points gives the Taylor coefficients c_{s,m}.
-        left = self.breaks[:-1]
+        #: the width h_s of each interval and its reciprocal
+        self.widths = np.diff(self.breaks)
+        self.inverse_widths = 1.0 / self.widths
+        # The knots u_{j-p} .. u_{j+p+1} around each interval, in the interval's own coordinate
+        # t = (u - x_s) / h_s (so the interval is [0, 1] whatever the knots' scale and offset),
+        # laid end to end: interval s owns entries s*(2p+2) .. s*(2p+2) + 2p+1, its span is at
+        # s*(2p+2) + p.
+        m = self.spans.size
+        around = self.spans[:, None] - p + np.arange(2 * p + 2)
+        local = (knots[around] - self.breaks[:-1, None]) / self.widths[:, None]
+        local_spans = np.arange(m) * (2 * p + 2) + p
+        zero = np.zeros(m)
+        # taylor[s, m, r] = h_s^m N^(m)_{j-p+r,p}(x_s) / m!: the m-th Taylor coefficient in t.
+        # Multiplying it with the interval's p+1 control points gives the coefficients a_{s,m}
+        # of C(u) = sum_m a_{s,m} t^m.
         self.taylor = np.stack(
             [
-                nonzero_basis(knots, p, left, self.spans, m).T / factorial(m)
-                for m in range(p + 1)
+                nonzero_basis(local.ravel(), p, zero, local_spans, d).T / factorial(d)
+                for d in range(p + 1)
             ],
             axis=1,
         )
+        self._derived = {}
         #: the basis functions (row m: m-th derivatives) at the right end, from the left
         end = self.breaks[-1:]
-        self.end_basis = np.stack(
-            [nonzero_basis(knots, p, end, self.spans[-1:], m)[:, 0] for m in range(p + 1)]
-        )
+        with np.errstate(over="ignore", invalid="ignore"):
+            self.end_basis = np.stack(
+                [nonzero_basis(knots, p, end, self.spans[-1:], d)[:, 0] for d in range(p + 1)]
+            )
 
 
-class BSplineCurve:
+    def derived(self, derivative):
+        """The tables of the ``derivative``-th derivative's power form (cached).
+
+        ``taylor`` (m, p+1-r, p+1): the Taylor table times m!/(m-r)! (powers m >= r) and
+        h^-r, so that it gives the derivative's coefficients in t; ``fold`` (m, p+1-r): the
+        factors h^-(m-r) that turn coefficients in t into coefficients in u - x_s, and
+        ``unfold`` (m,) the factors h^-r alone; ``bound_gain`` (m, 2, p+1): the sums over m
+        of |taylor| m!/(m-r)!, and r! |taylor[:, r]|, for the error bounds;
+        ``foldable``: whether every factor of ``fold`` lies in ``_FOLD_RANGE``;
+        ``never_direct``: whether no values can make an interval need the B-spline form.
+        """
+        if derivative not in self._derived:
+            p = self.taylor.shape[1] - 1
+            orders = np.arange(derivative, p + 1)
+            falling = np.array(
+                [factorial(m) // factorial(m - derivative) for m in orders], float
+            )
+            table = self.taylor[:, orders] * falling[None, :, None]
+            with np.errstate(over="ignore", under="ignore", invalid="ignore"):
+                unfold = self.inverse_widths**derivative
+                fold = unfold[:, None] * self.inverse_widths[:, None] ** (orders - derivative)
+            bound = np.abs(table).sum(axis=1)[:, None, :]
+            gain = factorial(derivative) * np.abs(self.taylor[:, derivative])[:, None, :]
+            foldable = bool(np.all(np.isfinite(fold)) and np.all(fold >= _FOLD_RANGE[0])
+                            and np.all(fold <= _FOLD_RANGE[1]))
+            # bound <= Σ_r bound[s, r] * (the interval's largest value): if that sum stays
+            # within POWER_FORM_KAPPA on every interval, no values can make one ill-conditioned
+            never_direct = bool(np.all(bound.sum(axis=-1) <= POWER_FORM_KAPPA))
+            bound_gain = np.concatenate([bound, gain], axis=1)
+            self._derived[derivative] = _Derived(table, fold, unfold, bound_gain, foldable,
+                                                 never_direct)
+        return self._derived[derivative]
+
+
+_Derived = namedtuple(
+    "_Derived", ["taylor", "fold", "unfold", "bound_gain", "foldable", "never_direct"]
+)
+
+
+class BSplineCurve(Curve):
     r"""A B-spline curve C(u) = Σ_{i=0}^{n} N_{i,p}(u) P_i.
 
     Parameters
@@ -139,58 +218,16 @@ class BSplineCurve:
     def __init__(self, P, p, knots=None):
         self._p = as_degree(p)
         pts = as_points(P)
-        check_enough_points(pts.shape[0], self._p)
-        if knots is None:
-            knots = uniform_knots(pts.shape[0] + self._p)
-        t = as_knots(knots)
-        check_knots_for_degree(t, self._p)
-        check_point_count(pts.shape[0], t, self._p)
-        self._domain = check_domain(t, self._p)
+        t, self._domain = as_spline_knots(knots, pts.shape[0], self._p)
         self._P = pts.copy()
         self._knots = t.copy()
         self._P.flags.writeable = False
         self._knots.flags.writeable = False
         k = t.size - 1
         self._spans = nonempty_span_range(t, self._p, k - self._p)
+        self._spline = self  # the curve owning the knots and tables (see Curve)
         self._tables = None  # _KnotTables, built on first evaluation
-        self._coefficients = {}  # derivative order -> power-form coefficients of C
-
-    # -- read-only data -------------------------------------------------------------------
-    @property
-    def P(self):
-        """(n+1, d) float array: the control points (read-only)."""
-        return self._P
-
-    @property
-    def p(self):
-        """int: the degree."""
-        return self._p
-
-    @property
-    def knots(self):
-        """(k+1,) float array: the knots (read-only)."""
-        return self._knots
-
-    @property
-    def domain(self):
-        """(float, float): the trimmed domain (u_p, u_{k-p})."""
-        return self._domain
-
-    @property
-    def dimension(self):
-        """int: the dimension d of the control points."""
-        return self._P.shape[1]
-
-    @property
-    def n_segments(self):
-        """int: the number of non-empty knot intervals in the domain."""
-        return int(self._knot_tables().spans.size)
-
-    def __repr__(self):
-        return (
-            f"{type(self).__name__}(n_points={self._P.shape[0]}, p={self._p}, "
-            f"domain={self._domain})"
-        )
+        self._coefficients = {}  # derivative order -> power form of C
 
     def with_points(self, P):
         """The same curve (degree, knots) with other control points of the same count.
@@ -198,45 +235,19 @@ class BSplineCurve:
         The tables that depend only on the knots are shared with this curve, so dragging a
         control point (a new curve per frame) costs only the new points' coefficients.
         """
-        curve = type(self)(P, self._p, self._knots)
-        curve._tables = self._tables
+        pts = as_points(P, n_expected=self._P.shape[0])
+        return self._replace_points(pts)
+
+    def _replace_points(self, pts):
+        """This curve with the checked (n+1, e) points ``pts``: the knots, their checks and
+        their tables are shared, not redone."""
+        curve = object.__new__(type(self))
+        curve.__dict__.update(self.__dict__)
+        curve._P = pts.copy()
+        curve._P.flags.writeable = False
+        curve._spline = curve
+        curve._coefficients = {}
         return curve
-
-    def segment(self, j):
-        """The parameter interval of segment s_j and the indices of the p+1 points shaping it.
-
-        Segment s_0 is the first non-empty knot interval of the domain. With the notes' cubic
-        on 10 uniform intervals, s_0 is [3, 4] and is shaped by P_0 … P_3.
-
-        Parameters
-        ----------
-        j : int
-            ``0 <= j < n_segments``.
-
-        Returns
-        -------
-        Segment(interval=(a, b), indices=(p+1,) int array)
-
-        Examples
-        --------
-        >>> BSplineCurve([[float(i), 0.0] for i in range(7)], 3).segment(0)
-        Segment(interval=(3.0, 4.0), indices=array([0, 1, 2, 3]))
-        """
-        tables = self._knot_tables()
-        j = as_index(j, "j", tables.spans.size)
-        interval = (float(tables.breaks[j]), float(tables.breaks[j + 1]))
-        return Segment(interval, tables.windows[j].copy())
-
-    # -- evaluation -----------------------------------------------------------------------
-    def basis(self, u, derivative=0):
-        """The nonzero basis functions at u: (spans, B) with B of shape (p+1, N).
-
-        ``B[r, a]`` is N_{spans[a]-p+r, p}(u[a]) (or its derivative), from
-        :func:`geolab.basis.nonzero_basis`. ``u`` must already be a checked 1-D float array on
-        the domain.
-        """
-        spans = find_spans(self._knots, u, *self._spans)
-        return spans, nonzero_basis(self._knots, self._p, u, spans, derivative)
 
     def _knot_tables(self):
         if self._tables is None:
@@ -244,36 +255,66 @@ class BSplineCurve:
         return self._tables
 
     def _power_form(self, values, derivative):
-        """Σ_i N^(derivative)_{i,p}(u) values_i as one polynomial in (u - x_s) per interval.
+        """Σ_i N^(derivative)_{i,p}(u) values_i as one polynomial per interval.
 
-        Returns (coefficients, end): a (p+1-derivative, d, m) array, highest power first (the
-        order Horner's rule reads them), and the exact (d,) value at the domain's right end;
-        or None if the derivative exceeds p (the result is then zero).
+        Returns a :class:`_PowerForm`, or None if the derivative exceeds p (the result is then
+        zero). The coefficients are stored highest power first (the order Horner's rule reads
+        them), as a (p+1-derivative, e, m) array, in the interval's own coordinate
+        t = (u - x_s)/h_s or, when that scaling is representable without overflow or
+        underflow, folded into the coefficients so that s = u - x_s is used directly. The
+        intervals where the power form would lose more than ``POWER_FORM_KAPPA`` times the
+        rounding of the values are marked for the B-spline form instead.
         """
         if derivative > self._p:
             return None
         tables = self._knot_tables()
-        end = tables.end_basis[derivative] @ values[tables.windows[-1]]
-        # c[s, m, :] = Σ_r taylor[s, m, r] values[j_s - p + r, :]: shape (m_intervals, p+1, d)
-        c = np.matmul(tables.taylor, values[tables.windows])
-        # Differentiating Σ_m c_m x^m `derivative` times: c_m -> c_m m!/(m - derivative)!
-        orders = np.arange(derivative, self._p + 1)
-        scale = np.array([factorial(m) // factorial(m - derivative) for m in orders], float)
-        c = c[:, orders] * scale[None, :, None]
-        return np.ascontiguousarray(c[:, ::-1].transpose(1, 2, 0)), end
+        p = self._p
+        with np.errstate(over="ignore", invalid="ignore"):
+            end = tables.end_basis[derivative] @ values[tables.windows[-1]]
+        window = values[tables.windows]  # (m, p+1, e)
+        # a[s, m, :] = Σ_r taylor[s, m, r] values[j_s - p + r, :]: C(u) = Σ_m a_m t^m, and
+        # differentiated r times, a_m t^m -> a_m m!/(m - r)! t^(m-r) / h^r; the table holds
+        # these factors already.
+        derived = tables.derived(derivative)
+        b = np.matmul(derived.taylor, window)
+        with np.errstate(over="ignore", under="ignore", invalid="ignore"):
+            c = b * derived.fold[:, :, None]
+        # (whether to fold depends on the knots alone, so a change of one control point
+        # changes nothing outside its support; overflowing values fall back to t)
+        folded = derived.foldable and bool(np.isfinite(c).all())
+        coefficients = c if folded else b * derived.unfold[:, None, None]
+        # Rounding-error bound of the power form: Σ_m Σ_r |coefficient table| |values|, in
+        # the interval's coordinate t. The B-spline form's error is about one rounding of the
+        # larger of the interval's largest value and Σ_r |N^(r)| |values|; where the power
+        # form's bound exceeds POWER_FORM_KAPPA of those, that interval uses the B-spline form.
+        # (Each interval decides from its own p+1 values, so that moving a control point
+        # changes nothing outside its support, not even the rounding.)
+        direct = None
+        if values.size and not derived.never_direct:
+            magnitude = np.abs(window)
+            size = magnitude.max(axis=1)  # (m, e)
+            bound, gain = np.matmul(derived.bound_gain, magnitude).transpose(1, 0, 2)
+            marked = np.any(bound > POWER_FORM_KAPPA * np.maximum(size, gain), axis=1)
+            if marked.any():
+                direct = marked
+        coefficients = np.ascontiguousarray(coefficients[:, ::-1].transpose(1, 2, 0))
+        return _PowerForm(coefficients, folded, end, direct, values, derivative)
 
     def _evaluate(self, u, power_form, dimension):
         """Evaluate a power form (from :meth:`_power_form`) at the 1-D float array ``u``."""
         if power_form is None or u.size == 0:
             return np.zeros((u.size, dimension))
-        coefficients, end_value = power_form
+        coefficients = power_form.coefficients
         out = np.empty((u.size, dimension))
         tables = self._knot_tables()
         locate, left, b = tables.locator.locate, tables.breaks, self._domain[1]
+        inverse_widths = None if power_form.folded else tables.inverse_widths
+        direct = power_form.direct
         n_terms = coefficients.shape[0]
         rows = coefficients.reshape(n_terms * dimension, -1)  # one row per (power, coordinate)
         block = min(_BLOCK, u.size)
-        s = np.empty(block)  # u - x_s, the offset of u in its interval
+        s = np.empty(block)  # u - x_s (or (u - x_s)/h_s), the offset of u in its interval
+        scratch = np.empty(block) if inverse_widths is not None else None
         terms = np.empty((n_terms, dimension, block))  # gathered coefficients, then the sum
         for start in range(0, u.size, block):
             stop = min(start + block, u.size)
@@ -284,6 +325,8 @@ class BSplineCurve:
             # (mode="raise") is skipped: mode="clip" gathers about twice as fast.
             left.take(intervals, out=sb, mode="clip")
             np.subtract(ub, sb, out=sb)
+            if inverse_widths is not None:
+                sb *= inverse_widths.take(intervals, out=scratch[:n], mode="clip")
             for row, dest in zip(rows, tb.reshape(n_terms * dimension, n)):
                 row.take(intervals, out=dest, mode="clip")
             acc = tb[0]  # Horner: ((c_p s + c_{p-1}) s + ...) s + c_0, in place
@@ -292,65 +335,29 @@ class BSplineCurve:
                 acc += tb[r]
             for k in range(dimension):  # column by column: faster than copying acc.T at once
                 out[start:stop, k] = acc[k]
+            if direct is not None:
+                picked = np.flatnonzero(direct[intervals])
+                if picked.size:
+                    spans = tables.spans[intervals[picked]]
+                    out[start + picked] = _bspline_form(
+                        self._knots, self._p, ub[picked], spans, power_form.values,
+                        power_form.derivative)
             at_end = ub == b
             if at_end.any():
-                out[start:stop][at_end] = end_value
+                out[start:stop][at_end] = power_form.end
         return out
 
-    def _combine(self, u, derivative, values):
-        """Σ_i N^(derivative)_{i,p}(u) values_i for a checked 1-D ``u`` and any (n+1, e) values.
-
-        Used for quantities other than P on the same knots (for instance the homogeneous
-        coordinates of a rational curve); ``values`` must have one row per control point.
-        """
-        values = np.asarray(values, dtype=float)
-        return self._evaluate(u, self._power_form(values, derivative), values.shape[1])
-
-    def __call__(self, u, derivative=0):
-        r"""Evaluate C(u), or its ``derivative``-th derivative, on the trimmed domain.
-
-        .. math:: C^{(r)}(u) = \sum_{i=0}^{n} N^{(r)}_{i,p}(u) P_i,
-                  \qquad u_p \le u \le u_{k-p}.
-
-        Parameters
-        ----------
-        u : float or array_like
-            Parameters with ``domain[0] <= u <= domain[1]``; anything outside, or NaN, is a
-            ``ValueError`` (no extrapolation).
-        derivative : int, optional
-            0 for the point, 1 for C'(u), 2 for C''(u), ...; above p the result is 0.
-
-        Returns
-        -------
-        C : (d,) float array for a scalar u, else array of shape ``u.shape + (d,)``
-
-        Examples
-        --------
-        >>> line = BSplineCurve([[0.0], [1.0], [2.0]], p=1, knots=[0, 0, 1, 2, 2])
-        >>> line([0.5, 1.5]), line(0.5, derivative=1)
-        (array([[0.5],
-               [1.5]]), array([1.]))
-        """
-        derivative = as_int(derivative, "derivative", minimum=0)
-        x = as_parameters(u, self._domain)
-        flat = np.ascontiguousarray(x.ravel())
+    def _values(self, x, derivative):
+        """C^(derivative) at the checked 1-D float array x: (N, d), from the cached power form."""
         if derivative not in self._coefficients:
             self._coefficients[derivative] = self._power_form(self._P, derivative)
-        out = self._evaluate(flat, self._coefficients[derivative], self.dimension)
-        return out.reshape(x.shape + (self.dimension,))
+        return self._evaluate(x, self._coefficients[derivative], self.dimension)
 
-    def derivative(self, u, order=1):
-        """C^(order)(u): shorthand for ``curve(u, derivative=order)``."""
-        return self(u, derivative=order)
+    def _combine(self, x, derivative, values):
+        """Σ_i N^(derivative)_{i,p}(x) values_i for a checked 1-D ``x`` and any (n+1, e) values.
 
-    def sample(self, n=200):
-        """``n`` parameters evenly spread over the domain and the curve points there.
-
-        Returns
-        -------
-        u : (n,) float array
-        C : (n, d) float array
+        Used for quantities other than P on the same knots; ``values`` must have one row per
+        control point. Not cached (the call's own P is).
         """
-        n = as_int(n, "n", minimum=2)
-        u = np.linspace(*self._domain, n)
-        return u, self(u)
+        values = np.asarray(values, dtype=float)
+        return self._evaluate(x, self._power_form(values, derivative), values.shape[1])

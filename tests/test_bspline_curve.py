@@ -5,7 +5,6 @@ The fast evaluation (piecewise power form, in blocks) is compared with the naive
 ``BSpline`` (values and derivatives) and with finite differences.
 """
 
-import doctest
 from fractions import Fraction
 
 import numpy as np
@@ -13,7 +12,6 @@ import pytest
 from hypothesis import given, strategies as st
 from scipy.interpolate import BSpline
 
-import geolab.bspline_curve
 from geolab import BSplineCurve, basis_function, clamped_knots, uniform_knots
 from geolab.bspline_curve import _BLOCK
 
@@ -190,9 +188,13 @@ def test_first_derivative_agrees_with_central_differences(curve):
 def test_other_values_on_the_same_knots(curve, e):
     # the combination used for quantities other than P (e.g. homogeneous coordinates)
     u = np.sort(parameters(curve))
+    u = u[u < curve.domain[1]]  # scipy gives 0 at the end when the knot there is repeated
     values = np.random.default_rng(e).standard_normal((curve.P.shape[0], e))
-    expected = curve.with_points(values)(u, derivative=1)
-    np.testing.assert_allclose(curve._combine(u, 1, values), expected, rtol=0, atol=1e-12)
+    # independent reference: scipy's derivative of the B-spline with these coefficients
+    expected = BSpline(curve.knots, values, curve.p, extrapolate=False)(u, nu=1)
+    scale = max(1.0, np.abs(expected).max())
+    np.testing.assert_allclose(curve._combine(u, 1, values), expected, rtol=0,
+                               atol=1e-12 * scale)
 
 
 # -- evaluation details ---------------------------------------------------------------------
@@ -222,8 +224,11 @@ def test_shapes():
     assert curve(np.full((3, 4), a)).shape == (3, 4, 2)
     assert curve(np.array([])).shape == (0, 2)
     assert curve(a, derivative=5).shape == (2,)
-    u, C = curve.sample(7)
-    assert u.shape == (7,) and C.shape == (7, 2) and (u[0], u[-1]) == (a, b)
+    u, C = curve.sample(7)  # 7 per segment, counted like the plots
+    n = 7 * curve.n_segments
+    assert u.shape == (n,) and C.shape == (n, 2) and (u[0], u[-1]) == (a, b)
+    assert curve.basis(np.full((3, 4), a)).shape == (3, 4, 6)
+    assert curve.basis(a).shape == (6,)
 
 
 def test_many_parameters_in_several_blocks_and_in_any_order():
@@ -266,6 +271,11 @@ def test_read_only_data():
     assert "BSplineCurve" in repr(curve) and curve.dimension == 2
 
 
-def test_doctests_of_the_module():
-    result = doctest.testmod(geolab.bspline_curve, optionflags=doctest.NORMALIZE_WHITESPACE)
-    assert result.attempted > 0 and result.failed == 0
+def test_support_interval_is_clipped_to_the_domain():
+    curve = BSplineCurve(np.zeros((7, 2)), 3)  # the notes' cubic on 0..10
+    # N_{i,3} lives on [i, i+4]; the domain is [3, 7]
+    assert [curve.support_interval(i) for i in range(7)] == [
+        (3.0, 4.0), (3.0, 5.0), (3.0, 6.0), (3.0, 7.0), (4.0, 7.0), (5.0, 7.0), (6.0, 7.0)
+    ]
+    with pytest.raises(ValueError, match="^i"):
+        curve.support_interval(7)

@@ -3,6 +3,7 @@
 import numpy as np
 import pytest
 from hypothesis import given, strategies as st
+from scipy.interpolate import BSpline
 
 from geolab import BSplineCurve, NurbsCurve, basis_function, clamped_knots, nurbs_circle
 
@@ -43,11 +44,14 @@ def test_matches_the_rational_formula(data):
 def test_equal_weights_give_the_bspline(data, c):
     P, _, p, knots = data
     nurbs = NurbsCurve(P, np.full(len(P), c), p, knots)
-    bspline = BSplineCurve(P, p, knots)
-    u = np.linspace(*bspline.domain, 51)
-    assert np.abs(nurbs(u) - bspline(u)).max() < 1e-12
-    assert np.abs(nurbs(u, 1) - bspline(u, 1)).max() < 1e-9
-    assert np.abs(nurbs.to_bspline()(u) - bspline(u)).max() == 0
+    t = BSplineCurve(P, p, knots).knots  # (the default knots when knots is None)
+    u = np.linspace(*nurbs.domain, 51)[:-1]  # (scipy's end value is off on repeated end knots)
+    # the reference is scipy's B-spline on the same data, not geolab's
+    ref = BSpline(t, P, p, extrapolate=False)
+    assert np.abs(nurbs(u) - ref(u)).max() < 1e-12
+    assert np.abs(nurbs(u, 1) - ref(u, nu=1)).max() < 1e-9
+    # to_bspline forgets the weights
+    assert np.abs(nurbs.with_weights(np.linspace(1, 3, len(P))).to_bspline()(u) - ref(u)).max() < 1e-12
 
 
 def peak_parameter(curve, i):
@@ -134,13 +138,25 @@ def test_circle_normals_point_to_the_center():
     circle = nurbs_circle(3.0, (1, 1))
     u = np.linspace(0, 1, 101)
     to_center = np.array([1, 1]) - circle(u)
+    # anticlockwise, so the plane normal (the tangent turned left) points to the centre
     assert np.allclose(circle.normal(u), to_center / 3.0, atol=1e-12)
+    assert np.allclose(circle.principal_normal(u), to_center / 3.0, atol=1e-12)
     T = circle.tangent(u)
     assert np.allclose(np.linalg.norm(T, axis=1), 1)
     assert np.abs(np.sum(T * circle.normal(u), axis=1)).max() < 1e-14
-    # in 3-D the principal normal of a circle points to its centre too
+    # in 3-D the principal normal of a circle points to its centre too; the plane normal
+    # does not exist there
     circle3 = nurbs_circle(3.0, (1, 1, 2))
-    assert np.allclose(circle3.normal(u), np.c_[to_center / 3.0, np.zeros(len(u))], atol=1e-9)
+    assert np.allclose(circle3.principal_normal(u), np.c_[to_center / 3.0, np.zeros(len(u))],
+                       atol=1e-9)
+    with pytest.raises(ValueError, match="^normal .*principal_normal"):
+        circle3.normal(u)
+    # clockwise: the plane normal points away from the centre, the principal one still in
+    reverse = nurbs_circle(3.0, (1, 1)).with_points(nurbs_circle(3.0, (1, 1)).P * [1, -1]
+                                                    + [0, 2])
+    assert np.allclose(reverse.principal_normal(u), (np.array([1, 1]) - reverse(u)) / 3.0,
+                       atol=1e-12)
+    assert np.allclose(reverse.normal(u), -(np.array([1, 1]) - reverse(u)) / 3.0, atol=1e-12)
 
 
 def test_scalar_and_shapes():
@@ -151,8 +167,12 @@ def test_scalar_and_shapes():
     assert curve.tangent(0.2).shape == (2,)
     R = curve.rational_basis(np.linspace(0, 1, 9))
     assert R.shape == (9, 9) and np.allclose(R.sum(axis=1), 1)
-    u, C = curve.sample(50)
-    assert u.shape == (50,) and C.shape == (50, 2)
+    u, C = curve.sample(50)  # 50 per segment
+    assert u.shape == (200,) and C.shape == (200, 2)
+    assert curve.basis(np.zeros((2, 3))).shape == (2, 3, 9)
+    assert curve.rational_basis(np.zeros((2, 3))).shape == (2, 3, 9)
+    assert curve.weight(np.zeros((2, 3))).shape == (2, 3)
+    assert curve.principal_normal(np.zeros((2, 3))).shape == (2, 3, 2)
     assert curve.segment(0).interval == (0.0, 0.25)
     moved = curve.with_points(curve.P * 2)
     assert np.allclose(moved(0.1), 2 * curve(0.1))
@@ -205,7 +225,7 @@ def test_bad_input():
         nurbs_circle(1, center=(1,))
     flat = NurbsCurve([[0, 0, 0], [1, 0, 0], [2, 0, 0], [3, 0, 0]], [1, 2, 1, 1], 3)
     with pytest.raises(ValueError, match="^u: the curvature vanishes"):
-        flat.normal(3.5)
+        flat.principal_normal(3.5)
     still = NurbsCurve([[1, 1], [1, 1], [1, 1], [1, 1]], [1, 2, 1, 1], 3)
     with pytest.raises(ValueError, match="^u: C'"):
         still.tangent(3.5)
@@ -214,6 +234,44 @@ def test_bad_input():
 def test_basis_is_the_polynomial_one():
     curve = nurbs_circle()
     u = np.linspace(0, 1, 11)
-    spans, B = curve.basis(u)
-    ref_spans, ref_B = curve.to_bspline().basis(u)
-    assert np.array_equal(spans, ref_spans) and np.array_equal(B, ref_B)
+    # the polynomial N_{i,p}, column by column the recursion (an independent evaluator)
+    N = curve.basis(u)
+    ref = np.stack([basis_function(curve.knots, i, curve.p, u) for i in range(9)], axis=1)
+    np.testing.assert_allclose(N, ref, rtol=0, atol=1e-15)
+
+
+# -- properties of the rational basis -------------------------------------------------------
+@given(nurbs_data(dim=3), st.integers(0, 2**31))
+def test_affine_invariance(data, seed):
+    """Mapping the control points by x -> A x + t maps the curve the same way (the rational
+    basis sums to one), and its derivatives by A alone."""
+    P, w, p, knots = data
+    rng = np.random.default_rng(seed)
+    A = rng.uniform(-2, 2, (3, 3))
+    t = rng.uniform(-10, 10, 3)
+    curve = NurbsCurve(P, w, p, knots)
+    mapped = curve.with_points(P @ A.T + t)
+    u = np.linspace(*curve.domain, 41)
+    scale = max(1.0, np.abs(P).max()) * max(1.0, np.abs(A).max()) + np.abs(t).max()
+    np.testing.assert_allclose(mapped(u), curve(u) @ A.T + t, rtol=0, atol=1e-12 * scale)
+    d1 = curve(u, derivative=1)
+    np.testing.assert_allclose(mapped(u, derivative=1), d1 @ A.T, rtol=0,
+                               atol=1e-10 * scale * max(1.0, np.abs(d1).max()))
+
+
+@given(nurbs_data())
+def test_the_rational_basis_is_a_nonnegative_partition_of_unity_with_local_support(data):
+    P, w, p, knots = data
+    curve = NurbsCurve(P, w, p, knots)
+    u = np.linspace(*curve.domain, 57)
+    R = curve.rational_basis(u)
+    assert np.all(R >= 0)
+    np.testing.assert_allclose(R.sum(axis=1), 1.0, rtol=0, atol=1e-14)
+    # R_{i,p} vanishes outside [u_i, u_{i+p+1}], like N_{i,p}
+    t = curve.knots
+    for i in range(len(P)):
+        outside = (u < t[i]) | (u > t[i + p + 1])
+        assert np.all(R[outside, i] == 0)
+    # and it is the rational formula of the recursion (independent of the fast engine)
+    N = np.stack([basis_function(t, i, p, u) for i in range(len(P))], axis=1)
+    np.testing.assert_allclose(R, N * w / (N @ w)[:, None], rtol=0, atol=1e-14)
