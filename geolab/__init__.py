@@ -67,3 +67,9 @@ __all__ = [
     "grid_patch",
     "torus",
 ]
+# lesson 7: Loop subdivision
+from .loop import (loop_beta, loop_matrix, loop_subdivide, loop_limit_positions,
+                   loop_subdivided_creases)
+from .mesh import half_edge_topology
+__all__ += ["loop_beta", "loop_matrix", "loop_subdivide", "loop_limit_positions",
+            "loop_subdivided_creases", "half_edge_topology"]

@@ -276,12 +276,14 @@ def check_mesh(V, F, name_V="V", name_F="F"):
     no face; and bowtie vertices, where two fans of faces touch at a single vertex. Meshes with
     boundaries are valid.
     """
-    from .mesh import edge_topology  # the connectivity module sits above the checks
-
     V = as_vertices(V, name_V)
-    n = V.shape[0]
-    F = as_faces(F, n, name_F)
-    # duplicate faces: equal sorted triples
+    F = as_faces(F, V.shape[0], name_F)
+    check_mesh_topology(F, V.shape[0], name_V, name_F)
+    return V, F
+
+
+def _refuse_duplicate_faces(F, n, name_F):
+    """Raise if two faces have the same three vertices (in any order)."""
     tri = np.sort(F, axis=1)
     keys = (tri[:, 0] * n + tri[:, 1]) * n + tri[:, 2]
     order = np.argsort(keys, kind="stable")
@@ -290,59 +292,78 @@ def check_mesh(V, F, name_V="V", name_F="F"):
         f0, f1 = sorted((int(order[same[0]]), int(order[same[0] + 1])))
         raise ValueError(f"{name_F}[{f1}] = {F[f1].tolist()} duplicates {name_F}[{f0}] = "
                          f"{F[f0].tolist()}: each triangle may appear once")
+
+
+def check_mesh_topology(F, n_vertices, name_V="V", name_F="F"):
+    """The combinatorial half of :func:`check_mesh`, on faces already checked by :func:`as_faces`.
+
+    Returns the mesh's :func:`geolab.mesh.half_edge_topology` (computed once, by one sort), so
+    that a caller such as subdivision reuses it instead of sorting the edges again.
+
+    Every check is vectorised. Bowtie vertices are found by walking the corners around each
+    vertex (corner ``h`` to the corner across its incoming edge) with pointer jumping: the
+    fans at a vertex are the cycles of that walk plus its open chains (one per boundary gap).
+    """
+    from .mesh import half_edge_topology  # the connectivity module sits above the checks
+
+    n = int(n_vertices)
+    E, face_edges, edge_faces, twin, counts, edge_half_edges = topology = \
+        half_edge_topology(F, n)
     tails = F.reshape(-1)
-    heads = F[:, [1, 2, 0]].reshape(-1)
-    directed = tails * n + heads
-    dsorted = np.sort(directed)
-    twice = np.flatnonzero(dsorted[1:] == dsorted[:-1])
-    if twice.size:
-        # three faces on an edge run it at least twice one way: name it non-manifold first
-        lo, hi = np.minimum(tails, heads), np.maximum(tails, heads)
-        undirected = np.sort(lo * n + hi)
-        thrice = np.flatnonzero(undirected[2:] == undirected[:-2])
-        if thrice.size:
-            key = undirected[thrice[0]]
-            a, b = int(key // n), int(key % n)
-            on_edge = (lo * n + hi == key).reshape(-1, 3).any(axis=1)
-            faces = np.flatnonzero(on_edge).tolist()
+    bad_manifold = counts >= 3
+    pair = edge_half_edges[:, 1] >= 0
+    same_way = np.zeros(E.shape[0], dtype=bool)
+    same_way[pair] = tails[edge_half_edges[pair, 0]] == tails[edge_half_edges[pair, 1]]
+    if bad_manifold.any() or same_way.any():
+        _refuse_duplicate_faces(F, n, name_F)
+        heads = F[:, [1, 2, 0]].reshape(-1)
+        edge_ids = face_edges.reshape(-1)
+        if bad_manifold.any():
+            e = int(np.flatnonzero(bad_manifold)[0])
+            a, b = E[e].tolist()
+            faces = np.unique(np.flatnonzero(edge_ids == e) // 3).tolist()
             raise ValueError(f"{name_F} has a non-manifold edge ({a}, {b}), shared by the "
                              f"{len(faces)} faces {faces}; an edge may belong to at most two "
                              f"faces")
-        key = dsorted[twice[0]]
-        a, b = int(key // n), int(key % n)
-        faces = np.flatnonzero((directed == key).reshape(-1, 3).any(axis=1)).tolist()
+        # the smallest directed edge run twice, as the full sort of directed edges finds it
+        dup = np.flatnonzero(same_way)
+        h = edge_half_edges[dup, 0]
+        key_of = tails[h] * n + heads[h]
+        k = int(np.argmin(key_of))
+        a, b = int(tails[h[k]]), int(heads[h[k]])
+        directed = tails * n + heads
+        faces = np.flatnonzero((directed == a * n + b).reshape(-1, 3).any(axis=1)).tolist()
         raise ValueError(f"{name_F} is inconsistently oriented: faces {faces} both run the edge "
                          f"{a} -> {b} in the same direction; neighbouring faces must run a "
                          f"shared edge in opposite directions")
-    used = np.bincount(F.reshape(-1), minlength=n)
+    # two faces on the same three vertices, oppositely oriented, glued along all three edges
+    across = np.where(twin >= 0, twin // 3, -1).reshape(-1, 3)
+    pillow = (across[:, 0] >= 0) & (across[:, 0] == across[:, 1]) & (across[:, 1] == across[:, 2])
+    if pillow.any():
+        _refuse_duplicate_faces(F, n, name_F)
+    used = np.bincount(tails, minlength=n)
     if np.any(used == 0):
         v = int(np.flatnonzero(used == 0)[0])
         raise ValueError(f"{name_V}[{v}] belongs to no face of {name_F}; remove unreferenced "
                          f"vertices")
-    # bowtie vertices: the corners at a vertex must form one fan. Join the two corners at each
-    # end of every interior edge and count the fans (connected components) per vertex.
-    from scipy.sparse import coo_matrix
-    from scipy.sparse.csgraph import connected_components
-
-    E, face_edges, edge_faces = edge_topology(F)
-    interior = np.flatnonzero(edge_faces[:, 1] >= 0)
-    f0, f1 = edge_faces[interior, 0], edge_faces[interior, 1]
-    corners_a, corners_b = [], []
-    for end in (0, 1):
-        v = E[interior, end]
-        c0 = np.argmax(F[f0] == v[:, None], axis=1)
-        c1 = np.argmax(F[f1] == v[:, None], axis=1)
-        corners_a.append(3 * f0 + c0)
-        corners_b.append(3 * f1 + c1)
-    a = np.concatenate(corners_a)
-    b = np.concatenate(corners_b)
-    n_corners = 3 * F.shape[0]
-    graph = coo_matrix((np.ones(a.size), (a, b)), shape=(n_corners, n_corners))
-    _, label = connected_components(graph, directed=False)
-    fan_keys = np.unique(F.reshape(-1) * n_corners + label)
-    fans = np.bincount(fan_keys // n_corners, minlength=n)
+    # bowtie vertices: corner h = 3f + c sits at vertex tails[h]; the next corner around that
+    # vertex is the twin of the corner's incoming edge (3f + (c + 2) % 3).
+    m = tails.size
+    incoming = (np.arange(m).reshape(-1, 3)[:, [2, 0, 1]]).reshape(-1)
+    nxt = twin[incoming]
+    end = nxt < 0
+    nxt[end] = np.flatnonzero(end)  # an open chain ends in a fixed point
+    label = np.arange(m)
+    jump = nxt
+    for _ in range(int(np.ceil(np.log2(max(int(used.max()), 2)))) + 1):
+        label = np.minimum(label, label[jump])
+        jump = jump[jump]
+    on_chain = end[jump]
+    closed = (~on_chain) & (label == np.arange(m))
+    fans = (np.bincount(tails[end], minlength=n)
+            + np.bincount(tails[closed], minlength=n))
     if np.any(fans > 1):
         v = int(np.flatnonzero(fans > 1)[0])
         raise ValueError(f"{name_F} has a bowtie (non-manifold) vertex {v}: {fans[v]} separate "
                          f"fans of faces meet there; every vertex needs one fan")
-    return V, F
+    return topology

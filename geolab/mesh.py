@@ -44,6 +44,7 @@ __all__ = [
     "one_rings",
     "vertex_face_counts",
     "euler_characteristic",
+    "half_edge_topology",
 ]
 
 
@@ -262,3 +263,72 @@ def euler_characteristic(F, n_vertices):
     """χ = #V − #E + #F (2 for a closed surface of genus 0, 0 for a torus, 1 for a disc)."""
     F = _as_F(F)
     return int(n_vertices) - edges(F).shape[0] + F.shape[0]
+
+
+def half_edge_topology(F, n_vertices=None):
+    """Everything :func:`edge_topology` gives, plus the twin of every face edge, from one sort.
+
+    Face edge ``(f, c)`` is numbered ``h = 3 f + c`` (a *half-edge*, running from ``F[f, c]``
+    to ``F[f, (c + 1) % 3]``). Subdivision and the mesh checks read all of a mesh's
+    combinatorics from this one pass: a single sort of integer edge keys.
+
+    Parameters
+    ----------
+    F : (#F, 3) int array
+    n_vertices : int, optional
+        The number of vertices (at least ``F.max() + 1``); taken from F when None.
+
+    Returns
+    -------
+    E, face_edges, edge_faces
+        As in :func:`edge_topology` (identical arrays).
+    twin : (3·#F,) int64 array
+        ``twin[h]`` is the half-edge on the other side of the same edge (the first other one,
+        for an edge of three or more faces), ``-1`` on the boundary.
+    edge_counts : (#E,) int64 array
+        How many face edges run along each edge (1 on the boundary, 2 inside, more where the
+        mesh is non-manifold).
+    edge_half_edges : (#E, 2) int64 array
+        The first two half-edges of each edge, ``-1`` in the second column on the boundary;
+        ``edge_half_edges // 3`` is ``edge_faces``.
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> E, FE, EF, twin, counts, EH = half_edge_topology(np.array([[0, 1, 2], [2, 1, 3]]))
+    >>> twin.tolist(), counts.tolist()
+    ([-1, 3, -1, 1, -1, -1], [1, 1, 2, 1, 1])
+    """
+    F = _as_F(F)
+    tails, heads = _half_edges(F)
+    lo = np.minimum(tails, heads)
+    hi = np.maximum(tails, heads)
+    m = tails.size
+    n = int(n_vertices) if n_vertices is not None else (int(hi.max()) + 1 if m else 1)
+    keys = lo * n + hi
+    # a key made unique by the half-edge's index sorts like a stable sort, only faster
+    if m and float(n) * n * m < 2.0**62:
+        order = np.argsort(keys * m + np.arange(m))
+    else:
+        order = np.argsort(keys, kind="stable")
+    sorted_keys = keys[order]
+    first = np.ones(m, dtype=bool)
+    first[1:] = sorted_keys[1:] != sorted_keys[:-1]
+    edge_of_sorted = np.cumsum(first) - 1
+    edge_ids = np.empty(m, dtype=np.int64)
+    edge_ids[order] = edge_of_sorted
+    start_pos = np.flatnonzero(first)
+    starts = order[start_pos]
+    E = np.stack([lo[starts], hi[starts]], axis=1)
+    face_edges = edge_ids.reshape(-1, 3)
+    counts = np.diff(np.append(start_pos, m))
+    edge_half_edges = np.full((E.shape[0], 2), -1, dtype=np.int64)
+    edge_half_edges[:, 0] = starts
+    two = counts >= 2
+    edge_half_edges[two, 1] = order[start_pos[two] + 1]
+    edge_faces = np.where(edge_half_edges >= 0, edge_half_edges // 3, -1)
+    twin = np.full(m, -1, dtype=np.int64)
+    h0, h1 = edge_half_edges[two, 0], edge_half_edges[two, 1]
+    twin[h0] = h1
+    twin[h1] = h0
+    return E, face_edges, edge_faces, twin, counts.astype(np.int64), edge_half_edges
