@@ -6,8 +6,10 @@ What each peer really does (read from their sources and confirmed by the tests b
   edge's new vertex and ¾, ⅛, ⅛ for an old boundary vertex (valence 2 included); it keeps the
   old vertices first, in their order.
 * VTK's ``vtkLoopSubdivisionFilter`` (``pyvista.PolyData.subdivide(1, "loop")``) uses Loop's own
-  β for n > 3 and 3/16 for n = 3 (where Loop's formula gives 3/16 too), the same boundary rules,
-  and returns float32 points: the comparison tolerance is float32's.
+  β for n > 3 and 3/16 for n = 3 (where Loop's formula gives 3/16 too), the same boundary rules
+  (checked on the meshes with boundary too), and returns float32 points: the comparison
+  tolerance is float32's.
+* trimesh's ``subdivide_loop`` (in the benchmark only) uses Loop's β on closed meshes.
 """
 
 import doctest
@@ -215,9 +217,9 @@ def vtk_loop(V, F):
     return np.asarray(mesh.points, dtype=float), mesh.regular_faces
 
 
-@pytest.mark.parametrize("name", sorted(CLOSED))
+@pytest.mark.parametrize("name", sorted(ALL))
 def test_against_vtk_with_loops_beta(name):
-    V, F = CLOSED[name]()
+    V, F = ALL[name]()
     V = jitter(V)
     tol = 2e-7 * mesh_scale(V)  # VTK hands back float32 points
     V1, F1 = loop_subdivide(V, F, rule="loop")
