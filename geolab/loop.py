@@ -260,18 +260,25 @@ def _assemble(F, n, topology, rule, crease_ids, csr_matrix):
     n_edges = edge_cols.shape[0]
     # old rows: the vertex itself first, then its neighbours, rows in order
     keep = pair_w != 0
-    rows = np.concatenate([np.arange(n), pairs[keep, 0]])
-    cols = np.concatenate([np.arange(n), pairs[keep, 1]])
-    data = np.concatenate([centre_w, pair_w[keep]])
+    if not keep.all():  # crease and corner vertices skip their smooth neighbours
+        pairs, pair_w = pairs[keep], pair_w[keep]
+    rows = np.concatenate([np.arange(n), pairs[:, 0]])
     order = np.argsort(rows, kind="stable")
-    old_ptr = np.concatenate([[0], np.cumsum(np.bincount(rows, minlength=n))])
+    cols = np.concatenate([np.arange(n), pairs[:, 1]])[order]
+    data = np.concatenate([centre_w, pair_w])[order]
+    old_ptr = np.zeros(n + 1, dtype=np.int64)
+    np.cumsum(np.bincount(rows, minlength=n), out=old_ptr[1:])
     # new rows: four entries, two for a sharp edge
     nz = edge_w != 0
-    new_len = nz.sum(axis=1)
-    new_ptr = old_ptr[-1] + np.concatenate([[0], np.cumsum(new_len)])
-    indptr = np.concatenate([old_ptr, new_ptr[1:]])
-    indices = np.concatenate([cols[order], edge_cols[nz]])
-    values = np.concatenate([data[order], edge_w[nz]])
+    if nz.all():
+        new_ptr = old_ptr[-1] + 4 * np.arange(1, n_edges + 1)
+        new_cols, new_data = edge_cols.reshape(-1), edge_w.reshape(-1)
+    else:
+        new_ptr = old_ptr[-1] + np.cumsum(nz.sum(axis=1))
+        new_cols, new_data = edge_cols[nz], edge_w[nz]
+    indptr = np.concatenate([old_ptr, new_ptr])
+    indices = np.concatenate([cols, new_cols])
+    values = np.concatenate([data, new_data])
     S = csr_matrix((values, indices, indptr), shape=(n + n_edges, n))
     S.sort_indices()
     return S
