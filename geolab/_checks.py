@@ -294,6 +294,32 @@ def _refuse_duplicate_faces(F, n, name_F):
                          f"{F[f0].tolist()}: each triangle may appear once")
 
 
+#: Above this many faces at one vertex, the bowtie check counts fans by pointer jumping
+#: (log rounds over all corners) instead of walking around each vertex (one round per face).
+_WALK_LIMIT = 64
+
+
+def _refuse_bowties(tails, nxt, used, n, name_F):
+    """Count the fans at every vertex exactly (pointer jumping) and raise at the first bowtie."""
+    m = tails.size
+    nxt = nxt.copy()
+    end = nxt < 0
+    nxt[end] = np.flatnonzero(end)  # an open chain ends in a fixed point
+    label = np.arange(m)
+    jump = nxt
+    for _ in range(int(np.ceil(np.log2(max(int(used.max()), 2)))) + 1):
+        label = np.minimum(label, label[jump])
+        jump = jump[jump]
+    on_chain = end[jump]
+    closed = (~on_chain) & (label == np.arange(m))
+    fans = (np.bincount(tails[end], minlength=n)
+            + np.bincount(tails[closed], minlength=n))
+    if np.any(fans > 1):
+        v = int(np.flatnonzero(fans > 1)[0])
+        raise ValueError(f"{name_F} has a bowtie (non-manifold) vertex {v}: {fans[v]} separate "
+                         f"fans of faces meet there; every vertex needs one fan")
+
+
 def check_mesh_topology(F, n_vertices, name_V="V", name_F="F"):
     """The combinatorial half of :func:`check_mesh`, on faces already checked by :func:`as_faces`.
 
@@ -347,23 +373,28 @@ def check_mesh_topology(F, n_vertices, name_V="V", name_F="F"):
         raise ValueError(f"{name_V}[{v}] belongs to no face of {name_F}; remove unreferenced "
                          f"vertices")
     # bowtie vertices: corner h = 3f + c sits at vertex tails[h]; the next corner around that
-    # vertex is the twin of the corner's incoming edge (3f + (c + 2) % 3).
+    # vertex is the twin of the corner's incoming edge (3f + (c + 2) % 3). One fan means that
+    # the walk from one corner of the vertex (from the start of its open chain, on the
+    # boundary) meets all of the vertex's corners before it closes (or ends).
     m = tails.size
-    incoming = (np.arange(m).reshape(-1, 3)[:, [2, 0, 1]]).reshape(-1)
+    incoming = np.arange(m) + np.array([2, -1, -1])[np.arange(m) % 3]
     nxt = twin[incoming]
-    end = nxt < 0
-    nxt[end] = np.flatnonzero(end)  # an open chain ends in a fixed point
-    label = np.arange(m)
-    jump = nxt
-    for _ in range(int(np.ceil(np.log2(max(int(used.max()), 2)))) + 1):
-        label = np.minimum(label, label[jump])
-        jump = jump[jump]
-    on_chain = end[jump]
-    closed = (~on_chain) & (label == np.arange(m))
-    fans = (np.bincount(tails[end], minlength=n)
-            + np.bincount(tails[closed], minlength=n))
-    if np.any(fans > 1):
-        v = int(np.flatnonzero(fans > 1)[0])
-        raise ValueError(f"{name_F} has a bowtie (non-manifold) vertex {v}: {fans[v]} separate "
-                         f"fans of faces meet there; every vertex needs one fan")
+    open_side = twin < 0  # an outgoing boundary edge: the corner starts an open chain
+    starts_per_vertex = np.bincount(tails[open_side], minlength=n)
+    if starts_per_vertex.max(initial=0) > 1 or used.max() > _WALK_LIMIT:
+        _refuse_bowties(tails, nxt, used, n, name_F)
+        return topology
+    start = np.empty(n, dtype=np.int64)
+    start[tails] = np.arange(m)
+    start[tails[open_side]] = np.flatnonzero(open_side)
+    seen = np.ones(n, dtype=np.int64)
+    active = np.arange(n)
+    here = start.copy()
+    while active.size:  # at most max(used) rounds, over ever fewer vertices
+        step = nxt[here]
+        going = (step >= 0) & (step != start[active])
+        active, here = active[going], step[going]
+        seen[active] += 1
+    if np.any(seen != used):
+        _refuse_bowties(tails, nxt, used, n, name_F)
     return topology

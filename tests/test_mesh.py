@@ -201,3 +201,30 @@ def test_flat_exports():
     for name in ("edges", "boundary_loops", "valence", "adjacency_matrix", "icosphere",
                  "check_mesh", "euler_characteristic"):
         assert hasattr(geolab, name)
+
+
+def _cone(k, apex_height=1.0, offset=0.0):
+    """A closed cone: an apex of valence k over a k-gon, closed by a second apex below."""
+    t = 2 * np.pi * np.arange(k) / k
+    V = np.vstack([np.column_stack([np.cos(t), np.sin(t), np.zeros(k)]), [[0, 0, apex_height]],
+                   [[0, 0, -0.5]]]) + offset
+    i, j = np.arange(k), (np.arange(k) + 1) % k
+    F = np.vstack([np.column_stack([i, j, np.full(k, k)]),
+                   np.column_stack([j, i, np.full(k, k + 1)])])
+    return V, F
+
+
+@pytest.mark.parametrize("k", [5, 70])  # 70 faces at a vertex: the pointer-jumping path
+def test_bowties_are_found_at_any_valence(k):
+    V, F = _cone(k)
+    check_mesh(V, F)  # one cone is valid
+    # a second cone sharing the first one's apex k: two closed fans meet there
+    V2, F2 = _cone(k, offset=3.0)
+    remap = np.concatenate([len(V) + np.arange(k), [k, len(V) + k]])
+    V2, F2 = np.vstack([V, V2[:k], V2[k + 1:]]), np.vstack([F, remap[F2]])
+    with pytest.raises(ValueError, match=rf"bowtie \(non-manifold\) vertex {k}: 2 separate"):
+        check_mesh(V2, F2)
+    # the second cone opened (its lower apex's faces removed): a closed fan and an open one
+    V3, F3 = V2[: len(V) + k], F2[: len(F) + k]
+    with pytest.raises(ValueError, match=rf"bowtie \(non-manifold\) vertex {k}: 2 separate"):
+        check_mesh(V3, F3)
