@@ -206,7 +206,11 @@ def _next_creases(crease_pairs, crease_ids, n):
 def _checked_faces(F, n_vertices):
     n = as_int(n_vertices, "n_vertices", minimum=3)
     F = as_faces(F, n)
-    topology = check_mesh_topology(F, n, name_V="vertex")
+    unused = np.flatnonzero(np.bincount(F.reshape(-1), minlength=n) == 0)
+    if unused.size:
+        raise ValueError(f"n_vertices = {n}, but vertex {int(unused[0])} belongs to no face of "
+                         f"F: every vertex must be used")
+    topology = check_mesh_topology(F, n)
     return F, n, topology
 
 

@@ -404,7 +404,7 @@ def test_bad_arguments_are_refused_by_name():
         (lambda: loop_matrix(F, 6, creases=[[0, 1]]), "creases"),
         (lambda: loop_subdivided_creases([[0, 1]], F, 6), "creases"),
         (lambda: loop_matrix(F, 5), "F"),
-        (lambda: loop_matrix(F, 7), "vertex"),
+        (lambda: loop_matrix(F, 7), "n_vertices"),
         (lambda: loop_matrix(F, 2.5), "n_vertices"),
         (lambda: loop_beta(2), "n"),
         (lambda: loop_beta(4.5), "n"),
