@@ -326,9 +326,11 @@ def check_mesh_topology(F, n_vertices, name_V="V", name_F="F"):
     Returns the mesh's :func:`geolab.mesh.half_edge_topology` (computed once, by one sort), so
     that a caller such as subdivision reuses it instead of sorting the edges again.
 
-    Every check is vectorised. Bowtie vertices are found by walking the corners around each
-    vertex (corner ``h`` to the corner across its incoming edge) with pointer jumping: the
-    fans at a vertex are the cycles of that walk plus its open chains (one per boundary gap).
+    Every check is vectorised. Bowtie vertices are found by walking the corners around every
+    vertex at once (corner ``h`` to the corner across its incoming edge): a vertex has one fan
+    when the walk from one of its corners meets all of them. The rounds number the faces at the
+    busiest vertex; above ``_WALK_LIMIT`` (and to count the fans for the message) pointer
+    jumping labels the cycles and open chains of the walk in log rounds instead.
     """
     from .mesh import half_edge_topology  # the connectivity module sits above the checks
 
