@@ -90,8 +90,8 @@ def _look_at(plotter, V, point):
     plotter.camera.up = (0.0, 0.0, 1.0)
 
 
-def stencil_plotter(V, F, target, stencil, new_point=None, moved_to=None, title=None,
-                    weight_labels=None, **kwargs):
+def stencil_plotter(V, F, target, stencil, new_point=None, title=None, weight_labels=None,
+                    **kwargs):
     """A mesh with one stencil drawn on it: the old vertices labelled with their weights.
 
     Parameters
@@ -104,10 +104,15 @@ def stencil_plotter(V, F, target, stencil, new_point=None, moved_to=None, title=
         The old vertices and their weights.
     new_point : (3,) array, optional
         The position the stencil gives, drawn orange, with a line from ``target``.
-    moved_to : unused alias of ``new_point`` kept for symmetry with :func:`points_plotter`.
     weight_labels : dict {vertex index: str}, optional
-        Text for each weight (default: the weight as a fraction, :func:`geolab.plot.stencils.
-        weight_text`).
+        Text for each weight (default: the weight as a fraction,
+        :func:`geolab.plot.stencils.weight_text`).
+    title : str, optional
+    **kwargs : passed to :func:`points_plotter` (``focus`` defaults to ``target``)
+
+    Returns
+    -------
+    pyvista.Plotter
     """
     from .plot.stencils import weight_text
 
@@ -118,10 +123,9 @@ def stencil_plotter(V, F, target, stencil, new_point=None, moved_to=None, title=
                    labels=[weight_labels[int(i)] for i in idx]),
               dict(points=np.asarray(target, dtype=float), color=NEW_COLOR, size=14)]
     moves = None
-    point = new_point if new_point is not None else moved_to
-    if point is not None:
-        groups.append(dict(points=np.asarray(point, dtype=float), color=MOVE_COLOR, size=16))
-        moves = (np.asarray(target)[None], np.asarray(point)[None])
+    if new_point is not None:
+        groups.append(dict(points=np.asarray(new_point, dtype=float), color=MOVE_COLOR, size=16))
+        moves = (np.asarray(target)[None], np.asarray(new_point)[None])
     kwargs.setdefault("focus", np.asarray(target, dtype=float))
     return points_plotter(V, F, groups=groups, moves=moves, title=title, **kwargs)
 
