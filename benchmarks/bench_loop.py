@@ -11,7 +11,9 @@ The same step, side by side in one run:
 * trimesh: ``trimesh.remesh.subdivide_loop(V, F, 1)`` (Loop's β).
 
 A second figure times building geolab's matrix once, ``S, F1 = loop_matrix(F, len(V))``, and
-then applying it, ``S @ V``, which is what a slider over positions or steps reuses.
+then applying it, ``S @ V``, which is what a slider over positions or steps reuses. A third
+figure runs three steps at once from ``icosphere(level - 2)`` to the same final size (geolab
+checks its input once and skips re-checking the meshes it made itself).
 
 The timings are interleaved (one call of each, round after round) and each is the best of its
 rounds, so that a busy machine slows all of them alike. The results are checked against each
@@ -129,6 +131,36 @@ def main(argv=None):
     if "libigl" in best:
         print(f"\ntarget: geolab at most 0.5x libigl's time: "
               f"{best['geolab'] / best['libigl']:.2f}x")
+    several_steps(args.level - 2, 3, args.repeats)
+
+
+def several_steps(level, steps, repeats):
+    """``steps`` steps at once from a coarser icosphere, to the same final size."""
+    V, F = icosphere(level)
+    runs = {"geolab": lambda: loop_subdivide(V, F, steps=steps)}
+    try:
+        import igl
+    except ImportError:
+        pass
+    else:
+        runs["libigl"] = lambda: igl.loop(V, F, steps)
+    try:
+        import pyvista as pv
+    except ImportError:
+        pass
+    else:
+        mesh = pv.PolyData.from_regular_faces(V, F)
+        runs["VTK"] = lambda: mesh.subdivide(steps, "loop")
+    best, results = interleaved(runs, repeats)
+    print(f"\n{steps} steps of icosphere({level}) at once ({len(F):,} -> "
+          f"{4**steps * len(F):,} faces; geolab checks the input once, not the meshes it made)")
+    if "libigl" in results:
+        ours = results["geolab"][0]
+        deviation = np.abs(ours[:len(V)] - results["libigl"][0][:len(V)]).max()
+        print(f"  libigl's old vertices against geolab's: max deviation {deviation:.1e} "
+              f"(tolerance 1e-12)")
+    for name, t in best.items():
+        print(f"{name:10s} {1e3 * t:10.1f} {best['geolab'] / t:11.2f}x")
 
 
 if __name__ == "__main__":
