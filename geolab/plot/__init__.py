@@ -9,6 +9,8 @@ then ``plot.plot_curve(...)`` without knowing the modules behind it:
   control (lessons 1 and 2);
 - :mod:`~geolab.plot.nurbs`: NURBS curves, weights, the rational basis and knot insertion
   (lessons 3 and 4);
+- :mod:`~geolab.plot.pieces`: N_{i,0} with open and closed ends, a basis function by its
+  pieces, the counting figure, the untrimmed sum (lessons 1 and 2);
 - :mod:`~geolab.plot.surfaces`: the (u, v) parameter grid, control nets and meshes in 3D
   (lesson 5).
 
@@ -40,6 +42,8 @@ from .nurbs import (
     weight_label,
 )
 from .surfaces import limits3d, plot_control_net, plot_mesh3d, plot_parameter_grid
+from .pieces import (plot_basis_pieces, plot_counting, plot_indicator_basis,
+                     plot_untrimmed_curve, untrimmed_points)
 
 __all__ = [
     "STYLE",
@@ -68,4 +72,10 @@ __all__ = [
     "plot_control_net",
     "plot_mesh3d",
     "limits3d",
+    # taking basis functions and curves apart (lessons 1 and 2)
+    "plot_indicator_basis",
+    "plot_basis_pieces",
+    "plot_counting",
+    "untrimmed_points",
+    "plot_untrimmed_curve",
 ]
