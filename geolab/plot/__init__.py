@@ -20,8 +20,8 @@ can share one figure. Figures come from pyplot and show inline in a notebook;
 place.
 """
 
-from .style import (SAMPLES_PER_INTERVAL, STYLE, basis_label, color, new_figure, point_label,
-                    shade_interval, style_axes)
+from .style import (SAMPLES_PER_INTERVAL, STYLE, basis_label, color, legend_outside, new_figure,
+                    point_label, shade_interval, style_axes)
 from .curves import (
     draw_local_control,
     highlight_parameter_interval,
@@ -53,6 +53,7 @@ __all__ = [
     "point_label",
     "color",
     "shade_interval",
+    "legend_outside",
     "plot_basis",
     "plot_control_polygon",
     "plot_curve",

@@ -179,13 +179,14 @@ def plot_counting(k, p, ax=None):
         inside = (u >= t[i]) & (u <= t[i + p + 1])
         ax.plot(u[inside], N[inside, i], color=color(i), lw=STYLE["linewidth"],
                 label=basis_label(i, p))
-        y = -0.15 - 0.12 * i
+        y = -0.2 - 0.16 * i
         ax.plot([t[i], t[i + p + 1]], [y, y], color=color(i), lw=6, solid_capstyle="butt")
-        ax.annotate(rf"support of $N_{{{i},{p}}}$", (t[i + p + 1], y), xytext=(6, -3),
-                    textcoords="offset points", fontsize=9, color=color(i))
-    bottom = -0.15 - 0.12 * (k - p - 1) - 0.07
+        ax.annotate(rf"support of $N_{{{i},{p}}}$: $[u_{{{i}}}, u_{{{i + p + 1}}}]$",
+                    (t[i], y), xytext=(2, 5), textcoords="offset points", fontsize=9,
+                    color=color(i))
+    bottom = -0.2 - 0.16 * (k - p - 1) - 0.07
     ax.add_patch(Rectangle((0, bottom), k, -0.08 - bottom, fill=False, ec="#e08a00", lw=2))
-    ax.set_xlim(-0.2, k + 2.6)
+    ax.set_xlim(-0.2, k + 0.2)
     ax.set_ylim(bottom - 0.05, 1.0)
     ax.set_xticks(t)
     style_axes(ax, xlabel=r"$u$", ylabel=rf"$N_{{i,{p}}}(u)$",

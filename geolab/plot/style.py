@@ -149,8 +149,11 @@ def shade_interval(ax, a, b, label=None, color=None, alpha=None, **kwargs):
     )
 
 
-def _legend(ax):
+def legend_outside(ax):
     """A legend outside the axes on the right, in columns when there are many entries."""
     handles, labels = ax.get_legend_handles_labels()
     ncol = 1 + (len(labels) - 1) // 12 if labels else 1
     return ax.legend(loc="upper left", bbox_to_anchor=(1.01, 1.0), ncol=ncol, frameon=False)
+
+
+_legend = legend_outside  # the name the drawing modules use
