@@ -11,6 +11,8 @@ then ``plot.plot_curve(...)`` without knowing the modules behind it:
   (lessons 3 and 4);
 - :mod:`~geolab.plot.pieces`: N_{i,0} with open and closed ends, a basis function by its
   pieces, the counting figure, the untrimmed sum (lessons 1 and 2);
+- :mod:`~geolab.plot.insertion`: one knot insertion in close-up, polygons labelled once
+  (lesson 4);
 - :mod:`~geolab.plot.surfaces`: the (u, v) parameter grid, control nets and meshes in 3D
   (lesson 5).
 
@@ -42,6 +44,7 @@ from .nurbs import (
     weight_label,
 )
 from .surfaces import limits3d, plot_control_net, plot_mesh3d, plot_parameter_grid
+from .insertion import label_polygons, plot_insertion_detail
 from .pieces import (plot_basis_pieces, plot_counting, plot_indicator_basis,
                      plot_untrimmed_curve, untrimmed_points)
 
@@ -79,4 +82,7 @@ __all__ = [
     "plot_counting",
     "untrimmed_points",
     "plot_untrimmed_curve",
+    # knot insertion in detail (lesson 4)
+    "label_polygons",
+    "plot_insertion_detail",
 ]

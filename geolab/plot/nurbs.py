@@ -161,7 +161,8 @@ def plot_knot_insertion(before, after, u_new=None, ax=None, moved=None, referenc
                         title=None):
     r"""A curve before and after knot insertion: both control polygons, the curve, the new knot.
 
-    The old points are labelled ``$P_i$`` (grey), the new ones ``$Q_i$``. With ``reference``
+    The old points are labelled ``$P_i$`` (grey), the new ones ``$Q_i$``, a point in both
+    polygons once, ``$P_i = Q_j$``. With ``reference``
     (the curve before a new point was moved) the figure shows the third picture of the notes:
     the refined curve after adjusting a control point, over the unchanged one.
 
@@ -185,13 +186,13 @@ def plot_knot_insertion(before, after, u_new=None, ax=None, moved=None, referenc
     fig, ax
     """
     fig, ax = _figure_for(ax)
-    plot_control_polygon(before.P, ax=ax, labels=True, color=STYLE["reference_color"],
+    from .insertion import label_polygons
+
+    plot_control_polygon(before.P, ax=ax, labels=False, color=STYLE["reference_color"],
                          label=r"original polygon $P_i$")
     plot_control_polygon(after.P, ax=ax, labels=False, color=STYLE["highlight_color"], ls="-",
                          lw=1.0, label=r"new polygon $Q_i$")
-    for i, (x, y) in enumerate(after.P):
-        ax.annotate(rf"$Q_{{{i}}}$", (x, y), xytext=(6, -14), textcoords="offset points",
-                    color=STYLE["highlight_color"], fontsize=10)
+    label_polygons(ax, before.P, after.P)  # one label per spot: a kept point reads P_i = Q_j
     if reference is not None:
         plot_curve(reference, ax=ax, control_polygon=False, color=STYLE["reference_color"],
                    ls=":", label="before moving")
