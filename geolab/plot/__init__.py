@@ -13,6 +13,8 @@ then ``plot.plot_curve(...)`` without knowing the modules behind it:
   pieces, the counting figure, the untrimmed sum (lessons 1 and 2);
 - :mod:`~geolab.plot.insertion`: one knot insertion in close-up, polygons labelled once
   (lesson 4);
+- :mod:`~geolab.plot.views`: pyvista views of lesson 5's grid points, quads and triangles
+  (pyvista is loaded only when one is called);
 - :mod:`~geolab.plot.surfaces`: the (u, v) parameter grid, control nets and meshes in 3D
   (lesson 5).
 
@@ -44,6 +46,7 @@ from .nurbs import (
     weight_label,
 )
 from .surfaces import limits3d, plot_control_net, plot_mesh3d, plot_parameter_grid
+from .views import grid_points_view, quads_view, triangles_view
 from .insertion import label_polygons, plot_insertion_detail
 from .pieces import (plot_basis_pieces, plot_counting, plot_indicator_basis,
                      plot_untrimmed_curve, untrimmed_points)
@@ -85,4 +88,8 @@ __all__ = [
     # knot insertion in detail (lesson 4)
     "label_polygons",
     "plot_insertion_detail",
+    # pyvista views of the tessellation steps (lesson 5)
+    "grid_points_view",
+    "quads_view",
+    "triangles_view",
 ]

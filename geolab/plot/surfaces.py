@@ -1,6 +1,6 @@
 r"""Figures of lesson 5: the (u, v) parameter grid, control nets and meshes in 3D.
 
-:func:`plot_parameter_grid` draws the grid points (u_i, v_j) in the parameter plane, with the
+:func:`plot_parameter_grid` draws the grid points (u_r, v_s) in the parameter plane, with the
 quads or triangles built on them; :func:`plot_control_net` draws a net P_{i,j} in 3D as points
 joined along both directions, and :func:`plot_mesh3d` a quad or triangle mesh (V, F).
 :func:`limits3d` frames a 3D axes on given points with equal scales on x, y and z, so that
@@ -15,13 +15,13 @@ from .style import STYLE, _figure_for, new_figure, style_axes
 
 
 def _grid_points(u, v):
-    """The (u_i, v_j) pairs of a grid as rows, u varying slowest (index i * len(v) + j)."""
+    """The (u_r, v_s) pairs of a grid as rows, u varying slowest (index r * len(v) + s)."""
     uu, vv = np.meshgrid(np.asarray(u, float), np.asarray(v, float), indexing="ij")
     return np.column_stack([uu.ravel(), vv.ravel()])
 
 
 def plot_parameter_grid(u, v, ax=None, faces=None, title=None):
-    r"""The grid of parameters (u_i, v_j) in the (u, v) plane, optionally with its cells.
+    r"""The grid of parameters (u_r, v_s) in the (u, v) plane, optionally with its cells.
 
     Parameters
     ----------
@@ -30,7 +30,7 @@ def plot_parameter_grid(u, v, ax=None, faces=None, title=None):
     ax : Axes, optional
     faces : (#Q, 4) or (#F, 3) int array_like, optional
         Quads or triangles on the grid's vertex numbering (vertex ``i * nv + j`` sits at
-        (u_i, v_j)), drawn as polygons.
+        (u_r, v_s)), drawn as polygons.
     title : str, optional
 
     Returns
@@ -46,10 +46,10 @@ def plot_parameter_grid(u, v, ax=None, faces=None, title=None):
         polys = PolyCollection(X[faces], facecolors=STYLE["domain_color"],
                                edgecolors=STYLE["curve_color"], linewidths=1.0, alpha=0.6)
         ax.add_collection(polys)
-    ax.plot(X[:, 0], X[:, 1], "o", ms=4, color="black", label=r"$(u_i, v_j)$")
+    ax.plot(X[:, 0], X[:, 1], "o", ms=4, color="black", label=r"$(u_r, v_s)$")
     ax.set_aspect("equal", adjustable="datalim")
     style_axes(ax, xlabel=r"$u$", ylabel=r"$v$",
-               title=title or rf"parameter grid: {len(u)} $\times$ {len(v)} points $(u_i, v_j)$")
+               title=title or rf"parameter grid: {len(u)} $\times$ {len(v)} points $(u_r, v_s)$")
     return fig, ax
 
 
