@@ -227,3 +227,62 @@ def test_plot_basis_and_curve_on_clamped_knots():
         rf"$s_{{{j}}}$: $u \in [{a:g}, {b:g}]$"
         for j, ((a, b), _) in enumerate(curve.segment(j) for j in range(curve.n_segments))
     ]
+
+
+def test_plot_functions_count_samples_as_sample_does():
+    from geolab import NurbsCurve
+
+    curve = BSplineCurve(np.array([[0, 0], [1, 2], [2, -1], [3, 2], [4, 0.0]]), 3)
+    u, C = curve.sample(37)
+    fig, ax = plot.plot_curve(curve, n=37, control_polygon=False)
+    line = ax.get_lines()[0]
+    assert np.allclose(np.column_stack([line.get_xdata(), line.get_ydata()]), C)
+    rational = NurbsCurve(curve.P, [1, 2, 1, 1, 1], 3)
+    fig, ax = plot.plot_rational_basis(rational, n=25)
+    assert all(len(line.get_xdata()) == 25 for line in ax.get_lines())
+    assert np.allclose(ax.get_lines()[0].get_xdata(), rational.sample(25)[0])
+    # the default: SAMPLES_PER_INTERVAL per segment, plus the end point
+    fig, ax = plot.plot_curve(curve, control_polygon=False)
+    assert len(ax.get_lines()[0].get_xdata()) == plot.SAMPLES_PER_INTERVAL * curve.n_segments + 1
+    # segments share the same samples (and each has its two ends)
+    fig, ax = plot.plot_curve(curve, n=37, segments=True, control_polygon=False)
+    total = sum(len(line.get_xdata()) for line in ax.get_lines())
+    assert 37 <= total <= 37 + 2 * curve.n_segments
+
+
+def test_plot_basis_spreads_its_sample_count_over_the_intervals():
+    knots = [0, 0, 1, 2, 2, 3]  # 3 non-empty intervals
+    fig, ax = plot.plot_basis(knots, 1, n=30, domain=False)
+    u = ax.get_lines()[0].get_xdata()
+    assert np.count_nonzero(np.isfinite(u)) == 30
+
+
+def test_indicator_basis_marks_closed_and_open_ends():
+    fig, ax = plot.plot_indicator_basis([0, 1, 2, 2])  # last interval empty
+    # an end marker is filled where the value is taken: at u_i for every N_{i,0}; at the
+    # right end only for the last non-empty interval [1, 2]
+    filled_at_one, open_at_one = [], []
+    for line in ax.get_lines():
+        if line.get_marker() != "o":
+            continue
+        x, y = line.get_xdata()[0], line.get_ydata()[0]
+        if y % 1.6 == 1.0 or np.isclose(y % 1.6, 1.0):
+            (open_at_one if line.get_markerfacecolor() == "white" else filled_at_one).append(x)
+    assert sorted(filled_at_one) == [0, 1, 2] and sorted(open_at_one) == [1]
+
+
+def test_counting_figure_draws_k_minus_p_functions():
+    fig, ax = plot.plot_counting(6, 3)
+    names = [t.get_text() for t in ax.get_legend().get_texts()]
+    assert names == [f"$N_{{{i},3}}(u)$" for i in range(3)]
+    with pytest.raises(ValueError, match="k"):
+        plot.plot_counting(3, 3)
+
+
+def test_untrimmed_sum_is_the_basis_times_the_points():
+    P = np.array([[0, 0], [1, 2], [2, -1], [3, 2.0]])
+    knots = uniform_knots(6)
+    u = np.linspace(0, 6, 13)
+    expected = np.array([[sum(basis_function(knots, i, 2, [x])[0] * P[i, d] for i in range(4))
+                          for d in range(2)] for x in u])
+    assert np.allclose(plot.untrimmed_points(P, 2, knots, u), expected, atol=1e-12)

@@ -239,3 +239,9 @@ def test_saved_lesson_widget_output_is_sanitized():
         assert '"model_id": "MODEL_ID"' in text
         assert not re.search(r"[0-9a-f]{32}", text)
         assert "".join(out["data"]["text/plain"]).startswith("ControlPointMover(")
+
+
+@pytest.mark.parametrize("name", ["curve", "original", "reference", "index", "redraws"])
+def test_mover_state_is_read_only(mover, name):
+    with pytest.raises(AttributeError):
+        setattr(mover, name, getattr(mover, name))

@@ -258,8 +258,16 @@ def test_plot_knot_insertion_and_grid_figures():
     refined = insert_knot(curve, 5.5)
     fig, ax = plot.plot_knot_insertion(curve, refined, u_new=5.5)
     texts = [t.get_text() for t in ax.texts]
-    assert {f"$Q_{{{i}}}$" for i in range(8)} <= set(texts)
-    assert {f"$P_{{{i}}}$" for i in range(7)} <= set(texts)
+    # every point named exactly once; a kept point (P_i = Q_j) gets one label with both names
+    for j in range(8):
+        assert sum(f"Q_{{{j}}}$" in t for t in texts) == 1, (j, texts)
+    for i in range(7):
+        assert sum(f"$P_{{{i}}}" in t for t in texts) == 1, (i, texts)
+    kept = {(i, j) for i in range(7) for j in range(8)
+            if np.allclose(curve.P[i], refined.P[j], atol=1e-12)}
+    assert kept == {(0, 0), (1, 1), (2, 2), (5, 6), (6, 7)}  # P_3, P_4 removed (p - 1 = 2)
+    assert {f"$P_{{{i}}} = Q_{{{j}}}$" for i, j in kept} <= set(texts)
+    assert len(texts) == 7 + 8 - len(kept)
     plt.close(fig)
 
     u, v = np.linspace(0, 1, 4), np.linspace(2, 3, 3)
@@ -317,3 +325,65 @@ def test_a_slider_step_redraws_the_same_picture_as_a_full_rendering(kind):
     # ... and the picture did change with the weight.
     control.set_weights(control.original.w) if kind == "curve" else control.reset.click()
     assert np.mean(np.any(_pixels(control.image_bytes()) != full, axis=-1)) > 0.001
+
+
+def test_set_weights_outside_the_range_widens_the_sliders_so_they_agree_with_the_curve():
+    ws = widgets.weight_sliders(notes_cubic())
+    lo, hi = widgets.WEIGHT_RANGE
+    w = np.array([1.0, 0.3 * lo, 1.0, 70.0 * hi, 1.0, 1.0, 2.0])
+    ws.set_weights(w)
+    shown = np.array([s.value for s in ws.sliders])
+    assert np.allclose(shown, w, rtol=1e-12, atol=0), (shown, w)
+    assert np.array_equal(ws.curve.w, w)
+    for s, wi in zip(ws.sliders, w):  # the value lies inside the (logarithmic) range
+        assert s.base ** s.min <= wi * (1 + 1e-12) and wi <= s.base ** s.max * (1 + 1e-12)
+    # the widened slider still drives the curve, and the two still agree
+    ws.sliders[3].value = 0.5 * w[3]
+    assert ws.curve.w[3] == pytest.approx(ws.sliders[3].value, rel=1e-12)
+    assert closest(ws.curve, ws.curve.P[3]) > closest(notes_cubic(w), ws.curve.P[3])
+
+
+def test_a_slider_cannot_hold_a_weight_the_curve_does_not_have():
+    ws = widgets.weight_sliders(notes_cubic())
+    s = ws.sliders[2]
+    s.value = 10 * s.base ** s.max  # beyond the slider's end: the slider clamps it
+    assert ws.curve.w[2] == pytest.approx(s.value, rel=1e-12)
+    assert s.value <= s.base ** s.max * (1 + 1e-12)
+
+
+@pytest.mark.parametrize("name", ["curve", "original", "index", "redraws", "view", "w"])
+def test_weight_sliders_state_is_read_only(name):
+    ws = widgets.weight_sliders(notes_cubic())
+    before = getattr(ws, name)
+    with pytest.raises(AttributeError):
+        setattr(ws, name, before)
+
+
+@pytest.mark.parametrize("name", ["curve", "surface", "original", "index", "redraws"])
+def test_surface_slider_state_is_read_only(name):
+    from geolab import NurbsSurface
+
+    u, v = np.meshgrid(np.arange(4.0), np.arange(4.0), indexing="ij")
+    P = np.stack([u, v, np.zeros_like(u)], axis=-1)
+    s = widgets.surface_weight_slider(NurbsSurface(P, np.ones((4, 4)), 2, 2), 1, 2)
+    with pytest.raises(AttributeError):
+        setattr(s, name, getattr(s, name))
+
+
+def test_one_update_serves_every_control():
+    # the blitting redraw is written once, in the base class
+    from geolab.widgets.base import CurveControl
+
+    for cls in (widgets.WeightSliders, widgets.SurfaceWeightSlider, widgets.ControlPointMover):
+        assert cls.update is CurveControl.update, cls
+
+
+def test_widget_lays_sliders_above_a_figure_that_shrinks_to_the_cell():
+    ws = widgets.weight_sliders(notes_cubic())
+    box = ws.widget
+    controls, image, status = box.children
+    assert set(ws.sliders) <= set(controls.children)
+    assert controls.layout.flex_flow == "row wrap"  # sliders wrap, never clipped
+    assert image.layout.width == "100%" and image.layout.height == "auto"
+    width = int(round(ws.figure.get_figwidth() * ws.figure.dpi))
+    assert image.layout.max_width == f"{width}px"

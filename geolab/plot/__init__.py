@@ -25,7 +25,7 @@ place.
 """
 
 from .style import (SAMPLES_PER_INTERVAL, STYLE, basis_label, color, legend_outside, new_figure,
-                    point_label, shade_interval, style_axes)
+                    point_label, sample_count, shade_interval, style_axes)
 from .curves import (
     draw_local_control,
     highlight_parameter_interval,
@@ -60,6 +60,7 @@ __all__ = [
     "color",
     "shade_interval",
     "legend_outside",
+    "sample_count",
     "plot_basis",
     "plot_control_polygon",
     "plot_curve",

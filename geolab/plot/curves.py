@@ -16,7 +16,7 @@ import numpy as np
 from ..basis import basis_functions
 from ..knots import valid_domain
 from .._checks import as_degree, as_index, as_int, as_knots, check_knots_for_degree
-from .style import (SAMPLES_PER_INTERVAL, STYLE, _figure_for, _legend, basis_label, color,
+from .style import (SAMPLES_PER_INTERVAL, STYLE, sample_count, _figure_for, _legend, basis_label, color,
                     new_figure, point_label, shade_interval, style_axes)
 
 
@@ -58,7 +58,8 @@ def plot_basis(knots, p, ax=None, domain=True, indices=None, legend=True, n=None
     legend : bool
         Add a legend with the names ``$N_{i,p}(u)$``.
     n : int, optional
-        Samples per knot interval.
+        Number of sample points over the knot range, shared out between the non-empty
+        intervals (each gets at least 2); by default ``SAMPLES_PER_INTERVAL`` per interval.
 
     Returns
     -------
@@ -77,10 +78,11 @@ def plot_basis(knots, p, ax=None, domain=True, indices=None, legend=True, n=None
     if indices is None:
         indices = range(n_basis)
     indices = [as_index(i, "indices", n_basis) for i in indices]
-    n = SAMPLES_PER_INTERVAL if n is None else as_int(n, "n", minimum=2)
+    intervals = int(np.count_nonzero(np.diff(t) > 0))
+    n = sample_count(n, intervals)
     fig, ax = _figure_for(ax)
 
-    u, finite = _interval_samples(t, n)
+    u, finite = _interval_samples(t, max(2, -(-n // intervals)))
     N = np.full((u.size, n_basis), np.nan)
     N[finite] = basis_functions(t, p, u[finite])
     if domain:
@@ -168,7 +170,8 @@ def plot_curve(curve, ax=None, control_polygon=True, segments=False, n=None, lab
         Colour each segment s_j (one non-empty knot interval of the domain) separately and
         list them in the legend as ``$s_j$: $u \in [a, b]$``.
     n : int, optional
-        Samples per segment.
+        Number of sample points on the domain, as ``curve.sample(n)`` (shared out between
+        the segments); by default ``SAMPLES_PER_INTERVAL`` per segment.
     label : str, optional
         Legend text for the curve (when ``segments`` is False).
     **kwargs
@@ -186,18 +189,19 @@ def plot_curve(curve, ax=None, control_polygon=True, segments=False, n=None, lab
     ('$x$', '$y$')
     """
     _planar(curve.P, "curve")
-    n = SAMPLES_PER_INTERVAL if n is None else as_int(n, "n", minimum=2)
+    n = sample_count(n, curve.n_segments)
     fig, ax = _figure_for(ax)
     if control_polygon:
         plot_control_polygon(curve.P, ax=ax)
+    u = np.linspace(*curve.domain, n)  # the n points of curve.sample(n)
     if segments:
         for j in range(curve.n_segments):
             (a, b), _ = curve.segment(j)
-            C = curve(np.linspace(a, b, n))
+            # the samples on s_j, and its two ends, so that the segments meet
+            C = curve(np.unique(np.concatenate([[a], u[(u >= a) & (u <= b)], [b]])))
             ax.plot(C[:, 0], C[:, 1], color=color(j), lw=STYLE["linewidth"] + 0.5,
                     label=rf"$s_{{{j}}}$: $u \in [{a:g}, {b:g}]$", **kwargs)
     else:
-        u = np.linspace(*curve.domain, n * max(curve.n_segments, 1))
         C = curve(u)
         style = dict(color=STYLE["curve_color"], lw=STYLE["linewidth"],
                      label=r"$C(u)$" if label is None else label)
@@ -354,4 +358,4 @@ def update_local_control(artists, after, i):
 
 
 def _local_samples(curve):
-    return np.linspace(*curve.domain, SAMPLES_PER_INTERVAL * max(curve.n_segments, 1))
+    return np.linspace(*curve.domain, sample_count(None, curve.n_segments))

@@ -2,7 +2,7 @@ r"""Figures of lessons 3 and 4: NURBS curves, their weights, and knot insertion.
 
 A NURBS curve is drawn like a B-spline curve, with each control point's weight w_i written
 under it (:func:`plot_nurbs_curve`); :func:`plot_rational_basis` draws the functions
-R_{i,p}(u) = w_i N_{i,p}(u) / sum_k w_k N_{k,p}(u) on the domain, and
+R_{i,p}(u) = w_i N_{i,p}(u) / sum_l w_l N_{l,p}(u) on the domain, and
 :func:`plot_weight_family` overlays the curves obtained for several values of one w_i.
 :func:`plot_knot_insertion` shows a curve with its old control points P_i and the new ones
 Q_i after inserting a knot (the curve itself does not change).
@@ -14,7 +14,7 @@ import numpy as np
 import matplotlib
 
 from .._checks import as_index, as_int
-from .style import SAMPLES_PER_INTERVAL, STYLE, _figure_for, _legend, color, style_axes
+from .style import STYLE, _figure_for, _legend, color, sample_count, style_axes
 from .curves import plot_control_polygon, plot_curve
 
 
@@ -25,12 +25,12 @@ def weight_label(i, j=None):
 
 def rational_label(i, p):
     r"""The name of a rational basis function, ``'$R_{2,3}(u)$'`` (R_{i,p} = w_i N_{i,p} / Σ_k
-    w_k N_{k,p})."""
+    w_l N_{l,p})."""
     return rf"$R_{{{i},{p}}}(u)$"
 
 
 #: The rational formula of a NURBS curve, in mathtext, for titles.
-NURBS_CURVE_FORMULA = r"$C(u)=\sum_i \frac{w_i\,N_{i,%d}(u)}{\sum_k w_k\,N_{k,%d}(u)}\,P_i$"
+NURBS_CURVE_FORMULA = r"$C(u)=\sum_i \frac{w_i\,N_{i,%d}(u)}{\sum_\ell w_\ell\,N_{\ell,%d}(u)}\,P_i$"
 
 
 def _annotate_weights(ax, P, w, skip=()):
@@ -57,7 +57,8 @@ def plot_nurbs_curve(curve, ax=None, control_polygon=True, weights=True, n=None,
     weights : bool
         Write ``$w_i=…$`` under each control point.
     n : int, optional
-        Samples per segment.
+        Number of sample points on the domain (as ``curve.sample(n)``); by default
+        ``SAMPLES_PER_INTERVAL`` per segment.
     label : str, optional
         Legend text for the curve.
     **kwargs
@@ -84,7 +85,7 @@ def plot_nurbs_curve(curve, ax=None, control_polygon=True, weights=True, n=None,
 
 
 def plot_rational_basis(curve, ax=None, n=None, legend=True, highlight=None):
-    r"""Draw the rational basis functions R_{i,p}(u) = w_i N_{i,p}(u) / Σ_k w_k N_{k,p}(u).
+    r"""Draw the rational basis functions R_{i,p}(u) = w_i N_{i,p}(u) / Σ_l w_l N_{l,p}(u).
 
     They are drawn on the curve's trimmed domain, where they sum to one.
 
@@ -93,7 +94,8 @@ def plot_rational_basis(curve, ax=None, n=None, legend=True, highlight=None):
     curve : NurbsCurve
     ax : Axes, optional
     n : int, optional
-        Samples per segment.
+        Number of sample points on the domain (as ``curve.sample(n)``); by default
+        ``SAMPLES_PER_INTERVAL`` per segment.
     legend : bool
     highlight : int, optional
         Draw R_{i,p} for this i in bold.
@@ -102,9 +104,9 @@ def plot_rational_basis(curve, ax=None, n=None, legend=True, highlight=None):
     -------
     fig, ax
     """
-    n = SAMPLES_PER_INTERVAL if n is None else as_int(n, "n", minimum=2)
+    n = sample_count(n, curve.n_segments)
     fig, ax = _figure_for(ax)
-    u = np.linspace(*curve.domain, n * max(curve.n_segments, 1))
+    u = np.linspace(*curve.domain, n)
     R = curve.rational_basis(u)
     p = curve.p
     for i in range(R.shape[1]):
@@ -114,7 +116,7 @@ def plot_rational_basis(curve, ax=None, n=None, legend=True, highlight=None):
     ax.set_xlim(*curve.domain)
     ax.set_ylim(-0.05, 1.05)
     style_axes(ax, xlabel=r"$u$", ylabel=rf"$R_{{i,{p}}}(u)$",
-               title=rf"$R_{{i,{p}}}(u)=w_i N_{{i,{p}}}(u)\,/\,\sum_k w_k N_{{k,{p}}}(u)$")
+               title=rf"$R_{{i,{p}}}(u)=w_i N_{{i,{p}}}(u)\,/\,\sum_\ell w_\ell N_{{\ell,{p}}}(u)$")
     if legend:
         _legend(ax)
     return fig, ax
@@ -133,7 +135,8 @@ def plot_weight_family(curve, i, weights, ax=None, n=None, cmap="viridis"):
         The values of w_i to draw (each > 0).
     ax : Axes, optional
     n : int, optional
-        Samples per segment.
+        Number of sample points on the domain (as ``curve.sample(n)``); by default
+        ``SAMPLES_PER_INTERVAL`` per segment.
     cmap : str
         Colour map running over ``weights``.
 

@@ -17,7 +17,8 @@ import numpy as np
 from ..basis import basis_functions, basis_pieces
 from ..knots import valid_domain
 from .._checks import as_degree, as_int, as_knots, check_knots_for_degree
-from .style import SAMPLES_PER_INTERVAL, STYLE, _figure_for, _legend, basis_label, color, style_axes
+from .style import (SAMPLES_PER_INTERVAL, STYLE, _figure_for, _legend, basis_label, color,
+                    sample_count, style_axes)
 
 
 def _last_nonempty(t):
@@ -103,7 +104,8 @@ def plot_basis_pieces(knots, i, p, ax=None, n=None):
     i, p : int
     ax : Axes, optional
     n : int, optional
-        Number of sample points per piece (as ``sample(n)``).
+        Number of sample points over the support, shared out between the pieces; by default
+        ``SAMPLES_PER_INTERVAL`` per piece.
 
     Returns
     -------
@@ -119,17 +121,18 @@ def plot_basis_pieces(knots, i, p, ax=None, n=None):
 
     p = as_degree(p)
     pieces = basis_pieces(knots, i, p)
-    n = SAMPLES_PER_INTERVAL if n is None else as_int(n, "n", minimum=2)
+    n = sample_count(n, len(pieces))
+    per_piece = max(2, -(-n // len(pieces)))
     fig, ax = _figure_for(ax)
     lo, hi = float(pieces[0].start), float(pieces[-1].end)
-    u_all = np.linspace(lo, hi, n * len(pieces))
+    u_all = np.linspace(lo, hi, n)
     x = sympy.Symbol("u")
     for j, piece in enumerate(pieces):
         f = sympy.lambdify(x, piece.poly, "numpy")
         a, b = float(piece.start), float(piece.end)
         c = color(j)
         ax.plot(u_all, np.broadcast_to(f(u_all), u_all.shape), ":", color=c, lw=1, alpha=0.6)
-        u = np.linspace(a, b, n)
+        u = np.linspace(a, b, per_piece)
         text = sympy.sstr(piece.poly).replace("**2", "²").replace("**3", "³").replace("*", "")
         ax.plot(u, np.broadcast_to(f(u), u.shape), color=c, lw=STYLE["linewidth"] + 1,
                 label=rf"on $[{piece.start}, {piece.end}]$: {text.replace('-', '−')}")
@@ -185,7 +188,7 @@ def plot_counting(k, p, ax=None):
                     (t[i], y), xytext=(2, 5), textcoords="offset points", fontsize=9,
                     color=color(i))
     bottom = -0.2 - 0.16 * (k - p - 1) - 0.07
-    ax.add_patch(Rectangle((0, bottom), k, -0.08 - bottom, fill=False, ec="#e08a00", lw=2))
+    ax.add_patch(Rectangle((0, bottom), k, -0.08 - bottom, fill=False, ec=STYLE["box_color"], lw=2))
     ax.set_xlim(-0.2, k + 0.2)
     ax.set_ylim(bottom - 0.05, 1.0)
     ax.set_xticks(t)
@@ -247,7 +250,7 @@ def plot_untrimmed_curve(P, p, knots, ax=None, n=None, label=r"$\sum_i N_{i,p}(u
     t = as_knots(knots)
     check_knots_for_degree(t, p)
     k = t.size - 1
-    n = SAMPLES_PER_INTERVAL * k if n is None else as_int(n, "n", minimum=2)
+    n = sample_count(n, k)
     fig, ax = _figure_for(ax)
     if polygon:
         plot_control_polygon(P, ax=ax)

@@ -35,10 +35,25 @@ STYLE = {
     "highlight_alpha": 0.35,
     "reference_color": "0.6",
     "linewidth": 2.0,
+    "surface_color": "#8fb3de",
+    "box_color": "#e08a00",
+    # the widgets' figures: two panels side by side (curve and basis), one 3D panel
+    "widget_figsize": (9.6, 3.9),
+    "widget_figsize_3d": (6.5, 5.0),
 }
 
-#: Samples per knot interval when drawing basis functions and curve segments.
+#: Samples per knot interval in the default sample count of a figure. A figure function's
+#: ``n`` is the number of sample points, as in ``curve.sample(n)``; by default it is this many
+#: per interval (segment) of what is drawn.
 SAMPLES_PER_INTERVAL = 60
+
+
+def sample_count(n, intervals):
+    """The number of sample points a figure uses: ``n`` (at least 2), or by default
+    :data:`SAMPLES_PER_INTERVAL` per interval, for ``intervals`` intervals."""
+    if n is None:
+        return SAMPLES_PER_INTERVAL * max(int(intervals), 1) + 1
+    return as_int(n, "n", minimum=2)
 
 
 def color(i):

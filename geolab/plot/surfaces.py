@@ -129,7 +129,7 @@ def plot_mesh3d(V, faces, ax=None, title=None, facecolor=None, edgecolor=None, a
     V = np.asarray(V, dtype=float)
     faces = np.asarray(faces, dtype=int)
     fig, ax = _axes3d(ax, figsize=figsize)
-    polys = Poly3DCollection(V[faces], facecolors=facecolor or "#8fb3de",
+    polys = Poly3DCollection(V[faces], facecolors=facecolor or STYLE["surface_color"],
                              edgecolors=edgecolor or STYLE["curve_color"], linewidths=0.6,
                              alpha=alpha)
     ax.add_collection3d(polys)

@@ -44,7 +44,11 @@ class FigureView:
 
     def __init__(self, nrows=1, ncols=1, **kwargs):
         self.figure, self.axes = plot.new_figure(nrows, ncols, managed=False, **kwargs)
-        self.image = ipywidgets.Image(format="png")
+        width = int(round(self.figure.get_figwidth() * self.figure.dpi))
+        # Never wider than the cell: the picture shrinks (keeping its proportions) in a narrow
+        # notebook and is shown at its own size, no larger, in a wide one.
+        self.image = ipywidgets.Image(format="png", layout=ipywidgets.Layout(
+            width="100%", max_width=f"{width}px", height="auto", object_fit="contain"))
 
     def render(self):
         """Draw the figure into ``self.image`` and return the PNG bytes.
@@ -73,6 +77,12 @@ def slider_look():
     )
 
 
+def controls_box(children):
+    """A row of controls that wraps onto further rows when the cell is too narrow for it."""
+    return ipywidgets.HBox(list(children), layout=ipywidgets.Layout(
+        flex_flow="row wrap", align_items="center", width="100%", max_width="100%"))
+
+
 def float_slider(description, value, lo, hi, steps=SLIDER_STEPS, **kwargs):
     """A ``FloatSlider`` in the shared look: ``steps`` steps across ``[lo, hi]``."""
     lo, hi = float(lo), float(hi)
@@ -99,25 +109,57 @@ class CurveControl:
     changed. ``self.widget`` (a ``VBox``) is what a notebook displays, and an instance displays
     itself directly (``mover`` as the last line of a cell shows the widget).
 
+    Subclasses whose slider steps move only a few artists return them from
+    :meth:`_dynamic_artists`; :meth:`update` then blits them (one implementation for every
+    control). The state a user may not write (``curve``, ``original``, ``view``, ``redraws``,
+    and a subclass's ``index``) is read-only; subclasses change the curve with
+    :meth:`_set_curve`.
+
     Attributes
     ----------
-    curve : the current curve
-    original : the curve the control was created with
-    view : FigureView
+    curve : the current curve (read-only)
+    original : the curve the control was created with (read-only)
+    view : FigureView (read-only)
     status : ipywidgets.HTML, a line of text under the figure
     widget : ipywidgets.VBox
     figure : matplotlib Figure (``view.figure``), the last figure drawn
-    redraws : int, how many times the figure was drawn
+    redraws : int, how many times the figure was drawn (read-only)
     """
 
     def __init__(self, curve, view):
-        self.original = curve
-        self.curve = curve
-        self.view = view
+        self._original = curve
+        self._curve = curve
+        self._view = view
         self.status = ipywidgets.HTML()
         self.controls = []
-        self.redraws = 0
+        self._redraws = 0
         self._widget = None
+        self._artists = None  # what a slider step moves, set by draw() (None: draw everything)
+        self._blit = _Blit(view)
+
+    # -- read-only state: a user changes it through the widgets, never by assignment ----------
+    @property
+    def curve(self):
+        """The current curve (read-only: move a slider, or call a method, to change it)."""
+        return self._curve
+
+    @property
+    def original(self):
+        """The curve the control was made with (read-only)."""
+        return self._original
+
+    @property
+    def view(self):
+        """The :class:`FigureView` the control draws into (read-only)."""
+        return self._view
+
+    @property
+    def redraws(self):
+        """How many times the figure was drawn (read-only)."""
+        return self._redraws
+
+    def _set_curve(self, curve):
+        self._curve = curve
 
     @property
     def figure(self):
@@ -134,9 +176,12 @@ class CurveControl:
 
     @property
     def widget(self):
+        """The control as one ipywidgets box: the controls (wrapping onto more rows in a
+        narrow cell, never clipped), the figure, the status line."""
         if self._widget is None:
             self._widget = ipywidgets.VBox(
-                [ipywidgets.HBox(self.controls), self.view.image, self.status]
+                [controls_box(self.controls), self.view.image, self.status],
+                layout=ipywidgets.Layout(width="100%", max_width="100%"),
             )
         return self._widget
 
@@ -148,17 +193,33 @@ class CurveControl:
         """Update the figure after a slider move; by default, draw everything again."""
         self.draw()
 
+    def _dynamic_artists(self):
+        """The artists a slider step changes, to be blitted over a kept background; None (the
+        default) renders the whole figure on every step instead."""
+        return None
+
     def update(self, full=True):
         """Redraw the figure for the current state and render it into the image.
 
-        ``full=False`` (a slider moved) lets a subclass update only what changed.
+        ``full=True`` (or before the first drawing) draws everything and renders the figure.
+        ``full=False`` (a slider moved) lets a subclass update only what changed
+        (:meth:`_draw_moved`); if it names the changed artists (:meth:`_dynamic_artists`),
+        the step is blitted: the unchanging part of the figure (axes, ticks, legends) is
+        rendered once and kept as a bitmap, and only those artists are drawn over it before
+        the PNG is encoded, several times faster than rendering the figure.
         """
-        if full:
+        if full or self._artists is None:
             self.draw()
+            self.view.render()  # the first rendering also fixes the layout
+            self._blit.reset()
         else:
             self._draw_moved()
-        self.view.render()
-        self.redraws += 1
+            dynamic = self._dynamic_artists()
+            if dynamic is None:
+                self.view.render()
+            else:
+                self._blit(dynamic)
+        self._redraws += 1
 
     def _repr_mimebundle_(self, **kwargs):
         bundle = self.widget._repr_mimebundle_(**kwargs)

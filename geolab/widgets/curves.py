@@ -42,11 +42,11 @@ class ControlPointMover(CurveControl):
     reset : ipywidgets.Button
         Back to the original control points.
     curve : BSplineCurve
-        The current curve; ``curve.P`` are the current control points.
+        The current curve; ``curve.P`` are the current control points (read-only).
     reference : BSplineCurve
-        The curve when the current point was chosen (the "before" of the figure).
+        The curve when the current point was chosen (the "before" of the figure; read-only).
     index : int
-        The current i.
+        The current i (read-only; set ``point.value`` to choose another point).
     changed_interval : (float, float)
         ``[u_i, u_{i+p+1}]`` clipped to the domain: where the curve may have moved.
     """
@@ -62,9 +62,9 @@ class ControlPointMover(CurveControl):
         margin = float(slider_margin)
         if not np.isfinite(margin) or margin < 0:
             raise ValueError(f"slider_margin must be a finite number >= 0, got {slider_margin!r}")
-        super().__init__(curve, FigureView(1, 2, figsize=figsize or (11.0, 4.2),
+        super().__init__(curve, FigureView(1, 2, figsize=figsize or plot.STYLE["widget_figsize"],
                                            gridspec_kw={"width_ratios": [1.25, 1]}))
-        self.reference = curve
+        self._reference = curve
         lo, hi = curve.P.min(axis=0), curve.P.max(axis=0)
         # Each slider reaches past the points' box by a fraction of that side (a flat side
         # gets a fifth of the longest one, so a straight polygon can still be bent).
@@ -91,7 +91,13 @@ class ControlPointMover(CurveControl):
     # -- state ----------------------------------------------------------------------------
     @property
     def index(self):
+        """The index i of the point being moved (read-only: choose it with ``point``)."""
         return self.point.value
+
+    @property
+    def reference(self):
+        """The curve when the current point was chosen, the figure's "before" (read-only)."""
+        return self._reference
 
     @property
     def changed_interval(self):
@@ -129,7 +135,7 @@ class ControlPointMover(CurveControl):
     def _apply(self):
         P = self.curve.P.copy()
         P[self.index] = (self.x.value, self.y.value)
-        self.curve = self.curve.with_points(P)
+        self._set_curve(self.curve.with_points(P))
         self.update(full=False)
 
     def _on_slider(self, change):
@@ -137,13 +143,13 @@ class ControlPointMover(CurveControl):
             self._apply()
 
     def _on_point(self, change):
-        self.reference = self.curve
+        self._reference = self.curve
         self._sync_sliders()
         self.update()
 
     def _on_reset(self, button=None):
-        self.curve = self.original
-        self.reference = self.original
+        self._set_curve(self.original)
+        self._reference = self.original
         self._sync_sliders()
         self.update()
 

@@ -15,7 +15,7 @@ from mpl_toolkits.mplot3d.art3d import Poly3DCollection
 
 from .._checks import as_index, as_int
 from .. import plot
-from .base import SLIDER_STEPS, CurveControl, FigureView, _Blit, slider_look
+from .base import SLIDER_STEPS, CurveControl, FigureView, slider_look
 
 
 #: Weight sliders are logarithmic, from WEIGHT_RANGE[0] to WEIGHT_RANGE[1]: equal steps
@@ -42,8 +42,7 @@ def weight_slider(description, value, weight_range=WEIGHT_RANGE, **kwargs):
     value = float(value)
     if not (np.isfinite(value) and value > 0):
         raise ValueError(f"value must be a finite, strictly positive weight, got {value!r}")
-    exp_lo = min(np.log10(lo), np.floor(np.log10(value)))
-    exp_hi = max(np.log10(hi), np.ceil(np.log10(value)))
+    exp_lo, exp_hi = _exponents(value, lo, hi)
     options = dict(
         description=description,
         value=value,
@@ -58,6 +57,21 @@ def weight_slider(description, value, weight_range=WEIGHT_RANGE, **kwargs):
     return ipywidgets.FloatLogSlider(**options)
 
 
+def _exponents(value, lo, hi):
+    """The exponents (base 10) of a log range [lo, hi] widened to powers of ten around value."""
+    return (min(np.log10(lo), np.floor(np.log10(value))),
+            max(np.log10(hi), np.ceil(np.log10(value))))
+
+
+def _widen_to(slider, value):
+    """Widen a ``FloatLogSlider``'s range (min, max are exponents) to contain ``value``."""
+    exp_lo, exp_hi = _exponents(value, slider.base ** slider.min, slider.base ** slider.max)
+    if exp_lo < slider.min or exp_hi > slider.max:
+        steps = round((slider.max - slider.min) / slider.step)
+        slider.min, slider.max = float(exp_lo), float(exp_hi)
+        slider.step = float(exp_hi - exp_lo) / steps
+
+
 def distance_to_point(points, target):
     """The smallest distance from sampled points (N, d) to one point ``target`` (d,)."""
     return float(np.min(np.linalg.norm(np.asarray(points) - np.asarray(target), axis=-1)))
@@ -69,7 +83,7 @@ class WeightSliders(CurveControl):
     Use :func:`weight_sliders` to make one. Moving the slider of w_i replaces the curve by the
     same curve with the new weight, and redraws: left, the curve over the original one (dotted)
     with its control polygon, each point labelled with its weight and P_i circled; right, the
-    rational basis functions R_{j,p}(u) = w_j N_{j,p}(u) / Σ_k w_k N_{k,p}(u) with R_{i,p} bold.
+    rational basis functions R_{j,p}(u) = w_j N_{j,p}(u) / Σ_l w_l N_{l,p}(u) with R_{i,p} bold.
 
     Attributes
     ----------
@@ -78,11 +92,11 @@ class WeightSliders(CurveControl):
     reset : ipywidgets.Button
         Back to the original weights.
     curve : NurbsCurve
-        The current curve; ``curve.w`` are the current weights.
+        The current curve; ``curve.w`` are the current weights (read-only).
     original : NurbsCurve
-        The curve the sliders were made with.
+        The curve the sliders were made with (read-only).
     index : int
-        The weight moved last (the circled point).
+        The weight moved last (the circled point; read-only).
     figure : matplotlib Figure
         The last figure drawn (also ``view.figure``); ``view.image.value`` is its PNG.
     """
@@ -94,8 +108,8 @@ class WeightSliders(CurveControl):
                 f"{curve.P.shape[1]}"
             )
         n_points = curve.P.shape[0]
-        self.index = as_index(index, "index", n_points)
-        super().__init__(curve, FigureView(1, 2, figsize=figsize or (11.0, 4.2),
+        self._index = as_index(index, "index", n_points)
+        super().__init__(curve, FigureView(1, 2, figsize=figsize or plot.STYLE["widget_figsize"],
                                            gridspec_kw={"width_ratios": [1.25, 1]}))
         self.sliders = [weight_slider(f"w_{i}", wi, weight_range) for i, wi in enumerate(curve.w)]
         self.reset = ipywidgets.Button(description="reset", layout=ipywidgets.Layout(width="80px"))
@@ -104,21 +118,13 @@ class WeightSliders(CurveControl):
         self._lo, self._hi = lo - pad, hi + pad
         self._syncing = False
         self._original_distances = {}
-        self._artists = None
-        self._blit = _Blit(self.view)
         for i, slider in enumerate(self.sliders):
             slider.observe(self._on_slider(i), names="value")
         self.reset.on_click(self._on_reset)
-        self.controls = [ipywidgets.VBox(self.sliders + [self.reset])]
+        # All sliders in rows above the figure (wrapping to the cell's width), so that neither
+        # their values nor the figure are clipped in a narrow notebook.
+        self.controls = self.sliders + [self.reset]
         self.update()
-
-    @property
-    def widget(self):
-        if self._widget is None:
-            self._widget = ipywidgets.HBox(
-                [ipywidgets.VBox(self.controls), ipywidgets.VBox([self.view.image, self.status])]
-            )
-        return self._widget
 
     @property
     def w(self):
@@ -131,16 +137,27 @@ class WeightSliders(CurveControl):
         _, C = self.curve.sample(_DISTANCE_SAMPLES * max(self.curve.n_segments, 1))
         return distance_to_point(C, self.curve.P[i])
 
+    @property
+    def index(self):
+        """The weight moved last, whose point is circled (read-only)."""
+        return self._index
+
     def set_weights(self, w):
-        """Set all weights at once (one redraw), e.g. ``set_weights(np.ones(n + 1))``."""
+        """Set all weights at once (one redraw), e.g. ``set_weights(np.ones(n + 1))``.
+
+        A weight outside its slider's range widens that range (to the powers of ten around
+        it), so that the slider shows exactly the weight the curve has: the curve and the
+        sliders never disagree.
+        """
         curve = self.curve.with_weights(w)  # checks count and positivity
         self._syncing = True
         try:
             for slider, wi in zip(self.sliders, curve.w):
+                _widen_to(slider, float(wi))
                 slider.value = float(wi)
         finally:
             self._syncing = False
-        self.curve = curve
+        self._set_curve(curve)
         self.update(full=False)
 
     def _on_slider(self, i):
@@ -149,8 +166,8 @@ class WeightSliders(CurveControl):
                 return
             w = np.array(self.curve.w, dtype=float)
             w[i] = change["new"]
-            self.index = i
-            self.curve = self.curve.with_weights(w)
+            self._index = i
+            self._set_curve(self.curve.with_weights(w))
             self.update(full=False)
 
         return callback
@@ -161,7 +178,7 @@ class WeightSliders(CurveControl):
     def _frame(self):
         """What every drawing needs: samples u, C(u), R_{j,p}(u), the distance, the title."""
         i = self.index
-        u = np.linspace(*self.curve.domain, plot.SAMPLES_PER_INTERVAL * self.curve.n_segments)
+        u = np.linspace(*self.curve.domain, plot.sample_count(None, self.curve.n_segments))
         d = self.distance(i)
         self.status.value = (
             f"w_{i} = {self.curve.w[i]:.3g}: closest distance from C(u) to P_{i} = {d:.3f} "
@@ -221,29 +238,12 @@ class WeightSliders(CurveControl):
         ax_b.set_xlim(*self.curve.domain)
         ax_b.set_ylim(-0.05, 1.05)
         plot.style_axes(ax_b, xlabel=r"$u$", ylabel=rf"$R_{{j,{p}}}(u)$",
-                        title=rf"$R_{{j,{p}}}=w_j N_{{j,{p}}}\,/\,\sum_k w_k N_{{k,{p}}}$")
+                        title=rf"$R_{{j,{p}}}=w_j N_{{j,{p}}}\,/\,\sum_\ell w_\ell N_{{\ell,{p}}}$")
         legend = ax_b.legend(loc="upper right", fontsize=7, ncol=2, framealpha=0.9)
         for line in legend.get_lines():  # the bold line changes with the slider; not its key
             line.set_linewidth(plot.STYLE["linewidth"])
         self._artists = dict(curve=curve, basis=basis, weights=weights, circle=circle,
                              title=ax_c.title)
-
-    def update(self, full=True):
-        """Redraw: everything (``full``), or only the artists that a weight moves.
-
-        A slider step redraws by blitting: the unchanging part of the figure (axes, ticks,
-        legends, control polygon) is rendered once and kept as a bitmap, and only the curve,
-        the rational basis, the weight labels, the circle and the title are drawn over it
-        before the PNG is encoded. That is several times faster than rendering the figure.
-        """
-        if full or self._artists is None:
-            self.draw()
-            self.view.render()  # the first rendering also fixes the layout
-            self._blit.reset()
-        else:
-            self._draw_moved()
-            self._blit(self._dynamic_artists())
-        self.redraws += 1
 
     def _dynamic_artists(self):
         art = self._artists
@@ -321,19 +321,17 @@ class SurfaceWeightSlider(CurveControl):
     def __init__(self, surface, i, j, weight_range=WEIGHT_RANGE, samples=(16, 16),
                  figsize=None):
         n, m = surface.w.shape
-        self.index = (as_index(i, "i", n), as_index(j, "j", m))
+        self._index = (as_index(i, "i", n), as_index(j, "j", m))
         if surface.P.shape[2] != 3:
             raise ValueError(f"surface must lie in 3-D space (points of dimension 3), got "
                              f"dimension {surface.P.shape[2]}")
         self._samples = tuple(as_int(s, "samples", minimum=2) for s in samples)
-        super().__init__(surface, FigureView(figsize=figsize or (6.5, 5.0),
+        super().__init__(surface, FigureView(figsize=figsize or plot.STYLE["widget_figsize_3d"],
                                              subplot_kw={"projection": "3d"}))
         i, j = self.index
         self.slider = weight_slider(f"w_{i},{j}", surface.w[i, j], weight_range)
         self.reset = ipywidgets.Button(description="reset", layout=ipywidgets.Layout(width="80px"))
         self.controls = [self.slider, self.reset]
-        self._artists = None
-        self._blit = _Blit(self.view)
         self._original_distance = self.distance(surface)
         self.slider.observe(self._on_slider, names="value")
         self.reset.on_click(self._on_reset)
@@ -341,7 +339,13 @@ class SurfaceWeightSlider(CurveControl):
 
     @property
     def surface(self):
+        """The current surface (read-only; also ``curve``, the base class's name)."""
         return self.curve
+
+    @property
+    def index(self):
+        """(i, j) of the weighted point (read-only)."""
+        return self._index
 
     def distance(self, surface=None):
         """The smallest distance from the (current) surface to P_{i,j}, on a sampled grid."""
@@ -356,7 +360,7 @@ class SurfaceWeightSlider(CurveControl):
         return w
 
     def _on_slider(self, change):
-        self.curve = self.curve.with_weights(self._weights_with(change["new"]))
+        self._set_curve(self.curve.with_weights(self._weights_with(change["new"])))
         self.update(full=False)
 
     def _on_reset(self, button=None):
@@ -380,7 +384,7 @@ class SurfaceWeightSlider(CurveControl):
         ax.clear()
         plot.plot_control_net(self.curve.P, ax=ax, highlight=self.index)
         plot.limits3d(ax, self.curve.P)
-        mesh = Poly3DCollection(polys, facecolors="#8fb3de", edgecolors=plot.STYLE["curve_color"],
+        mesh = Poly3DCollection(polys, facecolors=plot.STYLE["surface_color"], edgecolors=plot.STYLE["curve_color"],
                                 linewidths=0.3, alpha=0.8)
         ax.add_collection3d(mesh)
         ax.set_title(title, color=plot.STYLE["textcolor"])
@@ -394,16 +398,8 @@ class SurfaceWeightSlider(CurveControl):
         self._artists["mesh"].set_verts(polys)
         self._artists["title"].set_text(title)
 
-    def update(self, full=True):
-        """Redraw everything (``full``), or blit the surface and the title over the rest."""
-        if full or self._artists is None:
-            self.draw()
-            self.view.render()
-            self._blit.reset()
-        else:
-            self._draw_moved()
-            self._blit([self._artists["mesh"], self._artists["title"]])
-        self.redraws += 1
+    def _dynamic_artists(self):
+        return [self._artists["mesh"], self._artists["title"]]
 
     def __repr__(self):
         i, j = self.index
