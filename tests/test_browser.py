@@ -15,6 +15,8 @@ For each lesson present in ``notebooks/`` (``NN_name.ipynb``) the test opens it,
 saved outputs, runs all cells, waits for the kernel, and checks: the cells ran once each, top
 to bottom, in a fresh kernel; no error output and no traceback; every image loaded; every 3D
 view drew something. It measures the time from opening the notebook to its last output.
+At two window widths (1024 and 1920 px) it takes screenshots and checks that no widget
+overflows its cell and no slider's value or label is cut off.
 In the NURBS lesson it drags a weight slider and checks that the figure changes. Then it
 switches to the dark theme and checks that every figure keeps an opaque white face.
 
@@ -34,8 +36,8 @@ import pytest
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))  # the helpers in tests/browser/
 from browser.page import (  # noqa: E402
-    JS_FACES, JS_OPEN, JS_CLOSE, VIEWPORT, check_3d_views, drag_weight_slider, run_lesson,
-    screenshot_notebook, wait_for_media,
+    JS_FACES, JS_OPEN, JS_CLOSE, VIEWPORT, check_3d_views, check_fit, drag_weight_slider,
+    run_lesson, screenshot_notebook, wait_for_media,
 )
 from browser.server import ARTIFACTS, ROOT, Lab  # noqa: E402
 
@@ -101,6 +103,8 @@ def test_lesson_runs_in_the_browser(lab, lesson):
     record["over_budget"] = record["seconds_to_last_output"] > LESSON_BUDGET
     report["runs"].append(record)
     screenshot_notebook(page, ARTIFACTS / f"{Path(lesson).stem}.png")
+    # at the narrowest and the widest window: screenshots, and nothing overflows its cell
+    record["fit"] = check_fit(page, lesson, ARTIFACTS)
     if lesson == NURBS_LESSON:
         report["slider"] = drag_weight_slider(page)
         screenshot_notebook(page, ARTIFACTS / f"{Path(lesson).stem}-after-drag.png")

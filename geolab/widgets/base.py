@@ -48,7 +48,8 @@ class FigureView:
         # Never wider than the cell: the picture shrinks (keeping its proportions) in a narrow
         # notebook and is shown at its own size, no larger, in a wide one.
         self.image = ipywidgets.Image(format="png", layout=ipywidgets.Layout(
-            width="100%", max_width=f"{width}px", height="auto", object_fit="contain"))
+            width="100%", max_width=f"{width}px", height="auto", object_fit="contain",
+            margin="0"))  # (a widget's default margin would push a full-width image out)
 
     def render(self):
         """Draw the figure into ``self.image`` and return the PNG bytes.

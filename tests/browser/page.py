@@ -11,6 +11,8 @@ import os
 import time
 
 VIEWPORT = {"width": 1280, "height": 900}
+# The narrowest and widest windows a lesson must fit: no widget may overflow its cell there.
+FIT_WIDTHS = (1024, 1920)
 LESSON_LIMIT = 180  # seconds for one lesson to finish running: a guard against a hang
 
 JS_OPEN = """async (path) => {
@@ -96,6 +98,43 @@ JS_SCROLL_TOP = """() => {
     return scroller.scrollHeight;
 }"""
 
+JS_OVERFLOW = """() => {
+    // Everything a widget shows must lie inside its output cell, and no slider's value or
+    // label may be cut off: report every element that sticks out or whose text is clipped.
+    const node = window.jupyterapp.shell.currentWidget.node;
+    const problems = [];
+    const describe = el => (el.className && el.className.baseVal === undefined ?
+        String(el.className).split(' ').filter(c => c.startsWith('widget') ||
+        c.startsWith('jupyter')).slice(0, 2).join('.') : el.tagName.toLowerCase()) || el.tagName;
+    const outputs = [...node.querySelectorAll('.jp-OutputArea-output')];
+    outputs.forEach((out, k) => {
+        const box = out.getBoundingClientRect();
+        if (box.width === 0) return;
+        const parts = out.querySelectorAll(
+            '.jupyter-widgets, .widget-readout, .widget-label, .widget-slider, img');
+        for (const el of parts) {
+            const r = el.getBoundingClientRect();
+            if (r.width === 0 || r.height === 0) continue;
+            if (r.right > box.right + 1 || r.left < box.left - 1) {
+                problems.push({output: k, element: describe(el), kind: 'outside its cell',
+                               right: Math.round(r.right), cell_right: Math.round(box.right)});
+            }
+        }
+        for (const el of out.querySelectorAll('.widget-readout, .widget-label')) {
+            if (el.offsetWidth > 0 && el.scrollWidth > el.clientWidth + 1) {
+                problems.push({output: k, element: describe(el), kind: 'text cut off',
+                               text: el.textContent.trim().slice(0, 40),
+                               needs: el.scrollWidth, has: el.clientWidth});
+            }
+        }
+        if (out.querySelector('.jupyter-widgets') && out.scrollWidth > out.clientWidth + 1) {
+            problems.push({output: k, element: 'output', kind: 'scrolls sideways',
+                           needs: out.scrollWidth, has: out.clientWidth});
+        }
+    });
+    return {problems, widgets: node.querySelectorAll('.jp-OutputArea-output .jupyter-widgets').length};
+}"""
+
 JS_CLOSE = """async () => {
     const widget = window.jupyterapp.shell.currentWidget;
     await widget.sessionContext.shutdown();
@@ -175,14 +214,38 @@ def check_3d_views(page, lesson, rotate=True):
     return views
 
 
-def screenshot_notebook(page, path):
+def screenshot_notebook(page, path, width=None):
     """The whole notebook in one picture: a viewport as tall as its content, then back."""
+    width = VIEWPORT["width"] if width is None else width
+    page.set_viewport_size({"width": width, "height": VIEWPORT["height"]})
+    page.wait_for_timeout(300)
     height = min(page.evaluate(JS_SCROLL_TOP) + 160, 14000)
-    page.set_viewport_size({"width": VIEWPORT["width"], "height": max(height, 900)})
+    page.set_viewport_size({"width": width, "height": max(height, 900)})
     page.wait_for_timeout(400)
     page.evaluate(JS_SCROLL_TOP)
     page.screenshot(path=str(path))
     page.set_viewport_size(VIEWPORT)
+
+
+def check_fit(page, lesson, folder, widths=FIT_WIDTHS):
+    """At each window width: a screenshot, and no widget that overflows its cell or clips text.
+
+    Returns one record per width; fails listing what sticks out.
+    """
+    from pathlib import Path
+
+    records = []
+    for width in widths:
+        page.set_viewport_size({"width": width, "height": VIEWPORT["height"]})
+        page.wait_for_timeout(600)  # JupyterLab lays the cells out again
+        found = page.evaluate(JS_OVERFLOW)
+        records.append({"width": width, "widgets": found["widgets"],
+                        "problems": found["problems"]})
+        screenshot_notebook(page, Path(folder) / f"{Path(lesson).stem}-{width}px.png", width)
+    page.set_viewport_size(VIEWPORT)
+    bad = [(r["width"], p) for r in records for p in r["problems"]]
+    assert not bad, f"{lesson}: widgets that do not fit their cell (width, problem): {bad}"
+    return records
 
 
 def run_lesson(page, lesson, theme):
