@@ -286,3 +286,51 @@ def test_untrimmed_sum_is_the_basis_times_the_points():
     expected = np.array([[sum(basis_function(knots, i, 2, [x])[0] * P[i, d] for i in range(4))
                           for d in range(2)] for x in u])
     assert np.allclose(plot.untrimmed_points(P, 2, knots, u), expected, atol=1e-12)
+
+
+def test_basis_pieces_figure_draws_each_piece_where_it_is_the_basis_function():
+    fig, ax = plot.plot_basis_pieces([0, 1, 2, 3], 0, 2, n=90)
+    solid = [line for line in ax.get_lines() if line.get_linestyle() == "-"]
+    assert len(solid) == 3
+    for j, line in enumerate(solid):
+        x, y = line.get_xdata(), line.get_ydata()
+        assert x.min() == pytest.approx(j) and x.max() == pytest.approx(j + 1)
+        inner = (x > j) & (x < j + 1)
+        assert np.allclose(y[inner], basis_function([0, 1, 2, 3], 0, 2, x[inner]), atol=1e-12)
+
+
+def test_insertion_detail_counts_removed_and_new_points():
+    from geolab import insert_knot
+
+    P = np.array([[0, 0], [1, 1.5], [2.5, 2.2], [4, 2.4], [5.5, 2.2], [7, 1.5], [8, 0]])
+    curve = BSplineCurve(P, 3, uniform_knots(10))
+    refined = insert_knot(curve, 5.5)
+    fig, (whole, zoom) = plot.plot_insertion_detail(curve, refined, 5.5)
+    assert zoom.get_title() == "close-up: 2 old points replaced by 3 new ones"
+    assert whole.get_legend() is None and zoom.get_legend() is not None
+    removed = next(line for line in zoom.get_lines() if line.get_marker() == "X")
+    assert np.allclose(np.column_stack(removed.get_data()), P[[3, 4]])
+    x0, x1 = zoom.get_xlim()
+    assert x0 < 3.75 and x1 > 5.75 and x1 - x0 < 8  # a close-up around the change
+
+
+def test_tessellation_views_show_the_grid_as_quads_and_triangles():
+    pv = pytest.importorskip("pyvista")
+    from geolab import grid_quads, quads_to_triangles
+
+    u, v = np.meshgrid(np.linspace(0, 1, 4), np.linspace(0, 1, 3), indexing="ij")
+    V = np.column_stack([u.ravel(), v.ravel(), (u * v).ravel()])
+    Q = grid_quads(4, 3)
+    F = quads_to_triangles(Q)
+    plotter = plot.quads_view(V, Q, F)
+    try:
+        quads = plotter.actors["quads"].mapper.dataset
+        assert quads.n_cells == len(Q) == 6 and "surface" not in plotter.actors
+        assert all(quads.get_cell(c).n_points == 4 for c in range(quads.n_cells))
+    finally:
+        plotter.close()
+    plotter = plot.grid_points_view(V, F)
+    try:
+        assert plotter.actors["samples"].mapper.dataset.n_points == len(V)
+    finally:
+        plotter.close()

@@ -18,7 +18,10 @@ then ``plot.plot_curve(...)`` without knowing the modules behind it:
 - :mod:`~geolab.plot.surfaces`: the (u, v) parameter grid, control nets and meshes in 3D
   (lesson 5).
 
-Each drawing function takes an optional ``ax`` and returns ``(fig, ax)``, so several of them
+A drawing function's ``n`` is the number of sample points, as in ``curve.sample(n)``
+(:func:`sample_count` gives the default, :data:`SAMPLES_PER_INTERVAL` per interval). Each
+drawing function takes an optional ``ax`` and returns ``(fig, ax)`` (the pyvista views of
+:mod:`~geolab.plot.views` return a Plotter instead), so several of them
 can share one figure. Figures come from pyplot and show inline in a notebook;
 ``new_figure(managed=False)`` gives one pyplot does not track, which the widgets redraw in
 place.

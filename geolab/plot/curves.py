@@ -15,8 +15,8 @@ import numpy as np
 
 from ..basis import basis_functions
 from ..knots import valid_domain
-from .._checks import as_degree, as_index, as_int, as_knots, check_knots_for_degree
-from .style import (SAMPLES_PER_INTERVAL, STYLE, sample_count, _figure_for, _legend, basis_label, color,
+from .._checks import as_degree, as_index, as_knots, check_knots_for_degree
+from .style import (STYLE, sample_count, _figure_for, _legend, basis_label, color,
                     new_figure, point_label, shade_interval, style_axes)
 
 

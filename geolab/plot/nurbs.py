@@ -13,7 +13,7 @@ from __future__ import annotations
 import numpy as np
 import matplotlib
 
-from .._checks import as_index, as_int
+from .._checks import as_index
 from .style import STYLE, _figure_for, _legend, color, sample_count, style_axes
 from .curves import plot_control_polygon, plot_curve
 

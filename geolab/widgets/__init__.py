@@ -15,7 +15,7 @@ by setting ``slider.value``. Nothing is printed into the cell while a slider mov
 outputs do not depend on how many redraws happened and strict nbval compares them reliably.
 """
 
-from .base import SLIDER_STEPS, CurveControl, FigureView, float_slider
+from .base import SLIDER_STEPS, CurveControl, FigureView, controls_box, float_slider
 from .curves import SLIDER_MARGIN, ControlPointMover, control_point_mover
 from .nurbs import (
     WEIGHT_RANGE,
@@ -30,6 +30,7 @@ from .nurbs import (
 __all__ = [
     "FigureView",
     "float_slider",
+    "controls_box",
     "CurveControl",
     "ControlPointMover",
     "control_point_mover",
