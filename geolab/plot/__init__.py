@@ -28,7 +28,7 @@ place.
 """
 
 from .style import (SAMPLES_PER_INTERVAL, STYLE, basis_label, color, legend_outside, new_figure,
-                    point_label, sample_count, shade_interval, style_axes)
+                    point_label, ring, sample_count, shade_interval, style_axes)
 from .curves import (
     draw_local_control,
     highlight_parameter_interval,
@@ -64,6 +64,7 @@ __all__ = [
     "shade_interval",
     "legend_outside",
     "sample_count",
+    "ring",
     "plot_basis",
     "plot_control_polygon",
     "plot_curve",

@@ -17,7 +17,7 @@ from ..basis import basis_functions
 from ..knots import valid_domain
 from .._checks import as_degree, as_index, as_knots, check_knots_for_degree
 from .style import (STYLE, sample_count, _figure_for, _legend, basis_label, color,
-                    new_figure, point_label, shade_interval, style_axes)
+                    new_figure, point_label, ring, shade_interval, style_axes)
 
 
 #: Plots draw each knot interval on its interior, pulled in by this fraction of its length at
@@ -318,8 +318,7 @@ def draw_local_control(before, after, i, axes=None, fig=None):
     plot_control_polygon(after.P, ax=ax_c)
     artists["polygon"] = ax_c.lines[-1]
     artists["labels"] = list(ax_c.texts[-after.P.shape[0]:])
-    (artists["ring"],) = ax_c.plot(*after.P[i], "o", ms=10, mfc="none",
-                                   mec=STYLE["highlight_color"], mew=2)
+    (artists["ring"],) = ax_c.plot(*after.P[i], **ring())
     ax_c.set_aspect("equal", adjustable="datalim")
     style_axes(ax_c, xlabel=r"$x$", ylabel=r"$y$",
                title=rf"moving {point_label(i)} changes $C(u)$ only on the support")

@@ -103,7 +103,7 @@ def plot_insertion_detail(before, after, u_bar, axes=None, margin=0.35):
     'close-up: 2 old points replaced by 3 new ones'
     """
     if axes is None:
-        fig, axes = new_figure(1, 2, figsize=(12.5, 4.6), gridspec_kw={"width_ratios": [1, 1.2]})
+        fig, axes = new_figure(1, 2, figsize=STYLE["wide_figsize"], gridspec_kw={"width_ratios": [1, 1.2]})
     else:
         fig, _ = _figure_for(axes[0])
     ax_whole, ax_zoom = axes

@@ -14,7 +14,7 @@ import numpy as np
 import matplotlib
 
 from .._checks import as_index
-from .style import STYLE, _figure_for, _legend, color, sample_count, style_axes
+from .style import STYLE, _figure_for, _legend, color, ring, sample_count, style_axes
 from .curves import plot_control_polygon, plot_curve
 
 
@@ -154,7 +154,7 @@ def plot_weight_family(curve, i, weights, ax=None, n=None, cmap="viridis"):
         w[i] = wi
         plot_curve(curve.with_weights(w), ax=ax, control_polygon=False, n=n,
                    color=cm(k / max(len(values) - 1, 1)), label=rf"$w_{{{i}}}={wi:g}$")
-    ax.plot(*curve.P[i], "o", ms=12, mfc="none", mec=STYLE["highlight_color"], mew=2)
+    ax.plot(*curve.P[i], **ring())
     style_axes(ax, title=rf"raising $w_{{{i}}}$ pulls $C(u)$ towards $P_{{{i}}}$")
     _legend(ax)
     return fig, ax
@@ -203,7 +203,7 @@ def plot_knot_insertion(before, after, u_new=None, ax=None, moved=None, referenc
     if u_new is not None:
         ax.plot(*after(u_new), "s", ms=8, color="black", label=rf"$C(\bar u)$, $\bar u={u_new:g}$")
     if moved is not None:
-        ax.plot(*after.P[moved], "o", ms=13, mfc="none", mec="black", mew=2)
+        ax.plot(*after.P[moved], **ring("black"))
     style_axes(ax, title=title or "knot insertion: new control points, same curve")
     _legend(ax)
     return fig, ax

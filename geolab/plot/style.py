@@ -37,6 +37,10 @@ STYLE = {
     "linewidth": 2.0,
     "surface_color": "#8fb3de",
     "box_color": "#e08a00",
+    # the ring that marks the control point being moved or weighted
+    "ring": {"marker": "o", "ms": 12, "mfc": "none", "mew": 2},
+    # a figure of two panels side by side (e.g. a curve and a close-up)
+    "wide_figsize": (12.5, 4.6),
     # the widgets' figures: two panels side by side (curve and basis), one 3D panel
     "widget_figsize": (9.6, 3.9),
     "widget_figsize_3d": (6.5, 5.0),
@@ -54,6 +58,13 @@ def sample_count(n, intervals):
     if n is None:
         return SAMPLES_PER_INTERVAL * max(int(intervals), 1) + 1
     return as_int(n, "n", minimum=2)
+
+
+def ring(color=None):
+    """Keyword arguments for ``ax.plot`` that draw :data:`STYLE`'s ring around a point."""
+    style = dict(STYLE["ring"], ls="none")
+    style["mec"] = STYLE["highlight_color"] if color is None else color
+    return style
 
 
 def color(i):

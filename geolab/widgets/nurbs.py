@@ -221,8 +221,7 @@ class WeightSliders(CurveControl):
                           fontsize=9)
             for j, ((x, y), wj) in enumerate(zip(P, self.curve.w))
         ]
-        circle, = ax_c.plot([P[i, 0]], [P[i, 1]], "o", ms=12, mfc="none",
-                            mec=plot.STYLE["highlight_color"], mew=2)
+        circle, = ax_c.plot([P[i, 0]], [P[i, 1]], **plot.ring())
         ax_c.set_xlim(self._lo[0], self._hi[0])
         ax_c.set_ylim(self._lo[1], self._hi[1])
         ax_c.set_aspect("equal", adjustable="box")
