@@ -21,7 +21,8 @@ curves through :class:`geolab._curve.Curve`):
 * read-only data (``P``, ``w``, ``p``, ``q``, ``knots``, ``domain``, ...) are documented
   properties; ``with_points`` / ``with_weights`` keep degree and knots and share the
   knot-only tables;
-* ``curve.sample(n)`` takes n parameters per segment, as the plots count them;
+* ``curve.sample(n)`` takes n sample points in all (default 60 per segment + 1), as the plots
+  count their ``n``;
   ``surface.sample(nu, nv)`` and ``tessellate(nu, nv)`` take an nu × nv grid;
 * ``curve.normal(u)`` is the plane normal of a 2-D curve, ``curve.principal_normal(u)`` the
   principal normal in any dimension, ``surface.normal(u, v)`` the unit S_u × S_v;

@@ -11,8 +11,8 @@ once, so the two cannot drift apart:
   any shape gives ``u.shape + (d,)``;
 * ``curve.basis(u, derivative=r)``: the dense matrix of the polynomial basis functions
   N^(r)_{i,p}(u), shape ``u.shape + (n+1,)``, checked like the call;
-* ``sample(n)``: n parameters per segment spread evenly over the domain (as the plots count
-  them), and the points there;
+* ``sample(n)``: n parameters in all spread evenly over the domain (as the plots count their
+  ``n``; by default 60 per segment + 1), and the points there;
 * ``segment(j)``, ``support_interval(i)``;
 * ``tangent(u)``; ``normal(u)`` for a plane curve (the tangent turned by +90°) and
   ``principal_normal(u)`` in any dimension (the part of C'' orthogonal to C'), two
@@ -211,26 +211,31 @@ class Curve:
         :func:`geolab.basis.span_basis`)."""
         return span_basis(self.knots, self.p, x, derivative)
 
-    def sample(self, n=SAMPLES_PER_SEGMENT):
-        """``n`` parameters per segment, evenly spread over the domain, and the points there.
+    def sample(self, n=None):
+        """``n`` parameters evenly spread over the domain, both ends included, and the points there.
 
-        The count is ``n * n_segments`` in all, the way the plots of :mod:`geolab.plot` count
-        their samples, so that a curve with more segments gets proportionally more samples.
+        ``n`` counts sample points in all, as the drawing functions of :mod:`geolab.plot` count
+        their ``n``; by default :data:`SAMPLES_PER_SEGMENT` per segment, plus one, so that a
+        curve with more segments gets proportionally more samples.
 
         Returns
         -------
-        u : (n * n_segments,) float array
-        C : (n * n_segments, d) float array
+        u : (n,) float array
+        C : (n, d) float array
 
         Examples
         --------
         >>> from geolab import BSplineCurve
         >>> u, C = BSplineCurve([[0.0, 0.0], [1.0, 2.0], [2.0, 0.0]], 1).sample(5)
         >>> u.shape, C.shape
-        ((10,), (10, 2))
+        ((5,), (5, 2))
+        >>> BSplineCurve([[0.0, 0.0], [1.0, 2.0], [2.0, 0.0]], 1).sample()[0].shape
+        (121,)
         """
+        if n is None:
+            n = SAMPLES_PER_SEGMENT * max(self.n_segments, 1) + 1
         n = as_int(n, "n", minimum=2)
-        u = np.linspace(*self.domain, n * max(self.n_segments, 1))
+        u = np.linspace(*self.domain, n)
         return u, self(u)
 
     # -- differential geometry --------------------------------------------------------------

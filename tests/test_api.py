@@ -10,7 +10,7 @@
   ``from_homogeneous``;
 * read-only data: documented ``@property`` everywhere;
 * ``with_points`` / ``with_weights`` keep degree and knots and share the knot tables;
-* ``sample(n)`` counts n per segment, as the plots do;
+* ``sample(n)`` counts n points in all, as the plots do;
 * ``normal`` of a plane curve and ``principal_normal`` of any curve are two names.
 """
 
@@ -124,14 +124,15 @@ def test_with_points_and_with_weights_share_the_knot_tables(curve):
 
 
 @pytest.mark.parametrize("curve", curves(), ids=["bspline", "nurbs", "circle"])
-def test_sample_counts_per_segment_as_the_plots_do(curve):
+def test_sample_counts_points_as_the_plots_do(curve):
     import matplotlib
 
     matplotlib.use("Agg")
     from geolab import plot
 
     u, C = curve.sample(10)
-    assert u.shape == (10 * curve.n_segments,) and C.shape == u.shape + (curve.dimension,)
+    assert u.shape == (10,) and C.shape == u.shape + (curve.dimension,)
+    assert curve.sample()[0].shape == (60 * curve.n_segments + 1,)
     assert (u[0], u[-1]) == curve.domain
     fig, ax = plot.plot_curve(curve, n=10, control_polygon=False)
     drawn = ax.get_lines()[-1].get_xydata()

@@ -224,8 +224,8 @@ def test_shapes():
     assert curve(np.full((3, 4), a)).shape == (3, 4, 2)
     assert curve(np.array([])).shape == (0, 2)
     assert curve(a, derivative=5).shape == (2,)
-    u, C = curve.sample(7)  # 7 per segment, counted like the plots
-    n = 7 * curve.n_segments
+    u, C = curve.sample(7)  # 7 points in all, counted like the plots
+    n = 7
     assert u.shape == (n,) and C.shape == (n, 2) and (u[0], u[-1]) == (a, b)
     assert curve.basis(np.full((3, 4), a)).shape == (3, 4, 6)
     assert curve.basis(a).shape == (6,)

@@ -167,8 +167,8 @@ def test_scalar_and_shapes():
     assert curve.tangent(0.2).shape == (2,)
     R = curve.rational_basis(np.linspace(0, 1, 9))
     assert R.shape == (9, 9) and np.allclose(R.sum(axis=1), 1)
-    u, C = curve.sample(50)  # 50 per segment
-    assert u.shape == (200,) and C.shape == (200, 2)
+    u, C = curve.sample(50)  # 50 points in all
+    assert u.shape == (50,) and C.shape == (50, 2)
     assert curve.basis(np.zeros((2, 3))).shape == (2, 3, 9)
     assert curve.rational_basis(np.zeros((2, 3))).shape == (2, 3, 9)
     assert curve.weight(np.zeros((2, 3))).shape == (2, 3)

@@ -9,10 +9,19 @@ then ``plot.plot_curve(...)`` without knowing the modules behind it:
   control (lessons 1 and 2);
 - :mod:`~geolab.plot.nurbs`: NURBS curves, weights, the rational basis and knot insertion
   (lessons 3 and 4);
+- :mod:`~geolab.plot.pieces`: N_{i,0} with open and closed ends, a basis function by its
+  pieces, the counting figure, the untrimmed sum (lessons 1 and 2);
+- :mod:`~geolab.plot.insertion`: one knot insertion in close-up, polygons labelled once
+  (lesson 4);
+- :mod:`~geolab.plot.views`: pyvista views of lesson 5's grid points, quads and triangles
+  (pyvista is loaded only when one is called);
 - :mod:`~geolab.plot.surfaces`: the (u, v) parameter grid, control nets and meshes in 3D
   (lesson 5).
 
-Each drawing function takes an optional ``ax`` and returns ``(fig, ax)``, so several of them
+A drawing function's ``n`` is the number of sample points, as in ``curve.sample(n)``
+(:func:`sample_count` gives the default, :data:`SAMPLES_PER_INTERVAL` per interval). Each
+drawing function takes an optional ``ax`` and returns ``(fig, ax)`` (the pyvista views of
+:mod:`~geolab.plot.views` return a Plotter instead), so several of them
 can share one figure. Figures come from pyplot and show inline in a notebook;
 ``new_figure(managed=False)`` gives one pyplot does not track, which the widgets redraw in
 place.
@@ -22,8 +31,8 @@ from .._optional import require as _require
 
 _require("matplotlib", "plot", "geolab.plot")  # a clear message when the extra is missing
 
-from .style import (SAMPLES_PER_INTERVAL, STYLE, basis_label, color, new_figure, point_label,
-                    shade_interval, style_axes)
+from .style import (SAMPLES_PER_INTERVAL, STYLE, basis_label, color, legend_outside, new_figure,
+                    point_label, ring, sample_count, shade_interval, style_axes)
 from .curves import (
     draw_local_control,
     highlight_parameter_interval,
@@ -43,6 +52,10 @@ from .nurbs import (
     weight_label,
 )
 from .surfaces import limits3d, plot_control_net, plot_mesh3d, plot_parameter_grid
+from .views import grid_points_view, quads_view, triangles_view
+from .insertion import label_polygons, plot_insertion_detail
+from .pieces import (plot_basis_pieces, plot_counting, plot_indicator_basis,
+                     plot_untrimmed_curve, untrimmed_points)
 
 __all__ = [
     "STYLE",
@@ -52,6 +65,9 @@ __all__ = [
     "point_label",
     "color",
     "shade_interval",
+    "legend_outside",
+    "sample_count",
+    "ring",
     "plot_basis",
     "plot_control_polygon",
     "plot_curve",
@@ -70,6 +86,19 @@ __all__ = [
     "plot_control_net",
     "plot_mesh3d",
     "limits3d",
+    # taking basis functions and curves apart (lessons 1 and 2)
+    "plot_indicator_basis",
+    "plot_basis_pieces",
+    "plot_counting",
+    "untrimmed_points",
+    "plot_untrimmed_curve",
+    # knot insertion in detail (lesson 4)
+    "label_polygons",
+    "plot_insertion_detail",
+    # pyvista views of the tessellation steps (lesson 5)
+    "grid_points_view",
+    "quads_view",
+    "triangles_view",
 ]
 # lesson 6: subdivision curves
 from .subdivision import (plot_subdivision_levels, plot_subdivision_matrix,  # noqa: E402

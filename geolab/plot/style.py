@@ -35,10 +35,36 @@ STYLE = {
     "highlight_alpha": 0.35,
     "reference_color": "0.6",
     "linewidth": 2.0,
+    "surface_color": "#8fb3de",
+    "box_color": "#e08a00",
+    # the ring that marks the control point being moved or weighted
+    "ring": {"marker": "o", "ms": 12, "mfc": "none", "mew": 2},
+    # a figure of two panels side by side (e.g. a curve and a close-up)
+    "wide_figsize": (12.5, 4.6),
+    # the widgets' figures: two panels side by side (curve and basis), one 3D panel
+    "widget_figsize": (9.6, 3.9),
+    "widget_figsize_3d": (6.5, 5.0),
 }
 
-#: Samples per knot interval when drawing basis functions and curve segments.
+#: Samples per knot interval in the default sample count of a figure. A figure function's
+#: ``n`` is the number of sample points, as in ``curve.sample(n)``; by default it is this many
+#: per interval (segment) of what is drawn.
 SAMPLES_PER_INTERVAL = 60
+
+
+def sample_count(n, intervals):
+    """The number of sample points a figure uses: ``n`` (at least 2), or by default
+    :data:`SAMPLES_PER_INTERVAL` per interval, for ``intervals`` intervals."""
+    if n is None:
+        return SAMPLES_PER_INTERVAL * max(int(intervals), 1) + 1
+    return as_int(n, "n", minimum=2)
+
+
+def ring(color=None):
+    """Keyword arguments for ``ax.plot`` that draw :data:`STYLE`'s ring around a point."""
+    style = dict(STYLE["ring"], ls="none")
+    style["mec"] = STYLE["highlight_color"] if color is None else color
+    return style
 
 
 def color(i):
@@ -149,8 +175,11 @@ def shade_interval(ax, a, b, label=None, color=None, alpha=None, **kwargs):
     )
 
 
-def _legend(ax):
+def legend_outside(ax):
     """A legend outside the axes on the right, in columns when there are many entries."""
     handles, labels = ax.get_legend_handles_labels()
     ncol = 1 + (len(labels) - 1) // 12 if labels else 1
     return ax.legend(loc="upper left", bbox_to_anchor=(1.01, 1.0), ncol=ncol, frameon=False)
+
+
+_legend = legend_outside  # the name the drawing modules use

@@ -19,7 +19,7 @@ from .._optional import require as _require
 
 _require("ipywidgets", "plot", "geolab.widgets")  # a clear message when the extra is missing
 
-from .base import SLIDER_STEPS, CurveControl, FigureView, float_slider
+from .base import SLIDER_STEPS, CurveControl, FigureView, controls_box, float_slider
 from .curves import SLIDER_MARGIN, ControlPointMover, control_point_mover
 from .nurbs import (
     WEIGHT_RANGE,
@@ -34,6 +34,7 @@ from .nurbs import (
 __all__ = [
     "FigureView",
     "float_slider",
+    "controls_box",
     "CurveControl",
     "ControlPointMover",
     "control_point_mover",
