@@ -279,7 +279,7 @@ def as_parameters(u, interval, name="u"):
                 bad = lo if lo < a - slack else hi
                 raise ValueError(
                     f"{name} = {_show(bad)} lies outside the domain [{_show(a)}, {_show(b)}]; "
-                    f"the functions are defined only there and geolab does not extrapolate"
+                    f"the curve or surface is defined only there and geolab does not extrapolate"
                 )
             arr = np.clip(arr, a, b)
     return arr

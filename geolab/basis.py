@@ -19,7 +19,7 @@ degree p. Most libraries (scipy, the NURBS Book, geomdl) call p the *degree* and
 
 Three evaluators live here:
 
-* :func:`basis_function` is the recursion above, written out literally. It is slow (2^p calls)
+* :func:`basis_function` is the recursion above, written out literally. It is slow (up to 2^(p+1) - 1 calls)
   and meant to be read; the tests and lessons compare everything against it.
 * :func:`basis_functions` evaluates all N_{i,p} (or their derivatives) at many parameters at
   once: a vectorised knot-span search, then the triangular Cox–de Boor scheme on the p+1
@@ -62,8 +62,9 @@ def basis_function(knots, i, p, u):
     it. It is defined on the whole, closed knot range ``[u_0, u_k]`` and is zero outside the
     support ``[u_i, u_{i+p+1}]`` of N_{i,p}. The N_{i,0} are the indicator functions of the
     half-open intervals ``[u_i, u_{i+1})``, except that the last non-empty interval is closed,
-    so that at ``u_k`` the functions take their limits from the left. It makes 2^p recursive
-    calls; use :func:`basis_functions` for speed.
+    so that at ``u_k`` the functions take their limits from the left. One evaluation makes up to
+    2^(p+1) - 1 calls (itself and every call below; a term whose denominator is 0 is skipped, and
+    with it its call); use :func:`basis_functions` for speed.
 
     Parameters
     ----------

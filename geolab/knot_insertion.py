@@ -44,9 +44,10 @@ from .nurbs_curve import NurbsCurve
 
 __all__ = ["insert_knot", "refine_knots", "insertion_coefficients", "InsertionStep"]
 
-InsertionStep = namedtuple("InsertionStep", ["k", "alpha"])
-InsertionStep.__doc__ = """One Boehm step: the span ``k`` with u_k <= u < u_{k+1} and the ``alpha``
-(p,) of α_i for i = k-p+1 .. k, so that Q_i = α_i P_i + (1 - α_i) P_{i-1} there."""
+InsertionStep = namedtuple("InsertionStep", ["j", "alpha"])
+InsertionStep.__doc__ = """One Boehm step: the span ``j`` with u_j <= u < u_{j+1} and the ``alpha``
+(p,) of α_i for i = j-p+1 .. j, so that Q_i = α_i P_i + (1 - α_i) P_{i-1} there. (The span is
+``j``, the course's interval index; ``k`` is the number of intervals.)"""
 
 
 def _prepare(knots, p, u, name="u"):
@@ -122,9 +123,9 @@ def insertion_coefficients(knots, p, u):
 
     Returns
     -------
-    InsertionStep(k, alpha)
-        ``k`` is the span with u_k <= u < u_{k+1} (the last span of the domain if u is its right
-        end); ``alpha`` has shape (p,), ``alpha[r]`` = α_i for i = k-p+1+r, with
+    InsertionStep(j, alpha)
+        ``j`` is the span with u_j <= u < u_{j+1} (the last span of the domain if u is its right
+        end); ``alpha`` has shape (p,), ``alpha[r]`` = α_i for i = j-p+1+r, with
         α_i = (u - u_i) / (u_{i+p} - u_i).
 
     Examples
@@ -132,7 +133,7 @@ def insertion_coefficients(knots, p, u):
     The notes' cubic on uniform knots 0..10, a knot at u = 5.5:
 
     >>> step = insertion_coefficients(range(11), 3, 5.5)
-    >>> step.k, step.alpha.tolist()
+    >>> step.j, step.alpha.tolist()
     (5, [0.8333333333333334, 0.5, 0.16666666666666666])
     """
     p = as_degree(p)
