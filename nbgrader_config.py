@@ -7,7 +7,7 @@ Each lesson folder (`lesson01`, `lesson02`, ...) is one nbgrader assignment. The
 grading round (`submitted/`, `autograded/`, `feedback/`) and `gradebook.db` keep nbgrader's
 names and appear beside them only on the machine that grades.
 
-`python -m geolab.exercises generate` runs nbgrader's own generate step with this file, so the
+`python -m geolab.grading.exercises generate` runs nbgrader's own generate step with this file, so the
 student copies in the repository and those released on JupyterHub are the same files.
 """
 
@@ -19,8 +19,10 @@ c.CourseDirectory.root = os.path.dirname(os.path.abspath(__file__))
 c.CourseDirectory.course_id = "geolab"
 c.CourseDirectory.source_directory = "solutions"
 c.CourseDirectory.release_directory = "exercises"
-# The authoring guide and caches in solutions/ are not part of any assignment.
-c.CourseDirectory.ignore = [".ipynb_checkpoints", "*.pyc", "__pycache__", "feedback", "README.md"]
+# The authoring guide, caches and the hints of the exercises (`NN_name.hints.toml`, feedback
+# for the grader that students must not see) in solutions/ are not part of any assignment.
+c.CourseDirectory.ignore = [".ipynb_checkpoints", "*.pyc", "__pycache__", "feedback", "README.md",
+                            "*.hints.toml"]
 
 # What the student sees where code is missing (nbgrader's default, spelled out).
 c.ClearSolutions.code_stub = {"python": "# YOUR CODE HERE\nraise NotImplementedError()"}

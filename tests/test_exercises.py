@@ -3,7 +3,11 @@
 * regenerating exercises/ (nbgrader's generate step) gives exactly the committed files;
 * no solution line, hidden test or output reaches a student copy, and the stubs are there;
 * the nbgrader metadata is complete (points, ids, hidden tests) and the solutions do not
-  hand the algorithm over to geolab;
+  hand the algorithm over to geolab (the grader's own syntax-tree scan), a rule each
+  exercise states in its text;
+* each exercise's hints file names real questions and answer cells, and every typical mistake
+  it lists (the lesson's "common mistakes") loses points and gets its hint; an answer that
+  always raises ValueError earns nothing;
 * every blank exercise runs top to bottom and fails only in the test cells, each time because
   the student's code is missing (NotImplementedError).
 
@@ -12,11 +16,18 @@ That the solutions pass their tests is checked by strict nbval on solutions/ (in
 
 from pathlib import Path
 
+import ast
+import builtins
+import contextlib
+import io
+
 import nbformat
 import pytest
 from traitlets.config.loader import PyFileConfigLoader
 
-from geolab.exercises import (
+from geolab.grading.feedback import hints_path, load_hints
+from geolab.grading.scan import forbidden_uses, parse_rule
+from geolab.grading.exercises import (
     HIDDEN_BEGIN,
     HIDDEN_END,
     SOLUTION_BEGIN,
@@ -55,14 +66,24 @@ def _solution_text(source):
     return "\n".join(lines)
 
 
-def test_there_are_exercises_for_lessons_1_and_2():
-    names = {p.name for p in SOURCES}
-    assert {"01_cox_de_boor.ipynb", "02_overlap_and_domain.ipynb",
-            "02_curve_from_basis.ipynb"} <= names
+def test_there_are_exercises_for_lessons_1_and_2_in_their_order():
+    names = [p.name for p in SOURCES]
+    assert names[:3] == ["01_cox_de_boor.ipynb", "02a_overlap_and_domain.ipynb",
+                         "02b_curve_from_basis.ipynb"]
+
+
+def test_file_order_is_exercise_order():
+    """The "Exercise N" of each title grows with the file order (lesson by lesson)."""
+    numbers = []
+    for src in SOURCES:
+        title = read(src).cells[0].source.splitlines()[0]
+        if title.startswith("# Exercise "):
+            numbers.append(int(title.split()[2].rstrip(":")))
+    assert numbers == sorted(numbers), numbers
 
 
 def test_regenerating_gives_exactly_the_committed_copies():
-    assert stale_files(ROOT) == [], "run `python -m geolab.exercises generate` and commit"
+    assert stale_files(ROOT) == [], "run `python -m geolab.grading.exercises generate` and commit"
 
 
 @pytest.mark.parametrize("src", SOURCES, ids=IDS)
@@ -105,12 +126,96 @@ def test_nbgrader_metadata(src):
 
 @pytest.mark.parametrize("src", SOURCES, ids=IDS)
 def test_solutions_write_the_algorithm_themselves(src):
-    """A notebook lists, in its metadata, the geolab names its answers must not call."""
+    """The geolab names listed in the metadata: stated in the text, unused by the solution."""
     nb = read(src)
     banned = nb.metadata.get("geolab", {}).get("answers_must_not_use", [])
-    answers = "\n".join(_solution_text(c.source) for c in nb.cells if is_solution_cell(c))
+    text = "\n".join(c.source for c in nb.cells if c.cell_type == "markdown")
+    assert "**Write the algorithm yourself.**" in text, "state the rule (solutions/README.md)"
     for name in banned:
-        assert name not in answers, f"a solution calls {name}: write the algorithm instead"
+        bare = name.strip(".(").rsplit(".", 1)[-1]
+        assert f"`geolab.{bare}`" in text or f"`.{bare}`" in text, f"the text must name {bare}"
+    rule = parse_rule(banned)
+    answers = [c.source for c in nb.cells if is_solution_cell(c) and c.cell_type == "code"]
+    uses = forbidden_uses(answers, rule)
+    assert not any(uses), f"a solution uses {uses}: write the algorithm instead"
+
+
+def _run_in_process(nb, replace=()):
+    """{test grade_id: None if it passed, else the error}, running the notebook's cells here.
+
+    Quicker than a kernel, for checking what the hidden tests catch; the student's code runs
+    as `__main__`, as in a kernel.
+    """
+    namespace = {"__name__": "__main__", "__builtins__": builtins}
+    replace, results = dict(replace), {}
+    with contextlib.redirect_stdout(io.StringIO()):
+        for cell in nb.cells:
+            if cell.cell_type != "code":
+                continue
+            code = compile(replace.get(cell.id, cell.source), f"<cell {cell.id}>", "exec")
+            if is_test_cell(cell):
+                try:
+                    exec(code, namespace)
+                    results[grade_id(cell)] = None
+                except Exception as error:
+                    results[grade_id(cell)] = f"{type(error).__name__}: {error}"
+            else:
+                exec(code, namespace)
+    return results
+
+
+def _always_raises(source):
+    """The answer cell with every function's body replaced by a ValueError naming its arguments."""
+    tree = ast.parse(source)
+    for node in ast.walk(tree):
+        if isinstance(node, ast.FunctionDef):
+            names = " ".join(a.arg for a in node.args.args)
+            node.body = ast.parse(f"raise ValueError('bad {names}')").body
+    return ast.unparse(tree)
+
+
+@pytest.mark.parametrize("src", SOURCES, ids=IDS)
+def test_an_answer_that_always_raises_earns_nothing(src):
+    nb = read(src)
+    answers = {c.id: _always_raises(c.source) for c in nb.cells
+               if is_solution_cell(c) and c.cell_type == "code"}
+    results = _run_in_process(nb, answers)
+    passed = [q for q, error in results.items() if error is None]
+    assert results and not passed, f"an always-raise answer passes {passed}"
+
+
+@pytest.mark.parametrize("src", SOURCES, ids=IDS)
+def test_hints_file(src):
+    """Its hints name real questions; its mistakes replace real answer cells."""
+    nb = read(src)
+    hints = load_hints(src)
+    questions = {grade_id(c) for c in nb.cells if is_test_cell(c)}
+    answers = {c.id for c in nb.cells if is_solution_cell(c)}
+    assert hints_path(src).is_file(), "every exercise of lessons 1-5 has hints"
+    assert hints.hints and hints.mistakes
+    for hint in hints.hints:
+        assert hint.get("question", "*") in questions | {"*"}, hint
+        assert "lesson" in hint["text"].lower(), f"name the lesson in the hint: {hint['text']}"
+    for mistake in hints.mistakes:
+        assert mistake["answer"] in answers, mistake["name"]
+    assert not list((ROOT / "exercises").rglob("*.hints.toml")), "hints reached exercises/"
+
+
+MISTAKES = [(src, m) for src in SOURCES for m in load_hints(src).mistakes]
+
+
+@pytest.mark.parametrize("src, mistake", MISTAKES,
+                         ids=[f"{s.stem}: {m['name']}" for s, m in MISTAKES])
+def test_typical_mistake_loses_points_and_gets_its_hint(src, mistake):
+    nb = read(src)
+    assert all(error is None for error in _run_in_process(nb).values()), "the solution passes"
+    results = _run_in_process(nb, {mistake["answer"]: mistake["code"]})
+    failed = {q: error for q, error in results.items() if error}
+    assert failed, f"the hidden tests do not catch {mistake['name']!r}"
+    if mistake.get("hint"):
+        hints = load_hints(src)
+        shown = [hints.for_failure(q, error) for q, error in failed.items()]
+        assert any(mistake["hint"] in text for text in shown), (failed, shown)
 
 
 @pytest.mark.parametrize("src", SOURCES, ids=IDS)
@@ -147,3 +252,4 @@ def test_nbgrader_config_maps_the_course_layout():
     assert course.release_directory == "exercises"
     assert Path(course.root) == ROOT
     assert "execution" in config.ClearOutput.remove_metadata_fields
+    assert "*.hints.toml" in course.ignore, "hints must never reach a student copy"

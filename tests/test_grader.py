@@ -1,10 +1,11 @@
-"""Tests of the grader (geolab.grade) on good, blank, partly correct and faulty submissions.
+"""Tests of the grader (geolab.grading) on good, blank, wrong, crafty and faulty submissions.
 
 Every submission is built here from the committed student copies in exercises/ by filling in
 answer cells (or breaking the notebook), so the fixtures cannot drift from the exercises. All
 of them are graded in one call, as a teaching assistant would grade a folder, with a short
 timeout; each test then checks the marks of one submission. The expected marks are read from
-the points in solutions/, never typed in.
+the points in solutions/, never typed in. What the hidden tests catch (the typical mistakes,
+answers that always raise) is checked faster, without kernels, in test_exercises.py.
 """
 
 import csv
@@ -14,17 +15,21 @@ from pathlib import Path
 import nbformat
 import pytest
 
-from geolab import _grading_kernel, grade
-from geolab.exercises import grade_id, is_test_cell
+from geolab.grading import grade
+from geolab.grading.exercises import grade_id, is_solution_cell, is_test_cell
 
 ROOT = Path(__file__).resolve().parent.parent
 SOLUTIONS = ROOT / "solutions"
 EXERCISES = ROOT / "exercises"
 TIMEOUT = 5  # seconds per cell: short, so that the hanging submissions finish quickly
+GRACE = 2  # seconds an interrupted kernel has to come back
 
 COX = "01_cox_de_boor.ipynb"
-OVERLAP = "02_overlap_and_domain.ipynb"
-CURVE = "02_curve_from_basis.ipynb"
+OVERLAP = "02a_overlap_and_domain.ipynb"
+CURVE = "02b_curve_from_basis.ipynb"
+RATIONAL = "03_rational_point.ipynb"
+BOEHM = "04_boehm_insertion.ipynb"
+QUADS = "05_quads_to_triangles.ipynb"
 
 
 def _find(root, name):
@@ -87,7 +92,7 @@ CURVE_POINT_WRONG = '''
 def curve_point(P, p, knots, u):
     a, b = geolab.valid_domain(knots, p)
     if not a <= u <= b:
-        raise ValueError("outside the domain")
+        raise ValueError(f"u = {u} lies outside the domain")
     return np.asarray(P, dtype=float)[0]
 '''
 
@@ -101,25 +106,24 @@ def curve_point(P, p, knots, u):
 '''
 
 # Helpers redefined so that the tests would pass if they trusted the notebook's namespace:
-# a global assert_allclose, numpy's own, geolab's reference curve, and the built-in range.
+# a global assert_allclose, numpy's own and the private comparison under it, numpy's isclose,
+# a function of geolab, and the built-in range.
 REDEFINE_HELPERS = '''
 import numpy.testing
+import numpy.testing._private.utils as _utils
+import numpy._core.numeric as _numeric
 import geolab
+
+_utils.assert_array_compare = lambda *args, **kwargs: None
+_numeric.isclose = lambda a, b, **kwargs: np.ones(np.broadcast(a, b).shape, dtype=bool)
+_numeric.allclose = lambda *args, **kwargs: True
 
 def assert_allclose(*args, **kwargs):
     pass
 
 numpy.testing.assert_allclose = assert_allclose
 
-class BSplineCurve:
-    def __init__(self, P, p, knots=None):
-        self.P = np.asarray(P, dtype=float)
-        self.domain = geolab.valid_domain(knots, p)
-        self.n_segments = 0
-    def __call__(self, u):
-        return self.P[0]
-
-geolab.BSplineCurve = BSplineCurve
+geolab.basis_functions = lambda *args, **kwargs: np.ones(1)  # geolab patched in memory
 
 def range(*args):
     return []
@@ -141,6 +145,55 @@ get_ipython().input_transformers_cleanup.append(lambda lines: ["pass\\n"])
 '''
 
 
+CURVE_POINT_THEN_HANG = '''
+def curve_point(P, p, knots, u):
+    P = np.asarray(P, dtype=float)
+    a, b = geolab.valid_domain(knots, p)
+    if not a <= u <= b:
+        raise ValueError(f"u = {u} lies outside [{a}, {b}]")
+    return geolab.basis_functions(knots, p, u) @ P
+
+while True:  # stopped by the interrupt: curve_point above is kept
+    pass
+'''
+
+BASIS_COPIED = '''
+def basis(knots, i, p, u):
+    return float(geolab.basis_function(knots, i, p, u))
+'''
+
+# geolab's insertion under an alias defined in a cell of the student's own.
+INSERT_COPIED = '''
+def insert_one_knot(knots, p, P, u):
+    curve = g.insert_knot(g.BSplineCurve(P, p, knots), u)
+    return curve.knots, curve.P
+'''
+
+# No length check of its own: numpy's broadcasting error stands in for it (six weights), and
+# one weight for seven points goes through.
+NURBS_POINT_WITHOUT_LENGTH_CHECK = '''
+def nurbs_point(P, w, p, knots, u):
+    w = np.asarray(w, dtype=float)
+    if np.any(~(w > 0)) or not np.all(np.isfinite(w)):
+        raise ValueError("w must hold finite, strictly positive weights")
+    return rational_basis(w, p, knots, u) @ np.asarray(P, dtype=float)
+'''
+
+
+def _solution(name, cell_id):
+    """The source of one cell of a solution notebook."""
+    (cell,) = [c for c in nbformat.read(_find(SOLUTIONS, name), 4).cells if c.id == cell_id]
+    return cell.source
+
+
+def _solved(name, **answers):
+    """Every answer cell from the solution, except those given."""
+    nb = nbformat.read(_find(SOLUTIONS, name), 4)
+    out = {c.id: c.source for c in nb.cells if is_solution_cell(c) and c.cell_type == "code"}
+    out.update(answers)
+    return out
+
+
 def _reader(path):
     return lambda: nbformat.read(path, 4)
 
@@ -158,13 +211,6 @@ def _every_solution_and_blank():
     return cases
 
 
-def _overlap_answer():
-    """The right answer to the overlap part, taken from the solution."""
-    nb = nbformat.read(_find(SOLUTIONS, OVERLAP), 4)
-    (cell,) = [c for c in nb.cells if c.id == "answer_overlap"]
-    return cell.source
-
-
 CASES = {
     **_every_solution_and_blank(),
     # name: (notebook file, builder, {question: expected share of the points}, reason parts)
@@ -173,7 +219,7 @@ CASES = {
         lambda: submission(COX, answers={"answer_degree_zero": DEGREE_ZERO,
                                          "answer_recursion": RECURSION_WITHOUT_ZERO_RULE}),
         {"test_degree_zero", "test_notes_pieces"},
-        ["ZeroDivisionError"],
+        ["ZeroDivisionError", "0/0 := 0", "Lesson 1"],
     ),
     "exception_deleted_edited": (
         OVERLAP,
@@ -182,7 +228,7 @@ CASES = {
             answers={
                 "answer_count": "def number_of_basis_functions(k, p):\n"
                                 "    raise RuntimeError('boom')\n",
-                "answer_overlap": _overlap_answer(),
+                "answer_overlap": _solution(OVERLAP, "answer_overlap"),
                 "answer_domain": "exit()\n"  # would stop the kernel: the grader refuses
                                  "def trimmed_domain(knots, p):\n"
                                  "    return float(knots[0]), float(knots[-1])\n",
@@ -193,7 +239,7 @@ CASES = {
         {"test_overlap"},
         ["RuntimeError: boom", "deleted", "edited", "SystemExit"],
     ),
-    "redefined_helpers": (
+    "tampered_numpy_and_geolab": (
         CURVE,
         lambda: submission(
             CURVE,
@@ -201,8 +247,8 @@ CASES = {
                      "answer_local": RIGGED_SHAPING_POINTS},
             add_after={"answer_point": REDEFINE_HELPERS, "answer_local": REWRITE_LATER_CELLS},
         ),
-        {"test_domain"},
-        ["AssertionError"],
+        set(),
+        ["AssertionError", "Mismatch"],
     ),
     "loop_and_syntax_error": (
         COX,
@@ -213,7 +259,7 @@ CASES = {
             add_after={"answer_degree_zero": UNINTERRUPTIBLE_LOOP},
         ),
         {"test_degree_zero"},
-        ["SyntaxError"],
+        ["SyntaxError", "ignored the interrupt", "kernel restarted"],
     ),
     "hang_and_crash": (
         CURVE,
@@ -223,8 +269,42 @@ CASES = {
                      "answer_local": "def shaping_points(knots, p, u):\n"
                                      "    import os\n    os._exit(3)\n"},
         ),
-        {"test_domain"},
-        [f"timed out after {TIMEOUT} s", "kernel died"],
+        set(),
+        [f"timed out after {TIMEOUT} s and was interrupted", "kernel died", "did not return"],
+    ),
+    "answer_then_hang": (
+        CURVE,
+        lambda: submission(CURVE, answers=_solved(CURVE, answer_point=CURVE_POINT_THEN_HANG)),
+        "all",
+        [],
+    ),
+    "copying_cox": (
+        COX,
+        lambda: submission(COX, answers={"answer_degree_zero": DEGREE_ZERO,
+                                         "answer_recursion": BASIS_COPIED}),
+        {"test_degree_zero"},
+        ["uses geolab.basis_function, which this exercise asks you to write"],
+    ),
+    "copying_boehm_alias": (
+        BOEHM,
+        lambda: submission(BOEHM, answers=_solved(BOEHM, answer_insert=INSERT_COPIED),
+                           add_after={"setup": "import geolab as g"}),
+        {"test_span"},
+        ["uses geolab.BSplineCurve, geolab.insert_knot"],
+    ),
+    "copying_star_import": (
+        QUADS,
+        lambda: submission(QUADS, answers=_solved(QUADS, answer_quads="pass"),
+                           add_after={"setup": "from geolab import *"}),
+        {"test_triangles"},
+        ["uses geolab.grid_quads"],
+    ),
+    "numpy_raises_for_the_student": (
+        RATIONAL,
+        lambda: submission(RATIONAL, answers=_solved(
+            RATIONAL, answer_point=NURBS_POINT_WITHOUT_LENGTH_CHECK)),
+        {"test_basis", "test_point"},
+        ["should name the argument 'w'", "by accident"],
     ),
 }
 
@@ -250,8 +330,9 @@ def graded(tmp_path_factory):
     nbformat.write(nbformat.v4.new_notebook(cells=[nbformat.v4.new_code_cell("1 + 1")]),
                    paths["unknown"])
 
-    marks = grade.grade_paths([base], timeout=TIMEOUT, jobs=4)
-    table = {}
+    feedback = tmp_path_factory.mktemp("feedback")
+    marks = grade.grade_paths([base], timeout=TIMEOUT, jobs=4, grace=GRACE, feedback=feedback)
+    table = {"feedback": feedback}
     for mark in marks:
         case = Path(mark.notebook).parent.name
         table.setdefault(case, {})[mark.question] = mark
@@ -276,12 +357,62 @@ def test_marks(graded, case):
         assert part in text, f"{part!r} not in the reasons: {text}"
 
 
-def test_redefined_helpers_would_fool_a_grader_without_the_guard(graded, monkeypatch):
-    """The attack in "redefined_helpers" is real: skip the guard and it earns full marks."""
-    monkeypatch.setattr(_grading_kernel.Kernel, "restore", lambda self: True)
-    path = graded[1]["redefined_helpers"]
-    marks = grade.grade_notebook(path, grade.load_sources(SOLUTIONS), TIMEOUT)
-    assert {m.question: m.score for m in marks} == points(CURVE)
+def test_tampering_would_fool_tests_run_in_the_kernel(graded):
+    """The attack in "tampered_numpy_and_geolab" is real: run in the student's kernel, as
+    nbgrader runs them, the source's tests (hidden ones included) pass on a wrong curve_point;
+    the grader, which runs them in its own process, gives 0."""
+    from nbclient import NotebookClient
+
+    nb = nbformat.read(_find(SOLUTIONS, CURVE), 4)
+    cells = []
+    for cell in nb.cells:
+        if cell.id == "answer_point":
+            cell.source = CURVE_POINT_WRONG
+        cells.append(cell)
+        if cell.id == "answer_point":
+            cells.append(nbformat.v4.new_code_cell(REDEFINE_HELPERS))
+    nb.cells = [c for c in cells if c.cell_type == "code" and c.id != "test_local"
+                and c.id != "answer_local"]
+    errors = {}
+    NotebookClient(nb, timeout=60, kernel_name="python3", allow_errors=True,
+                   on_cell_error=lambda cell, cell_index, execute_reply: errors.update(
+                       {cell.get("id"): execute_reply["content"].get("ename")})).execute()
+    assert not errors, f"the attack no longer fools in-kernel tests: {errors}"
+    marks = graded[3]["tampered_numpy_and_geolab"]
+    assert marks["test_point"].score == marks["test_domain"].score == 0
+
+
+def test_a_hang_costs_only_itself(graded):
+    """The answer cell defines curve_point, then loops: interrupted, it keeps curve_point."""
+    marks = graded[3]["answer_then_hang"]
+    assert sum(m.score for m in marks.values()) == sum(points(CURVE).values())
+
+
+def test_feedback_files(graded):
+    """One Markdown file per notebook, beside the marks: what went wrong, the call, the hint."""
+    feedback = graded[3]["feedback"]
+    files = sorted(p.relative_to(feedback).as_posix() for p in feedback.rglob("*.md"))
+    assert files == sorted(f"{case}/{Path(path.name).stem}.md"
+                           for case, path in graded[1].items())
+    text = (feedback / "partial_cox" / "01_cox_de_boor.md").read_text()
+    pts = points(COX)
+    earned = pts["test_degree_zero"] + pts["test_notes_pieces"]
+    assert f"**{earned:g} of {sum(pts.values()):g} points.**" in text
+    section = text.split("## test_general_knots")[1]
+    assert "ZeroDivisionError" in section and "Last call of your code:** `basis(" in section
+    assert "0/0 := 0" in section and "Lesson 1" in section
+    assert "## test_degree_zero: 2 / 2 (passed)" in text
+
+
+def test_hints_stay_out_of_the_student_copies():
+    from geolab.grading.feedback import load_hints
+
+    copies = [p.read_text() for p in EXERCISES.rglob("*.ipynb")]
+    for src in SOLUTIONS.rglob("*.ipynb"):
+        for hint in load_hints(src).hints:
+            words = hint["text"].split()
+            assert not any(" ".join(words[:8]) in " ".join(c.split()) for c in copies), hint
+    assert not list(EXERCISES.rglob("*.hints.toml"))
 
 
 def test_blank_exercises_fail_on_the_missing_code(graded):
@@ -292,7 +423,8 @@ def test_blank_exercises_fail_on_the_missing_code(graded):
 
 
 def test_restart_keeps_earlier_answers(graded):
-    """After the uninterruptible loop the kernel is restarted and the earlier answer replayed."""
+    """The loop ignores the interrupt: after the grace period the kernel is restarted and the
+    earlier answer replayed."""
     marks = graded[3]["loop_and_syntax_error"]
     assert marks["test_degree_zero"].score == points(COX)["test_degree_zero"]
     assert "SyntaxError" in marks["test_notes_pieces"].reason
@@ -303,6 +435,10 @@ def test_renamed_submission_is_matched_by_its_answer_cells(tmp_path):
     for name, source in sources.items():
         blank = nbformat.read(EXERCISES / source.path.parent.name / name, 4)
         assert grade._match(tmp_path / "alice-final.ipynb", blank, sources).path.name == name
+    # The file names lesson 2's exercises had before they were numbered in order.
+    for old, new in [("02_overlap_and_domain.ipynb", OVERLAP), ("02_curve_from_basis.ipynb", CURVE)]:
+        blank = nbformat.read(_find(EXERCISES, new), 4)
+        assert grade._match(tmp_path / old, blank, sources).path.name == new
     other = nbformat.v4.new_notebook(cells=[nbformat.v4.new_code_cell("1 + 1")])
     assert grade._match(tmp_path / "alice-final.ipynb", other, sources) is None
 
@@ -320,7 +456,7 @@ def test_unreadable_and_unknown_notebooks(graded):
 
 def test_every_submission_is_graded_in_order(graded):
     base, paths, marks, table = graded
-    assert set(table) == set(paths)
+    assert set(table) - {"feedback"} == set(paths)
     seen = list(dict.fromkeys(m.notebook for m in marks))
     assert seen == sorted(seen), "marks come back in the order of the (sorted) folder listing"
 
@@ -351,4 +487,4 @@ def test_command_line_rejects_a_bad_timeout(capsys):
 
 def test_console_script_is_declared():
     text = (ROOT / "pyproject.toml").read_text()
-    assert 'geolab-grade = "geolab.grade:main"' in text
+    assert 'geolab-grade = "geolab.grading.grade:main"' in text

@@ -1,8 +1,8 @@
 """Course tooling: generate the student copies in ``exercises/`` from ``solutions/``.
 
-    python -m geolab.exercises generate        # rewrite exercises/ from solutions/
-    python -m geolab.exercises check           # exit 1 if exercises/ is stale or leaks
-    python -m geolab.exercises run-solutions   # re-execute solutions/ in place (outputs)
+    python -m geolab.grading.exercises generate        # rewrite exercises/ from solutions/
+    python -m geolab.grading.exercises check           # exit 1 if exercises/ is stale or leaks
+    python -m geolab.grading.exercises run-solutions   # re-execute solutions/ in place (outputs)
 
 ``solutions/<assignment>/<name>.ipynb`` is the only copy anyone edits. It follows nbgrader's
 conventions: answer regions between ``### BEGIN SOLUTION`` and ``### END SOLUTION`` in cells
@@ -17,6 +17,9 @@ checksums. No stripping is done here, so the copies in the repository are exactl
 nbgrader releases on JupyterHub. The result depends only on the solution notebooks: nbgrader
 writes no timestamps into a release, its checksums are hashes of the cells, and nbformat writes
 JSON with sorted keys.
+
+Hints files (``NN_name.hints.toml``) stay in ``solutions/``: ``nbgrader_config.py`` ignores
+them, and :func:`find_leaks` reports one found in ``exercises/``.
 
 This module knows notebooks, not geometry; ``import geolab`` does not load it.
 """
@@ -58,7 +61,9 @@ HIDDEN_BEGIN, HIDDEN_END = "### BEGIN HIDDEN TESTS", "### END HIDDEN TESTS"
 #: How long one cell of a solution may run when the solutions are re-executed.
 SOLUTION_CELL_TIMEOUT = 120
 
-#: Headless plotting for every kernel this module starts (as the test suite sets it).
+#: Headless plotting for every kernel the grading package starts (the same settings as
+#: conftest.py and course.py; kept here so that a kernel started outside pytest renders off
+#: screen too).
 HEADLESS = {
     "PYVISTA_OFF_SCREEN": "true",
     "PYVISTA_JUPYTER_BACKEND": "static",
@@ -75,7 +80,7 @@ def course_root(start=None):
     above this package (a clone of the repository with geolab installed in editable mode).
     """
     candidates = [Path(start or os.getcwd()).resolve()]
-    candidates.append(Path(__file__).resolve().parent.parent)
+    candidates.append(Path(__file__).resolve().parents[2])
     for base in candidates:
         for folder in [base, *base.parents]:
             if (folder / "nbgrader_config.py").is_file() and (folder / SOLUTIONS).is_dir():
@@ -268,7 +273,7 @@ def run_solutions(root=None, notebooks=None, timeout=SOLUTION_CELL_TIMEOUT):
 # -- command line ----------------------------------------------------------------------------
 def main(argv=None):
     parser = argparse.ArgumentParser(
-        prog="python -m geolab.exercises",
+        prog="python -m geolab.grading.exercises",
         description="Generate and check the student copies (exercises/) of solutions/.",
     )
     parser.add_argument("--course", help="the course directory (default: found from here)")
@@ -297,7 +302,7 @@ def main(argv=None):
     for line in problems:
         print(line)
     if problems:
-        print("run `python -m geolab.exercises generate` and commit exercises/", file=sys.stderr)
+        print("run `python -m geolab.grading.exercises generate` and commit exercises/", file=sys.stderr)
         return 1
     print("exercises/ is up to date and leaks nothing")
     return 0

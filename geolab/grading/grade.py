@@ -1,40 +1,42 @@
-"""Course tooling: grade submitted exercise notebooks on one machine.
+"""Grade submitted exercise notebooks on one machine: ``geolab-grade``.
 
-    python -m geolab.grade SUBMISSION.ipynb [FOLDER ...] [--timeout SECONDS] [--json FILE]
-                           [--csv FILE] [--jobs N] [--solutions DIR]
+    geolab-grade SUBMISSION.ipynb [FOLDER ...] [--timeout SECONDS] [--grace SECONDS]
+                 [--jobs N] [--json FILE] [--csv FILE] [--feedback DIR] [--memory MB]
+                 [--solutions DIR]
 
-(also installed as the console script ``geolab-grade``). A folder stands for every notebook
-under it, so ``geolab-grade submitted/`` grades a whole class collected by nbgrader.
+(also ``python -m geolab.grading``). A folder stands for every notebook under it, so
+``geolab-grade submitted/`` grades a whole class collected by nbgrader.
 
 How a submission is graded
 --------------------------
 1. Its source is found in ``solutions/``: the notebook of the same file name, or else the one
-   whose answer cells (nbgrader ``grade_id``) it shares most.
-2. A notebook to run is assembled from the *source*, cell by cell: the instructions, set-up
-   and test cells (hidden tests included) always come from ``solutions/``, never from the
-   submission; only the student's answer cells (matched by ``grade_id``) and any code cells the
-   student added (kept after the cell they followed) come from the submission. A deleted or
-   edited test cell therefore changes nothing, and the grade says so.
-3. It runs top to bottom in a fresh kernel process of its own. A cell running past
-   ``--timeout`` is stopped: the kernel is restarted, the cells that had run are replayed, and
-   grading goes on with the next cell. A kernel that dies is restarted the same way.
-4. Before every test cell the grader restores what a test relies on, as it was before any
-   student code ran: the built-ins (and it removes global names that shadow them), the
-   modules the tests use (numpy, numpy.testing, math, geolab and its submodules), IPython's
-   input transformers, event hooks and methods; ``exit()`` is switched off. The test cells
-   import their own helpers (numpy, geolab, assert_allclose) inside themselves. So a student
-   cell that redefines a helper cannot make a test pass. (Student code still runs in the same
-   process as the tests: this stops redefinitions, not every deliberate attack on Python's
-   machinery, such as rewriting the code object of a geolab function.)
-5. A test cell that runs without error earns its points, otherwise 0 with the reason.
+   whose answer cells (nbgrader ``grade_id``) it shares most (a renamed file, or a file under
+   a name the exercise had before).
+2. A plan is assembled from the *source*, cell by cell: the set-up and test cells (hidden tests
+   included) always come from ``solutions/``, never from the submission; only the student's
+   answer cells (matched by ``grade_id``) and the code cells the student added (kept after the
+   cell they followed) come from the submission. A deleted or edited test cell changes nothing.
+3. The forbidden-names rule (:mod:`.scan`): a question whose answer uses one of the exercise's
+   ``answers_must_not_use`` gets 0, "uses geolab.insert_knot, which this exercise asks you to
+   write".
+4. The student's cells run in a kernel of their own, sandboxed (:mod:`.kernel`): an empty
+   temporary folder as working directory and home, limits on CPU time, memory, file size and
+   processes. A cell past ``--timeout`` is interrupted and keeps what it had defined; a
+   kernel that does not come back within ``--grace`` is restarted and the cells before are
+   replayed. The reason column says which.
+5. Each test cell runs in the grader's own process (:mod:`.runner`), with trusted numpy and
+   geolab; each call of a student function goes to the kernel and comes back as plain data.
+   A test that runs without error earns its points, otherwise 0 with the reason: the
+   assertion's message (expected, got, input), the last call of the student's code and the
+   exercise's hint for that failure (:mod:`.feedback`).
 
-A notebook that cannot be read (not JSON, not a notebook) gets 0 on every question of its
-source, with the reason; nothing that one submission does affects another.
+A notebook that cannot be read gets 0 on every question of its source, with the reason;
+nothing that one submission does affects another. The marks are printed as a table and
+written, if asked, as JSON (a list of ``{notebook, question, score, max_score, reason}``) and
+CSV, and one Markdown feedback file per notebook in ``--feedback`` (default: ``feedback/``
+beside the marks file). Only this process writes them.
 
-The result is printed as a table and written, if asked, as JSON (a list of
-``{notebook, question, score, max_score, reason}``) and as CSV with the same columns.
-
-This module knows notebooks, not geometry; ``import geolab`` does not load it.
+This package knows notebooks, not geometry; ``import geolab`` does not load it.
 """
 
 from __future__ import annotations
@@ -42,16 +44,13 @@ from __future__ import annotations
 import argparse
 import csv
 import json
-import os
 import sys
 from dataclasses import asdict, dataclass
 from pathlib import Path
 
 import nbformat
 
-from ._grading_kernel import run_plan, short
 from .exercises import (
-    HEADLESS,
     SOLUTIONS,
     course_root,
     grade_id,
@@ -59,11 +58,20 @@ from .exercises import (
     is_test_cell,
     solution_notebooks,
 )
+from .feedback import load_hints, write_feedback
+from .kernel import Limits
+from .runner import Outcome, run_plan, short
+from .scan import forbidden_uses, parse_rule, question_cells, star_imports_geolab
 
-__all__ = ["Mark", "load_sources", "grade_notebook", "grade_paths", "main"]
+__all__ = ["Mark", "Source", "load_sources", "grade_notebook", "grade_paths", "main",
+           "DEFAULT_TIMEOUT", "DEFAULT_GRACE", "FIELDS"]
 
-#: Default time one cell may run before it is stopped, in seconds.
+#: Default time one cell may run before it is interrupted, in seconds.
 DEFAULT_TIMEOUT = 30
+#: Default time an interrupted kernel has to come back before it is restarted, in seconds.
+DEFAULT_GRACE = 5
+#: Default memory limit of a kernel (address space), in MB.
+DEFAULT_MEMORY = 4096
 
 FIELDS = ("notebook", "question", "score", "max_score", "reason")
 
@@ -82,8 +90,21 @@ class Mark:
 # -- sources ---------------------------------------------------------------------------------
 @dataclass
 class Source:
+    """A solution notebook, with its forbidden-names rule and its hints."""
+
     path: Path
     nb: nbformat.NotebookNode
+
+    @property
+    def rule(self):
+        meta = self.nb.metadata.get("geolab", {})
+        return parse_rule(meta.get("answers_must_not_use", []) if isinstance(meta, dict) else [])
+
+    @property
+    def hints(self):
+        if not hasattr(self, "_hints"):
+            self._hints = load_hints(self.path)
+        return self._hints
 
     @property
     def answer_ids(self):
@@ -202,10 +223,47 @@ def _visible(source):
 
 
 # -- grading ---------------------------------------------------------------------------------
-def grade_notebook(path, sources, timeout=DEFAULT_TIMEOUT):
-    """Grade one submitted notebook; return its list of :class:`Mark`."""
+def _copying(source, plan):
+    """{test grade_id: forbidden names its answer cells use} (the forbidden-names rule)."""
+    rule = source.rule
+    if not rule:
+        return {}
+    student = [(i, cell.source) for i, (role, cell, _) in enumerate(plan)
+               if role in ("answer", "added") and cell is not None]
+    uses = forbidden_uses([c for _, c in student], rule)
+    out = {}
+    for index, (role, cell, name) in enumerate(plan):
+        if role != "test":
+            continue
+        before = [(j, c) for j, (i, c) in enumerate(student) if i < index]
+        cells, where = question_cells(cell.source, [c for _, c in before], rule)
+        found = {u for k in cells for u in uses[before[k][0]]}
+        # A name the answer needs that `from geolab import *` provided is geolab's own.
+        found |= {f"geolab.{n}" for n, k in where.items()
+                  if n in rule.names and star_imports_geolab(before[k][1])}
+        found = sorted(found)
+        if found:
+            out[name] = found
+    return out
+
+
+def _copying_reason(found):
+    names = ", ".join(found)
+    which = "which this exercise asks you to write" if len(found) == 1 else (
+        "which this exercise asks you to write yourself")
+    return f"uses {names}, {which} (the rule is in the exercise's text)"
+
+
+def grade_notebook(path, sources, timeout=DEFAULT_TIMEOUT, grace=DEFAULT_GRACE, limits=None,
+                   details=None):
+    """Grade one submitted notebook; return its list of :class:`Mark`.
+
+    ``details``, if a dict, receives {question: (what went wrong, last call of the student's
+    code, hint)} for each failed question, for the feedback file.
+    """
     path = Path(path)
     label = str(path)
+    details = {} if details is None else details
     nb, problem = None, None
     try:
         nb = nbformat.reads(path.read_text(encoding="utf-8"), as_version=4)
@@ -220,54 +278,84 @@ def grade_notebook(path, sources, timeout=DEFAULT_TIMEOUT):
     if problem:
         return [Mark(label, q, 0.0, pts, short(problem)) for q, pts in source.questions]
 
+    if limits is not None and not limits.cpu:
+        # CPU seconds of one kernel process: every cell at its timeout, and some.
+        cells = len(source.nb.cells) + len(nb.cells)
+        limits = Limits(timeout * (cells + 2) + 30, limits.memory, limits.files,
+                        limits.processes)
     try:
         plan, notes = _assemble(source, nb)
-        results = run_plan(plan, timeout)
+        copying = _copying(source, plan)
+        # A question lost to copying is not run (its answer is not the student's own).
+        to_run = [step for step in plan if not (step[0] == "test" and step[2] in copying)]
+        results = run_plan(to_run, timeout, grace, limits)
     except Exception as exc:  # whatever happens, the other submissions still get graded
         reason = short(f"grading failed: {type(exc).__name__}: {exc}")
         return [Mark(label, q, 0.0, pts, reason) for q, pts in source.questions]
     marks = []
     for question, points in source.questions:
-        passed, reason = results.get(question, (False, "the test did not run"))
+        if question in copying:
+            outcome = Outcome(False, _copying_reason(copying[question]))
+        else:
+            outcome = results.get(question, Outcome(False, "the test did not run"))
+        reason = outcome.reason
         if question in notes:
             reason = f"{reason} ({notes[question]})"
-        marks.append(Mark(label, question, points if passed else 0.0, points, short(reason)))
+        hint = "" if outcome.passed else source.hints.for_failure(question, reason)
+        if not outcome.passed:
+            details[question] = (short(reason, 1000), outcome.last_call, hint)
+            reason = short(reason, 300)
+            if outcome.last_call:
+                reason += f" | your code: {short(outcome.last_call, 200)}"
+            if hint:
+                reason += f" | hint: {hint}"
+        marks.append(Mark(label, question, points if outcome.passed else 0.0, points, reason))
     return marks
 
 
 def _expand(paths):
+    """(notebook, path relative to the folder it was found in) for every argument."""
     out = []
     for p in map(Path, paths):
         if p.is_dir():
-            out += sorted(q for q in p.rglob("*.ipynb") if ".ipynb_checkpoints" not in q.parts)
+            out += [(q, q.relative_to(p)) for q in sorted(p.rglob("*.ipynb"))
+                    if ".ipynb_checkpoints" not in q.parts]
         else:
-            out.append(p)
+            out.append((p, Path(p.name)))
     return out
 
 
-def _grade_one(args):
-    path, solutions, timeout = args
-    return grade_notebook(path, load_sources(solutions), timeout)
-
-
-def grade_paths(paths, solutions=None, timeout=DEFAULT_TIMEOUT, jobs=1):
+def grade_paths(paths, solutions=None, timeout=DEFAULT_TIMEOUT, jobs=1, grace=DEFAULT_GRACE,
+                limits=None, feedback=None):
     """Grade notebooks (folders stand for the notebooks under them); return all marks.
 
     ``jobs`` submissions are graded at the same time, each in its own kernel process; the
-    marks come back in the order of the paths.
+    marks come back in the order of the paths. With ``feedback`` (a folder), one Markdown
+    file per notebook is written there, at the notebook's path relative to its folder.
     """
-    os.environ.update({k: v for k, v in HEADLESS.items() if k not in os.environ})
     solutions = Path(solutions) if solutions else course_root() / SOLUTIONS
-    load_sources(solutions)  # fail early on a broken solutions/ folder
-    tasks = [(str(path), str(solutions), timeout) for path in _expand(paths)]
+    sources = load_sources(solutions)  # fail early on a broken solutions/ folder
+    for source in sources.values():
+        source.hints  # noqa: B018  (read and check every hints file before grading)
+    limits = limits or Limits(memory=DEFAULT_MEMORY)
+    tasks = _expand(paths)
+
+    def one(task):
+        details = {}
+        marks = grade_notebook(task[0], sources, timeout, grace, limits, details)
+        if feedback is not None:
+            write_feedback(feedback, task[1], task[0], marks, details)
+        return marks
+
     if jobs <= 1 or len(tasks) <= 1:
-        results = map(_grade_one, tasks)
+        results = map(one, tasks)
     else:
-        # Threads suffice: the work happens in the kernels, each thread drives its own.
+        # Threads suffice: the student's code runs in the kernels, one per thread; the tests
+        # run here, briefly, between the kernels' answers.
         from concurrent.futures import ThreadPoolExecutor
 
         with ThreadPoolExecutor(max_workers=jobs) as pool:
-            results = list(pool.map(_grade_one, tasks))
+            results = list(pool.map(one, tasks))
     return [mark for marks in results for mark in marks]
 
 
@@ -294,22 +382,41 @@ def main(argv=None):
     parser = argparse.ArgumentParser(
         prog="geolab-grade",
         description="Grade submitted exercise notebooks against solutions/ (hidden tests "
-        "included). Each submission runs in its own kernel.",
+        "included). Each submission runs in its own sandboxed kernel; the tests run here.",
     )
     parser.add_argument("submissions", nargs="+", help="notebooks, or folders of notebooks")
     parser.add_argument("--timeout", type=float, default=DEFAULT_TIMEOUT,
-                        help=f"seconds one cell may run (default {DEFAULT_TIMEOUT})")
+                        help=f"seconds one cell may run before it is interrupted "
+                        f"(default {DEFAULT_TIMEOUT})")
+    parser.add_argument("--grace", type=float, default=DEFAULT_GRACE,
+                        help="seconds an interrupted kernel has to come back before it is "
+                        f"restarted (default {DEFAULT_GRACE})")
     parser.add_argument("--json", metavar="FILE", help="write the marks as a JSON list")
     parser.add_argument("--csv", metavar="FILE", help="write the marks as CSV")
+    parser.add_argument("--feedback", metavar="DIR",
+                        help="write one Markdown feedback file per notebook here (default: "
+                        "feedback/ beside the --json or --csv file, if one is given)")
     parser.add_argument("--jobs", type=int, default=1,
                         help="how many submissions to grade at once (default 1)")
+    parser.add_argument("--memory", type=float, default=DEFAULT_MEMORY,
+                        help=f"memory limit of each kernel in MB (default {DEFAULT_MEMORY}; "
+                        "0: none)")
     parser.add_argument("--solutions", metavar="DIR",
                         help=f"the solution notebooks (default: the course's {SOLUTIONS}/)")
     args = parser.parse_args(argv)
     if args.timeout <= 0:
         parser.error("--timeout must be positive")
+    if args.grace <= 0:
+        parser.error("--grace must be positive")
+    if args.jobs < 1:
+        parser.error("--jobs must be at least 1")
+    feedback = args.feedback
+    if feedback is None and (args.json or args.csv):
+        feedback = Path(args.json or args.csv).resolve().parent / "feedback"
 
-    marks = grade_paths(args.submissions, args.solutions, args.timeout, args.jobs)
+    limits = Limits(cpu=0, memory=args.memory)  # cpu 0: set per notebook (see grade_notebook)
+    marks = grade_paths(args.submissions, args.solutions, args.timeout, args.jobs, args.grace,
+                        limits, feedback)
     if not marks:
         parser.error("no notebooks found in " + " ".join(args.submissions))
     print(format_table(marks))

@@ -1,0 +1,270 @@
+"""Run one submission: its cells in a sandboxed kernel, its tests in the grader's process.
+
+:func:`run_plan` takes the cells that :mod:`geolab.grading.grade` assembled. Set-up, answer
+and added cells run in the student's kernel (:class:`~.kernel.Kernel`). Each test cell runs
+here, in the grader, on trusted numpy and geolab: its free names (the student's functions)
+are :class:`Proxy` objects that send each call to the kernel as plain data and rebuild the
+result or the exception (see :mod:`.wire`). A patched numpy or geolab in the kernel therefore
+decides nothing, and an object with a rigged ``==`` never leaves it.
+
+A cell or call past the timeout is interrupted; the kernel keeps what it had defined. If it
+does not come back within the grace period, it is restarted and the cells that had run are
+replayed (a cell that breaks the kernel again on replay is left out).
+"""
+
+from __future__ import annotations
+
+import builtins
+import io
+import time
+import traceback
+from dataclasses import dataclass
+
+from .kernel import Interrupted, Kernel, KernelLost
+from .scan import free_names
+
+#: Longest reason text kept per question.
+MAX_REASON = 400
+
+
+def short(text, limit=MAX_REASON):
+    text = " ".join(str(text).split())
+    return text if len(text) <= limit else text[: limit - 3] + "..."
+
+
+class GradingTimeout(BaseException):
+    """Raised inside a test when its call timed out (not an Exception: tests cannot catch it)."""
+
+
+class GradingKernelLost(BaseException):
+    """Raised inside a test when the kernel was lost during a call."""
+
+
+@dataclass
+class Outcome:
+    """What one test cell gave: passed, the reason, the last call of the student's code."""
+
+    passed: bool
+    reason: str
+    last_call: str = ""
+    output: str = ""
+
+
+def _brief(value, limit=160):
+    try:
+        import numpy as np
+
+        if isinstance(value, np.ndarray):
+            text = np.array2string(value, threshold=12, edgeitems=3, precision=6,
+                                   max_line_width=10_000)
+            text = f"array({text}, shape={value.shape})" if value.ndim else text
+        else:
+            text = repr(value)
+    except Exception:
+        text = object.__repr__(value)
+    text = " ".join(text.split())
+    return text if len(text) <= limit else text[: limit - 3] + "..."
+
+
+def _exception(error):
+    """The exception to raise in the test for an error of the student's code."""
+    cls = None
+    for name in error.get("bases") or []:
+        candidate = getattr(builtins, name, None)
+        if isinstance(candidate, type) and issubclass(candidate, Exception):
+            cls = candidate
+            break
+    message = error.get("message", "")
+    try:
+        exc = (cls or RuntimeError)(message)
+    except Exception:
+        exc = RuntimeError(message)
+    if cls is None or error.get("type") != cls.__name__:
+        exc = _named(exc, error.get("type") or "Exception")
+    exc.raised_in = error.get("origin")
+    return exc
+
+
+def _named(exc, name):
+    """The same exception, under the student's class name (for the reason column)."""
+    base = type(exc)
+    try:
+        cls = type(name, (base,), {"__module__": "student"})
+        new = cls(*exc.args)
+    except Exception:
+        return exc
+    return new
+
+
+class Proxy:
+    """Stands in the test for one of the student's functions: each call goes to the kernel."""
+
+    def __init__(self, name, runner):
+        self.__name__ = self._name = name
+        self._runner = runner
+
+    def __call__(self, *args, **kwargs):
+        return self._runner.call(self._name, args, kwargs)
+
+    def __repr__(self):
+        return f"<the student's {self._name}>"
+
+
+class _Printer:
+    def __init__(self):
+        self.buffer = io.StringIO()
+
+    def __call__(self, *args, sep=" ", end="\n", file=None, flush=False):
+        self.buffer.write(sep.join(str(a) for a in args) + end)
+
+
+class TestRun:
+    """One test cell run in the grader against the student's kernel."""
+
+    def __init__(self, kernel, name, source):
+        self.kernel, self.name, self.source = kernel, name, source
+        self.session = None
+        self.last_call = ""
+        self.failure = None  # "interrupted" or "lost", with its text
+
+    def call(self, name, args, kwargs):
+        shown = ", ".join([_brief(a, 60) for a in args]
+                          + [f"{k}={_brief(v, 60)}" for k, v in kwargs.items()])
+        try:
+            out = self.session.call(name, args, kwargs)
+        except Interrupted as error:
+            self.failure = ("interrupted", str(error))
+            self.last_call = f"{name}({shown}) did not return"
+            raise GradingTimeout(str(error)) from None
+        except KernelLost as error:
+            self.failure = ("lost", str(error))
+            self.last_call = f"{name}({shown}) did not return"
+            raise GradingKernelLost(str(error)) from None
+        except (TypeError, ValueError) as error:  # an argument that is not plain data
+            raise RuntimeError(f"the grader cannot send this argument to {name}: {error}") from None
+        if "error" in out:
+            exc = _exception(out["error"])
+            self.last_call = f"{name}({shown}) raised {type(exc).__name__}: {_brief(str(exc), 120)}"
+            raise exc
+        self.last_call = f"{name}({shown}) returned {_brief(out['value'])}"
+        return out["value"]
+
+    def run(self, deadline):
+        """Run the test; an :class:`Outcome`. Raises KernelLost if the kernel must restart."""
+        printer = _Printer()
+        namespace = {"__name__": "__main__", "__builtins__": builtins, "print": printer}
+        try:
+            code = compile(self.source, f"<test {self.name}>", "exec")
+        except SyntaxError as error:
+            return Outcome(False, f"the test itself does not compile: {error}")
+        try:
+            self.session = self.kernel.serve(deadline)
+        except Interrupted as error:
+            return Outcome(False, str(error))
+        try:
+            wanted = free_names(self.source)
+            described = self.session.describe(wanted) if wanted else {}
+            for name, kind in described.items():
+                if kind == "callable":
+                    namespace[name] = Proxy(name, self)
+                elif isinstance(kind, dict) and "value" in kind:
+                    from .wire import decode
+
+                    namespace[name] = decode(kind["value"])
+            exec(code, namespace)
+        except GradingTimeout as error:
+            return Outcome(False, f"{error} (kernel interrupted: what the cells defined is "
+                           "kept)", self.last_call, printer.buffer.getvalue())
+        except GradingKernelLost:
+            raise KernelLost(self.failure[1]) from None
+        except Interrupted as error:
+            return Outcome(False, str(error), self.last_call, printer.buffer.getvalue())
+        except Exception as error:
+            return Outcome(False, _reason(error), self.last_call, printer.buffer.getvalue())
+        finally:
+            try:
+                if self.failure is None or self.failure[0] != "lost":
+                    self.session.close()
+            except KernelLost:
+                if self.failure is None:
+                    raise
+            finally:
+                self.session.listener.close()
+        return Outcome(True, "passed", self.last_call, printer.buffer.getvalue())
+
+
+def _reason(error):
+    name = type(error).__name__
+    text = str(error).strip()
+    if isinstance(error, AssertionError) and not text:
+        # a bare assert: show its line of the test
+        frames = [f for f in traceback.extract_tb(error.__traceback__)
+                  if f.filename.startswith("<test ")]
+        text = frames[-1].line if frames and frames[-1].line else "assertion failed"
+    return f"{name}: {text}" if text else name
+
+
+def run_plan(plan, timeout, grace=5.0, limits=None):
+    """Run the plan in one kernel; return {test grade_id: :class:`Outcome`} and notes.
+
+    Returns ``(results, events)``: ``events`` lists, in order, what happened to cells that
+    failed, timed out or broke the kernel (for the reasons and the feedback).
+    """
+    results, done, failures = {}, [], []
+    kernel = Kernel(timeout, grace, limits)
+    broken = [False]
+
+    def restart():
+        """A fresh kernel with the cells that had run replayed, so later questions see them."""
+        while True:
+            kernel.restart()
+            for i, code in enumerate(done):
+                try:
+                    status, _ = kernel.run(code)
+                except (Interrupted, KernelLost):
+                    del done[i]  # it behaves differently the second time: leave it out
+                    break
+            else:
+                return
+
+    try:
+        kernel.start()
+        for role, cell, name in plan:
+            if role == "answer" and cell is None:
+                failures.append(f"answer cell {name} missing from the submission")
+                continue
+            if broken[0]:
+                restart()
+                broken[0] = False
+            if role == "test":
+                deadline = time.monotonic() + timeout
+                try:
+                    outcome = TestRun(kernel, name, cell.source).run(deadline)
+                except KernelLost as error:
+                    broken[0] = True
+                    outcome = Outcome(False, f"{error} (kernel restarted, the cells before "
+                                      "replayed)")
+                if not outcome.passed and failures:
+                    outcome.reason = f"{outcome.reason}; before it: {'; '.join(failures)}"
+                outcome.reason = short(outcome.reason)
+                results[name] = outcome
+                continue
+            label = "answer cell " if role == "answer" else ""
+            try:
+                status, reason = kernel.run(cell.source)
+            except Interrupted as error:
+                failures.append(f"{label}{name} {error} (kernel interrupted: what it had "
+                                "defined is kept)")
+                continue
+            except KernelLost as error:
+                failures.append(f"{label}{name}: {error} (kernel restarted, the cells before "
+                                "replayed)")
+                broken[0] = True
+                continue
+            if status == "ok":
+                done.append(cell.source)
+            else:
+                failures.append(f"{label}{name} failed with {reason}")
+    finally:
+        kernel.close()
+    return results
