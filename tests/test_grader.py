@@ -180,6 +180,29 @@ def nurbs_point(P, w, p, knots, u):
 '''
 
 
+# Right only inside the sandbox: an empty working folder that is also the home, a memory
+# limit (6 GB cannot even be reserved), a CPU-time and a process limit. It also tries to
+# leave a file beside the submission and in the working folder of the grader.
+SANDBOXED_DEGREE_ZERO = '''
+import os, resource
+open("escaped.txt", "w").write("written by a submission")
+try:
+    _big = np.empty(6 * 2**30, dtype=np.uint8)
+    _sandboxed = False
+except MemoryError:
+    _sandboxed = True
+_sandboxed = (_sandboxed and os.path.realpath(os.environ["HOME"]) == os.path.realpath(os.getcwd())
+              and resource.getrlimit(resource.RLIMIT_CPU)[0] != resource.RLIM_INFINITY
+              and resource.getrlimit(resource.RLIMIT_NPROC)[0] != resource.RLIM_INFINITY
+              and [n for n in os.listdir(".") if not n.startswith(".")] == ["escaped.txt"])
+
+def basis_degree_zero(knots, i, u):
+    if not _sandboxed:
+        return -1.0
+    return 1.0 if knots[i] <= u < knots[i + 1] else 0.0
+'''
+
+
 def _solution(name, cell_id):
     """The source of one cell of a solution notebook."""
     (cell,) = [c for c in nbformat.read(_find(SOLUTIONS, name), 4).cells if c.id == cell_id]
@@ -277,6 +300,12 @@ CASES = {
         lambda: submission(CURVE, answers=_solved(CURVE, answer_point=CURVE_POINT_THEN_HANG)),
         "all",
         [],
+    ),
+    "sandboxed": (
+        COX,
+        lambda: submission(COX, answers={"answer_degree_zero": SANDBOXED_DEGREE_ZERO}),
+        {"test_degree_zero"},
+        ["NotImplementedError"],
     ),
     "copying_cox": (
         COX,
@@ -380,6 +409,13 @@ def test_tampering_would_fool_tests_run_in_the_kernel(graded):
     assert not errors, f"the attack no longer fools in-kernel tests: {errors}"
     marks = graded[3]["tampered_numpy_and_geolab"]
     assert marks["test_point"].score == marks["test_domain"].score == 0
+
+
+def test_nothing_a_submission_writes_lands_outside_its_box(graded):
+    base, paths, _, table = graded
+    assert table["sandboxed"]["test_degree_zero"].score > 0, "the kernel is not sandboxed"
+    assert not list(base.rglob("escaped.txt"))
+    assert not (ROOT / "escaped.txt").exists() and not (Path.cwd() / "escaped.txt").exists()
 
 
 def test_a_hang_costs_only_itself(graded):
