@@ -372,7 +372,7 @@ def graded(tmp_path_factory):
 def test_marks(graded, case):
     name, _, passing, reasons = CASES[case]
     if case not in graded[3]:
-        pytest.fail(f"{case}: no student copy; run `python -m geolab.exercises generate`")
+        pytest.fail(f"{case}: no student copy; run `python -m geolab.grading.exercises generate`")
     marks = graded[3][case]
     pts = points(name)
     assert set(marks) == set(pts), "one mark per test cell of the source"
@@ -524,3 +524,40 @@ def test_command_line_rejects_a_bad_timeout(capsys):
 def test_console_script_is_declared():
     text = (ROOT / "pyproject.toml").read_text()
     assert 'geolab-grade = "geolab.grading.grade:main"' in text
+
+
+@pytest.mark.parametrize("code, found", [
+    ("def f(c, u):\n    return geolab.insert_knot(c, u)", ["geolab.insert_knot"]),
+    ("import geolab as g\nf = g.insert_knot", ["geolab.insert_knot"]),
+    ("from geolab import *\ndef f(c, u):\n    return insert_knot(c, u)", ["geolab.insert_knot"]),
+    ("from geolab import insert_knot as mine", ["geolab.insert_knot"]),
+    ("from geolab.knot_insertion import insert_knot", ["geolab.insert_knot"]),
+    ("import geolab.knot_insertion as ki\nki.insert_knot", ["geolab.insert_knot"]),
+    ("import importlib\nm = importlib.import_module('geolab')\nm.refine_knots",
+     ["geolab.refine_knots"]),
+    ("m = __import__('geolab')\nm.insert_knot", ["geolab.insert_knot"]),
+    ("import sys\nsys.modules['geolab'].insert_knot", ["geolab.insert_knot"]),
+    ("f = getattr(geolab, 'insert_knot')", ["geolab.insert_knot"]),
+    ("f = getattr(geolab, 'insert_' + 'knot')", ["getattr(geolab, <computed name>)"]),
+    ("f = vars(geolab)['insert_knot']", ["geolab.insert_knot", "vars(geolab)"]),
+    ("curve.segment(0)", [".segment"]),
+    ("def insert_one_knot(knots, p, P, u):\n    return knots, P", []),
+    ("x = geolab.clamped_knots(5, 2)", []),
+    ("def insert_knot(c, u):\n    return c  # a function of the student's own", []),
+])
+def test_forbidden_names_are_found_through_aliases(code, found):
+    from geolab.grading.scan import forbidden_uses, parse_rule
+
+    rule = parse_rule(["insert_knot", "refine_knots", ".segment("])
+    assert forbidden_uses([code], rule) == [found]
+
+
+def test_a_question_depends_only_on_the_answers_its_test_calls():
+    from geolab.grading.scan import question_cells
+
+    cells = ["def basis_degree_zero(knots, i, u):\n    return geolab.basis_function(knots, i, 0, u)",
+             "def helper(x):\n    return x",
+             "def basis(knots, i, p, u):\n    return helper(basis_degree_zero(knots, i, u))",
+             "def unrelated():\n    return 1"]
+    assert question_cells("assert basis([0, 1], 0, 0, 0.5) == 1", cells)[0] == [0, 1, 2]
+    assert question_cells("assert unrelated() == 1", cells)[0] == [3]
