@@ -277,6 +277,24 @@ def nbgrader_autograde(folder, timeout, env):
     return elapsed, peak, totals
 
 
+def hang_alone(folder, expected, timeout, env):
+    """Grade one "hang after a right answer" submission by itself: its marks and its time,
+    beside the bar (the timeout plus the grace, and a kernel's start)."""
+    student = next(s for s, (kind, _) in expected.items() if kind == "hang after a right answer")
+    alone = folder / "alone"
+    shutil.copytree(folder / "submitted" / student, alone / student)
+    grace = 2.0
+    start = time.perf_counter()
+    out = subprocess.run([PY, "-m", "geolab.grading", str(alone), "--timeout", str(timeout),
+                          "--grace", str(grace)], env=env, capture_output=True, text=True,
+                         check=True).stdout
+    elapsed = time.perf_counter() - start
+    total = [line for line in out.splitlines() if " total " in f" {line} "][0].split()
+    print(f"one submission that hangs after a right answer: {total[1]} / {total[2]} points in "
+          f"{elapsed:.1f} s (timeout {timeout:g} s + grace {grace:g} s, plus starting Python "
+          "and the kernel)")
+
+
 def report(name, elapsed, peak, totals, expected, n):
     right = sum(abs(totals.get(s, -1) - e) < 1e-9 for s, (_, e) in expected.items())
     print(f"{name:<28} {elapsed:8.1f} s {elapsed / n * 1000:8.0f} ms {peak:9.0f} MB "
@@ -313,6 +331,7 @@ def main():
         print(f"{args.n} submissions of {NAME}, timeout {args.timeout:g} s per cell:")
         for kind, count in counts.items():
             print(f"    {count:4d}  {kind}")
+        hang_alone(folder, expected, args.timeout, env)
         print(f"{'grader':<28} {'wall':>10} {'per nb':>11} {'peak RSS':>12} {'right':>11}")
         ours = report(f"geolab-grade --jobs {args.jobs}",
                       *geolab_grade(folder, args.jobs, args.timeout, env), expected, args.n)

@@ -301,7 +301,8 @@ def grade_notebook(path, sources, timeout=DEFAULT_TIMEOUT, grace=DEFAULT_GRACE, 
         reason = outcome.reason
         if question in notes:
             reason = f"{reason} ({notes[question]})"
-        hint = "" if outcome.passed else source.hints.for_failure(question, reason)
+        hint = "" if outcome.passed or question in copying else (
+            source.hints.for_failure(question, reason))
         if not outcome.passed:
             details[question] = (short(reason, 1000), outcome.last_call, hint)
             reason = short(reason, 300)
