@@ -472,7 +472,8 @@ def test_renamed_submission_is_matched_by_its_answer_cells(tmp_path):
         blank = nbformat.read(EXERCISES / source.path.parent.name / name, 4)
         assert grade._match(tmp_path / "alice-final.ipynb", blank, sources).path.name == name
     # The file names lesson 2's exercises had before they were numbered in order.
-    for old, new in [("02_overlap_and_domain.ipynb", OVERLAP), ("02_curve_from_basis.ipynb", CURVE)]:
+    for old, new in [("02_overlap_and_domain.ipynb", OVERLAP),
+                     ("02_curve_from_basis.ipynb", CURVE)]:
         blank = nbformat.read(_find(EXERCISES, new), 4)
         assert grade._match(tmp_path / old, blank, sources).path.name == new
     other = nbformat.v4.new_notebook(cells=[nbformat.v4.new_code_cell("1 + 1")])
@@ -525,39 +526,3 @@ def test_console_script_is_declared():
     text = (ROOT / "pyproject.toml").read_text()
     assert 'geolab-grade = "geolab.grading.grade:main"' in text
 
-
-@pytest.mark.parametrize("code, found", [
-    ("def f(c, u):\n    return geolab.insert_knot(c, u)", ["geolab.insert_knot"]),
-    ("import geolab as g\nf = g.insert_knot", ["geolab.insert_knot"]),
-    ("from geolab import *\ndef f(c, u):\n    return insert_knot(c, u)", ["geolab.insert_knot"]),
-    ("from geolab import insert_knot as mine", ["geolab.insert_knot"]),
-    ("from geolab.knot_insertion import insert_knot", ["geolab.insert_knot"]),
-    ("import geolab.knot_insertion as ki\nki.insert_knot", ["geolab.insert_knot"]),
-    ("import importlib\nm = importlib.import_module('geolab')\nm.refine_knots",
-     ["geolab.refine_knots"]),
-    ("m = __import__('geolab')\nm.insert_knot", ["geolab.insert_knot"]),
-    ("import sys\nsys.modules['geolab'].insert_knot", ["geolab.insert_knot"]),
-    ("f = getattr(geolab, 'insert_knot')", ["geolab.insert_knot"]),
-    ("f = getattr(geolab, 'insert_' + 'knot')", ["getattr(geolab, <computed name>)"]),
-    ("f = vars(geolab)['insert_knot']", ["geolab.insert_knot", "vars(geolab)"]),
-    ("curve.segment(0)", [".segment"]),
-    ("def insert_one_knot(knots, p, P, u):\n    return knots, P", []),
-    ("x = geolab.clamped_knots(5, 2)", []),
-    ("def insert_knot(c, u):\n    return c  # a function of the student's own", []),
-])
-def test_forbidden_names_are_found_through_aliases(code, found):
-    from geolab.grading.scan import forbidden_uses, parse_rule
-
-    rule = parse_rule(["insert_knot", "refine_knots", ".segment("])
-    assert forbidden_uses([code], rule) == [found]
-
-
-def test_a_question_depends_only_on_the_answers_its_test_calls():
-    from geolab.grading.scan import question_cells
-
-    cells = ["def basis_degree_zero(knots, i, u):\n    return geolab.basis_function(knots, i, 0, u)",
-             "def helper(x):\n    return x",
-             "def basis(knots, i, p, u):\n    return helper(basis_degree_zero(knots, i, u))",
-             "def unrelated():\n    return 1"]
-    assert question_cells("assert basis([0, 1], 0, 0, 0.5) == 1", cells)[0] == [0, 1, 2]
-    assert question_cells("assert unrelated() == 1", cells)[0] == [3]

@@ -302,7 +302,8 @@ def main(argv=None):
     for line in problems:
         print(line)
     if problems:
-        print("run `python -m geolab.grading.exercises generate` and commit exercises/", file=sys.stderr)
+        print("run `python -m geolab.grading.exercises generate` and commit exercises/",
+              file=sys.stderr)
         return 1
     print("exercises/ is up to date and leaks nothing")
     return 0

@@ -26,7 +26,7 @@ import time
 from pathlib import Path
 
 from .exercises import HEADLESS
-from .wire import dumps, loads
+from .wire import dumps
 
 #: Where the kernel-side code comes from (its source is sent to the kernel, never imported).
 WIRE_SOURCE = (Path(__file__).with_name("wire.py")).read_text(encoding="utf-8")
@@ -338,4 +338,4 @@ class Session:
         self.listener.close()  # (which removes the socket file)
 
 
-__all__ = ["Kernel", "Limits", "Session", "KernelLost", "Interrupted", "HEADLESS", "loads"]
+__all__ = ["Kernel", "Limits", "Session", "KernelLost", "Interrupted"]
