@@ -193,9 +193,10 @@ del _geolab_setup
                 self._drain()
                 return msg["content"]
 
-    def _drain(self):
+    def _drain(self, most=10_000):
+        """Drop the kernel's output messages (at most `most`: a flood cannot hold us here)."""
         try:
-            while True:
+            for _ in range(most):
                 self.kc.get_iopub_msg(timeout=0)
         except queue.Empty:
             pass

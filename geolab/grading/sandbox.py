@@ -21,14 +21,18 @@ grader discards), so grading still works where a limit is not supported.
 
 import argparse
 import os
-import resource
 import sys
+
+try:
+    import resource
+except ImportError:  # Windows: no resource limits (the grader needs a POSIX system anyway)
+    resource = None
 
 MB = 1024 * 1024
 
 
 def _lower(which, soft, hard=None):
-    if not hasattr(resource, which):
+    if resource is None or not hasattr(resource, which):
         return
     key = getattr(resource, which)
     old_soft, old_hard = resource.getrlimit(key)
