@@ -36,11 +36,18 @@ class Hints:
     mistakes: list = field(default_factory=list)
 
     def for_failure(self, question, reason):
-        """The text of the first hint of `question` whose `when` matches `reason`, or ""."""
+        """The text of the first hint of `question` whose `when` matches `reason`, or "".
+
+        A question that timed out or lost its kernel gets only a hint whose `when` names that
+        (the question's general hints are about wrong results).
+        """
+        stopped = bool(re.match(r"timed out|the kernel", reason or ""))
         for hint in self.hints:
             if hint.get("question") not in (question, None, "*"):
                 continue
             when = hint.get("when")
+            if when is None and stopped:
+                continue
             if when is None or re.search(when, reason or ""):
                 return " ".join(str(hint.get("text", "")).split())
         return ""
