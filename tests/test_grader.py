@@ -526,3 +526,37 @@ def test_console_script_is_declared():
     text = (ROOT / "pyproject.toml").read_text()
     assert 'geolab-grade = "geolab.grading.grade:main"' in text
 
+
+
+def _cell(kind, source, **nbgrader):
+    cell = (nbformat.v4.new_markdown_cell if kind == "markdown" else nbformat.v4.new_code_cell)(
+        source)
+    cell.id = nbgrader["grade_id"]
+    cell.metadata["nbgrader"] = {"schema_version": 3, "locked": True, "solution": False,
+                                 "grade": False, **nbgrader}
+    return cell
+
+
+def test_an_exercise_in_the_old_format_of_any_lesson_still_grades(tmp_path):
+    """No hints file, no forbidden names, a test that takes `np` from the set-up cell, in a
+    lesson the grader has never seen: the solution earns the points, a wrong answer none."""
+    answer = "def double(x):\n    ### BEGIN SOLUTION\n    return 2 * np.asarray(x)\n" \
+             "    ### END SOLUTION\n"
+    test = ("assert np.allclose(double([1, 2]), [2, 4]), 'double([1, 2]) should be [2, 4]'\n"
+            "### BEGIN HIDDEN TESTS\nassert np.allclose(double(np.arange(5.0)), "
+            "2 * np.arange(5.0))\n### END HIDDEN TESTS\n")
+    nb = nbformat.v4.new_notebook(cells=[
+        _cell("markdown", "# Exercise 99: doubling (2 points)", grade_id="intro"),
+        _cell("code", "import numpy as np", grade_id="setup"),
+        _cell("code", answer, grade_id="answer_double", solution=True, locked=False),
+        _cell("code", test, grade_id="test_double", grade=True, points=2),
+    ])
+    (tmp_path / "solutions" / "lesson09").mkdir(parents=True)
+    nbformat.write(nb, tmp_path / "solutions" / "lesson09" / "09_double.ipynb")
+    nb.cells[2].source = "def double(x):\n    return np.asarray(x)\n"
+    (tmp_path / "alice").mkdir()
+    nbformat.write(nb, tmp_path / "alice" / "09_double.ipynb")
+    marks = grade.grade_paths([tmp_path / "solutions", tmp_path / "alice"],
+                              solutions=tmp_path / "solutions", timeout=TIMEOUT, jobs=2)
+    assert [(m.score, m.max_score) for m in marks] == [(2.0, 2.0), (0.0, 2.0)]
+    assert "double([1, 2]) should be [2, 4]" in marks[1].reason

@@ -15,6 +15,7 @@ replayed (a cell that breaks the kernel again on replay is left out).
 from __future__ import annotations
 
 import builtins
+import importlib
 import io
 import time
 import traceback
@@ -30,6 +31,17 @@ MAX_REASON = 400
 def short(text, limit=MAX_REASON):
     text = " ".join(str(text).split())
     return text if len(text) <= limit else text[: limit - 3] + "..."
+
+
+#: Packages whose modules a test may take from the set-up cell (``np``): the grader imports
+#: its own copy; any other module name the kernel reports is left undefined.
+TRUSTED_PACKAGES = frozenset({"numpy", "math", "cmath", "geolab", "scipy", "fractions", "re",
+                              "itertools", "functools", "collections", "statistics", "sympy"})
+
+
+def _trusted_module(name):
+    return isinstance(name, str) and name.split(".")[0] in TRUSTED_PACKAGES and (
+        "geolab.grading" not in name)
 
 
 class GradingTimeout(BaseException):
@@ -171,6 +183,9 @@ class TestRun:
                     from .wire import decode
 
                     namespace[name] = decode(kind["value"])
+                elif isinstance(kind, dict) and _trusted_module(kind.get("module")):
+                    # A module the set-up cell imported (`np`): the grader's own copy.
+                    namespace[name] = importlib.import_module(kind["module"])
             exec(code, namespace)
         except GradingTimeout as error:
             return Outcome(False, f"{error} (kernel interrupted: what the cells defined is "

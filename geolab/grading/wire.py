@@ -159,7 +159,7 @@ def kernel_call(user_ns, name, payload):
 
 
 def kernel_describe(user_ns, names):
-    """In the kernel: for each name, "callable", "missing", "module" or its encoded value."""
+    """In the kernel: for each name, "callable", "missing", {"module": name} or its value."""
     import types
 
     out = {}
@@ -167,7 +167,7 @@ def kernel_describe(user_ns, names):
         if name not in user_ns:
             out[name] = "missing"
         elif isinstance(user_ns[name], types.ModuleType):
-            out[name] = "module"
+            out[name] = {"module": str(getattr(user_ns[name], "__name__", ""))}
         elif callable(user_ns[name]):
             out[name] = "callable"
         else:
