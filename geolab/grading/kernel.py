@@ -114,7 +114,7 @@ class Kernel:
         try:
             self.kc.wait_for_ready(timeout=60)
         except RuntimeError as error:
-            raise KernelLost(f"the kernel did not start: {error}") from error
+            raise KernelLost(f"the kernel did not start: {error} (is --memory too low?)") from error
         reply = self._request(self._preamble(), timeout=60)
         if reply.get("status") != "ok":
             raise KernelLost(f"the grader could not prepare the kernel: {reply.get('evalue')}")

@@ -261,8 +261,7 @@ def run_plan(plan, timeout, grace=5.0, limits=None):
                                       "replayed)")
                 if not outcome.passed and failures:
                     outcome.reason = f"{outcome.reason}; before it: {'; '.join(failures)}"
-                outcome.reason = short(outcome.reason)
-                results[name] = outcome
+                results[name] = outcome  # the full reason: the grader shortens it for the marks
                 continue
             label = "answer cell " if role == "answer" else ""
             try:
