@@ -17,14 +17,14 @@ import pytest
 import geolab
 
 #: course tooling: graders and exercise helpers, not part of the two documented layers
-TOOLING = {"geolab.exercises", "geolab.grade", "geolab._grading_kernel"}
+TOOLING = ("geolab.grading",)
 PRESENTATION = ("geolab.plot", "geolab.widgets", "geolab.scene")
 
 
 def _modules():
     names = []
     for info in pkgutil.walk_packages(geolab.__path__, "geolab."):
-        if info.name in TOOLING:
+        if info.name.startswith(TOOLING):
             continue
         names.append(info.name)
     return sorted(names)
