@@ -21,6 +21,8 @@ from ._checks import check_mesh
 # lessons 8-9: differential coordinates and Laplacians
 from .laplacian import (uniform_laplacian, differential_coordinates, cotangent_laplacian,
                         cotangent_weights, face_normals, vertex_normals)
+from .selection import select_sphere, select_rings, region_boundary
+from .editing import LaplacianEditor, best_rotations
 
 __version__ = "0.1.0"
 
@@ -76,4 +78,10 @@ __all__ = [
     "cotangent_weights",
     "face_normals",
     "vertex_normals",
+    # lesson 9: Laplacian mesh editing
+    "select_sphere",
+    "select_rings",
+    "region_boundary",
+    "LaplacianEditor",
+    "best_rotations",
 ]

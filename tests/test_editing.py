@@ -1,0 +1,279 @@
+"""Selection and Laplacian editing (linear and as-rigid-as-possible).
+
+The linear editor is checked against a least-squares solve of the stacked system written here
+from the notes' E(X) (numpy's lstsq, no normal equations, no factorisation); the best rotations
+against scipy's Wahba-problem solver; the rigid editor by its energies and its answer to a rigid
+motion of the handles.
+"""
+
+import doctest
+
+import numpy as np
+import pytest
+from hypothesis import given, strategies as st
+from scipy.spatial.transform import Rotation
+
+import geolab
+import geolab.editing as ge
+import geolab.selection as gs
+from geolab.editing import LaplacianEditor, best_rotations
+from geolab.laplacian import cotangent_laplacian, uniform_laplacian
+from geolab.primitives import grid_patch, icosphere, tetrahedron, torus
+
+
+def jittered(V, seed, amount=0.01):
+    return V + amount * np.random.default_rng(seed).standard_normal(V.shape)
+
+
+def small_torus():
+    return torus(1.0, 0.3, 24, 12)
+
+
+def rotation(angle, axis=(0.0, 0.0, 1.0)):
+    return Rotation.from_rotvec(angle * np.asarray(axis) / np.linalg.norm(axis)).as_matrix()
+
+
+def lstsq_edit(V, F, handles, roi, T, w, L):
+    """argmin E(X) by a dense least-squares solve of [L_ΩΩ; w S] X_Ω = [D_Ω − L_ΩR x̄_R; w T]."""
+    L = L.toarray()
+    out = np.setdiff1d(np.arange(len(V)), roi)
+    D = L @ V
+    rows = np.vstack([L[np.ix_(roi, roi)], w * (roi[None, :] == np.asarray(handles)[:, None])])
+    rhs = np.vstack([D[roi] - L[np.ix_(roi, out)] @ V[out], w * T])
+    X = V.copy()
+    X[roi] = np.linalg.lstsq(rows, rhs, rcond=None)[0]
+    return X
+
+
+# -- selection --------------------------------------------------------------------------------
+
+def test_select_sphere_includes_the_surface_and_sorts():
+    V, F = grid_patch(4, 4)
+    got = gs.select_sphere(V, [0.0, 0.0, 0.0], 0.25)
+    assert got.tolist() == [0, 1, 5], f"distance <= 0.25 from the corner: expected [0, 1, 5], got {got}"
+    direct = np.flatnonzero(np.linalg.norm(V - [0.4, 0.6, 0], axis=1) <= 0.3)
+    assert gs.select_sphere(V, [0.4, 0.6, 0.0], 0.3).tolist() == direct.tolist()
+
+
+def test_select_rings_is_the_graph_distance():
+    from scipy.sparse.csgraph import shortest_path
+
+    V, F = icosphere(2)
+    dist = shortest_path(geolab.adjacency_matrix(F, len(V)), unweighted=True, indices=[0, 5])
+    for rings in range(4):
+        expected = np.flatnonzero(dist.min(axis=0) <= rings)
+        got = gs.select_rings(F, [5, 0], rings)
+        assert got.tolist() == expected.tolist(), f"rings={rings}: expected {expected}, got {got}"
+
+
+def test_region_boundary_is_the_outer_neighbourhood():
+    V, F = icosphere(2)
+    roi = gs.select_rings(F, [3], 2)
+    ring = gs.region_boundary(F, roi)
+    assert ring.tolist() == np.setdiff1d(gs.select_rings(F, [3], 3), roi).tolist()
+    assert gs.region_boundary(F, np.arange(len(V))).size == 0
+
+
+def test_selection_bad_input():
+    V, F = grid_patch(3, 3)
+    assert gs.select_sphere(V, [0, 0, 0], 0.5).size > 0
+    with pytest.raises(ValueError, match="radius"):
+        gs.select_sphere(V, [5, 5, 5], 0.1)
+    with pytest.raises(ValueError, match="radius"):
+        gs.select_sphere(V, [0, 0, 0], -1.0)
+    with pytest.raises(ValueError, match="center"):
+        gs.select_sphere(V, [0, 0], 1.0)
+    with pytest.raises(ValueError, match="rings"):
+        gs.select_rings(F, [0], -1)
+    with pytest.raises(ValueError, match="seeds"):
+        gs.select_rings(F, [], 1)
+    with pytest.raises(ValueError, match="roi"):
+        gs.region_boundary(F, [99])
+
+
+# -- best rotations ---------------------------------------------------------------------------
+
+def test_best_rotations_against_scipy_wahba_including_reflections():
+    rng = np.random.default_rng(0)
+    k = 40
+    a = rng.standard_normal((k, 6, 3))
+    b = rng.standard_normal((k, 6, 3))
+    b[::2] = a[::2] @ Rotation.random(k // 2, random_state=1).as_matrix().transpose(0, 2, 1)
+    b[1::4, :, 2] *= -1  # mirrored point sets: the best R_i must still be a rotation
+    C = np.einsum("kni,knj->kij", b, a)  # maximise tr(Rᵀ Σ b aᵀ): R a ≈ b
+    R = best_rotations(C)
+    assert np.allclose(np.linalg.det(R), 1.0), "every result must be a rotation (det = +1)"
+    for i in range(k):
+        ref = Rotation.align_vectors(b[i], a[i])[0].as_matrix()
+        err = abs(R[i] - ref).max()
+        assert err < 1e-9, f"set {i}: best rotation differs from scipy's by {err:.2e}"
+
+
+# -- the linear editor ------------------------------------------------------------------------
+
+@pytest.mark.parametrize("laplacian", ["uniform", "cotangent"])
+def test_linear_edit_is_the_least_squares_minimiser(laplacian):
+    V, F = small_torus()
+    V = jittered(V, 0)
+    handles = gs.select_sphere(V, V[0], 0.3)[::-1]          # any order: targets follow it
+    roi = gs.select_sphere(V, V[0], 1.0)
+    T = V[handles] + np.random.default_rng(1).normal(0, 0.1, (len(handles), 3))
+    w = 2.5
+    ed = LaplacianEditor(V, F, handles, roi=roi, weight=w, laplacian=laplacian)
+    L = uniform_laplacian(F, len(V)) if laplacian == "uniform" else cotangent_laplacian(V, F)
+    expected = lstsq_edit(V, F, handles, roi, T, w, L)
+    got = ed.deform(T)
+    err = abs(got - expected).max()
+    assert err < 1e-9, f"{laplacian}: editor differs from the least-squares solution by {err:.2e}"
+    outside = np.setdiff1d(np.arange(len(V)), roi)
+    assert np.array_equal(got[outside], V[outside]), "vertices outside roi must not move"
+    e = ed.energy
+    assert set(e) == {"laplacian", "handles", "total"}
+    direct = ed.energy_of(expected, T)
+    assert abs(e["total"] - direct["total"]) < 1e-12
+    assert abs(e["laplacian"] + e["handles"] - e["total"]) < 1e-15
+
+
+@given(seed=st.integers(0, 2**31 - 1), rigid=st.booleans(),
+       laplacian=st.sampled_from(["uniform", "cotangent"]))
+def test_targets_at_rest_return_the_rest_mesh(seed, rigid, laplacian):
+    V, F = icosphere(2)
+    rng = np.random.default_rng(seed)
+    V = jittered(V, seed)
+    centre = int(rng.integers(len(V)))
+    handles = gs.select_rings(F, [centre], int(rng.integers(0, 2)))
+    roi = gs.select_rings(F, [centre], int(rng.integers(2, 5)))
+    ed = LaplacianEditor(V, F, handles, roi=roi, rigid=rigid, laplacian=laplacian, iterations=3)
+    err = abs(ed.deform(V[handles]) - V).max()
+    assert err < 1e-10, f"targets at rest moved the mesh by {err:.2e} (seed {seed})"
+    # the rigid term is summed as Σ w|e|² − 2 tr(RᵀC) + Σ w|ē|²: round-off of order 1e-14
+    assert abs(ed.energy["total"]) < 1e-10, f"E at rest should be 0, got {ed.energy}"
+
+
+@given(shift=st.lists(st.floats(-5, 5), min_size=3, max_size=3),
+       laplacian=st.sampled_from(["uniform", "cotangent"]))
+def test_translating_all_handles_with_the_whole_mesh_as_region_translates_it(shift, laplacian):
+    V, F = icosphere(2)
+    handles = gs.select_sphere(V, V[0], 0.4)
+    ed = LaplacianEditor(V, F, handles, laplacian=laplacian)
+    got = ed.deform(V[handles] + shift)
+    err = abs(got - (V + shift)).max()
+    assert err < 1e-10, f"translation by {shift}: mesh deviates from V + t by {err:.2e}"
+
+
+@given(seed=st.integers(0, 2**31 - 1))
+def test_affine_fast_path_equals_a_full_solve(seed):
+    V, F = small_torus()
+    handles = gs.select_sphere(V, V[3], 0.35)
+    ed = LaplacianEditor(V, F, handles, roi=gs.select_sphere(V, V[3], 1.2))
+    rng = np.random.default_rng(seed)
+    A = rng.normal(0, 0.5, (3, 3)) + np.eye(3)
+    t = rng.normal(0, 1, 3)
+    fast = ed.deform_affine(A, t)
+    full = ed.deform(V[handles] @ A.T + t)
+    err = abs(fast - full).max()
+    assert err < 1e-10, f"deform_affine differs from deform by {err:.2e} (seed {seed})"
+
+
+def test_the_editor_is_immutable():
+    V, F = icosphere(1)
+    ed = LaplacianEditor(V, F, [0])
+    with pytest.raises(AttributeError, match="immutable"):
+        ed.weight = 2.0
+    with pytest.raises(ValueError):
+        ed.roi[0] = 5
+    V[0] = 10.0  # the caller's array is not the editor's
+    assert abs(ed.V[0]).max() <= 1.0
+
+
+# -- the rigid editor -------------------------------------------------------------------------
+
+def test_arap_energy_never_increases_on_a_large_rotation():
+    V, F = small_torus()
+    V = jittered(V, 5, 0.02)  # irregular triangles: some cotangent weights are negative
+    handles = gs.select_sphere(V, V[0], 0.3)
+    roi = gs.select_sphere(V, V[0], 1.5)
+    ed = LaplacianEditor(V, F, handles, roi=roi, rigid=True, iterations=25)
+    R = rotation(2.0, (1, 1, 0))
+    c = V[handles].mean(axis=0)
+    X = ed.deform_affine(R, c - R @ c + [0, 0, 0.5])
+    E = np.array(ed.energies)
+    assert E.size == 26
+    rises = np.diff(E)
+    assert rises.max() <= 1e-12 * E[0], f"energy rose by {rises.max():.2e} in {E}"
+    assert E[-1] < 0.9 * E[0]
+    assert set(ed.energy) == {"laplacian", "handles", "rigid", "total"}
+    assert abs(ed.energy["total"] - E[-1]) < 1e-12 * E[0]
+    # the reported terms are those of the returned mesh with its best rotations
+    again = ed.energy_of(X, V[handles] @ R.T + c - R @ c + [0, 0, 0.5])
+    assert abs(again["total"] - E[-1]) < 1e-9 * E[0]
+
+
+def test_a_rigid_motion_of_the_handles_moves_the_mesh_rigidly():
+    V, F = small_torus()
+    centres = (V[0], -V[0], np.array([0.0, 1.0, 0.3]))
+    handles = np.unique(np.concatenate([gs.select_sphere(V, c, 0.35) for c in centres]))
+    ed = LaplacianEditor(V, F, handles, rigid=True, iterations=60, weight=10.0)
+    R, t = rotation(0.8, (0, 1, 0)), np.array([0.5, -1.0, 2.0])
+    moved = V @ R.T + t
+    zero = ed.energy_of(moved, moved[handles])["total"]
+    assert abs(zero) < 1e-10, f"a rigid motion should have E = 0, got {zero:.2e}"
+    X = ed.deform(moved[handles])
+    err = abs(X - moved).max()
+    # local/global iterations approach the rigid motion slowly (libigl's arap alike)
+    assert err < 1e-3, f"rigid motion of the handles: mesh deviates from it by {err:.2e}"
+    lin = LaplacianEditor(V, F, handles, weight=10.0).deform(moved[handles])
+    lin_err = abs(lin - moved).max()
+    assert lin_err > 100 * err, f"the linear editor should miss the rotation: {lin_err:.2e}"
+
+
+# -- bad input --------------------------------------------------------------------------------
+
+def test_bad_input_gets_a_value_error_naming_the_argument():
+    V, F = small_torus()
+    handles = gs.select_sphere(V, V[0], 0.3)
+    roi = gs.select_sphere(V, V[0], 0.8)
+    ed = LaplacianEditor(V, F, handles, roi=roi)      # valid input works
+    assert ed.deform(V[handles]).shape == V.shape
+    with pytest.raises(ValueError, match="handles is empty"):
+        LaplacianEditor(V, F, [], roi=roi)
+    with pytest.raises(ValueError, match="handles: vertex .* outside the region"):
+        LaplacianEditor(V, F, np.append(handles, int(np.setdiff1d(np.arange(len(V)), roi)[0])),
+                        roi=roi)
+    with pytest.raises(ValueError, match="targets must hold one 3-D point per handle"):
+        ed.deform(V[handles][:-1])
+    with pytest.raises(ValueError, match="targets must hold one 3-D point per handle"):
+        ed.deform(V[handles][:, :2])
+    bad = V[handles].copy()
+    bad[0, 1] = np.nan
+    with pytest.raises(ValueError, match="targets must contain only finite"):
+        ed.deform(bad)
+    bad[0, 1] = np.inf
+    with pytest.raises(ValueError, match="targets must contain only finite"):
+        ed.deform(bad)
+    # two separate tetrahedra, the handle on the first: the second has nothing to pin it
+    V4, F4 = tetrahedron()
+    V2, F2 = np.vstack([V4, V4 + 3.0]), np.vstack([F4, F4 + 4])
+    assert LaplacianEditor(V2, F2, [0, 4]).deform(V2[[0, 4]]).shape == (8, 3)
+    with pytest.raises(ValueError, match="roi has a connected part .* nothing pins it"):
+        LaplacianEditor(V2, F2, [0])
+    with pytest.raises(ValueError, match="weight"):
+        LaplacianEditor(V, F, handles, roi=roi, weight=0.0)
+    with pytest.raises(ValueError, match="laplacian"):
+        LaplacianEditor(V, F, handles, roi=roi, laplacian="cot")
+    with pytest.raises(ValueError, match="iterations"):
+        LaplacianEditor(V, F, handles, roi=roi, rigid=True, iterations=0)
+    with pytest.raises(ValueError, match="handles repeats"):
+        LaplacianEditor(V, F, [0, 0], roi=roi)
+    with pytest.raises(ValueError, match="A must be a 3 x 3"):
+        ed.deform_affine(np.eye(2))
+    with pytest.raises(ValueError, match="t must"):
+        ed.deform_affine(np.eye(3), [0, 0, np.nan])
+
+
+def test_public_names_and_doctests():
+    for module in (ge, gs):
+        for name in module.__all__:
+            assert getattr(geolab, name) is getattr(module, name)
+        result = doctest.testmod(module, optionflags=doctest.NORMALIZE_WHITESPACE)
+        assert result.attempted > 0 and result.failed == 0, module.__name__
