@@ -1,0 +1,59 @@
+"""The editing scenes (geolab.scene_editing) and the live handle slider (geolab.widgets.editing)."""
+
+import numpy as np
+import pytest
+
+from geolab import LaplacianEditor, region_boundary, select_sphere
+from geolab.primitives import grid_patch
+
+scene_editing = pytest.importorskip("geolab.scene_editing")
+widgets_editing = pytest.importorskip("geolab.widgets.editing")
+
+
+def patch():
+    V, F = grid_patch(10, 10)
+    handles = select_sphere(V, [0.5, 0.5, 0.0], 0.12)
+    roi = select_sphere(V, [0.5, 0.5, 0.0], 0.4)
+    return V, F, handles, roi, region_boundary(F, roi)
+
+
+def test_selection_plotter_draws_handle_region_and_ring():
+    V, F, handles, roi, ring = patch()
+    plotter = scene_editing.selection_plotter(V, F, handles, roi, ring, title="t", off_screen=True)
+    sizes = sorted(mesh.n_points for mesh in plotter.meshes)
+    plotter.close()
+    assert len(handles) in sizes and len(ring) in sizes and len(V) in sizes
+
+
+def test_side_by_side_needs_a_title_per_mesh_and_renders_png():
+    V, F, handles, roi, ring = patch()
+    with pytest.raises(ValueError, match="titles"):
+        scene_editing.side_by_side([V, V], F, ["one"])
+    plotter = scene_editing.side_by_side([V, V + [0, 0, 0.1]], F, ["a", "b"], handles=handles,
+                                         scalars=[np.zeros(len(V)), np.ones(len(V))],
+                                         scalar_name="s", off_screen=True)
+    png = scene_editing.png_bytes(plotter)
+    plotter.close()
+    assert png[:8] == b"\x89PNG\r\n\x1a\n"
+
+
+def test_rotation_about_is_rodrigues():
+    from scipy.spatial.transform import Rotation
+
+    R = widgets_editing.rotation_about([1.0, 2.0, 2.0], 0.7)
+    ref = Rotation.from_rotvec(0.7 * np.array([1.0, 2.0, 2.0]) / 3.0).as_matrix()
+    assert abs(R - ref).max() < 1e-14
+
+
+def test_handle_drag_control_shows_the_affine_edit():
+    V, F, handles, roi, ring = patch()
+    editor = LaplacianEditor(V, F, handles, roi=roi)
+    drag = widgets_editing.HandleDragControl(editor, axis=[1.0, 0.0, 0.0], max_angle=60.0)
+    first = bytes(drag.image.value)
+    drag.slider.value = 30.0
+    A, t = drag.affine(30.0)
+    expected = editor.deform_affine(A, t)
+    assert abs(drag.V - expected).max() < 1e-14
+    assert bytes(drag.image.value) != first, "moving the slider must redraw the image"
+    assert "θ = 30°" in drag.status.value
+    drag.close()
