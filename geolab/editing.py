@@ -29,8 +29,9 @@ Modeling", SGP 2007): every vertex i of Ω and of its ring gets a rotation R_i, 
 with their cotangent weights w_ij = ½(cot α_ij + cot β_ij). The differential coordinates turn
 with their vertex (R_i d_i in place of d_i), so that a rigid motion of the handles has a rigid
 motion of the mesh as its exact, zero-energy answer. E is then minimised by alternation: the
-*local step* finds every R_i for fixed X (one batched 3 × 3 SVD, reflections turned into
-rotations), the *global step* solves for X with the R_i fixed, with the same factorised matrix.
+*local step* finds every R_i for fixed X (all 3 × 3 problems at once: a vectorised polar
+decomposition, and a batched SVD where a reflection has to be turned into a rotation), the
+*global step* solves for X with the R_i fixed, with the same factorised matrix.
 Each step minimises E over its own unknowns exactly, so E never increases.
 
 Examples
@@ -59,13 +60,44 @@ from .selection import as_index_set, region_boundary
 __all__ = ["LaplacianEditor", "best_rotations"]
 
 
+def _polar_rotations(C, tol=1e-13, max_iter=40):
+    """The orthogonal polar factors of a stack C (k, 3, 3), by Newton's iteration with scaling.
+
+    X ← ½ (γ X + X⁻ᵀ / γ), γ = |det X|^(−1/3) (Higham 1986), with X⁻ᵀ = cof(X) / det X written
+    out entry by entry, so that each step is a few dozen elementwise operations on arrays of
+    length k. Returns (R, ok): ok marks the matrices with det C > 0 that converged; for them
+    R equals U Vᵀ of the SVD C = U Σ Vᵀ.
+    """
+    X = C.reshape(-1, 9).T.copy()                  # the nine entries, each an array of length k
+    norm = np.sqrt((X * X).sum(axis=0))
+    a, b, c, d, e, f, g, h, i = X
+    det0 = a * (e * i - f * h) - b * (d * i - f * g) + c * (d * h - e * g)
+    ok = det0 > 1e-10 * norm ** 3                   # well-conditioned, no reflection
+    converged = ~ok
+    for _ in range(max_iter):
+        a, b, c, d, e, f, g, h, i = X
+        cof = np.stack([e * i - f * h, f * g - d * i, d * h - e * g,
+                        c * h - b * i, a * i - c * g, b * g - a * h,
+                        b * f - c * e, c * d - a * f, a * e - b * d])
+        det = np.where(ok, a * cof[0] + b * cof[1] + c * cof[2], 1.0)
+        gamma = np.abs(det) ** (-1.0 / 3.0)
+        X_new = 0.5 * (gamma * X + cof / (gamma * det))
+        converged = converged | (np.abs(X_new - X).max(axis=0) < tol)
+        X = X_new
+        if converged.all():
+            break
+    return X.T.reshape(-1, 3, 3), ok & converged
+
+
 def best_rotations(C):
     """The rotations R_i maximising tr(R_iᵀ C_i), for a stack C of shape (k, 3, 3).
 
     With the SVD C_i = U_i Σ_i V_iᵀ the maximiser is R_i = U_i V_iᵀ, unless that has determinant
     −1 (a reflection); then the column of U_i belonging to the smallest singular value changes
-    sign first (Sorkine & Alexa 2007, § 2.1; the orthogonal Procrustes problem). All k SVDs are
-    one batched call.
+    sign first (Sorkine & Alexa 2007, § 2.1; the orthogonal Procrustes problem). Where
+    det C_i > 0, U_i V_iᵀ is the orthogonal polar factor of C_i, found for all such matrices at
+    once by a vectorised Newton iteration (several times faster than LAPACK's SVD on many small
+    matrices); the others (reflections, rank-deficient C_i) go to one batched ``np.linalg.svd``.
 
     Examples
     --------
@@ -74,12 +106,17 @@ def best_rotations(C):
     >>> R[0].round(12).tolist()
     [[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]]
     """
-    U, _, Vt = np.linalg.svd(C)
-    R = U @ Vt
-    flip = np.linalg.det(R) < 0
-    if np.any(flip):
-        U[flip, :, 2] *= -1.0
-        R[flip] = U[flip] @ Vt[flip]
+    C = np.asarray(C, dtype=float)
+    R, ok = _polar_rotations(C)
+    rest = np.flatnonzero(~ok)
+    if rest.size:
+        U, _, Vt = np.linalg.svd(C[rest])
+        R_rest = U @ Vt
+        flip = np.linalg.det(R_rest) < 0
+        if np.any(flip):
+            U[flip, :, 2] *= -1.0
+            R_rest[flip] = U[flip] @ Vt[flip]
+        R[rest] = R_rest
     return R
 
 

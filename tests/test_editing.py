@@ -277,3 +277,18 @@ def test_public_names_and_doctests():
             assert getattr(geolab, name) is getattr(module, name)
         result = doctest.testmod(module, optionflags=doctest.NORMALIZE_WHITESPACE)
         assert result.attempted > 0 and result.failed == 0, module.__name__
+
+
+def test_best_rotations_on_rank_deficient_and_near_rotation_stacks():
+    rng = np.random.default_rng(3)
+    Q = Rotation.random(30, random_state=4).as_matrix()
+    S = rng.standard_normal((30, 3, 3))
+    C = np.concatenate([Q @ (S @ S.transpose(0, 2, 1) + 0.1 * np.eye(3)),      # det > 0
+                        rng.standard_normal((30, 3, 2)) @ rng.standard_normal((30, 2, 3)),  # rank 2
+                        np.zeros((1, 3, 3))])
+    R = best_rotations(C)
+    assert np.allclose(R[:30], Q, atol=1e-12), "C = Q S with S positive definite: R must be Q"
+    assert np.allclose(np.linalg.det(R), 1.0) and np.allclose(R @ R.transpose(0, 2, 1), np.eye(3))
+    for k in range(30, 60):
+        ref = Rotation.align_vectors(C[k].T, np.eye(3))[0].as_matrix()   # maximises tr(Rᵀ C)
+        assert np.trace(R[k].T @ C[k]) >= np.trace(ref.T @ C[k]) - 1e-9, f"rank-2 C number {k}"
