@@ -323,7 +323,8 @@ class LaplacianEditor:
         """The terms of E(X) for the last result (a new dict each time)."""
         last = self._last
         if last["energy"] is None:
-            last["energy"] = self.energy_of(last["X"], last["T"])
+            X = last["X"] if last["X"] is not None else last["make_X"]()
+            last["energy"] = self.energy_of(X, last["T"])
         return dict(last["energy"])
 
     @property
@@ -342,6 +343,8 @@ class LaplacianEditor:
         return T
 
     def _full(self, X_roi):
+        if self._roi.size == self._V.shape[0]:      # the whole mesh: roi is 0, 1, ..., #V-1
+            return np.ascontiguousarray(X_roi)
         X = self._V.copy()
         X[self._roi] = X_roi
         return X
@@ -403,10 +406,13 @@ class LaplacianEditor:
         if self._rigid:
             return self.deform(self._V[self._handles] @ A.T + t)
         G = np.vstack([A.T, t[None, :]])
-        X = self._full(self._Y0 + self._Z @ G)
+        X_roi = self._Z @ G
+        X_roi += self._Y0
         T = self._V[self._handles] @ A.T + t
-        object.__setattr__(self, "_last", {"X": X, "T": T, "energy": None, "energies": []})
-        return X.copy()
+        # the energy is computed only if asked for, from (A, t): the caller may change X
+        object.__setattr__(self, "_last", {"X": None, "T": T, "energy": None, "energies": [],
+                                           "make_X": lambda: self._full(self._Y0 + self._Z @ G)})
+        return self._full(X_roi)
 
     # -- the rigid iteration ------------------------------------------------------------------
 

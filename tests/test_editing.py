@@ -292,3 +292,14 @@ def test_best_rotations_on_rank_deficient_and_near_rotation_stacks():
     for k in range(30, 60):
         ref = Rotation.align_vectors(C[k].T, np.eye(3))[0].as_matrix()   # maximises tr(Rᵀ C)
         assert np.trace(R[k].T @ C[k]) >= np.trace(ref.T @ C[k]) - 1e-9, f"rank-2 C number {k}"
+
+
+def test_energy_after_an_affine_drag_is_that_of_the_returned_mesh():
+    V, F = small_torus()
+    handles = gs.select_sphere(V, V[3], 0.35)
+    ed = LaplacianEditor(V, F, handles)
+    A, t = rotation(0.3, (1, 0, 0)), np.array([0.0, 0.1, 0.0])
+    X = ed.deform_affine(A, t)
+    expected = ed.energy_of(X, V[handles] @ A.T + t)
+    X[:] = 0.0  # the caller's copy may change; the editor's record does not
+    assert abs(ed.energy["total"] - expected["total"]) < 1e-12

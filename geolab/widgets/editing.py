@@ -10,7 +10,7 @@ from __future__ import annotations
 import ipywidgets
 import numpy as np
 
-from .. import scene, scene_editing
+from .. import scene_editing
 from .base import float_slider
 
 
