@@ -15,7 +15,8 @@ positions); the region of influence is the whole mesh. Printed, with ratios:
    COLAMD, as spsolve uses it, and with minimum degree on AᵀA + A in symmetric mode, which the
    editor uses; ``qdldl`` and ``cholespy`` where installed), factorisation and 3-column solve.
 
-Agreement is checked before any time is printed. Run with
+Each time is the best of several repeats (the machine may be shared). Agreement is checked
+before any time is printed. Run with
 ``python benchmarks/bench_editing.py [--candidates]`` (about two minutes on one core).
 """
 
@@ -130,7 +131,7 @@ def main():
     # 1. the linear editor against a rebuild + spsolve per drag
     t_factor, editor = timed(lambda: LaplacianEditor(V, F, handles))
     rng = np.random.default_rng(0)
-    drags = [targets_for(np.eye(3), rng.normal(0, 0.05, 3)) for _ in range(5)]
+    drags = [targets_for(np.eye(3), rng.normal(0, 0.05, 3)) for _ in range(10)]
     t_drag = min(timed(lambda T=T: editor.deform(T))[0] for T in drags)
     t_spsolve, X_ref = timed(lambda: spsolve_drag(V, F, handles, drags[-1], 1.0))
     X = editor.deform(drags[-1])
@@ -149,7 +150,7 @@ def main():
     affine_editor = LaplacianEditor(V, F, drag, roi=roi)
     Rz = rotation_z(0.3)
     t_affine = min(timed(lambda k=k: affine_editor.deform_affine(
-        Rz, c - Rz @ c + [0.0, 0.0, 0.01 * k]))[0] for k in range(20))
+        Rz, c - Rz @ c + [0.0, 0.0, 0.01 * k]))[0] for k in range(50))
     X_fast = affine_editor.deform_affine(Rz, c - Rz @ c)
     X_full = affine_editor.deform(V[drag] @ Rz.T + c - Rz @ c)
     t_full, _ = timed(lambda: affine_editor.deform(V[drag] @ Rz.T + c - Rz @ c), repeats=3)
@@ -164,7 +165,7 @@ def main():
     T_rot = targets_for(rotation_z(0.6), c - rotation_z(0.6) @ c + [0.0, 0.0, 0.3])
     t_pre, rigid = timed(lambda: LaplacianEditor(V, F, handles, rigid=True, iterations=10,
                                                  weight=10.0))
-    t_arap, X_arap = timed(lambda: rigid.deform(T_rot))
+    t_arap, X_arap = timed(lambda: rigid.deform(T_rot), repeats=2)
     E = rigid.energies
     print("3. as-rigid-as-possible, 10 iterations")
     print(f"   geolab energies: {E[0]:.4g} -> {E[-1]:.4g}, never increasing: "
@@ -183,7 +184,7 @@ def main():
             return data
 
         t_igl_pre, data = timed(igl_pre)
-        t_igl, U = timed(lambda: igl.arap_solve(T_rot, data, V.copy()))
+        t_igl, U = timed(lambda: igl.arap_solve(T_rot, data, V.copy()), repeats=2)
         dev = abs(U - X_arap).max() / abs(V).max()
         print(f"   libigl has arap_precomputation/arap_solve; deviation between the two "
               f"results {dev:.1e} of the mesh size (soft vs hard handles, 10 iterations)")
