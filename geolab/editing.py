@@ -167,8 +167,9 @@ class LaplacianEditor:
         The terms of E for the last result: ``"laplacian"``, ``"handles"``, ``"rigid"`` (with
         ``rigid=True``) and their ``"total"``. At rest (before any edit) all are 0.
     energies : list of float
-        With ``rigid=True``, the total E of the starting guess and after every iteration of the
-        last edit (never increasing); ``[]`` for a linear editor.
+        With ``rigid=True``, the total E of the rest mesh (the starting guess, handles not yet at
+        their targets) and after every iteration of the last edit, each iteration one local and
+        one global step (never increasing); ``[]`` for a linear editor.
 
     Raises
     ------
@@ -369,8 +370,7 @@ class LaplacianEditor:
             X = self._full(self._factor.solve(self._b0 + rhs_h))
             object.__setattr__(self, "_last", {"X": X, "T": T, "energy": None, "energies": []})
             return X.copy()
-        R = np.broadcast_to(np.eye(3), (self._rig["sub"].size, 3, 3))
-        X = self._global_step(R, rhs_h)
+        X = np.array(self._V)                    # start at rest, as libigl's arap_solve does
         R, C_rig, C_lap, ell = self._local_step(X)
         terms = self._rigid_terms(X, T, R, C_rig, C_lap, ell)
         energies = [terms["total"]]
