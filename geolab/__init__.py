@@ -52,6 +52,8 @@ from .subdivision_curves import (CURVE_SCHEMES, curve_subdivision_matrix, subdiv
 # lessons 8-9: differential coordinates and Laplacians
 from .laplacian import (uniform_laplacian, differential_coordinates, cotangent_laplacian,
                         cotangent_weights, face_normals, vertex_normals)
+from .selection import select_sphere, select_rings, region_boundary
+from .editing import LaplacianEditor, best_rotations
 
 __version__ = "0.1.0"
 
@@ -114,6 +116,12 @@ __all__ = [
     "cotangent_weights",
     "face_normals",
     "vertex_normals",
+    # lesson 9: Laplacian mesh editing
+    "select_sphere",
+    "select_rings",
+    "region_boundary",
+    "LaplacianEditor",
+    "best_rotations",
 ]
 # lesson 10: procedural deformation (Barr 1984) and the bar they are shown on
 from .deformation import twist, bend, taper, stretch, signed_volume
