@@ -13,7 +13,17 @@ import numpy as np
 
 
 class SPDFactor:
-    """A factorised sparse SPD matrix Q (m, m); ``solve(B)`` returns Q⁻¹ B for B (m,) or (m, k)."""
+    """A factorised sparse SPD matrix Q (m, m); ``solve(B)`` returns Q⁻¹ B for B (m,) or (m, k).
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> from scipy.sparse import diags
+    >>> Q = diags([[-1.0] * 3, [2.0] * 4, [-1.0] * 3], [-1, 0, 1])
+    >>> x = SPDFactor(Q).solve(np.ones(4))
+    >>> np.allclose(Q @ x, 1.0)
+    True
+    """
 
     __slots__ = ("_lu", "shape")
 

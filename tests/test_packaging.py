@@ -192,9 +192,14 @@ def _pins():
 def test_constraints_pin_every_package_pyproject_names(project):
     pins = _pins()
     assert "geolab" not in pins
-    wanted = {_requirement_name(s) for s in project["dependencies"]}
+    def applies(spec):  # a requirement for other Pythons (tomli before 3.11) is not pinned here
+        marker = spec.partition(";")[2].strip()
+        match = re.fullmatch(r"python_version\s*<\s*['\"](\d+)\.(\d+)['\"]", marker)
+        return not match or sys.version_info[:2] < (int(match.group(1)), int(match.group(2)))
+
+    wanted = {_requirement_name(s) for s in project["dependencies"] if applies(s)}
     for specs in project["optional-dependencies"].values():
-        wanted |= {_requirement_name(s) for s in specs}
+        wanted |= {_requirement_name(s) for s in specs if applies(s)}
     missing = sorted(wanted - {"geolab"} - set(pins))
     assert not missing, (f"not in constraints.txt: {missing}; regenerate it with "
                          f"'python3 course.py freeze'")
