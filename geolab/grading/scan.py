@@ -17,6 +17,7 @@ from __future__ import annotations
 import ast
 import builtins
 import functools
+import threading
 from dataclasses import dataclass, field
 
 __all__ = ["Rule", "parse_rule", "forbidden_uses", "defined_names", "loaded_names",
@@ -182,9 +183,17 @@ def _uses(tree, rule, aliases, own, star):
     return found
 
 
+#: ``geolab-grade --jobs N`` scans submissions in N threads at once. CPython 3.11 (before 3.11.8)
+#: keeps the recursion depth of its C-to-Python AST conversion in shared state, so two
+#: ``ast.parse`` calls at the same moment can fail with "SystemError: AST constructor recursion
+#: depth mismatch" (CPython issue 106905). One lock makes the parses take turns.
+_PARSE_LOCK = threading.Lock()
+
+
 def _parse(source):
     try:
-        return ast.parse(source)
+        with _PARSE_LOCK:
+            return ast.parse(source)
     except (SyntaxError, ValueError):
         return None
 
