@@ -27,7 +27,7 @@ def test_step_draws_old_split_and_new_points(scheme, closed):
     Q = geolab.subdivide_curve(P, scheme, closed=closed)
     fig, ax = plot.plot_subdivision_step(P, Q, closed=closed, title=scheme)
     labels = [line.get_label() for line in ax.lines]
-    assert labels == [r"control polygon $P_i$", r"split: edge midpoints $M_i$",
+    assert labels == [r"control polygon $P_i$", r"split: edge midpoints $P_{i+1/2}$",
                       r"after the step: $Q_j$"]
     new = ax.lines[-1].get_xydata()
     assert np.allclose(new[: len(Q)], Q)

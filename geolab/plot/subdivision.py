@@ -37,7 +37,7 @@ def _ring(P, closed):
 
 
 def _split(P, closed):
-    """P_0, M_0, P_1, M_1, ...: the polygon with the midpoint M_i of every edge inserted."""
+    """P_0, P_1/2, P_1, P_3/2, ...: the polygon with every edge midpoint P_(i+1/2) inserted."""
     nxt = np.roll(P, -1, axis=0) if closed else P[1:]
     mids = (P[: len(nxt)] + nxt) / 2
     out = np.empty((len(P) + len(mids), P.shape[1]))
@@ -61,9 +61,9 @@ def plot_subdivision_step(P, Q, closed=True, ax=None, title=None, labels=True, s
     labels : bool
         Write ``$P_i$`` beside the old points.
     split : bool
-        Also draw the midpoints M_i of the edges and, when Q has one point per point of the
-        split polygon P_0, M_0, P_1, M_1, … (the cubic and four-point rules), an arrow from
-        each to where the step moves it.
+        Also draw the midpoints P_(i+1/2) of the edges and, when Q has one point per point of
+        the split polygon P_0, P_1/2, P_1, P_3/2, … (the cubic and four-point rules), an arrow
+        from each to where the step moves it.
 
     Returns
     -------
@@ -83,7 +83,7 @@ def plot_subdivision_step(P, Q, closed=True, ax=None, title=None, labels=True, s
     if split:
         S = _split(P, closed)
         ax.plot(S[1::2, 0], S[1::2, 1], ls="none", marker="s", ms=6, mfc="white",
-                color=STYLE["curve_color"], label=r"split: edge midpoints $M_i$", zorder=3)
+                color=STYLE["curve_color"], label=r"split: edge midpoints $P_{i+1/2}$", zorder=3)
         if len(S) == len(Q):
             moved = np.linalg.norm(Q - S, axis=1) > 1e-12 * (1 + np.abs(S).max())
             for start, end in zip(S[moved], Q[moved]):
@@ -132,7 +132,7 @@ def plot_subdivision_levels(levels, closed=True, limit=None, ax=None, title=None
         ax.plot(pts[:, 0], pts[:, 1], marker="o", ms=max(6 - 1.2 * k, 1.5), lw=1.0 + 0.3 * k,
                 color=STYLE["colors"][k % len(STYLE["colors"])], alpha=0.5 + 0.5 * shade,
                 ls="--" if k == 0 else "-",
-                label=f"step {k}: {len(Pk)} points" if k else rf"$P_i$: {len(Pk)} points",
+                label=rf"$\ell = {k}$: {len(Pk)} points" if k else rf"$P_i$: {len(Pk)} points",
                 zorder=2 + k)
     ax.set_aspect("equal", adjustable="datalim")
     ax.set_xlabel("$x$")
