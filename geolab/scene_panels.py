@@ -89,14 +89,20 @@ def panels_plotter(meshes, titles=None, shape=None, show_edges=True, panel_size=
         plotter.subplot(i // cols, i % cols)
         plotter.add_mesh(mesh, color=scene.SURFACE_COLOR, show_edges=show_edges,
                          edge_color=scene.EDGE_COLOR, line_width=0.5, name=f"mesh {i}")
+        # three labels an axis, one decimal: a narrow panel's ticks must not run together
         plotter.show_bounds(xtitle="x", ytitle="y", ztitle="z", color="black", font_size=9,
-                            grid=False, location="outer")
+                            grid=False, location="outer", n_xlabels=3, n_ylabels=3,
+                            n_zlabels=3, fmt="%.1f")
         plotter.add_axes(xlabel="x", ylabel="y", zlabel="z", color="black")
         if titles is not None:
-            plotter.add_text(titles[i], position="upper_left", font_size=10, color="black")
+            # a fixed size at the upper left (the "upper_left" corner annotation scales each
+            # title to its length, so that short titles would come out larger than long ones)
+            plotter.add_text(titles[i], position=(0.02, 0.94), viewport=True, font_size=8,
+                             color="black")
         if view is not None:
             # 30 degree view angle: the bounding sphere fits at radius / sin(15 degrees)
-            position = focal + view / np.linalg.norm(view) * radius / np.sin(np.radians(15))
+            # (and 30 % further back, to leave the top of the panel to the title)
+            position = focal + view / np.linalg.norm(view) * 1.3 * radius / np.sin(np.radians(15))
             plotter.camera_position = [tuple(position), tuple(focal), (0.0, 0.0, 1.0)]
         else:
             plotter.camera_position = camera

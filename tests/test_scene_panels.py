@@ -34,3 +34,21 @@ def test_bad_arguments():
         panels_plotter([(V, F)], ["a", "b"])
     with pytest.raises(ValueError, match="^shape"):
         panels_plotter([(V, F), (V, F)], shape=(1, 1))
+
+
+def test_titles_share_one_font_size():
+    # short and long titles at the same size (a corner annotation would scale each to its length)
+    V, F = bar()
+    plotter = panels_plotter([(V, F), (twist(V, 0.5), F)], ["bar", "a much longer title"],
+                             panel_size=(120, 160), off_screen=True)
+    try:
+        sizes = []
+        for j in range(2):
+            plotter.subplot(0, j)
+            texts = [a for a in plotter.renderer.actors.values()
+                     if a.IsA("vtkTextActor")]
+            assert len(texts) == 1, f"panel {j}: expected one title, got {len(texts)}"
+            sizes.append(texts[0].GetTextProperty().GetFontSize())
+        assert sizes[0] == sizes[1], f"title font sizes differ: {sizes}"
+    finally:
+        plotter.close()

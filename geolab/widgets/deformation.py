@@ -13,6 +13,7 @@ from __future__ import annotations
 import numpy as np
 import ipywidgets
 from mpl_toolkits.mplot3d.art3d import Poly3DCollection
+from matplotlib.ticker import MaxNLocator
 
 from .._checks import as_choice, as_faces, as_float_array, as_vertices
 from .. import deformation, plot
@@ -211,6 +212,8 @@ class DeformationSliders:
                                 linewidths=0.15)
         ax.add_collection3d(mesh)
         plot.limits3d(ax, self._limits)
+        for axis in (ax.xaxis, ax.yaxis, ax.zaxis):  # few ticks: a thin side stays readable
+            axis.set_major_locator(MaxNLocator(3))
         ax.set_title(title, color=plot.STYLE["textcolor"])
         self._artists = dict(mesh=mesh)
 
