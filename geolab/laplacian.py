@@ -60,6 +60,15 @@ def _faces_with_all_vertices(F, n_vertices, name_F="F", name_n="n_vertices"):
     if n < 1:
         raise ValueError(f"{name_n} must be at least 1, got {n}")
     F = as_faces(F, n, name_F)
+    # an edge of three or more faces is bad input (as check_mesh says for the cotangent weights)
+    lo = np.minimum(F, F[:, [1, 2, 0]]).reshape(-1).astype(np.int64)
+    hi = np.maximum(F, F[:, [1, 2, 0]]).reshape(-1).astype(np.int64)
+    keys, counts = np.unique(lo * n + hi, return_counts=True)
+    if np.any(counts > 2):
+        first = int(np.argmax(counts > 2))
+        a, b = int(keys[first]) // n, int(keys[first]) % n
+        raise ValueError(f"{name_F} has a non-manifold edge ({a}, {b}), shared by "
+                         f"{int(counts[first])} faces; an edge may belong to at most two faces")
     used = np.bincount(F.reshape(-1), minlength=n)
     if np.any(used == 0):
         v = int(np.flatnonzero(used == 0)[0])
@@ -92,8 +101,8 @@ def uniform_laplacian(F, n_vertices):
     Raises
     ------
     ValueError
-        If F is not a valid array of triangles over ``n_vertices`` vertices, or a vertex belongs
-        to no face.
+        If F is not a valid array of triangles over ``n_vertices`` vertices, an edge belongs to
+        three or more faces, or a vertex belongs to no face.
 
     Examples
     --------
@@ -121,7 +130,8 @@ def differential_coordinates(V, F):
 
     The direction of d_i roughly follows the surface normal at x_i and its length grows with the
     curvature there (on a sphere of radius r meshed alike, |d_i| scales as 1/r relative to the
-    edge length squared); on a flat region D is zero.
+    edge length squared); on a flat region D has no normal part, and it is zero only where the
+    neighbours sit evenly around x_i (elsewhere d_i is tangential).
 
     Parameters
     ----------

@@ -165,3 +165,15 @@ def test_public_names_and_doctests():
         assert getattr(geolab, name) is getattr(gl, name)
     result = doctest.testmod(gl, optionflags=doctest.NORMALIZE_WHITESPACE)
     assert result.attempted > 0 and result.failed == 0
+
+
+@pytest.mark.parametrize("build", ["uniform_laplacian", "differential_coordinates"])
+def test_uniform_laplacian_refuses_a_non_manifold_edge(build):
+    # edge (0, 1) shared by three faces: bad input by the course's rules (as for the cotangent one)
+    F = np.array([[0, 1, 2], [1, 0, 3], [0, 1, 4]])
+    V = np.array([[0.0, 0, 0], [1, 0, 0], [0.5, 1, 0], [0.5, -1, 0], [0.5, 0, 1]])
+    with pytest.raises(ValueError, match=r"^F has a non-manifold edge \(0, 1\)"):
+        if build == "uniform_laplacian":
+            geolab.uniform_laplacian(F, len(V))
+        else:
+            geolab.differential_coordinates(V, F)
