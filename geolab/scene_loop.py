@@ -26,34 +26,49 @@ OLD_COLOR = "#7f7f7f"
 NEW_COLOR = "black"
 MOVE_COLOR = "#e4572e"
 EXTRA_COLOR = "#d62728"
+STENCIL_COLOR = "#1f5fbf"
 
 
-def _labels(plotter, points, labels, color, size=14, font_size=14, name=None):
+def _labels(plotter, points, labels, color, size=14, font_size=14, name=None,
+            text_color="black"):
     plotter.add_point_labels(np.asarray(points, dtype=float), list(labels), font_size=font_size,
-                             point_color=color, point_size=size, text_color="black",
+                             point_color=color, point_size=size, text_color=text_color,
                              shape_color="white", shape_opacity=0.85,
                              render_points_as_spheres=True, always_visible=True, name=name)
 
 
-def points_plotter(V, F, groups=(), moves=None, title=None, focus=None, **kwargs):
+def points_plotter(V, F, groups=(), moves=None, title=None, focus=None, legend=None,
+                   opacity=1.0, **kwargs):
     """A mesh with groups of points, each with a colour, size and optional text labels.
 
     Parameters
     ----------
     V, F : the mesh, (#V, 3) and (#F, 3)
     groups : sequence of dict
-        Each ``dict(points=(k, 3) array, color=str, size=float, labels=list of str or None)``.
+        Each ``dict(points=(k, 3) array, color=str, size=float, labels=list of str or None,
+        text_color=str)``; labelled points stay visible through the surface.
     moves : (2, k, 3) array, optional
         Lines from ``moves[0][j]`` to ``moves[1][j]`` (where a vertex goes), drawn in orange.
     title : str, optional
     focus : (3,) array, optional
         A point to look at from outside (from the direction away from the mesh's centre).
+    legend : sequence of (str, color), optional
+        Lines of text in the upper right corner, each in its colour (say what each colour
+        shows, for example ``("grey: old vertices", "#7f7f7f")``).
+    opacity : float in (0, 1]
+        Of the surface; below 1 the points and lines behind or inside it show through.
     **kwargs : passed to :func:`geolab.scene.surface_plotter`
+
+    Returns
+    -------
+    pyvista.Plotter
     """
     import pyvista as pv
 
     kwargs.setdefault("color", "#dfe8f3")
     plotter = scene.surface_plotter(V, F, title=title, **kwargs)
+    if opacity < 1.0:
+        plotter.actors["surface"].prop.opacity = float(opacity)
     for k, group in enumerate(groups):
         pts = np.asarray(group["points"], dtype=float).reshape(-1, 3)
         labels = group.get("labels")
@@ -63,7 +78,7 @@ def points_plotter(V, F, groups=(), moves=None, title=None, focus=None, **kwargs
                                name=f"points {k}")
         else:
             _labels(plotter, pts, labels, group.get("color", NEW_COLOR), group.get("size", 14),
-                    name=f"labels {k}")
+                    name=f"labels {k}", text_color=group.get("text_color", "black"))
     if moves is not None:
         start, end = (np.asarray(m, dtype=float).reshape(-1, 3) for m in moves)
         if len(start):
@@ -71,27 +86,48 @@ def points_plotter(V, F, groups=(), moves=None, title=None, focus=None, **kwargs
             segments[0::2], segments[1::2] = start, end
             lines = pv.line_segments_from_points(segments)
             plotter.add_mesh(lines, color=MOVE_COLOR, line_width=4, name="moves")
+    if legend:  # one line of text per entry, in its colour, in the upper right corner
+        width, height = plotter.window_size
+        for k, (text, color) in enumerate(legend):
+            actor = plotter.add_text(text, position=(width - 10, height - 60 - 20 * k),
+                                     font_size=9, color=color, name=f"legend {k}")
+            actor.GetTextProperty().SetJustificationToRight()  # ends at the right edge
     if focus is not None:
         _look_at(plotter, np.asarray(V, dtype=float), np.asarray(focus, dtype=float))
+    else:  # the isometric view, a little further away: the axes' labels clear of the title
+        plotter.view_isometric()
+        plotter.camera.zoom(0.85)
     return plotter
 
 
 def _look_at(plotter, V, point):
-    """Aim the camera at ``point`` from outside the mesh, a little from above."""
+    """Aim the camera at ``point`` from outside the mesh, a little from above and aside.
+
+    The view is turned away from the coordinate axes, so that none of the three labelled axes is
+    seen end on (a point straight above the centre is not looked at straight down).
+    """
     centre = V.mean(axis=0)
     direction = point - centre
     length = np.linalg.norm(direction)
     direction = direction / length if length > 0 else np.array([1.0, 0.0, 0.0])
-    direction = direction + np.array([0.0, 0.0, 0.35])
+    side = np.cross([0.0, 0.0, 1.0], direction)
+    if np.linalg.norm(side) < 0.3:  # above or below the centre: turn aside towards x and y
+        side = np.array([0.6, 0.8, 0.0])
+    # about 30 degrees aside and 25 above the outward direction: a move inwards or outwards
+    # shows as a line, not as a point, and no axis is seen end on
+    direction = direction + 0.6 * side / np.linalg.norm(side) + np.array([0.0, 0.0, 0.45])
     direction /= np.linalg.norm(direction)
+    up = np.array([0.0, 0.0, 1.0])
+    if abs(direction @ up) > 0.9:  # looking almost along z: x is "up" on the screen
+        up = np.array([1.0, 0.0, 0.0])
     size = np.linalg.norm(V.max(axis=0) - V.min(axis=0))
     plotter.camera.focal_point = tuple(point)
     plotter.camera.position = tuple(point + 1.6 * size * direction)
-    plotter.camera.up = (0.0, 0.0, 1.0)
+    plotter.camera.up = tuple(up)
 
 
 def stencil_plotter(V, F, target, stencil, new_point=None, title=None, weight_labels=None,
-                    **kwargs):
+                    start_label="the midpoint", new_label="v'", **kwargs):
     """A mesh with one stencil drawn on it: the old vertices labelled with their weights.
 
     Parameters
@@ -108,7 +144,15 @@ def stencil_plotter(V, F, target, stencil, new_point=None, title=None, weight_la
         Text for each weight (default: the weight as a fraction,
         :func:`geolab.plot.stencils.weight_text`).
     title : str, optional
-    **kwargs : passed to :func:`points_plotter` (``focus`` defaults to ``target``)
+    start_label : str
+        What ``target`` is, for the legend ("the midpoint", or "the old vertex").
+    new_label : str
+        The name of the new position, for the legend.
+    **kwargs : passed to :func:`points_plotter` (``focus`` defaults to ``target``, ``opacity``
+        to 0.6 so that a new position inside the mesh shows through, ``legend`` to the three
+        kinds of point)
+
+    The edges of ``F`` between two vertices of the stencil are drawn thick, in blue.
 
     Returns
     -------
@@ -116,18 +160,42 @@ def stencil_plotter(V, F, target, stencil, new_point=None, title=None, weight_la
     """
     from .plot.stencils import weight_text
 
+    import pyvista as pv
+
+    from .mesh import edges
+
+    V = np.asarray(V, dtype=float)
+    target = np.asarray(target, dtype=float)
     idx = np.array(list(stencil), dtype=np.int64)
     if weight_labels is None:
         weight_labels = {i: weight_text(w) for i, w in stencil.items()}
-    groups = [dict(points=np.asarray(V, dtype=float)[idx], color=OLD_COLOR, size=16,
-                   labels=[weight_labels[int(i)] for i in idx]),
-              dict(points=np.asarray(target, dtype=float), color=NEW_COLOR, size=14)]
+    # a stencil vertex at the start itself (an old vertex's own weight) is named in the legend,
+    # so that its label does not hide the new position next to it
+    at_start = np.all(V[idx] == target, axis=1)
+    if at_start.any():
+        start_label += f", its own weight {weight_labels[int(idx[at_start][0])]}"
+    groups = [dict(points=V[idx[~at_start]], color=OLD_COLOR, size=16,
+                   labels=[weight_labels[int(i)] for i in idx[~at_start]]),
+              dict(points=target, color=NEW_COLOR, size=14)]
     moves = None
     if new_point is not None:
         groups.append(dict(points=np.asarray(new_point, dtype=float), color=MOVE_COLOR, size=16))
         moves = (np.asarray(target)[None], np.asarray(new_point)[None])
     kwargs.setdefault("focus", np.asarray(target, dtype=float))
-    return points_plotter(V, F, groups=groups, moves=moves, title=title, **kwargs)
+    kwargs.setdefault("opacity", 0.5)
+    kwargs.setdefault("legend", [("grey: old vertices, with their weights", "#555555"),
+                                 ("black: " + start_label, NEW_COLOR)]
+                      + ([(f"orange: the new position {new_label} (line: its move)", MOVE_COLOR)]
+                         if new_point is not None else []))
+    plotter = points_plotter(V, F, groups=groups, moves=moves, title=title, **kwargs)
+    # the stencil's own edges (those of F between two of its vertices), drawn thick
+    E = edges(F)
+    inside = np.isin(E, idx).all(axis=1)
+    if inside.any():
+        P = np.asarray(V, dtype=float)[E[inside]].reshape(-1, 3)
+        plotter.add_mesh(pv.line_segments_from_points(P), color=STENCIL_COLOR, line_width=5,
+                         name="stencil")
+    return plotter
 
 
 def valence_plotter(V, F, title=None, **kwargs):

@@ -64,3 +64,20 @@ def test_doctests():
         result = doctest.testmod(module, optionflags=doctest.NORMALIZE_WHITESPACE)
         assert result.failed == 0, module.__name__
     assert "loop_subdivide" in geolab.__all__
+
+
+def test_stencil_view_draws_the_stencil_edges_and_names_the_own_weight():
+    V, F = octahedron()
+    ring = [2, 3, 4, 5]                                   # the neighbours of the corner 0
+    stencil = {0: 5 / 8, **{j: 3 / 32 for j in ring}}
+    plotter = scene_loop.stencil_plotter(V, F, target=V[0], stencil=stencil,
+                                         new_point=0.6 * V[0], start_label="the old vertex",
+                                         new_label="v_i'", off_screen=True)
+    lines = plotter.actors["stencil"].mapper.dataset
+    assert lines.n_cells == 8                             # four spokes and the ring of four
+    texts = [plotter.actors[f"legend {k}"].GetInput() for k in range(3)]
+    assert "its own weight 5/8" in texts[1] and "v_i'" in texts[2], texts
+    labelled = plotter.actors["labels 0-points"].mapper.dataset
+    assert labelled.n_points == len(ring)                 # the ring only: 0 is in the legend
+    assert plotter.actors["surface"].prop.opacity < 1
+    plotter.close()
