@@ -79,7 +79,7 @@ def plot_loop_stencil(kind, n=6, rule="warren", ax=None, title=None):
     --------
     >>> fig, ax = plot_loop_stencil("vertex", n=5)
     >>> ax.get_title()
-    'extraordinary old vertex, $n = 5$\\n$\\\\beta_{5}$ = 3/40, $1 - n\\\\beta$ = 5/8'
+    'extraordinary old vertex, $n = 5$\\n$\\\\beta_{5}$ = 3/40, $1 - 5\\\\beta_{5}$ = 5/8'
     """
     from .. import loop_beta
 
@@ -99,12 +99,17 @@ def plot_loop_stencil(kind, n=6, rule="warren", ax=None, title=None):
         a, b, c, d = np.array([[-1.0, 0], [1, 0], [0, 1.2], [0, -1.2]])
         for p, q in ((a, b), (a, c), (b, c), (a, d), (b, d)):
             ax.plot(*np.stack([p, q]).T, **line)
-        for xy, w, off in ((a, 3 / 8, (-22, 12)), (b, 3 / 8, (22, 12)), (c, 1 / 8, (0, 16)),
-                           (d, 1 / 8, (0, -16))):
+        for xy, w, off, name in ((a, 3 / 8, (-22, 12), "a"), (b, 3 / 8, (22, 12), "b"),
+                                 (c, 1 / 8, (0, 16), "c"), (d, 1 / 8, (0, -16), "d")):
             _dot(ax, xy, OLD_COLOR)
             _label(ax, xy, weight_text(w), off)
+            ax.annotate(f"${name}$", xy, xytext=(-off[0] * 0.8, -off[1] * 0.9),
+                        textcoords="offset points", ha="center", va="center", fontsize=12,
+                        color=STYLE["textcolor"])
         _dot(ax, (0, 0), NEW_COLOR, size=70)
-        default = "new vertex on an interior edge"
+        ax.annotate("$v_e'$", (0, 0), xytext=(0, 12), textcoords="offset points", ha="center",
+                    va="center", fontsize=12, color=STYLE["textcolor"])
+        default = "new vertex $v_e'$ on an interior edge $e = (a, b)$"
     elif kind == "vertex":
         beta = float(loop_beta(n, rule))
         t = 2 * np.pi * np.arange(n) / n + np.pi / 2
@@ -119,7 +124,7 @@ def plot_loop_stencil(kind, n=6, rule="warren", ax=None, title=None):
         _label(ax, (0, 0), weight_text(1 - n * beta, exact), (0, -20))
         which = "regular" if n == 6 else "extraordinary"
         default = (rf"{which} old vertex, $n = {n}$" "\n" rf"$\beta_{{{n}}}$ = "
-                   rf"{weight_text(beta, exact)}, $1 - n\beta$ = "
+                   rf"{weight_text(beta, exact)}, $1 - {n}\beta_{{{n}}}$ = "
                    rf"{weight_text(1 - n * beta, exact)}")
     else:
         a, i, b = np.array([[-1.2, 0], [0, 0], [1.2, 0]])
