@@ -65,6 +65,9 @@ def points_plotter(V, F, groups=(), moves=None, title=None, focus=None, legend=N
     """
     import pyvista as pv
 
+    opacity = float(opacity)
+    if not 0.0 < opacity <= 1.0:
+        raise ValueError(f"opacity must lie in (0, 1], got {opacity}")
     kwargs.setdefault("color", "#dfe8f3")
     plotter = scene.surface_plotter(V, F, title=title, **kwargs)
     if opacity < 1.0:
@@ -149,7 +152,7 @@ def stencil_plotter(V, F, target, stencil, new_point=None, title=None, weight_la
     new_label : str
         The name of the new position, for the legend.
     **kwargs : passed to :func:`points_plotter` (``focus`` defaults to ``target``, ``opacity``
-        to 0.6 so that a new position inside the mesh shows through, ``legend`` to the three
+        to 0.5 so that a new position inside the mesh shows through, ``legend`` to the three
         kinds of point)
 
     The edges of ``F`` between two vertices of the stencil are drawn thick, in blue.
@@ -158,11 +161,10 @@ def stencil_plotter(V, F, target, stencil, new_point=None, title=None, weight_la
     -------
     pyvista.Plotter
     """
-    from .plot.stencils import weight_text
-
     import pyvista as pv
 
     from .mesh import edges
+    from .plot.stencils import weight_text
 
     V = np.asarray(V, dtype=float)
     target = np.asarray(target, dtype=float)
@@ -217,7 +219,7 @@ def valence_plotter(V, F, title=None, **kwargs):
 class SubdivisionSteps:
     """A slider over the number of Loop steps, drawn from matrices built once per level.
 
-    Level k's vertices are ``S_k @ V_{k-1}``; the matrices ``S_1, …, S_steps`` come from
+    Level ℓ's vertices are ``S_ℓ @ V^(ℓ-1)``; the matrices ``S_1, …, S_max_steps`` come from
     :func:`geolab.loop_matrix` when the widget is made, so moving the slider (or changing the
     control vertices with :meth:`set_vertices`) costs sparse products and one rendering.
 
@@ -269,20 +271,21 @@ class SubdivisionSteps:
             self.levels.append(S @ self.levels[-1])
         self._images = {}
 
-    def counts(self, k):
-        """(#V, #F) at level k."""
-        return len(self.levels[k]), len(self.faces[k])
+    def counts(self, level):
+        """(#V, #F) at level ℓ (``level``)."""
+        return len(self.levels[level]), len(self.faces[level])
 
-    def render(self, k):
-        """A PNG (bytes) of level k, rendered off screen and cached."""
-        if k not in self._images:
+    def render(self, level):
+        """A PNG (bytes) of level ℓ (``level``), rendered off screen and cached."""
+        if level not in self._images:
             import io
 
             from PIL import Image
 
-            nV, nF = self.counts(k)
-            plotter = scene.surface_plotter(self.levels[k], self.faces[k], show_edges=k <= 3,
-                                            title=f"{self.title}: {k} steps, {nV} vertices, "
+            nV, nF = self.counts(level)
+            plotter = scene.surface_plotter(self.levels[level], self.faces[level],
+                                            show_edges=level <= 3,
+                                            title=f"{self.title}: {level} steps, {nV} vertices, "
                                                   f"{nF} faces",
                                             window_size=self.window_size, off_screen=True)
             plotter.camera_position = "iso"
@@ -290,8 +293,8 @@ class SubdivisionSteps:
             plotter.close()
             buffer = io.BytesIO()
             Image.fromarray(image).save(buffer, format="png")
-            self._images[k] = buffer.getvalue()
-        return self._images[k]
+            self._images[level] = buffer.getvalue()
+        return self._images[level]
 
     @property
     def widget(self):

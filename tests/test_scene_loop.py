@@ -81,3 +81,5 @@ def test_stencil_view_draws_the_stencil_edges_and_names_the_own_weight():
     assert labelled.n_points == len(ring)                 # the ring only: 0 is in the legend
     assert plotter.actors["surface"].prop.opacity < 1
     plotter.close()
+    with pytest.raises(ValueError, match="^opacity"):
+        scene_loop.points_plotter(V, F, opacity=0, off_screen=True)
