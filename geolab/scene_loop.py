@@ -289,6 +289,7 @@ class SubdivisionSteps:
                                                   f"{nF} faces",
                                             window_size=self.window_size, off_screen=True)
             plotter.camera_position = "iso"
+            plotter.camera.zoom(0.85)  # the axes' labels clear of the title
             image = plotter.screenshot(return_img=True)
             plotter.close()
             buffer = io.BytesIO()
