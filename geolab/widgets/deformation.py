@@ -105,7 +105,7 @@ class DeformationSliders:
                         for name in DEFORMATION_ORDER}
         self.region = ipywidgets.FloatRangeSlider(
             description="bend region", value=(lo, hi), min=lo, max=hi,
-            step=self.length / 200, readout_format=".2f",
+            step=self.length / 200, readout_format=".3g",  # "−16.8 – 16.8" fits the readout
             **{**slider_look(), "layout": ipywidgets.Layout(width="340px")})  # two readouts
         self.preserve_volume = ipywidgets.Checkbox(value=False, description="preserve volume",
                                                    indent=False)
