@@ -17,6 +17,7 @@ from __future__ import annotations
 import ast
 import builtins
 import functools
+import threading
 from dataclasses import dataclass, field
 
 __all__ = ["Rule", "parse_rule", "forbidden_uses", "defined_names", "loaded_names",
@@ -182,9 +183,16 @@ def _uses(tree, rule, aliases, own, star):
     return found
 
 
+# CPython 3.11 builds AST objects with interpreter-wide state that threads can corrupt
+# ("SystemError: AST constructor recursion depth mismatch", python/cpython#106905); the grader
+# grades submissions in threads, so parse one source at a time.
+_PARSE_LOCK = threading.Lock()
+
+
 def _parse(source):
     try:
-        return ast.parse(source)
+        with _PARSE_LOCK:
+            return ast.parse(source)
     except (SyntaxError, ValueError):
         return None
 
