@@ -472,8 +472,13 @@ def test_renamed_submission_is_matched_by_its_answer_cells(tmp_path):
         blank = nbformat.read(EXERCISES / source.path.parent.name / name, 4)
         assert grade._match(tmp_path / "alice-final.ipynb", blank, sources).path.name == name
     # The file names lesson 2's exercises had before they were numbered in order.
+    # ... and those of lessons 7 and 9.
     for old, new in [("02_overlap_and_domain.ipynb", OVERLAP),
-                     ("02_curve_from_basis.ipynb", CURVE)]:
+                     ("02_curve_from_basis.ipynb", CURVE),
+                     ("07_loop_edge_vertex.ipynb", "07a_loop_edge_vertex.ipynb"),
+                     ("07_loop_vertex_rule.ipynb", "07b_loop_vertex_rule.ipynb"),
+                     ("09_soft_constraints.ipynb", "09a_soft_constraints.ipynb"),
+                     ("09_arap_local_step.ipynb", "09b_arap_local_step.ipynb")]:
         blank = nbformat.read(_find(EXERCISES, new), 4)
         assert grade._match(tmp_path / old, blank, sources).path.name == new
     other = nbformat.v4.new_notebook(cells=[nbformat.v4.new_code_cell("1 + 1")])
