@@ -183,9 +183,10 @@ def _uses(tree, rule, aliases, own, star):
     return found
 
 
-# CPython 3.11 builds AST objects with interpreter-wide state that threads can corrupt
-# ("SystemError: AST constructor recursion depth mismatch", python/cpython#106905); the grader
-# grades submissions in threads, so parse one source at a time.
+#: ``geolab-grade --jobs N`` scans submissions in N threads at once. CPython 3.11 (before 3.11.8)
+#: keeps the recursion depth of its C-to-Python AST conversion in shared state, so two
+#: ``ast.parse`` calls at the same moment can fail with "SystemError: AST constructor recursion
+#: depth mismatch" (CPython issue 106905). One lock makes the parses take turns.
 _PARSE_LOCK = threading.Lock()
 
 
