@@ -5,7 +5,8 @@
 * the nbgrader metadata is complete (points, ids, hidden tests) and the solutions do not
   hand the algorithm over to geolab (the grader's own syntax-tree scan), a rule each
   exercise states in its text;
-* each exercise's hints file names real questions and answer cells, and every typical mistake
+* each exercise's hints file names real questions and answer cells, quotes section titles
+  that its lesson has, and every typical mistake
   it lists (the lesson's "common mistakes") loses points and gets its hint; an answer that
   always raises ValueError earns nothing;
 * every blank exercise runs top to bottom and fails only in the test cells, each time because
@@ -199,6 +200,41 @@ def test_hints_file(src):
     for mistake in hints.mistakes:
         assert mistake["answer"] in answers, mistake["name"]
     assert not list((ROOT / "exercises").rglob("*.hints.toml")), "hints reached exercises/"
+
+
+def _lesson_headings(number):
+    """The section titles of lesson `number` (its notebook's markdown headings, without $)."""
+    found = list((ROOT / "notebooks").glob(f"{number:02d}_*.ipynb"))
+    if not found:
+        return None
+    titles = []
+    for cell in read(found[0]).cells:
+        if cell.cell_type == "markdown":
+            for line in cell.source.splitlines():
+                if line.startswith("#"):
+                    titles.append(" ".join(line.lstrip("#").replace("$", "").split()))
+    return titles
+
+
+@pytest.mark.parametrize("src", [s for s in SOURCES if hints_path(s).is_file()],
+                         ids=[i for s, i in zip(SOURCES, IDS) if hints_path(s).is_file()])
+def test_hints_name_real_section_titles(src):
+    """A title quoted after "Lesson N" in a hint is (the start of) a heading of lesson N."""
+    import re
+
+    for hint in load_hints(src).hints:
+        text = " ".join(hint["text"].split())
+        mentions = list(re.finditer(r"\b[Ll]esson (\d+)\b", text))
+        named = 0
+        for here, after in zip(mentions, mentions[1:] + [None]):
+            headings = _lesson_headings(int(here.group(1)))
+            part = text[here.end(): after.start() if after else len(text)]
+            for title in re.findall(r'"([^"]+)"', part):
+                named += 1
+                if headings is not None:
+                    assert any(h.startswith(title) for h in headings), (
+                        f"{src.name}: lesson {here.group(1)} has no section {title!r}: {text}")
+        assert named, f"{src.name}: quote the lesson's section title in the hint: {text}"
 
 
 MISTAKES = [(src, m) for src in SOURCES for m in load_hints(src).mistakes]
