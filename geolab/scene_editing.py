@@ -20,6 +20,44 @@ HANDLE_COLOR = "#f1c40f"
 REGION_COLOR = "#f5cba7"
 RING_COLOR = "#c0392b"
 POINT_SIZE = 11
+SPHERE_OPACITY = 0.35
+
+
+def _font_file():
+    """A TrueType font with Greek letters (matplotlib's DejaVu Sans), or None.
+
+    VTK's built-in fonts have no Ω, so a title or legend in the notes' notation would lose it.
+    """
+    try:
+        import matplotlib
+    except ImportError:  # pragma: no cover - matplotlib is installed with pyvista's extra
+        return None
+    import os
+
+    path = os.path.join(matplotlib.get_data_path(), "fonts", "ttf", "DejaVuSans.ttf")
+    return path if os.path.exists(path) else None
+
+
+def _add_title(plotter, text, font_size=10):
+    """A title at the upper left, at a fixed size (not scaled to its length), Greek included."""
+    actor = plotter.add_text(text, position=(0.02, 0.93), viewport=True, font_size=font_size,
+                             color="black", font_file=_font_file())
+    return actor
+
+
+def _add_key(plotter, entries, font_size=9):
+    """A legend at the lower right: a coloured dot and a black label per (colour, label) entry.
+
+    Drawn as text actors rather than VTK's legend box, which colours each label like its symbol
+    (a pale label on white) and has no font with Ω.
+    """
+    font = _font_file()
+    for k, (colour, label) in enumerate(entries):
+        y = 0.05 + 0.05 * (len(entries) - 1 - k)
+        plotter.add_text("\u25cf", position=(0.64, y), viewport=True, font_size=font_size,
+                         color=colour, font_file=font)
+        plotter.add_text(label, position=(0.67, y), viewport=True, font_size=font_size,
+                         color="black", font_file=font)
 
 
 def _faces_within(F, vertices):
@@ -29,8 +67,8 @@ def _faces_within(F, vertices):
     return F[inside[F].all(axis=1)]
 
 
-def _add_selection(plotter, V, F, handles=None, roi=None, ring=None):
-    """Draw the region's faces, the ring's and the handle's vertices over a mesh."""
+def _add_selection(plotter, V, F, handles=None, roi=None, ring=None, sphere=None):
+    """Draw the region's faces, the ring's and the handle's vertices (and sphere) over a mesh."""
     if roi is not None:
         region = np.union1d(roi, ring) if ring is not None else np.asarray(roi)
         faces = _faces_within(F, region)
@@ -43,6 +81,11 @@ def _add_selection(plotter, V, F, handles=None, roi=None, ring=None):
     if handles is not None:
         plotter.add_points(V[np.asarray(handles)], color=HANDLE_COLOR, point_size=POINT_SIZE,
                            render_points_as_spheres=True, label="handle x_c")
+    if sphere is not None:
+        centre, radius = sphere
+        plotter.add_mesh(pv.Sphere(radius=float(radius), center=np.asarray(centre, dtype=float),
+                                   theta_resolution=32, phi_resolution=32),
+                         color=HANDLE_COLOR, opacity=SPHERE_OPACITY, smooth_shading=True)
 
 
 def _label_axes(plotter):
@@ -52,7 +95,8 @@ def _label_axes(plotter):
 
 
 def selection_plotter(V, F, handles=None, roi=None, ring=None, title=None,
-                      window_size=scene.WINDOW_SIZE, off_screen=None):
+                      window_size=scene.WINDOW_SIZE, off_screen=None, sphere=None,
+                      camera_position=None):
     """A mesh with its handle (yellow points), region Ω (orange faces) and fixed ring (red).
 
     Parameters
@@ -63,6 +107,10 @@ def selection_plotter(V, F, handles=None, roi=None, ring=None, title=None,
         Vertex indices, e.g. from :func:`geolab.select_sphere` and
         :func:`geolab.region_boundary`.
     title : str, optional
+    sphere : (centre (3,), radius), optional
+        The sphere that selected the handle, drawn in translucent yellow (the notes' picture).
+    camera_position : optional
+        A pyvista camera position (e.g. ``"xz"`` or a (position, focal point, up) triple).
 
     Returns
     -------
@@ -71,10 +119,21 @@ def selection_plotter(V, F, handles=None, roi=None, ring=None, title=None,
     """
     V = as_vertices(V)
     F = as_faces(F, len(V))
-    plotter = scene.surface_plotter(V, F, title=title, window_size=window_size,
-                                    off_screen=off_screen)
-    _add_selection(plotter, V, F, handles, roi, ring)
-    plotter.add_legend(bcolor="white", face="circle", size=(0.42, 0.16), loc="lower right")
+    plotter = scene.surface_plotter(V, F, window_size=window_size, off_screen=off_screen)
+    _add_selection(plotter, V, F, handles, roi, ring, sphere)
+    if title:
+        _add_title(plotter, title)
+    key = []
+    if handles is not None:
+        key.append((HANDLE_COLOR, "handle x_c" + (" and its sphere" if sphere is not None else "")))
+    if roi is not None:
+        key.append((REGION_COLOR, "region of influence Ω"))
+    if ring is not None and len(ring):
+        key.append((RING_COLOR, "fixed ring (boundary of Ω)"))
+    _add_key(plotter, key)
+    if camera_position is not None:
+        plotter.camera_position = camera_position
+    plotter.camera.zoom(0.8)
     return plotter
 
 
@@ -114,19 +173,23 @@ def side_by_side(V_list, F, titles, handles=None, roi=None, ring=None, scalars=N
         mesh = scene.to_polydata(V, F)
         if scalars is not None:
             mesh.point_data[scalar_name or "value"] = np.asarray(scalars[k], dtype=float)
-            plotter.add_mesh(mesh, scalars=scalar_name or "value", cmap="viridis", clim=clim,
-                             show_edges=True, edge_color=scene.EDGE_COLOR,
-                             scalar_bar_args=dict(color="black", title=scalar_name or "value",
-                                                  vertical=True, position_x=0.84,
-                                                  position_y=0.25, height=0.5))
+            actor = plotter.add_mesh(mesh, scalars=scalar_name or "value", cmap="viridis",
+                                     clim=clim, show_edges=True, edge_color=scene.EDGE_COLOR,
+                                     show_scalar_bar=False)
         else:
             plotter.add_mesh(mesh, color=scene.SURFACE_COLOR, show_edges=True,
                              edge_color=scene.EDGE_COLOR)
         _add_selection(plotter, V, F, handles, roi, ring)
         _label_axes(plotter)
-        plotter.add_text(title, position="upper_left", font_size=10, color="black")
+        _add_title(plotter, title, font_size=9)
         if camera_position is not None:
             plotter.camera_position = camera_position
+        plotter.camera.zoom(0.85)
+    if scalars is not None:   # one bar for the shared scale, at the right of the last view
+        plotter.add_scalar_bar(title=scalar_name or "value", mapper=actor.mapper, color="black",
+                               vertical=True,
+                               position_x=0.86, position_y=0.25, height=0.5, width=0.07,
+                               title_font_size=14, label_font_size=12, n_labels=5, fmt="%.2f")
     plotter.link_views()
     return plotter
 
