@@ -57,3 +57,27 @@ def test_handle_drag_control_shows_the_affine_edit():
     assert bytes(drag.image.value) != first, "moving the slider must redraw the image"
     assert "θ = 30°" in drag.status.value
     drag.close()
+
+
+def test_selection_plotter_draws_the_handle_sphere():
+    V, F, handles, roi, ring = patch()
+    plain = scene_editing.selection_plotter(V, F, handles, roi, ring, off_screen=True)
+    with_sphere = scene_editing.selection_plotter(V, F, handles, roi, ring, off_screen=True,
+                                                  sphere=([0.5, 0.5, 0.0], 0.12))
+    extra = [m for m in with_sphere.meshes if m.n_points not in {x.n_points for x in plain.meshes}]
+    plain.close()
+    with_sphere.close()
+    assert len(extra) == 1
+    radius = np.linalg.norm(np.asarray(extra[0].points) - [0.5, 0.5, 0.0], axis=1)
+    assert abs(radius - 0.12).max() < 1e-6, "the sphere drawn must be the selecting sphere"
+
+
+def test_side_by_side_scalar_bar_follows_clim():
+    V, F, handles, roi, ring = patch()
+    plotter = scene_editing.side_by_side([V, V], F, ["a", "b"], off_screen=True,
+                                         scalars=[V[:, 0], 2 * V[:, 0]], scalar_name="s",
+                                         clim=(0.0, 0.4))
+    bar = plotter.scalar_bars["s"]
+    low, high = bar.GetLookupTable().GetRange()
+    plotter.close()
+    assert (low, high) == (0.0, 0.4)
