@@ -51,12 +51,19 @@ def _add_key(plotter, entries, font_size=9):
     Drawn as text actors rather than VTK's legend box, which colours each label like its symbol
     (a pale label on white) and has no font with Ω.
     """
+    if not entries:
+        return
     font = _font_file()
+    width = plotter.window_size[0]
+    # about 0.98 font_size pixels a character in DejaVu Sans, plus the dot: keep it all inside
+    left = max(0.35, 1.0 - (0.98 * font_size * max(len(label) for _, label in entries) + 40)
+               / width)
     for k, (colour, label) in enumerate(entries):
-        y = 0.05 + 0.05 * (len(entries) - 1 - k)
-        plotter.add_text("\u25cf", position=(0.64, y), viewport=True, font_size=font_size,
+        y = 0.14 + 0.05 * (len(entries) - 1 - k)
+        plotter.add_text("\u25cf", position=(left, y), viewport=True, font_size=font_size,
                          color=colour, font_file=font)
-        plotter.add_text(label, position=(0.67, y), viewport=True, font_size=font_size,
+        plotter.add_text(label, position=(left + 20 / width, y), viewport=True,
+                         font_size=font_size,
                          color="black", font_file=font)
 
 
@@ -77,7 +84,7 @@ def _add_selection(plotter, V, F, handles=None, roi=None, ring=None, sphere=None
                              edge_color=scene.EDGE_COLOR, label="region of influence Ω")
     if ring is not None and len(ring):
         plotter.add_points(V[np.asarray(ring)], color=RING_COLOR, point_size=POINT_SIZE,
-                           render_points_as_spheres=True, label="fixed ring (boundary of Ω)")
+                           render_points_as_spheres=True, label="fixed ring ∂Ω")
     if handles is not None:
         plotter.add_points(V[np.asarray(handles)], color=HANDLE_COLOR, point_size=POINT_SIZE,
                            render_points_as_spheres=True, label="handle x_c")
@@ -129,7 +136,7 @@ def selection_plotter(V, F, handles=None, roi=None, ring=None, title=None,
     if roi is not None:
         key.append((REGION_COLOR, "region of influence Ω"))
     if ring is not None and len(ring):
-        key.append((RING_COLOR, "fixed ring (boundary of Ω)"))
+        key.append((RING_COLOR, "fixed ring ∂Ω"))
     _add_key(plotter, key)
     if camera_position is not None:
         plotter.camera_position = camera_position

@@ -81,3 +81,14 @@ def test_side_by_side_scalar_bar_follows_clim():
     low, high = bar.GetLookupTable().GetRange()
     plotter.close()
     assert (low, high) == (0.0, 0.4)
+
+
+def test_handle_drag_control_axes_follow_the_deformed_mesh():
+    V, F, handles, roi, ring = patch()
+    editor = LaplacianEditor(V, F, handles, roi=roi)
+    drag = widgets_editing.HandleDragControl(editor, axis=[1.0, 0.0, 0.0],
+                                             path=lambda angle: [0.5, 0.5, angle])
+    drag.slider.value = 60.0
+    z_top = drag.plotter.renderer.cube_axes_actor.bounds[5]
+    drag.close()
+    assert z_top >= drag.V[:, 2].max() - 1e-9, "the labelled axes must span the edited mesh"

@@ -79,7 +79,10 @@ class HandleDragControl:
         self.V = self.editor.deform_affine(A, t)
         self._mesh.points[:] = self.V
         self._handle_points.points[:] = self.V[self.editor.handles]
+        self._mesh.Modified()
+        self.plotter.update_bounds_axes()      # the labelled axes follow the deformed mesh
         self.plotter.reset_camera()
+        self.plotter.camera.zoom(0.85)         # room for the axes' labels and the legend
         self.image.value = scene_editing.png_bytes(self.plotter)
         target = self.editor.V[self.editor.handles] @ A.T + t
         miss = np.linalg.norm(self.V[self.editor.handles] - target, axis=1).max()
