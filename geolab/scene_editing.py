@@ -30,7 +30,7 @@ def _font_file():
     """
     try:
         import matplotlib
-    except ImportError:  # pragma: no cover - matplotlib is installed with pyvista's extra
+    except ImportError:  # pragma: no cover - matplotlib comes with geolab's plotting
         return None
     import os
 
@@ -40,9 +40,8 @@ def _font_file():
 
 def _add_title(plotter, text, font_size=10):
     """A title at the upper left, at a fixed size (not scaled to its length), Greek included."""
-    actor = plotter.add_text(text, position=(0.02, 0.93), viewport=True, font_size=font_size,
-                             color="black", font_file=_font_file())
-    return actor
+    return plotter.add_text(text, position=(0.02, 0.93), viewport=True, font_size=font_size,
+                            color="black", font_file=_font_file())
 
 
 def _add_key(plotter, entries, font_size=9):
@@ -63,8 +62,7 @@ def _add_key(plotter, entries, font_size=9):
         plotter.add_text("\u25cf", position=(left, y), viewport=True, font_size=font_size,
                          color=colour, font_file=font)
         plotter.add_text(label, position=(left + 20 / width, y), viewport=True,
-                         font_size=font_size,
-                         color="black", font_file=font)
+                         font_size=font_size, color="black", font_file=font)
 
 
 def _faces_within(F, vertices):
@@ -194,8 +192,7 @@ def side_by_side(V_list, F, titles, handles=None, roi=None, ring=None, scalars=N
         plotter.camera.zoom(0.85)
     if scalars is not None:   # one bar for the shared scale, at the right of the last view
         plotter.add_scalar_bar(title=scalar_name or "value", mapper=actor.mapper, color="black",
-                               vertical=True,
-                               position_x=0.86, position_y=0.25, height=0.5, width=0.07,
+                               vertical=True, position_x=0.86, position_y=0.25, height=0.5, width=0.07,
                                title_font_size=14, label_font_size=12, n_labels=5, fmt="%.2f")
     plotter.link_views()
     return plotter
