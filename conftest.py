@@ -41,3 +41,9 @@ else:
     # `--hypothesis-profile=NAME` (hypothesis' own pytest option) loads its profile after this
     # file, so this default applies only when none is asked for.
     settings.load_profile("geolab")
+
+
+def pytest_collection_modifyitems(items):
+    """The two browser modules (one JupyterLab and Chromium each) take longest: put them first,
+    so that xdist's scope scheduling starts one on each worker and fills in around them."""
+    items.sort(key=lambda item: 0 if item.nodeid.startswith("tests/test_browser") else 1)

@@ -178,11 +178,27 @@ def wait_for_media(page, lesson, limit=30):
         time.sleep(0.2)
 
 
-def check_3d_views(page, lesson, rotate=True):
-    """Every interactive 3D view (an iframe in an output) shows a drawn canvas; rotate one."""
+#: How many of a lesson's 3D views are waited for and checked one by one: the first, the last and
+#: evenly spaced ones between (each costs a scroll and a few screenshots; lesson 7 has 13).
+VIEWS_CHECKED = 3
+
+
+def _spread_indices(count, limit):
+    """``limit`` indices out of range(count), evenly spaced, the first and the last included."""
+    if limit is None or count <= limit:
+        return list(range(count))
+    return sorted({round(i * (count - 1) / (limit - 1)) for i in range(limit)})
+
+
+def check_3d_views(page, lesson, rotate=True, limit=VIEWS_CHECKED):
+    """The interactive 3D views (iframes in outputs) show a drawn canvas; rotate the first.
+
+    Every view's iframe must be there; ``limit`` of them (first, last, evenly spaced between)
+    are waited for until their canvas draws.
+    """
     frames = page.locator(".jp-NotebookPanel:not(.lm-mod-hidden) .jp-OutputArea-output iframe")
     views = []
-    for k in range(frames.count()):
+    for k in _spread_indices(frames.count(), limit):
         frame = frames.nth(k)
         frame.scroll_into_view_if_needed()
         canvas = frame.content_frame.locator("canvas").first
@@ -241,7 +257,9 @@ def check_fit(page, lesson, folder, widths=FIT_WIDTHS):
         found = page.evaluate(JS_OVERFLOW)
         records.append({"width": width, "widgets": found["widgets"],
                         "problems": found["problems"]})
-        screenshot_notebook(page, Path(folder) / f"{Path(lesson).stem}-{width}px.png", width)
+        # the window as the student sees it at this width (the whole notebook is shot once, at
+        # the default width, by the caller: a full-height picture costs seconds)
+        page.screenshot(path=str(Path(folder) / f"{Path(lesson).stem}-{width}px.png"))
     page.set_viewport_size(VIEWPORT)
     bad = [(r["width"], p) for r in records for p in r["problems"]]
     assert not bad, f"{lesson}: widgets that do not fit their cell (width, problem): {bad}"

@@ -1,0 +1,140 @@
+"""The browser tests, made once for each part of the course (see ``tests/test_browser*.py``).
+
+Each part gets its own JupyterLab server and Chromium page (one xdist scope each), so that the
+two parts run side by side on two workers. ``browser_tests(lessons, name)`` returns the fixture
+and the tests; a test module puts them into its namespace, where pytest collects them.
+"""
+
+from __future__ import annotations
+
+import json
+import os
+import shutil
+import time
+from pathlib import Path
+
+import pytest
+
+from .page import (
+    JS_FACES, JS_OPEN, JS_CLOSE, VIEWPORT, check_3d_views, check_fit, drag_weight_slider,
+    run_lesson, screenshot_notebook, wait_for_media,
+)
+from .server import ARTIFACTS, ROOT, Lab
+
+NURBS_LESSON = "notebooks/03_nurbs_curves.ipynb"
+
+CHROMIUM_ARGS = ["--no-sandbox", "--disable-gpu", "--disable-background-networking",
+                 "--disable-component-update", "--disable-sync", "--no-first-run"]
+LESSON_BUDGET = 30  # seconds; the design's limit for one lesson: reported against, not asserted
+
+
+def lessons_of_part(first, last):
+    """The lessons numbered first..last that are present (or that GEOLAB_BROWSER_NOTEBOOKS names:
+    paths from the repository's root, separated by commas, e.g. a notebook being written)."""
+    chosen = os.environ.get("GEOLAB_BROWSER_NOTEBOOKS")
+    paths = (chosen.split(",") if chosen else
+             (p.relative_to(ROOT).as_posix() for p in (ROOT / "notebooks").glob("[0-9][0-9]_*.ipynb")))
+    return sorted(p for p in paths if first <= int(Path(p).name[:2]) <= last)
+
+
+def browser_tests(LESSONS, part):
+    """The fixture ``lab`` and the tests of one part; ``part`` names its report file."""
+
+    @pytest.fixture(scope="module")
+    def lab(tmp_path_factory):
+        chromium = shutil.which("chromium")
+        if chromium is None:
+            pytest.skip("no system Chromium: install Debian's package (apt-get install chromium); "
+                        ".ci/run does this before the tests. No browser is ever downloaded.")
+        sync_api = pytest.importorskip("playwright.sync_api",
+                                       reason="the playwright package is in the test extra")
+        ARTIFACTS.mkdir(parents=True, exist_ok=True)
+        began = time.monotonic()
+        server = Lab(tmp_path_factory.mktemp("lab"))
+        try:
+            server.wait_until_up()
+            up = time.monotonic() - began
+            with sync_api.sync_playwright() as p:
+                browser = p.chromium.launch(executable_path=chromium, args=CHROMIUM_ARGS)
+                page = browser.new_page(viewport=VIEWPORT)
+                page.set_default_timeout(60_000)
+                page.goto(f"{server.url}/lab?token={server.token}")
+                page.wait_for_function("window.jupyterapp && window.jupyterapp.shell", timeout=60_000)
+                page.evaluate("async () => { await window.jupyterapp.restored; }")
+                report = {"chromium": browser.version, "cpus": os.cpu_count(),
+                          "seconds_server_start": round(up, 1),
+                          "seconds_lab_loaded": round(time.monotonic() - began, 1),
+                          "opened": [], "runs": [], "slider": None, "dark": []}
+                yield page, report, server
+                report["seconds_total"] = round(time.monotonic() - began, 1)
+                (ARTIFACTS / f"report-{part}.json").write_text(json.dumps(report, indent=2))
+                browser.close()
+        finally:
+            server.stop()
+
+
+    @pytest.mark.parametrize("lesson", LESSONS)
+    def test_lesson_runs_in_the_browser(lab, lesson):
+        page, report, server = lab
+        report["opened"].append(lesson)
+        began = time.monotonic()
+        record = run_lesson(page, lesson, "light")
+        record["memory_mb_server_and_kernel"] = server.memory_mb()
+        ran = time.monotonic()
+        record["views_3d"] = check_3d_views(page, lesson)
+        record["over_budget"] = record["seconds_to_last_output"] > LESSON_BUDGET
+        report["runs"].append(record)
+        viewed = time.monotonic()
+        screenshot_notebook(page, ARTIFACTS / f"{Path(lesson).stem}.png")
+        # at the narrowest and the widest window: screenshots, and nothing overflows its cell
+        record["fit"] = check_fit(page, lesson, ARTIFACTS)
+        record["seconds_of_checks"] = {"run": round(ran - began, 1),
+                                       "views_3d": round(viewed - ran, 1),
+                                       "screenshots_and_fit": round(time.monotonic() - viewed, 1)}
+        if lesson == NURBS_LESSON:
+            report["slider"] = drag_weight_slider(page)
+            screenshot_notebook(page, ARTIFACTS / f"{Path(lesson).stem}-after-drag.png")
+        # the lesson stays open, its kernel alive, for the dark-theme test
+
+
+
+    def test_nurbs_weight_slider_was_dragged(lab):
+        page, report, _ = lab
+        if NURBS_LESSON not in LESSONS:
+            pytest.skip(f"{NURBS_LESSON} is not among the lessons run (not written yet, or "
+                        f"GEOLAB_BROWSER_NOTEBOOKS left it out): no slider to drag")
+        assert report["slider"], "the slider drag did not run: see the failure of the lesson's test"
+        assert report["slider"]["figure_changed"]
+
+
+    def test_dark_theme_keeps_figures_readable(lab):
+        """Switch the open lessons to the dark theme; every figure must keep its white face."""
+        page, report, _ = lab
+        page.evaluate("""async () => {
+            await window.jupyterapp.commands.execute('apputils:change-theme',
+                                                     {theme: 'JupyterLab Dark'});
+        }""")
+        page.wait_for_function("document.body.dataset.jpThemeLight === 'false'", timeout=30_000)
+        for lesson in LESSONS:
+            if lesson in report["opened"]:
+                page.evaluate(JS_OPEN, lesson)  # still open from its run, kernel alive: show it
+            else:  # this test alone (-k dark): run the lesson now, in the dark theme
+                report["runs"].append(run_lesson(page, lesson, "dark"))
+            media = wait_for_media(page, lesson)
+            faces = page.evaluate(JS_FACES)
+            # the 3D views were checked in the light pass; here only the figures' faces count
+            record = {"lesson": lesson, "theme": "dark", "images": len(media["images"]),
+                      "corner_pixels": [f["corners"] for f in faces]}
+            report["dark"].append(record)
+            screenshot_notebook(page, ARTIFACTS / f"{Path(lesson).stem}-dark.png")
+            page.evaluate(JS_CLOSE)
+            dark = [f for f in faces
+                    if any(px[3] < 250 or min(px[:3]) < 230 for px in f["corners"])]
+            assert not dark, (f"{lesson}: figures without an opaque white face, unreadable on a "
+                              f"dark page (corner RGBA): {[f['corners'] for f in dark]}")
+
+    found = {"lab": lab, "test_lesson_runs_in_the_browser": test_lesson_runs_in_the_browser,
+             "test_dark_theme_keeps_figures_readable": test_dark_theme_keeps_figures_readable}
+    if part == "lessons01-05":
+        found["test_nurbs_weight_slider_was_dragged"] = test_nurbs_weight_slider_was_dragged
+    return found
