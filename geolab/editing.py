@@ -34,6 +34,17 @@ decomposition, and a batched SVD where a reflection has to be turned into a rota
 *global step* solves for X with the R_i fixed, with the same factorised matrix.
 Each step minimises E over its own unknowns exactly, so E never increases.
 
+The keyword ``laplacian_weight`` λ ≥ 0 (default 1) scales the Laplacian term,
+
+    E(X) = λ Σ_{i∈Ω} ‖L(x_i) − R_i d_i‖² + E_rigid + w² Σ_c ‖x_c − t_c‖²
+
+(R_i = I for the linear editor, which has no E_rigid). With ``rigid=True`` and λ = 0 what is left
+is Sorkine & Alexa's energy alone (libigl's "spokes" ARAP) with soft handles: its global matrix
+2 L_c,ΩΩ + w² SᵀS is the 1-ring cotangent Laplacian instead of the 2-ring L_ΩΩᵀ L_ΩΩ, several
+times cheaper to factorise and to solve with. The linear editor needs λ > 0 (at λ = 0 nothing
+but the handles would be left in E); there λ only trades against w² (λ E_L + w² E_h has the
+minimiser of E_L + (w²/λ) E_h).
+
 Examples
 --------
 >>> import numpy as np
@@ -158,14 +169,19 @@ class LaplacianEditor:
         Local/global iterations of a rigid edit.
     laplacian : {"uniform", "cotangent"}
         The L of the Laplacian term: the notes' uniform one, or the cotangent Laplacian.
+    laplacian_weight : float, ≥ 0
+        The factor λ of the Laplacian term, E = λ Σ_i ‖L(x_i) − R_i d_i‖² + E_rigid + w² E_h.
+        0 is allowed with ``rigid=True`` only: pure as-rigid-as-possible editing (Sorkine &
+        Alexa's energy with soft handles, a 1-ring global system; ``laplacian`` is then unused).
 
     Attributes
     ----------
     handles, roi, ring : int64 arrays
         The handles, the region Ω (sorted) and its fixed ring (sorted).
     energy : dict
-        The terms of E for the last result: ``"laplacian"``, ``"handles"``, ``"rigid"`` (with
-        ``rigid=True``) and their ``"total"``. At rest (before any edit) all are 0.
+        The terms of E for the last result: ``"laplacian"`` (with its factor λ), ``"handles"``,
+        ``"rigid"`` (with ``rigid=True``) and their ``"total"``. At rest (before any edit) all
+        are 0.
     energies : list of float
         With ``rigid=True``, the total E of the rest mesh (the starting guess, handles not yet at
         their targets) and after every iteration of the last edit, each iteration one local and
@@ -176,15 +192,16 @@ class LaplacianEditor:
     ValueError
         Before any work: no handles, a handle outside ``roi``, a part of the region with neither
         a handle nor a fixed neighbour (nothing pins it), a non-positive ``weight``, an unknown
-        ``laplacian``, or an invalid mesh.
+        ``laplacian``, a negative or non-finite ``laplacian_weight`` (or 0 without ``rigid``),
+        or an invalid mesh.
     """
 
     __slots__ = ("_V", "_F", "_handles", "_roi", "_ring", "_weight", "_rigid", "_iterations",
-                 "_laplacian", "_factor", "_L_rows", "_d", "_b0", "_hl", "_Y0", "_Z", "_rig",
+                 "_laplacian", "_lam", "_factor", "_L_rows", "_d", "_b0", "_hl", "_Y0", "_Z", "_rig",
                  "_last", "_frozen")
 
     def __init__(self, V, F, handles, roi=None, weight=1.0, rigid=False, iterations=10,
-                 laplacian="uniform"):
+                 laplacian="uniform", laplacian_weight=1.0):
         from scipy.sparse import csr_matrix, diags
 
         from .laplacian import cotangent_laplacian, cotangent_weights, uniform_laplacian
@@ -201,6 +218,13 @@ class LaplacianEditor:
             raise ValueError(f"rigid must be True or False, got {rigid!r}")
         iterations = as_int(iterations, "iterations", minimum=1)
         laplacian = as_choice(laplacian, "laplacian", ("uniform", "cotangent"))
+        lam = as_float_array(laplacian_weight, "laplacian_weight")
+        if lam.shape != () or not lam >= 0:
+            raise ValueError(f"laplacian_weight must be a number >= 0, got {laplacian_weight!r}")
+        lam = float(lam)
+        if lam == 0.0 and not rigid:
+            raise ValueError("laplacian_weight = 0 needs rigid=True: the linear editor's energy "
+                             "would keep the handles' term only, which pins nothing else")
         inside = np.zeros(n, dtype=bool)
         inside[roi] = True
         if not np.all(inside[handles]):
@@ -219,7 +243,12 @@ class LaplacianEditor:
         A = csr_matrix(L_rows[:, roi])
         s = np.zeros(roi.size)
         s[hl] = w2
-        Q = (A.T @ A + diags(s)).tocsc()
+        if lam == 0.0:                    # pure ARAP: no Laplacian term, a 1-ring system
+            Q = diags(s).tocsc()
+        elif lam == 1.0:
+            Q = (A.T @ A + diags(s)).tocsc()
+        else:
+            Q = (lam * (A.T @ A) + diags(s)).tocsc()
         d = L_rows @ V
         rig = None
         if rigid:
@@ -231,6 +260,8 @@ class LaplacianEditor:
             rig["g"] = L_rows @ V_ring_only       # L_ΩR x̄_R, the fixed ring's share of L(x_i)
         factor = SPDFactor(Q)
         b0 = A.T @ (A @ V[roi])
+        if lam != 1.0:
+            b0 = lam * b0
         if not rigid:  # the responses to the 12 affine parameters of the handle, and to rest
             H = np.zeros((roi.size, 4))
             H[hl, :3] = V[handles]
@@ -241,7 +272,7 @@ class LaplacianEditor:
             Y0 = Z = None
         for name, value in (("_V", V), ("_F", F), ("_handles", handles), ("_roi", roi),
                             ("_ring", ring), ("_weight", float(w)), ("_rigid", bool(rigid)),
-                            ("_iterations", iterations), ("_laplacian", laplacian),
+                            ("_iterations", iterations), ("_laplacian", laplacian), ("_lam", lam),
                             ("_factor", factor), ("_L_rows", L_rows), ("_d", d), ("_b0", b0),
                             ("_hl", hl), ("_Y0", Y0), ("_Z", Z), ("_rig", rig)):
             if isinstance(value, np.ndarray):
@@ -318,6 +349,7 @@ class LaplacianEditor:
     rigid = property(lambda self: self._rigid, doc="Whether the rigidity term is used.")
     iterations = property(lambda self: self._iterations, doc="Local/global iterations.")
     laplacian = property(lambda self: self._laplacian, doc='"uniform" or "cotangent".')
+    laplacian_weight = property(lambda self: self._lam, doc="The Laplacian term's factor λ.")
 
     @property
     def energy(self):
@@ -421,7 +453,13 @@ class LaplacianEditor:
 
     def _global_step(self, R, rhs_h):
         rig = self._rig
-        rhs = rig["AT"] @ (self._rotated_d(R) - rig["g"])
+        lam = self._lam
+        if lam == 0.0:
+            rhs = 0.0
+        else:
+            rhs = rig["AT"] @ (self._rotated_d(R) - rig["g"])
+            if lam != 1.0:
+                rhs = lam * rhs
         # Σ_j w_kj (R_k + R_j)(x̄_k − x̄_j) for k in Ω, from the per-vertex pieces
         Rk = R[rig["roi_in_sub"]]
         first = np.einsum("kij,kj->ki", Rk, rig["p"][rig["roi_in_sub"]])
@@ -437,10 +475,12 @@ class LaplacianEditor:
         Xs = X[rig["sub"]]
         KX = np.stack([K @ X for K in rig["K"]], axis=2)             # Σ_j w_ij x_j ē_ijᵀ
         C_rig = Xs[:, :, None] * rig["p"][:, None, :] - KX            # Σ_j w_ij e_ij ē_ijᵀ
+        if self._lam == 0.0:
+            return best_rotations(C_rig), C_rig, None, None
         ell = self._L_rows @ X                                        # L(x_i), i ∈ Ω
         C_lap = ell[:, :, None] * self._d[:, None, :]                 # L(x_i) d_iᵀ
         C = C_rig.copy()
-        C[rig["roi_in_sub"]] += C_lap
+        C[rig["roi_in_sub"]] += C_lap if self._lam == 1.0 else self._lam * C_lap
         return best_rotations(C), C_rig, C_lap, ell
 
     def _rigid_terms(self, X, T, R, C_rig, C_lap, ell):
@@ -448,7 +488,7 @@ class LaplacianEditor:
         e = X[rig["rows"]] - X[rig["cols"]]
         moved = float(np.sum(rig["wdata"] * np.einsum("ij,ij->i", e, e)))
         rigid = moved - 2.0 * float(np.sum(R * C_rig)) + rig["rest"]
-        lap = float(np.sum((ell - self._rotated_d(R)) ** 2))
+        lap = 0.0 if ell is None else self._lam * float(np.sum((ell - self._rotated_d(R)) ** 2))
         handles = self._weight ** 2 * float(np.sum((X[self._handles] - T) ** 2))
         return {"laplacian": lap, "handles": handles, "rigid": rigid,
                 "total": lap + handles + rigid}
@@ -465,6 +505,6 @@ class LaplacianEditor:
         T = self._check_targets(targets)
         if self._rigid:
             return self._rigid_terms(X, T, *self._local_step(X))
-        lap = float(np.sum((self._L_rows @ X - self._d) ** 2))
+        lap = self._lam * float(np.sum((self._L_rows @ X - self._d) ** 2))
         handles = self._weight ** 2 * float(np.sum((X[self._handles] - T) ** 2))
         return {"laplacian": lap, "handles": handles, "total": lap + handles}

@@ -261,6 +261,13 @@ def test_bad_input_gets_a_value_error_naming_the_argument():
         LaplacianEditor(V, F, handles, roi=roi, weight=0.0)
     with pytest.raises(ValueError, match="laplacian"):
         LaplacianEditor(V, F, handles, roi=roi, laplacian="cot")
+    for bad in (-1.0, np.nan, np.inf, [1.0, 2.0], "1"):
+        with pytest.raises(ValueError, match="laplacian_weight"):
+            LaplacianEditor(V, F, handles, roi=roi, rigid=True, laplacian_weight=bad)
+    with pytest.raises(ValueError, match="laplacian_weight = 0 needs rigid=True"):
+        LaplacianEditor(V, F, handles, roi=roi, laplacian_weight=0.0)
+    assert LaplacianEditor(V, F, handles, roi=roi, rigid=True,
+                           laplacian_weight=0.0).laplacian_weight == 0.0
     with pytest.raises(ValueError, match="iterations"):
         LaplacianEditor(V, F, handles, roi=roi, rigid=True, iterations=0)
     with pytest.raises(ValueError, match="handles repeats"):
@@ -303,3 +310,116 @@ def test_energy_after_an_affine_drag_is_that_of_the_returned_mesh():
     expected = ed.energy_of(X, V[handles] @ A.T + t)
     X[:] = 0.0  # the caller's copy may change; the editor's record does not
     assert abs(ed.energy["total"] - expected["total"]) < 1e-12
+
+
+# -- pure as-rigid-as-possible editing (laplacian_weight = 0) ---------------------------------
+
+def two_handles(V, angle=0.5, lift=0.2):
+    """A sphere of handles around V[0] turned about z and lifted, one around -V[0] at rest."""
+    a, b = gs.select_sphere(V, V[0], 0.35), gs.select_sphere(V, -V[0], 0.35)
+    handles = np.concatenate([a, b])
+    R, c = rotation(angle), V[a].mean(axis=0)
+    T = V[handles].copy()
+    T[: a.size] = V[a] @ R.T + c - R @ c + [0.0, 0.0, lift]
+    return handles, T
+
+
+def test_pure_arap_energy_never_increases():
+    V, F = small_torus()
+    V = jittered(V, 6, 0.02)  # some cotangent weights negative: 2 L_c is still semi-definite
+    handles = gs.select_sphere(V, V[0], 0.3)
+    roi = gs.select_sphere(V, V[0], 1.5)
+    ed = LaplacianEditor(V, F, handles, roi=roi, rigid=True, iterations=25, laplacian_weight=0)
+    R, c = rotation(2.0, (1, 1, 0)), V[handles].mean(axis=0)
+    X = ed.deform_affine(R, c - R @ c + [0, 0, 0.5])
+    E = np.array(ed.energies)
+    assert E.size == 26 and ed.energy["laplacian"] == 0.0
+    assert np.diff(E).max() <= 1e-12 * E[0], f"energy rose by {np.diff(E).max():.2e}"
+    assert E[-1] < 0.5 * E[0]
+    again = ed.energy_of(X, V[handles] @ R.T + c - R @ c + [0, 0, 0.5])
+    assert abs(again["total"] - E[-1]) < 1e-9 * E[0]
+    # the Laplacian term is what makes the default editor different
+    full = LaplacianEditor(V, F, handles, roi=roi, rigid=True, iterations=25)
+    assert abs(full.deform_affine(R, c - R @ c + [0, 0, 0.5]) - X).max() > 1e-3
+
+
+def test_pure_arap_moves_the_mesh_rigidly_with_a_rigid_motion_of_the_handles():
+    V, F = small_torus()
+    centres = (V[0], -V[0], np.array([0.0, 1.0, 0.3]))
+    handles = np.unique(np.concatenate([gs.select_sphere(V, c, 0.35) for c in centres]))
+    ed = LaplacianEditor(V, F, handles, rigid=True, iterations=60, weight=10.0,
+                         laplacian_weight=0.0)
+    R, t = rotation(0.8, (0, 1, 0)), np.array([0.5, -1.0, 2.0])
+    moved = V @ R.T + t
+    assert abs(ed.energy_of(moved, moved[handles])["total"]) < 1e-10
+    err = abs(ed.deform(moved[handles]) - moved).max()
+    assert err < 1e-3, f"rigid motion of the handles: mesh deviates from it by {err:.2e}"
+
+
+def test_pure_arap_global_step_is_the_dense_least_squares_minimiser_at_fixed_rotations():
+    """Iteration 2's X is argmin_X E(X, R) for the rotations R of iteration 1's X.
+
+    E(X, R) = Σ_{i∈Ω∪ring} Σ_j w_ij ‖(x_i − x_j) − R_i (x̄_i − x̄_j)‖² + w² Σ_c ‖x_c − t_c‖² is
+    written here as one stacked residual, one row per spoke (i, j) and per handle, and solved by
+    numpy's dense lstsq (the weights are positive on this icosphere, so √w_ij exists).
+    """
+    from geolab.laplacian import cotangent_weights
+
+    V, F = icosphere(2)
+    handles = gs.select_sphere(V, V[0], 0.45)
+    roi = gs.select_sphere(V, V[0], 1.5)
+    w = 3.0
+    T = V[handles] @ rotation(0.7, (1, 0, 1)).T + [0.1, 0.0, 0.3]
+    X1 = LaplacianEditor(V, F, handles, roi=roi, rigid=True, iterations=1, weight=w,
+                         laplacian_weight=0).deform(T)
+    X2 = LaplacianEditor(V, F, handles, roi=roi, rigid=True, iterations=2, weight=w,
+                         laplacian_weight=0).deform(T)
+    W = cotangent_weights(V, F).tocoo()
+    assert W.data.min() > 0
+    ring = gs.region_boundary(F, roi, len(V))
+    sub = np.union1d(roi, ring)
+    keep = np.isin(W.row, sub)
+    i, j, wij = W.row[keep], W.col[keep], W.data[keep]
+    C = np.zeros((len(V), 3, 3))        # covariances Σ_j w_ij e_ij ē_ijᵀ of X1, spoke by spoke
+    for a, b, s in zip(i, j, wij):
+        C[a] += s * np.outer(X1[a] - X1[b], V[a] - V[b])
+    R = best_rotations(C)
+    col = np.full(len(V), -1)
+    col[roi] = np.arange(roi.size)
+    rows = np.zeros((i.size + handles.size, roi.size))
+    rhs = np.zeros((i.size + handles.size, 3))
+    s = np.sqrt(wij)
+    rhs[: i.size] = s[:, None] * np.einsum("kab,kb->ka", R[i], V[i] - V[j])
+    for k, (a, b) in enumerate(zip(i, j)):
+        for v, sign in ((a, 1.0), (b, -1.0)):
+            if col[v] >= 0:
+                rows[k, col[v]] += sign * s[k]
+            else:
+                rhs[k] -= sign * s[k] * V[v]
+    rows[i.size + np.arange(handles.size), col[handles]] = w
+    rhs[i.size:] = w * T
+    X_ref = V.copy()
+    X_ref[roi] = np.linalg.lstsq(rows, rhs, rcond=None)[0]
+    dev = abs(X2 - X_ref).max()
+    assert dev < 1e-10, f"global step against dense least squares: {dev:.2e}"
+    assert abs(X1 - X_ref).max() > 1e-4     # iteration 2 did move
+
+
+def test_pure_arap_approaches_libigl_spokes_arap_as_the_handle_weight_grows():
+    """Soft handles of weight w against libigl's hard ones: the converged results differ by
+    O(1/w²) (measured: about 0.3 / w² on this mesh, of size 1.3)."""
+    igl = pytest.importorskip("igl")
+    V, F = small_torus()
+    handles, T = two_handles(V)
+    data = igl.ARAPData()
+    data.max_iter = 200
+    data.energy = igl.ARAP_ENERGY_TYPE_SPOKES
+    igl.arap_precomputation(V, F, 3, handles.astype(np.int32), data)
+    U = igl.arap_solve(T, data, V.copy())
+    devs = {}
+    for w in (10.0, 30.0, 100.0):
+        X = LaplacianEditor(V, F, handles, rigid=True, iterations=200, weight=w,
+                            laplacian_weight=0).deform(T)
+        devs[w] = abs(X - U).max()
+        assert devs[w] < 0.6 / w**2, f"w = {w}: deviation from libigl {devs[w]:.2e}"
+    assert devs[100.0] < devs[10.0] / 50, devs
