@@ -9,8 +9,12 @@ positions); the region of influence is the whole mesh. Printed, with ratios:
    rebuild the normal equations and call ``scipy.sparse.linalg.spsolve`` at every drag;
 2. the affine fast path (``.deform_affine``: a rotation and translation of the dragged handle);
 3. 10 as-rigid-as-possible iterations (``rigid=True``) against libigl's ``arap_precomputation``
-   and ``arap_solve`` (``max_iter = 10``) on the same mesh and handles (libigl holds the handles
-   exactly, geolab softly with weight 10), each timed after its precomputation;
+   and ``arap_solve`` (``max_iter = 10``, the "spokes" energy) on the same mesh and handles
+   (libigl holds the handles exactly, geolab softly with weight 10), each timed after its
+   precomputation, side by side for geolab's two rigid energies: pure ARAP
+   (``laplacian_weight=0``: the same energy as libigl's, a 1-ring cotangent system; the
+   like-for-like comparison) and the default (the Laplacian term with rotated d_i added: a
+   2-ring system);
 4. with ``--candidates``: sparse factorisations of the editor's matrix (scipy's SuperLU with
    COLAMD, as spsolve uses it, and with minimum degree on AᵀA + A in symmetric mode, which the
    editor uses; ``qdldl`` and ``cholespy`` where installed), factorisation and 3-column solve.
@@ -161,15 +165,19 @@ def main():
           f"({t_full / t_affine:.0f}x slower)")
     print()
 
-    # 3. ARAP: 10 local/global iterations against libigl
+    # 3. ARAP: 10 local/global iterations against libigl, geolab's two rigid energies
     T_rot = targets_for(rotation_z(0.6), c - rotation_z(0.6) @ c + [0.0, 0.0, 0.3])
-    t_pre, rigid = timed(lambda: LaplacianEditor(V, F, handles, rigid=True, iterations=10,
-                                                 weight=10.0))
-    t_arap, X_arap = timed(lambda: rigid.deform(T_rot), repeats=2)
-    E = rigid.energies
+    modes = (("pure ARAP (laplacian_weight=0)", 0.0), ("default rigid (laplacian_weight=1)", 1.0))
+    results = {}
     print("3. as-rigid-as-possible, 10 iterations")
-    print(f"   geolab energies: {E[0]:.4g} -> {E[-1]:.4g}, never increasing: "
-          f"{bool(np.all(np.diff(E) <= 1e-12 * E[0]))}")
+    for name, lam in modes:
+        t_pre, rigid = timed(lambda lam=lam: LaplacianEditor(
+            V, F, handles, rigid=True, iterations=10, weight=10.0, laplacian_weight=lam))
+        t_arap, X_arap = timed(lambda rigid=rigid: rigid.deform(T_rot), repeats=3)
+        E = rigid.energies
+        print(f"   geolab {name}: energies {E[0]:.4g} -> {E[-1]:.4g}, never increasing: "
+              f"{bool(np.all(np.diff(E) <= 1e-12 * E[0]))}")
+        results[name] = (t_pre, t_arap, X_arap)
     try:
         import igl
     except ImportError:
@@ -184,15 +192,21 @@ def main():
             return data
 
         t_igl_pre, data = timed(igl_pre)
-        t_igl, U = timed(lambda: igl.arap_solve(T_rot, data, V.copy()), repeats=2)
-        dev = abs(U - X_arap).max() / abs(V).max()
-        print(f"   libigl has arap_precomputation/arap_solve; deviation between the two "
-              f"results {dev:.1e} of the mesh size (soft vs hard handles, 10 iterations)")
-        print(f"   {'':<28}{'geolab':>10}{'libigl':>10}{'geolab/libigl':>15}")
-        print(f"   {'precomputation':<28}{t_pre:>8.2f} s{t_igl_pre:>8.2f} s"
-              f"{t_pre / t_igl_pre:>14.2f}x")
-        print(f"   {'10 iterations':<28}{t_arap:>8.2f} s{t_igl:>8.2f} s"
-              f"{t_arap / t_igl:>14.2f}x   (target <= 1x, moonshot 0.5x)")
+        t_igl, U = timed(lambda: igl.arap_solve(T_rot, data, V.copy()), repeats=3)
+        print("   deviation from libigl's result, of the mesh size (soft vs hard handles, and "
+              "libigl starts its first local step with the handles at their targets):")
+        for name, _ in modes:
+            dev = abs(U - results[name][2]).max() / abs(V).max()
+            print(f"     {name:<42}{dev:.1e}")
+        print(f"   {'':<42}{'precompute':>12}{'ratio':>8}{'10 iterations':>15}{'ratio':>8}")
+        print(f"   {'libigl arap_precomputation/solve':<42}{t_igl_pre:>10.2f} s{'':>8}"
+              f"{t_igl:>13.2f} s")
+        for name, _ in modes:
+            t_pre, t_arap, _ = results[name]
+            print(f"   {'geolab ' + name:<42}{t_pre:>10.2f} s{t_pre / t_igl_pre:>7.2f}x"
+                  f"{t_arap:>13.2f} s{t_arap / t_igl:>7.2f}x")
+        print("   (ratio geolab / libigl; target <= 1x on the like-for-like pure ARAP, "
+              "moonshot 0.5x)")
     print()
 
     if args.candidates:
