@@ -366,9 +366,12 @@ class LaplacianEditor:
         both = in_sub[cols]
         once = ~both | (rows < cols)
         edge_w = np.where(both, 2.0, 1.0)[once] * W_sub.data[once]
+        # Ω's rows among sub's: a slice (views, no gathers) when the ring is empty
+        roi_in_sub = slice(None) if sub.size == roi.size else sub_pos[roi]
         return {"sub": sub, "e_rows": rows[once], "e_cols": cols[once], "e_w": edge_w,
                 "p": p, "K": K,
-                "rest": rest, "Lc_oo": Lc[roi][:, roi], "roi_in_sub": sub_pos[roi],
+                "rest": rest, "Lc_oo": Lc[roi][:, roi], "roi_in_sub": roi_in_sub,
+                "p_roi": p[roi_in_sub], "V_roi": V[roi],
                 "W_os": csr_matrix(W_o[:, sub]), "ring_rhs": 2.0 * (W_o[:, ring] @ V[ring]),
                 "Vsub": V[sub]}
 
@@ -496,9 +499,9 @@ class LaplacianEditor:
                 rhs = lam * rhs
         # Σ_j w_kj (R_k + R_j)(x̄_k − x̄_j) for k in Ω, from the per-vertex pieces
         Rk = R[rig["roi_in_sub"]]
-        first = np.einsum("kij,kj->ki", Rk, rig["p"][rig["roi_in_sub"]])
+        first = np.einsum("kij,kj->ki", Rk, rig["p_roi"])
         WR = (rig["W_os"] @ R.reshape(-1, 9)).reshape(-1, 3, 3)
-        second = np.einsum("kij,kj->ki", WR, self._V[self._roi])
+        second = np.einsum("kij,kj->ki", WR, rig["V_roi"])
         third = rig["W_os"] @ np.einsum("kij,kj->ki", R, rig["Vsub"])
         rhs = rhs + first + second - third + rig["ring_rhs"] + rhs_h
         return self._full(self._factor.solve(rhs))
