@@ -16,6 +16,7 @@ from scipy.spatial.transform import Rotation
 import geolab
 import geolab.editing as ge
 import geolab.selection as gs
+import geolab._rotations as gr
 from geolab.editing import LaplacianEditor, best_rotations
 from geolab.laplacian import cotangent_laplacian, uniform_laplacian
 from geolab.primitives import grid_patch, icosphere, tetrahedron, torus
@@ -279,7 +280,7 @@ def test_bad_input_gets_a_value_error_naming_the_argument():
 
 
 def test_public_names_and_doctests():
-    for module in (ge, gs):
+    for module in (ge, gs, gr):
         for name in module.__all__:
             assert getattr(geolab, name) is getattr(module, name)
         result = doctest.testmod(module, optionflags=doctest.NORMALIZE_WHITESPACE)
