@@ -256,7 +256,7 @@ class LaplacianEditor:
     @staticmethod
     def _rigid_setup(V, F, roi, ring, inside, W):
         """The constant pieces of the rigidity term: weights, rest edges, the block of L_c."""
-        from scipy.sparse import csr_matrix, diags
+        from scipy.sparse import csr_matrix, diags, vstack
 
         n = V.shape[0]
         sub = np.union1d(roi, ring)          # every vertex with a rotation: Ω and its ring
@@ -266,8 +266,8 @@ class LaplacianEditor:
         wdiff = W_sub.data[:, None] * (V[rows] - V[cols])       # w_ij (x̄_i − x̄_j), per entry
         p = np.stack([np.bincount(rows, weights=wdiff[:, k], minlength=n)[sub]
                       for k in range(3)], axis=1)              # p_i = Σ_j w_ij (x̄_i − x̄_j)
-        K = [csr_matrix((wdiff[:, k], W_sub.indices, W_sub.indptr), shape=W_sub.shape)
-             for k in range(3)]
+        K = vstack([csr_matrix((wdiff[:, k], W_sub.indices, W_sub.indptr), shape=W_sub.shape)
+                    for k in range(3)], format="csr")   # (3 |sub|, #V): K_0, K_1, K_2 stacked
         rest = float(np.sum(W_sub.data * np.einsum("ij,ij->i", V[rows] - V[cols],
                                                    V[rows] - V[cols])))
         Lc = csr_matrix(diags(np.asarray(W.sum(axis=1)).ravel()) - W)
@@ -425,8 +425,10 @@ class LaplacianEditor:
         """Best rotations for the current X; also the covariances and L X for the energy."""
         rig = self._rig
         Xs = X[rig["sub"]]
-        KX = np.stack([K @ X for K in rig["K"]], axis=2)             # Σ_j w_ij x_j ē_ijᵀ
-        C_rig = Xs[:, :, None] * rig["p"][:, None, :] - KX            # Σ_j w_ij e_ij ē_ijᵀ
+        # K = [K_0; K_1; K_2] stacked: one sparse product gives (K_k X)_i = Σ_j w_ij ē_ij,k x_j
+        KX = (rig["K"] @ X).reshape(3, -1, 3).transpose(1, 2, 0)    # Σ_j w_ij x_j ē_ijᵀ
+        C_rig = Xs[:, :, None] * rig["p"][:, None, :]
+        C_rig -= KX                                                   # Σ_j w_ij e_ij ē_ijᵀ
         if self._lam == 0.0:
             return best_rotations(C_rig), C_rig, None, None
         ell = self._L_rows @ X                                        # L(x_i), i ∈ Ω
