@@ -58,6 +58,10 @@ Examples
 (True, 0.0)
 >>> float(abs(editor.deform(V[handle]) - V).max()) < 1e-12           # targets at rest
 True
+>>> arap = LaplacianEditor(V, F, handle, rigid=True, laplacian_weight=0.0)  # pure ARAP
+>>> V2 = arap.deform(V[handle] + [0.0, 0.0, 0.2])
+>>> arap.energy["laplacian"], bool(arap.energies[-1] < arap.energies[0])
+(0.0, True)
 """
 
 from __future__ import annotations
