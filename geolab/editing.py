@@ -43,8 +43,8 @@ is Sorkine & Alexa's energy alone (libigl's "spokes" ARAP) with soft handles: it
 2 L_c,ΩΩ + w² SᵀS has the 1-ring pattern of the cotangent Laplacian instead of the 2-ring one
 of λ L_ΩΩᵀ L_ΩΩ + 2 L_c,ΩΩ + w² SᵀS (on a 100,000-vertex torus: a quarter of the fill, a fifth
 of the time to factorise, a third of the time to solve). The linear editor needs λ > 0 (at
-λ = 0 nothing but the handles would be left in E); there λ only trades against w² (λ E_L + w² E_h has the
-minimiser of E_L + (w²/λ) E_h).
+λ = 0 nothing but the handles would be left in E); there λ only trades against w²
+(λ E_L + w² E_h has the minimiser of E_L + (w²/λ) E_h).
 
 Examples
 --------
