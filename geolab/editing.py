@@ -143,8 +143,8 @@ class LaplacianEditor:
     """
 
     __slots__ = ("_V", "_F", "_handles", "_roi", "_ring", "_weight", "_rigid", "_iterations",
-                 "_laplacian", "_lam", "_factor", "_L_rows", "_d", "_b0", "_hl", "_Y0", "_Z", "_rig",
-                 "_last", "_frozen")
+                 "_laplacian", "_lam", "_factor", "_L_rows", "_d", "_b0", "_hl", "_Y0", "_Z",
+                 "_rig", "_last", "_frozen")
 
     def __init__(self, V, F, handles, roi=None, weight=1.0, rigid=False, iterations=10,
                  laplacian="uniform", laplacian_weight=1.0):
