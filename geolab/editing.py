@@ -34,6 +34,18 @@ decomposition, and a batched SVD where a reflection has to be turned into a rota
 *global step* solves for X with the R_i fixed, with the same factorised matrix.
 Each step minimises E over its own unknowns exactly, so E never increases.
 
+The keyword ``laplacian_weight`` λ ≥ 0 (default 1) scales the Laplacian term,
+
+    E(X) = λ Σ_{i∈Ω} ‖L(x_i) − R_i d_i‖² + E_rigid + w² Σ_c ‖x_c − t_c‖²
+
+(R_i = I for the linear editor, which has no E_rigid). With ``rigid=True`` and λ = 0 what is left
+is Sorkine & Alexa's energy alone (libigl's "spokes" ARAP) with soft handles: its global matrix
+2 L_c,ΩΩ + w² SᵀS has the 1-ring pattern of the cotangent Laplacian instead of the 2-ring one
+of λ L_ΩΩᵀ L_ΩΩ + 2 L_c,ΩΩ + w² SᵀS (on a 100,000-vertex torus: a quarter of the fill, a fifth
+of the time to factorise, a third of the time to solve). The linear editor needs λ > 0 (at
+λ = 0 nothing but the handles would be left in E); there λ only trades against w²
+(λ E_L + w² E_h has the minimiser of E_L + (w²/λ) E_h).
+
 Examples
 --------
 >>> import numpy as np
@@ -47,6 +59,10 @@ Examples
 (True, 0.0)
 >>> float(abs(editor.deform(V[handle]) - V).max()) < 1e-12           # targets at rest
 True
+>>> arap = LaplacianEditor(V, F, handle, rigid=True, laplacian_weight=0.0)  # pure ARAP
+>>> V2 = arap.deform(V[handle] + [0.0, 0.0, 0.2])
+>>> arap.energy["laplacian"], bool(arap.energies[-1] < arap.energies[0])
+(0.0, True)
 """
 
 from __future__ import annotations
@@ -54,70 +70,11 @@ from __future__ import annotations
 import numpy as np
 
 from ._checks import as_choice, as_float_array, as_int, check_mesh
+from ._rotations import best_rotations
 from ._sparse import SPDFactor
 from .selection import as_index_set, region_boundary
 
 __all__ = ["LaplacianEditor", "best_rotations"]
-
-
-def _polar_rotations(C, tol=1e-13, max_iter=40):
-    """The orthogonal polar factors of a stack C (k, 3, 3), by Newton's iteration with scaling.
-
-    X ← ½ (γ X + X⁻ᵀ / γ), γ = |det X|^(−1/3) (Higham 1986), with X⁻ᵀ = cof(X) / det X written
-    out entry by entry, so that each step is a few dozen elementwise operations on arrays of
-    length k. Returns (R, ok): ok marks the matrices with det C > 0 that converged; for them
-    R equals U Vᵀ of the SVD C = U Σ Vᵀ.
-    """
-    X = C.reshape(-1, 9).T.copy()                  # the nine entries, each an array of length k
-    norm = np.sqrt((X * X).sum(axis=0))
-    a, b, c, d, e, f, g, h, i = X
-    det0 = a * (e * i - f * h) - b * (d * i - f * g) + c * (d * h - e * g)
-    ok = det0 > 1e-10 * norm ** 3                   # well-conditioned, no reflection
-    converged = ~ok
-    for _ in range(max_iter):
-        a, b, c, d, e, f, g, h, i = X
-        cof = np.stack([e * i - f * h, f * g - d * i, d * h - e * g,
-                        c * h - b * i, a * i - c * g, b * g - a * h,
-                        b * f - c * e, c * d - a * f, a * e - b * d])
-        det = np.where(ok, a * cof[0] + b * cof[1] + c * cof[2], 1.0)
-        gamma = np.abs(det) ** (-1.0 / 3.0)
-        X_new = 0.5 * (gamma * X + cof / (gamma * det))
-        converged = converged | (np.abs(X_new - X).max(axis=0) < tol)
-        X = X_new
-        if converged.all():
-            break
-    return X.T.reshape(-1, 3, 3), ok & converged
-
-
-def best_rotations(C):
-    """The rotations R_i maximising tr(R_iᵀ C_i), for a stack C of shape (k, 3, 3).
-
-    With the SVD C_i = U_i Σ_i V_iᵀ the maximiser is R_i = U_i V_iᵀ, unless that has determinant
-    −1 (a reflection); then the column of U_i belonging to the smallest singular value changes
-    sign first (Sorkine & Alexa 2007, § 2.1; the orthogonal Procrustes problem). Where
-    det C_i > 0, U_i V_iᵀ is the orthogonal polar factor of C_i, found for all such matrices at
-    once by a vectorised Newton iteration (several times faster than LAPACK's SVD on many small
-    matrices); the others (reflections, rank-deficient C_i) go to one batched ``np.linalg.svd``.
-
-    Examples
-    --------
-    >>> import numpy as np
-    >>> R = best_rotations(np.diag([1.0, 1.0, -1.0])[None])   # a reflection's best rotation
-    >>> R[0].round(12).tolist()
-    [[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]]
-    """
-    C = np.asarray(C, dtype=float)
-    R, ok = _polar_rotations(C)
-    rest = np.flatnonzero(~ok)
-    if rest.size:
-        U, _, Vt = np.linalg.svd(C[rest])
-        R_rest = U @ Vt
-        flip = np.linalg.det(R_rest) < 0
-        if np.any(flip):
-            U[flip, :, 2] *= -1.0
-            R_rest[flip] = U[flip] @ Vt[flip]
-        R[rest] = R_rest
-    return R
 
 
 def _as_handles(handles, n):
@@ -158,14 +115,19 @@ class LaplacianEditor:
         Local/global iterations of a rigid edit.
     laplacian : {"uniform", "cotangent"}
         The L of the Laplacian term: the notes' uniform one, or the cotangent Laplacian.
+    laplacian_weight : float, ≥ 0
+        The factor λ of the Laplacian term, E = λ Σ_i ‖L(x_i) − R_i d_i‖² + E_rigid + w² E_h.
+        0 is allowed with ``rigid=True`` only: pure as-rigid-as-possible editing (Sorkine &
+        Alexa's energy with soft handles, a 1-ring global system; ``laplacian`` is then unused).
 
     Attributes
     ----------
     handles, roi, ring : int64 arrays
         The handles, the region Ω (sorted) and its fixed ring (sorted).
     energy : dict
-        The terms of E for the last result: ``"laplacian"``, ``"handles"``, ``"rigid"`` (with
-        ``rigid=True``) and their ``"total"``. At rest (before any edit) all are 0.
+        The terms of E for the last result: ``"laplacian"`` (with its factor λ), ``"handles"``,
+        ``"rigid"`` (with ``rigid=True``) and their ``"total"``. At rest (before any edit) all
+        are 0.
     energies : list of float
         With ``rigid=True``, the total E of the rest mesh (the starting guess, handles not yet at
         their targets) and after every iteration of the last edit, each iteration one local and
@@ -176,15 +138,16 @@ class LaplacianEditor:
     ValueError
         Before any work: no handles, a handle outside ``roi``, a part of the region with neither
         a handle nor a fixed neighbour (nothing pins it), a non-positive ``weight``, an unknown
-        ``laplacian``, or an invalid mesh.
+        ``laplacian``, a negative or non-finite ``laplacian_weight`` (or 0 without ``rigid``),
+        or an invalid mesh.
     """
 
     __slots__ = ("_V", "_F", "_handles", "_roi", "_ring", "_weight", "_rigid", "_iterations",
-                 "_laplacian", "_factor", "_L_rows", "_d", "_b0", "_hl", "_Y0", "_Z", "_rig",
-                 "_last", "_frozen")
+                 "_laplacian", "_lam", "_factor", "_L_rows", "_d", "_b0", "_hl", "_Y0", "_Z",
+                 "_rig", "_last", "_frozen")
 
     def __init__(self, V, F, handles, roi=None, weight=1.0, rigid=False, iterations=10,
-                 laplacian="uniform"):
+                 laplacian="uniform", laplacian_weight=1.0):
         from scipy.sparse import csr_matrix, diags
 
         from .laplacian import cotangent_laplacian, cotangent_weights, uniform_laplacian
@@ -201,6 +164,13 @@ class LaplacianEditor:
             raise ValueError(f"rigid must be True or False, got {rigid!r}")
         iterations = as_int(iterations, "iterations", minimum=1)
         laplacian = as_choice(laplacian, "laplacian", ("uniform", "cotangent"))
+        lam = as_float_array(laplacian_weight, "laplacian_weight")
+        if lam.shape != () or not lam >= 0:
+            raise ValueError(f"laplacian_weight must be a number >= 0, got {laplacian_weight!r}")
+        lam = float(lam)
+        if lam == 0.0 and not rigid:
+            raise ValueError("laplacian_weight = 0 needs rigid=True: the linear editor's energy "
+                             "would keep the handles' term only, which pins nothing else")
         inside = np.zeros(n, dtype=bool)
         inside[roi] = True
         if not np.all(inside[handles]):
@@ -219,7 +189,12 @@ class LaplacianEditor:
         A = csr_matrix(L_rows[:, roi])
         s = np.zeros(roi.size)
         s[hl] = w2
-        Q = (A.T @ A + diags(s)).tocsc()
+        if lam == 0.0:                    # pure ARAP: no Laplacian term, a 1-ring system
+            Q = diags(s).tocsc()
+        elif lam == 1.0:
+            Q = (A.T @ A + diags(s)).tocsc()
+        else:
+            Q = (lam * (A.T @ A) + diags(s)).tocsc()
         d = L_rows @ V
         rig = None
         if rigid:
@@ -231,6 +206,8 @@ class LaplacianEditor:
             rig["g"] = L_rows @ V_ring_only       # L_ΩR x̄_R, the fixed ring's share of L(x_i)
         factor = SPDFactor(Q)
         b0 = A.T @ (A @ V[roi])
+        if lam != 1.0:
+            b0 = lam * b0
         if not rigid:  # the responses to the 12 affine parameters of the handle, and to rest
             H = np.zeros((roi.size, 4))
             H[hl, :3] = V[handles]
@@ -241,7 +218,7 @@ class LaplacianEditor:
             Y0 = Z = None
         for name, value in (("_V", V), ("_F", F), ("_handles", handles), ("_roi", roi),
                             ("_ring", ring), ("_weight", float(w)), ("_rigid", bool(rigid)),
-                            ("_iterations", iterations), ("_laplacian", laplacian),
+                            ("_iterations", iterations), ("_laplacian", laplacian), ("_lam", lam),
                             ("_factor", factor), ("_L_rows", L_rows), ("_d", d), ("_b0", b0),
                             ("_hl", hl), ("_Y0", Y0), ("_Z", Z), ("_rig", rig)):
             if isinstance(value, np.ndarray):
@@ -284,7 +261,7 @@ class LaplacianEditor:
     @staticmethod
     def _rigid_setup(V, F, roi, ring, inside, W):
         """The constant pieces of the rigidity term: weights, rest edges, the block of L_c."""
-        from scipy.sparse import csr_matrix, diags
+        from scipy.sparse import csr_matrix, diags, vstack
 
         n = V.shape[0]
         sub = np.union1d(roi, ring)          # every vertex with a rotation: Ω and its ring
@@ -294,16 +271,27 @@ class LaplacianEditor:
         wdiff = W_sub.data[:, None] * (V[rows] - V[cols])       # w_ij (x̄_i − x̄_j), per entry
         p = np.stack([np.bincount(rows, weights=wdiff[:, k], minlength=n)[sub]
                       for k in range(3)], axis=1)              # p_i = Σ_j w_ij (x̄_i − x̄_j)
-        K = [csr_matrix((wdiff[:, k], W_sub.indices, W_sub.indptr), shape=W_sub.shape)
-             for k in range(3)]
+        K = vstack([csr_matrix((wdiff[:, k], W_sub.indices, W_sub.indptr), shape=W_sub.shape)
+                    for k in range(3)], format="csr")   # (3 |sub|, #V): K_0, K_1, K_2 stacked
         rest = float(np.sum(W_sub.data * np.einsum("ij,ij->i", V[rows] - V[cols],
                                                    V[rows] - V[cols])))
         Lc = csr_matrix(diags(np.asarray(W.sum(axis=1)).ravel()) - W)
         sub_pos = np.full(n, -1, dtype=np.int64)
         sub_pos[sub] = np.arange(sub.size)
         W_o = csr_matrix(W[roi])
-        return {"sub": sub, "rows": rows, "cols": cols, "wdata": W_sub.data, "p": p, "K": K,
-                "rest": rest, "Lc_oo": Lc[roi][:, roi], "roi_in_sub": sub_pos[roi],
+        # the spokes (i, j), i ∈ sub, for Σ w_ij ‖x_i − x_j‖²: an edge with both ends in sub
+        # once (i < j) with weight 2 w_ij, an edge leaving sub once with w_ij
+        in_sub = np.zeros(n, dtype=bool)
+        in_sub[sub] = True
+        both = in_sub[cols]
+        once = ~both | (rows < cols)
+        edge_w = np.where(both, 2.0, 1.0)[once] * W_sub.data[once]
+        # Ω's rows among sub's: a slice (views, no gathers) when the ring is empty
+        roi_in_sub = slice(None) if sub.size == roi.size else sub_pos[roi]
+        return {"sub": sub, "e_rows": rows[once], "e_cols": cols[once], "e_w": edge_w,
+                "p": p, "K": K,
+                "rest": rest, "Lc_oo": Lc[roi][:, roi], "roi_in_sub": roi_in_sub,
+                "p_roi": p[roi_in_sub], "V_roi": V[roi],
                 "W_os": csr_matrix(W_o[:, sub]), "ring_rhs": 2.0 * (W_o[:, ring] @ V[ring]),
                 "Vsub": V[sub]}
 
@@ -318,6 +306,7 @@ class LaplacianEditor:
     rigid = property(lambda self: self._rigid, doc="Whether the rigidity term is used.")
     iterations = property(lambda self: self._iterations, doc="Local/global iterations.")
     laplacian = property(lambda self: self._laplacian, doc='"uniform" or "cotangent".')
+    laplacian_weight = property(lambda self: self._lam, doc="The Laplacian term's factor λ.")
 
     @property
     def energy(self):
@@ -421,12 +410,18 @@ class LaplacianEditor:
 
     def _global_step(self, R, rhs_h):
         rig = self._rig
-        rhs = rig["AT"] @ (self._rotated_d(R) - rig["g"])
+        lam = self._lam
+        if lam == 0.0:
+            rhs = 0.0
+        else:
+            rhs = rig["AT"] @ (self._rotated_d(R) - rig["g"])
+            if lam != 1.0:
+                rhs = lam * rhs
         # Σ_j w_kj (R_k + R_j)(x̄_k − x̄_j) for k in Ω, from the per-vertex pieces
         Rk = R[rig["roi_in_sub"]]
-        first = np.einsum("kij,kj->ki", Rk, rig["p"][rig["roi_in_sub"]])
+        first = np.einsum("kij,kj->ki", Rk, rig["p_roi"])
         WR = (rig["W_os"] @ R.reshape(-1, 9)).reshape(-1, 3, 3)
-        second = np.einsum("kij,kj->ki", WR, self._V[self._roi])
+        second = np.einsum("kij,kj->ki", WR, rig["V_roi"])
         third = rig["W_os"] @ np.einsum("kij,kj->ki", R, rig["Vsub"])
         rhs = rhs + first + second - third + rig["ring_rhs"] + rhs_h
         return self._full(self._factor.solve(rhs))
@@ -435,20 +430,24 @@ class LaplacianEditor:
         """Best rotations for the current X; also the covariances and L X for the energy."""
         rig = self._rig
         Xs = X[rig["sub"]]
-        KX = np.stack([K @ X for K in rig["K"]], axis=2)             # Σ_j w_ij x_j ē_ijᵀ
-        C_rig = Xs[:, :, None] * rig["p"][:, None, :] - KX            # Σ_j w_ij e_ij ē_ijᵀ
+        # K = [K_0; K_1; K_2] stacked: one sparse product gives (K_k X)_i = Σ_j w_ij ē_ij,k x_j
+        KX = (rig["K"] @ X).reshape(3, -1, 3).transpose(1, 2, 0)    # Σ_j w_ij x_j ē_ijᵀ
+        C_rig = Xs[:, :, None] * rig["p"][:, None, :]
+        C_rig -= KX                                                   # Σ_j w_ij e_ij ē_ijᵀ
+        if self._lam == 0.0:
+            return best_rotations(C_rig), C_rig, None, None
         ell = self._L_rows @ X                                        # L(x_i), i ∈ Ω
         C_lap = ell[:, :, None] * self._d[:, None, :]                 # L(x_i) d_iᵀ
         C = C_rig.copy()
-        C[rig["roi_in_sub"]] += C_lap
+        C[rig["roi_in_sub"]] += C_lap if self._lam == 1.0 else self._lam * C_lap
         return best_rotations(C), C_rig, C_lap, ell
 
     def _rigid_terms(self, X, T, R, C_rig, C_lap, ell):
         rig = self._rig
-        e = X[rig["rows"]] - X[rig["cols"]]
-        moved = float(np.sum(rig["wdata"] * np.einsum("ij,ij->i", e, e)))
+        e = X[rig["e_rows"]] - X[rig["e_cols"]]
+        moved = float(rig["e_w"] @ np.einsum("ij,ij->i", e, e))
         rigid = moved - 2.0 * float(np.sum(R * C_rig)) + rig["rest"]
-        lap = float(np.sum((ell - self._rotated_d(R)) ** 2))
+        lap = 0.0 if ell is None else self._lam * float(np.sum((ell - self._rotated_d(R)) ** 2))
         handles = self._weight ** 2 * float(np.sum((X[self._handles] - T) ** 2))
         return {"laplacian": lap, "handles": handles, "rigid": rigid,
                 "total": lap + handles + rigid}
@@ -465,6 +464,6 @@ class LaplacianEditor:
         T = self._check_targets(targets)
         if self._rigid:
             return self._rigid_terms(X, T, *self._local_step(X))
-        lap = float(np.sum((self._L_rows @ X - self._d) ** 2))
+        lap = self._lam * float(np.sum((self._L_rows @ X - self._d) ** 2))
         handles = self._weight ** 2 * float(np.sum((X[self._handles] - T) ** 2))
         return {"laplacian": lap, "handles": handles, "total": lap + handles}
