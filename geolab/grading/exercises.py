@@ -37,6 +37,8 @@ from pathlib import Path
 
 import nbformat
 
+from .._headless import HEADLESS_3D
+
 __all__ = [
     "course_root",
     "assignments",
@@ -61,15 +63,10 @@ HIDDEN_BEGIN, HIDDEN_END = "### BEGIN HIDDEN TESTS", "### END HIDDEN TESTS"
 #: How long one cell of a solution may run when the solutions are re-executed.
 SOLUTION_CELL_TIMEOUT = 120
 
-#: Headless plotting for every kernel the grading package starts (the same settings as
-#: conftest.py and course.py; kept here so that a kernel started outside pytest renders off
-#: screen too).
-HEADLESS = {
-    "PYVISTA_OFF_SCREEN": "true",
-    "PYVISTA_JUPYTER_BACKEND": "static",
-    "VTK_DEFAULT_OPENGL_WINDOW": "vtkEGLRenderWindow",
-    "MPLBACKEND": "Agg",
-}
+#: Headless plotting for every kernel the grading package starts, so that a kernel started
+#: outside pytest renders off screen too: the one definition of ``geolab/_headless.py``, which
+#: conftest.py and course.py read as well.
+HEADLESS = HEADLESS_3D
 
 
 # -- the course directory --------------------------------------------------------------------
