@@ -24,20 +24,9 @@ try:
 except ImportError:  # hypothesis is a test extra; notebooks alone do not need it
     pass
 else:
-    settings.register_profile(
-        "geolab",
-        derandomize=True,
-        deadline=None,
-        max_examples=60,
-        suppress_health_check=[HealthCheck.too_slow],
-    )
-    settings.register_profile(
-        "thorough",
-        derandomize=False,
-        deadline=None,
-        max_examples=2000,
-        suppress_health_check=[HealthCheck.too_slow],
-    )
+    _common = dict(deadline=None, suppress_health_check=[HealthCheck.too_slow])
+    settings.register_profile("geolab", derandomize=True, max_examples=60, **_common)
+    settings.register_profile("thorough", derandomize=False, max_examples=2000, **_common)
     # `--hypothesis-profile=NAME` (hypothesis' own pytest option) loads its profile after this
     # file, so this default applies only when none is asked for.
     settings.load_profile("geolab")

@@ -19,13 +19,14 @@ large offsets).
 Run with ``python benchmarks/bench_bspline_curve.py``.
 """
 
-import time
 from fractions import Fraction
 
 import numpy as np
 from scipy.interpolate import BSpline
 
 from geolab import BSplineCurve, clamped_knots
+
+from _timing import best_times as _best_times
 
 N_POINTS = 100
 N_PARAMS = 100_000
@@ -34,18 +35,8 @@ REPEATS = 25
 
 
 def best_times(*fs, repeats=REPEATS):
-    """The best wall-clock time (seconds) of each f over ``repeats`` rounds.
-
-    The functions take turns within each round, so that a change in the machine's load (other
-    processes) hits all of them alike rather than one.
-    """
-    best = [np.inf] * len(fs)
-    for _ in range(repeats):
-        for k, f in enumerate(fs):
-            start = time.perf_counter()
-            f()
-            best[k] = min(best[k], time.perf_counter() - start)
-    return best
+    """The best time of each f over ``repeats`` rounds, taking turns (``_timing.best_times``)."""
+    return _best_times(*fs, repeats=repeats)
 
 
 def bspline_form(curve, u, block=8192):

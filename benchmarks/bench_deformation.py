@@ -16,26 +16,21 @@ several rounds, the functions taking turns within a round. Also timed: one slide
 Run with ``python benchmarks/bench_deformation.py``.
 """
 
-import time
 
 import numpy as np
 from scipy.spatial.transform import Rotation
 
 from geolab import bar, bend, stretch, taper, twist
 
+from _timing import best_times as _best_times
+
 N = 1_000_000
 REPEATS = 7
 
 
 def best_times(*fs, repeats=REPEATS):
-    """The best wall-clock time (seconds) of each f over ``repeats`` rounds, taking turns."""
-    best = [np.inf] * len(fs)
-    for _ in range(repeats):
-        for k, f in enumerate(fs):
-            start = time.perf_counter()
-            f()
-            best[k] = min(best[k], time.perf_counter() - start)
-    return best
+    """The best time of each f over ``repeats`` rounds, taking turns (``_timing.best_times``)."""
+    return _best_times(*fs, repeats=repeats)
 
 
 def main():

@@ -27,6 +27,8 @@ from geolab import (edges, euler_characteristic, grid_patch, icosahedron, icosph
                     loop_subdivided_creases, octahedron, tetrahedron, torus)
 from geolab._checks import mesh_scale
 
+from bad_meshes import BAD_MESHES  # noqa: E402  (tests/ is on the path)
+
 igl = pytest.importorskip("igl")
 pv = pytest.importorskip("pyvista")
 
@@ -360,18 +362,6 @@ def test_boundary_edges_behave_as_creases():
 
 # ---------------------------------------------------------------- bad input
 
-BAD_MESHES = [
-    (np.zeros((4, 3)), [[0, 1, 2, 3]], "F", "shape"),
-    (np.zeros((4, 3)), [[0, 1, 4]], "F", "missing vertex"),
-    (np.zeros((4, 3)), [[0, 1, 1]], "F", "degenerate"),
-    (np.zeros((4, 3)), [[0, 1, 2], [3, 0, 1], [2, 1, 0]], "F", "duplicates"),
-    (np.zeros((5, 3)), [[0, 1, 2], [1, 0, 3], [0, 1, 4]], "F", "non-manifold edge"),
-    (np.zeros((4, 3)), [[0, 1, 2], [0, 1, 3]], "F", "inconsistently oriented"),
-    (np.zeros((5, 3)), [[0, 1, 2], [0, 2, 3]], "V", "belongs to no face"),
-    (np.zeros((5, 3)), [[0, 1, 2], [0, 3, 4]], "F", "bowtie"),
-    (np.full((3, 3), np.nan), [[0, 1, 2]], "V", "finite"),
-    (np.zeros((3, 3)), [[0, 1, 2], [0, 2, 1]], "F", "duplicates"),
-]
 
 
 @pytest.mark.parametrize("V, F, name, words", BAD_MESHES)

@@ -13,6 +13,8 @@ from geolab import mesh as gm
 from geolab._checks import check_mesh
 from geolab.primitives import grid_patch, icosahedron, icosphere, octahedron, tetrahedron, torus
 
+from bad_meshes import BAD_MESHES  # noqa: E402  (tests/ is on the path)
+
 igl = pytest.importorskip("igl")
 trimesh = pytest.importorskip("trimesh")
 
@@ -154,21 +156,6 @@ def test_counts_agree_on_random_patches(mesh):
     assert gm.vertex_face_counts(Fp, n).sum() == 3 * len(Fp)
 
 
-BAD_MESHES = [
-    (np.zeros((4, 3)), [[0, 1, 2, 3]], "F", "shape"),
-    (np.zeros((4, 3)), [[0, 1, 4]], "F", "missing vertex"),
-    (np.zeros((4, 3)), [[0, 1, -1]], "F", "missing vertex"),
-    (np.zeros((4, 3)), [[0, 1, 1]], "F", "degenerate"),
-    (np.zeros((4, 3)), [[0, 1, 2], [3, 0, 1], [2, 1, 0]], "F", "duplicates"),
-    (np.zeros((5, 3)), [[0, 1, 2], [1, 0, 3], [0, 1, 4]], "F", "non-manifold edge"),
-    (np.zeros((4, 3)), [[0, 1, 2], [0, 1, 3]], "F", "inconsistently oriented"),
-    (np.zeros((5, 3)), [[0, 1, 2], [0, 2, 3]], "V", "belongs to no face"),
-    (np.zeros((5, 3)), [[0, 1, 2], [0, 3, 4]], "F", "bowtie"),
-    (np.zeros((3, 2)), [[0, 1, 2]], "V", "shape"),
-    (np.full((3, 3), np.nan), [[0, 1, 2]], "V", "finite"),
-    (np.zeros((3, 3)), [[0.5, 1, 2]], "F", "integer"),
-    (np.zeros((3, 3)), np.zeros((0, 3), int), "F", "at least one"),
-]
 
 
 @pytest.mark.parametrize("V, F, name, words", BAD_MESHES)

@@ -46,6 +46,16 @@ def _split(P, closed):
     return out
 
 
+def _finish_plane(ax, title):
+    """Equal axes labelled x, y, the title in the style's colour, and the legend."""
+    ax.set_aspect("equal", adjustable="datalim")
+    ax.set_xlabel("$x$")
+    ax.set_ylabel("$y$")
+    if title is not None:
+        ax.set_title(title, color=STYLE["textcolor"])
+    ax.legend(loc="best", fontsize=9)
+
+
 def plot_subdivision_step(P, Q, closed=True, ax=None, title=None, labels=True, split=True):
     """One step of a subdivision curve: the polygon P_i, its split and the moved points Q_j.
 
@@ -92,12 +102,7 @@ def plot_subdivision_step(P, Q, closed=True, ax=None, title=None, labels=True, s
     new = _ring(Q, closed)
     ax.plot(new[:, 0], new[:, 1], ls="-", marker="o", ms=4, lw=1.6,
             color=STYLE["highlight_color"], label=r"after the step: $Q_j$", zorder=4)
-    ax.set_aspect("equal", adjustable="datalim")
-    ax.set_xlabel("$x$")
-    ax.set_ylabel("$y$")
-    if title is not None:
-        ax.set_title(title, color=STYLE["textcolor"])
-    ax.legend(loc="best", fontsize=9)
+    _finish_plane(ax, title)
     return fig, ax
 
 
@@ -134,12 +139,7 @@ def plot_subdivision_levels(levels, closed=True, limit=None, ax=None, title=None
                 ls="--" if k == 0 else "-",
                 label=rf"$\ell = {k}$: {len(Pk)} points" if k else rf"$P_i$: {len(Pk)} points",
                 zorder=2 + k)
-    ax.set_aspect("equal", adjustable="datalim")
-    ax.set_xlabel("$x$")
-    ax.set_ylabel("$y$")
-    if title is not None:
-        ax.set_title(title, color=STYLE["textcolor"])
-    ax.legend(loc="best", fontsize=9)
+    _finish_plane(ax, title)
     return fig, ax
 
 
