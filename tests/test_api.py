@@ -80,8 +80,10 @@ def test_surface_shapes():
     Nu, Nv = S.basis(u, v, derivative=(1, 0))
     assert Nu.shape == (2, 3, n1) and Nv.shape == (5, m1)
     assert S.homogeneous_points.shape == (n1, m1, 4)
-    # the grid convention: S[r, s] = S(u_r, v_s)
-    np.testing.assert_array_equal(S(u, v)[1, 2, 3], S(0.4, v[3]))
+    # the grid convention: S[r, s] = S(u_r, v_s), to round-off (a grid and a single point may
+    # take different SIMD paths through the same sums, so the last bit can differ by machine)
+    np.testing.assert_allclose(S(u, v)[1, 2, 3], S(0.4, v[3]), rtol=0, atol=1e-15)
+    assert np.abs(S(u, v)[1, 2, 3] - S(0.4, v[2])).max() > 1e-3  # a swapped index would show
 
 
 @pytest.mark.parametrize("curve", curves(), ids=["bspline", "nurbs", "circle"])

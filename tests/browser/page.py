@@ -217,17 +217,45 @@ def check_3d_views(page, lesson, rotate=True, limit=VIEWS_CHECKED):
         assert image_spread(before) > 8, f"{lesson}: 3D view {k} stayed blank"
         src = (frame.get_attribute("src") or "(srcdoc)").split("?")[0]
         views.append({"view": k, "src": src, "spread": round(image_spread(before), 1)})
-        if rotate and k == 0:  # drag across the view: the camera turns, so the picture changes
-            box = frame.bounding_box()
-            page.mouse.move(box["x"] + box["width"] * 0.4, box["y"] + box["height"] * 0.5)
-            page.mouse.down()
-            page.mouse.move(box["x"] + box["width"] * 0.6, box["y"] + box["height"] * 0.4,
-                            steps=8)
-            page.mouse.up()
-            time.sleep(0.5)
-            views[-1]["rotated"] = frame.screenshot() != before
-            assert views[-1]["rotated"], f"{lesson}: dragging the 3D view did not rotate it"
+        if rotate and k == 0:
+            views[-1]["rotated"] = _drag_rotates(page, frame, before)
+            assert views[-1]["rotated"], (f"{lesson}: dragging the 3D view did not rotate it "
+                                          f"({ROTATE_TRIES} drags, {ROTATE_WAIT} s after each)")
     return views
+
+
+#: Dragging a 3D view: how many drags, and how long after each the picture may take to change.
+#: vtk.js redraws on the next animation frame, which on a loaded machine (the other browser test
+#: and the notebook workers share two cores) can come well after the mouse is released, and the
+#: first drag can land before the view's interactor is attached.
+ROTATE_TRIES = 3
+ROTATE_WAIT = 10.0
+
+
+def _drag_rotates(page, frame, before):
+    """Drag across ``frame`` until its picture differs from ``before``; True once it does.
+
+    The drag is kept inside the part of the frame that the window shows (a tall view may stick
+    out below it), and each attempt is polled for ``ROTATE_WAIT`` seconds before the next one.
+    """
+    for attempt in range(ROTATE_TRIES):
+        frame.scroll_into_view_if_needed()
+        box = frame.bounding_box()
+        top = max(box["y"], 0.0)
+        bottom = min(box["y"] + box["height"], float(page.viewport_size["height"]))
+        x0, x1 = box["x"] + box["width"] * 0.4, box["x"] + box["width"] * 0.6
+        y0 = top + (bottom - top) * (0.5 + 0.05 * attempt)
+        y1 = top + (bottom - top) * (0.4 - 0.05 * attempt)
+        page.mouse.move(x0, y0)
+        page.mouse.down()
+        page.mouse.move(x1, y1, steps=8)
+        page.mouse.up()
+        deadline = time.monotonic() + ROTATE_WAIT
+        while time.monotonic() < deadline:
+            time.sleep(0.25)
+            if frame.screenshot() != before:
+                return True
+    return False
 
 
 def screenshot_notebook(page, path, width=None):
