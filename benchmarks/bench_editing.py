@@ -16,8 +16,9 @@ positions); the region of influence is the whole mesh. Printed, with ratios:
    like-for-like comparison) and the default (the Laplacian term with rotated d_i added: a
    2-ring system);
 4. with ``--candidates``: sparse factorisations of the editor's matrix (scipy's SuperLU with
-   COLAMD, as spsolve uses it, and with minimum degree on AᵀA + A in symmetric mode, which the
-   editor uses; ``qdldl`` and ``cholespy`` where installed), factorisation and 3-column solve.
+   COLAMD, as spsolve uses it; with minimum degree on AᵀA + A in symmetric mode, the editor's
+   fallback; with METIS's nested dissection from pymetis, what the editor uses where pymetis
+   is installed; ``qdldl`` and ``cholespy`` where installed), factorisation and 3-column solve.
 
 Each time is the best of several repeats (the machine may be shared). Agreement is checked
 before any time is printed. Run with
@@ -79,6 +80,13 @@ def candidates(Q):
 
     rows.append(("scipy splu, COLAMD (spsolve's)", *superlu("COLAMD", False)))
     rows.append(("scipy splu, MMD_AT_PLUS_A, symmetric", *superlu("MMD_AT_PLUS_A", True)))
+    from geolab._sparse import SPDFactor, nested_dissection_available
+    if nested_dissection_available():
+        t_f, nd = timed(lambda: SPDFactor(Q, ordering="nested_dissection"))
+        t_s, x = timed(lambda: nd.solve(B), repeats=3)
+        rows.append(("splu, METIS nested dissection (pymetis)", t_f, t_s, x))
+    else:
+        print("  pymetis not installed: nested dissection skipped")
     try:
         import qdldl
     except ImportError:
@@ -141,7 +149,8 @@ def main():
     X = editor.deform(drags[-1])
     print("1. linear editor (uniform L), one drag = .deform(new targets)")
     print(f"   agreement with spsolve: max deviation {abs(X - X_ref).max():.1e}")
-    print(f"   factorisation (constructor)       {t_factor:8.2f} s")
+    print(f"   factorisation (constructor)       {t_factor:8.2f} s   "
+          f"(ordering: {editor._factor.ordering}, fill {editor._factor.fill:,})")
     print(f"   drag, geolab .deform              {t_drag * 1e3:8.1f} ms")
     print(f"   drag, rebuild + spsolve           {t_spsolve * 1e3:8.1f} ms")
     print(f"   spsolve / geolab per drag         {t_spsolve / t_drag:8.0f}x   (target >= 100x)")

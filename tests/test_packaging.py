@@ -40,8 +40,9 @@ def _is_presentation(module):
 #: What a mathematics module may import: numpy, scipy and the standard library.
 ALLOWED_THIRD_PARTY = ("numpy", "scipy")
 
-#: Imports that are allowed only inside a function (they are slow to import, or optional).
-LAZY_ONLY = {"scipy.sparse", "scipy.spatial", "sympy"}
+#: Imports that are allowed only inside a function (they are slow to import, or optional:
+#: sympy for exact pieces, pymetis for the editor's nested dissection ordering).
+LAZY_ONLY = {"scipy.sparse", "scipy.spatial", "sympy", "pymetis"}
 
 
 def _modules_after(code):
