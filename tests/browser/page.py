@@ -178,9 +178,10 @@ def wait_for_media(page, lesson, limit=30):
         time.sleep(0.2)
 
 
-#: How many of a lesson's 3D views are waited for and checked one by one: the first, the last and
-#: evenly spaced ones between (each costs a scroll and a few screenshots; lesson 7 has 13).
-VIEWS_CHECKED = 3
+#: How many of a lesson's 3D views are waited for and checked one by one: the first and the last
+#: (and evenly spaced ones between if raised). Each costs a scroll, vtk.js loading the scene and a
+#: few screenshots, about 5 s on a slow machine; lesson 7 has 13. Every view's iframe is counted.
+VIEWS_CHECKED = 2
 
 
 def _spread_indices(count, limit):
@@ -200,6 +201,7 @@ def check_3d_views(page, lesson, rotate=True, limit=VIEWS_CHECKED):
     views = []
     for k in _spread_indices(frames.count(), limit):
         frame = frames.nth(k)
+        began = time.monotonic()
         frame.scroll_into_view_if_needed()
         canvas = frame.content_frame.locator("canvas").first
         try:
@@ -216,9 +218,11 @@ def check_3d_views(page, lesson, rotate=True, limit=VIEWS_CHECKED):
             time.sleep(0.3)
         assert image_spread(before) > 8, f"{lesson}: 3D view {k} stayed blank"
         src = (frame.get_attribute("src") or "(srcdoc)").split("?")[0]
-        views.append({"view": k, "src": src, "spread": round(image_spread(before), 1)})
+        views.append({"view": k, "src": src, "spread": round(image_spread(before), 1),
+                      "seconds_to_draw": round(time.monotonic() - began, 1)})
         if rotate and k == 0:
-            views[-1]["rotated"] = _drag_rotates(page, frame, before)
+            views[-1]["drags_to_rotate"] = _drag_rotates(page, frame, before)
+            views[-1]["rotated"] = views[-1]["drags_to_rotate"] > 0
             assert views[-1]["rotated"], (f"{lesson}: dragging the 3D view did not rotate it "
                                           f"({ROTATE_TRIES} drags, {ROTATE_WAIT} s after each)")
     return views
@@ -233,7 +237,9 @@ ROTATE_WAIT = 10.0
 
 
 def _drag_rotates(page, frame, before):
-    """Drag across ``frame`` until its picture differs from ``before``; True once it does.
+    """Drag across ``frame`` until its picture differs from ``before``: how many drags it took.
+
+    0 when none of the ``ROTATE_TRIES`` drags changed it.
 
     The drag is kept inside the part of the frame that the window shows (a tall view may stick
     out below it), and each attempt is polled for ``ROTATE_WAIT`` seconds before the next one.
@@ -254,8 +260,8 @@ def _drag_rotates(page, frame, before):
         while time.monotonic() < deadline:
             time.sleep(0.25)
             if frame.screenshot() != before:
-                return True
-    return False
+                return attempt + 1
+    return 0
 
 
 def screenshot_notebook(page, path, width=None):

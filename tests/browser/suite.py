@@ -126,7 +126,9 @@ def browser_tests(LESSONS, part):
             record = {"lesson": lesson, "theme": "dark", "images": len(media["images"]),
                       "corner_pixels": [f["corners"] for f in faces]}
             report["dark"].append(record)
-            screenshot_notebook(page, ARTIFACTS / f"{Path(lesson).stem}-dark.png")
+            # the window only: the whole-notebook picture (a viewport as tall as the lesson, laid
+            # out again) costs seconds a lesson, and the light pass has one of every lesson
+            page.screenshot(path=str(ARTIFACTS / f"{Path(lesson).stem}-dark.png"))
             page.evaluate(JS_CLOSE)
             dark = [f for f in faces
                     if any(px[3] < 250 or min(px[:3]) < 230 for px in f["corners"])]
