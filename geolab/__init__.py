@@ -54,6 +54,7 @@ from .laplacian import (uniform_laplacian, differential_coordinates, cotangent_l
                         cotangent_weights, face_normals, vertex_normals)
 from .selection import select_sphere, select_rings, region_boundary
 from .editing import LaplacianEditor, best_rotations
+from ._rotations import rotation_about
 
 __version__ = "0.1.0"
 
@@ -122,6 +123,7 @@ __all__ = [
     "region_boundary",
     "LaplacianEditor",
     "best_rotations",
+    "rotation_about",
 ]
 # lesson 10: procedural deformation (Barr 1984) and the bar they are shown on
 from .deformation import twist, bend, taper, stretch, signed_volume

@@ -1,5 +1,6 @@
-"""The best rotations of the as-rigid-as-possible local step, for many 3 × 3 matrices at once.
+"""Rotations for lesson 9: a rotation about an axis, and the best rotations of the ARAP local step.
 
+:func:`rotation_about` is Rodrigues' formula (the handle's turn in the editing lesson).
 :func:`best_rotations` solves the orthogonal Procrustes problem max_R tr(Rᵀ C_i) over the
 rotations for a whole stack of covariances C_i; :class:`geolab.LaplacianEditor` calls it once
 per local step, on one matrix per vertex.
@@ -9,7 +10,48 @@ from __future__ import annotations
 
 import numpy as np
 
-__all__ = ["best_rotations"]
+__all__ = ["best_rotations", "rotation_about"]
+
+
+def rotation_about(axis, angle):
+    """The rotation matrix (3, 3) by ``angle`` radians about ``axis`` (Rodrigues' formula).
+
+    With a = axis / ‖axis‖ and K the cross-product matrix of a (K x = a × x),
+
+        R = I + sin(angle) K + (1 − cos(angle)) K²,
+
+    which turns every point anticlockwise about a, seen from the tip of a.
+
+    Parameters
+    ----------
+    axis : (3,) float array, nonzero
+    angle : float, radians
+
+    Returns
+    -------
+    R : (3, 3) float64 array, orthogonal with determinant 1
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> R = rotation_about([0.0, 0.0, 2.0], np.pi / 2)
+    >>> np.round(R @ [1.0, 0.0, 0.0], 12).tolist()
+    [0.0, 1.0, 0.0]
+    """
+    from ._checks import as_float_array
+
+    a = as_float_array(axis, "axis")
+    if a.shape != (3,):
+        raise ValueError(f"axis must be a 3-D vector, shape (3,), got shape {a.shape}")
+    length = float(np.linalg.norm(a))
+    if not length > 0.0:
+        raise ValueError("axis must not be the zero vector: a rotation needs a direction")
+    theta = as_float_array(angle, "angle")
+    if theta.shape != ():
+        raise ValueError(f"angle must be one number (radians), got shape {theta.shape}")
+    a = a / length
+    K = np.array([[0.0, -a[2], a[1]], [a[2], 0.0, -a[0]], [-a[1], a[0], 0.0]])
+    return np.eye(3) + np.sin(float(theta)) * K + (1.0 - np.cos(float(theta))) * (K @ K)
 
 
 _POLAR_BLOCK = 8192   # matrices per block: the nine rows and their temporaries stay in cache

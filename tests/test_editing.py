@@ -424,3 +424,21 @@ def test_pure_arap_approaches_libigl_spokes_arap_as_the_handle_weight_grows():
         devs[w] = abs(X - U).max()
         assert devs[w] < 0.6 / w**2, f"w = {w}: deviation from libigl {devs[w]:.2e}"
     assert devs[100.0] < devs[10.0] / 50, devs
+
+
+def test_rotation_about_against_scipy_and_its_bad_input():
+    from scipy.spatial.transform import Rotation
+
+    rng = np.random.default_rng(7)
+    for _ in range(20):
+        axis, angle = rng.normal(size=3), rng.uniform(-2 * np.pi, 2 * np.pi)
+        expected = Rotation.from_rotvec(angle * axis / np.linalg.norm(axis)).as_matrix()
+        np.testing.assert_allclose(geolab.rotation_about(axis, angle), expected, rtol=0,
+                                   atol=1e-14)
+    for axis, angle, message in [([0.0, 0.0, 0.0], 1.0, "axis must not be the zero vector"),
+                                 ([1.0, 0.0], 1.0, r"axis must be a 3-D vector"),
+                                 ([1.0, 0.0, np.nan], 1.0, "axis"),
+                                 ([1.0, 0.0, 0.0], [1.0, 2.0], "angle must be one number"),
+                                 ([1.0, 0.0, 0.0], np.inf, "angle")]:
+        with pytest.raises(ValueError, match=message):
+            geolab.rotation_about(axis, angle)

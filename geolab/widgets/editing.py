@@ -11,15 +11,8 @@ import ipywidgets
 import numpy as np
 
 from .. import scene_editing
+from .._rotations import rotation_about  # kept importable from here, where lesson 9 first found it
 from .base import float_slider
-
-
-def rotation_about(axis, angle):
-    """The rotation matrix (3, 3) by ``angle`` radians about the unit vector ``axis`` (Rodrigues)."""
-    a = np.asarray(axis, dtype=float)
-    a = a / np.linalg.norm(a)
-    K = np.array([[0.0, -a[2], a[1]], [a[2], 0.0, -a[0]], [-a[1], a[0], 0.0]])
-    return np.eye(3) + np.sin(angle) * K + (1.0 - np.cos(angle)) * (K @ K)
 
 
 class HandleDragControl:
