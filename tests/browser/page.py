@@ -182,6 +182,10 @@ def wait_for_media(page, lesson, limit=30):
 #: (and evenly spaced ones between if raised). Each costs a scroll, vtk.js loading the scene and a
 #: few screenshots, about 5 s on a slow machine; lesson 7 has 13. Every view's iframe is counted.
 VIEWS_CHECKED = 2
+#: Seconds a view may take for its canvas to appear, then to draw something. Lesson 7's first view
+#: took 19 s in all while the whole suite ran on a slow 2-core machine: these leave a wide margin.
+VIEW_LOAD_LIMIT = 60
+VIEW_DRAW_LIMIT = 30
 
 
 def _spread_indices(count, limit):
@@ -205,12 +209,12 @@ def check_3d_views(page, lesson, rotate=True, limit=VIEWS_CHECKED):
         frame.scroll_into_view_if_needed()
         canvas = frame.content_frame.locator("canvas").first
         try:
-            canvas.wait_for(state="visible", timeout=30_000)
+            canvas.wait_for(state="visible", timeout=VIEW_LOAD_LIMIT * 1000)
         except Exception as exc:  # playwright's TimeoutError: say which view, from where
             src = frame.get_attribute("src") or "(srcdoc)"
-            raise AssertionError(f"{lesson}: 3D view {k} did not load in 30 s; its iframe "
-                                 f"shows {src}") from exc
-        deadline = time.monotonic() + 20
+            raise AssertionError(f"{lesson}: 3D view {k} did not load in {VIEW_LOAD_LIMIT} s; its "
+                                 f"iframe shows {src}") from exc
+        deadline = time.monotonic() + VIEW_DRAW_LIMIT
         while True:  # vtk.js draws once the scene has arrived over the websocket
             before = frame.screenshot()
             if image_spread(before) > 8 or time.monotonic() > deadline:
@@ -233,7 +237,7 @@ def check_3d_views(page, lesson, rotate=True, limit=VIEWS_CHECKED):
 #: and the notebook workers share two cores) can come well after the mouse is released, and the
 #: first drag can land before the view's interactor is attached.
 ROTATE_TRIES = 3
-ROTATE_WAIT = 10.0
+ROTATE_WAIT = 20.0
 
 
 def _drag_rotates(page, frame, before):
