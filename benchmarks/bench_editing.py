@@ -67,6 +67,8 @@ def candidates(Q):
     """Factorisation and solve times of the sparse candidates on the SPD matrix Q."""
     from scipy.sparse.linalg import splu
 
+    from geolab._sparse import SPDFactor, nested_dissection_available
+
     B = np.random.default_rng(0).standard_normal((Q.shape[0], 3))
     rows = []
 
@@ -80,7 +82,6 @@ def candidates(Q):
 
     rows.append(("scipy splu, COLAMD (spsolve's)", *superlu("COLAMD", False)))
     rows.append(("scipy splu, MMD_AT_PLUS_A, symmetric", *superlu("MMD_AT_PLUS_A", True)))
-    from geolab._sparse import SPDFactor, nested_dissection_available
     if nested_dissection_available():
         t_f, nd = timed(lambda: SPDFactor(Q, ordering="nested_dissection"))
         t_s, x = timed(lambda: nd.solve(B), repeats=3)

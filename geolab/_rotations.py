@@ -10,6 +10,8 @@ from __future__ import annotations
 
 import numpy as np
 
+from ._checks import as_float_array
+
 __all__ = ["best_rotations", "rotation_about"]
 
 
@@ -38,8 +40,6 @@ def rotation_about(axis, angle):
     >>> np.round(R @ [1.0, 0.0, 0.0], 12).tolist()
     [0.0, 1.0, 0.0]
     """
-    from ._checks import as_float_array
-
     a = as_float_array(axis, "axis")
     if a.shape != (3,):
         raise ValueError(f"axis must be a 3-D vector, shape (3,), got shape {a.shape}")

@@ -8,8 +8,9 @@ factorisation and of every later solve is that ordering (the fill: how many entr
 * ``"nested_dissection"``: METIS's multilevel nested dissection (George 1973; Karypis & Kumar
   1998), through the ``pymetis`` package (MIT, METIS itself Apache-2.0), which geolab's ``fast``
   extra installs where it has wheels (Linux x86_64, macOS). On the editor's 100,000-vertex
-  system (1.9 M nonzeros) it leaves 28 % less fill than minimum degree, which makes a solve
-  about 1.6 times faster. The matrix is permuted to Q[p][:, p] and factorised in that order.
+  system (1.9 M nonzeros) it leaves 28 % less fill than minimum degree: the factorisation is
+  about 1.3 times faster, a 3-column solve 1.2 to 1.6 times (it is close to memory bound, and
+  varies between runs). The matrix is permuted to Q[p][:, p] and factorised in that order.
 * ``"minimum_degree"``: SuperLU's multiple minimum degree on the symmetric pattern
   (``MMD_AT_PLUS_A``); about half the fill and time of SuperLU's default (COLAMD, which is what
   ``scipy.sparse.linalg.spsolve`` uses). Needs nothing beyond scipy.
@@ -132,6 +133,6 @@ class SPDFactor:
         B = np.asarray(B, dtype=float)
         if self._perm is None:
             return self._lu.solve(np.asfortranarray(B) if B.ndim == 2 else B)
-        Bp = B[self._perm]                   # a copy, already contiguous
+        Bp = B[self._perm]                   # rows in the factor's order (a C-order copy)
         Xp = self._lu.solve(np.asfortranarray(Bp) if B.ndim == 2 else Bp)
         return Xp[self._inverse]

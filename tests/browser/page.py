@@ -243,10 +243,9 @@ ROTATE_WAIT = 20.0
 def _drag_rotates(page, frame, before):
     """Drag across ``frame`` until its picture differs from ``before``: how many drags it took.
 
-    0 when none of the ``ROTATE_TRIES`` drags changed it.
-
     The drag is kept inside the part of the frame that the window shows (a tall view may stick
     out below it), and each attempt is polled for ``ROTATE_WAIT`` seconds before the next one.
+    Returns 0 when none of the ``ROTATE_TRIES`` drags changed the picture.
     """
     for attempt in range(ROTATE_TRIES):
         frame.scroll_into_view_if_needed()
