@@ -11,7 +11,7 @@ a million random points:
 
 The results are compared (max deviation) before any time is printed. Each time is the best of
 several rounds, the functions taking turns within a round. Also timed: one slider step of
-``geolab.widgets.deformation_sliders`` on a bar of a few thousand faces (deform and redraw).
+``geolab.viz.widgets.deformation_sliders`` on a bar of a few thousand faces (deform and redraw).
 
 Run with ``python benchmarks/bench_deformation.py``.
 """
@@ -67,7 +67,7 @@ def main():
     print(f"  taper: geolab {1e3 * t_taper:8.1f} ms; stretch (volume kept): "
           f"{1e3 * t_stretch:8.1f} ms")
 
-    from geolab.widgets import deformation_sliders
+    from geolab.viz.widgets import deformation_sliders
 
     Vb, Fb = bar(size=(1.0, 1.0, 4.0), n=(8, 8, 48))
     control = deformation_sliders(Vb, Fb)

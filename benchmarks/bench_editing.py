@@ -67,7 +67,7 @@ def candidates(Q):
     """Factorisation and solve times of the sparse candidates on the SPD matrix Q."""
     from scipy.sparse.linalg import splu
 
-    from geolab._sparse import SPDFactor, nested_dissection_available
+    from geolab.meshes._sparse import SPDFactor, nested_dissection_available
 
     B = np.random.default_rng(0).standard_normal((Q.shape[0], 3))
     rows = []

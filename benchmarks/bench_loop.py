@@ -31,7 +31,7 @@ import numpy as np
 from scipy.spatial import cKDTree
 
 from geolab import icosphere, loop_matrix, loop_subdivide
-from geolab._checks import mesh_scale
+from geolab.checks import mesh_scale
 
 
 def peers(V, F):

@@ -19,16 +19,16 @@ def require(module, extra, feature):
     extra : str
         The extra of geolab that installs it, e.g. ``"plot"``.
     feature : str
-        What needs it, for the message, e.g. ``"geolab.plot"``.
+        What needs it, for the message, e.g. ``"geolab.viz.plot"``.
 
     Examples
     --------
-    >>> require("math", "plot", "geolab.plot").__name__
+    >>> require("math", "plot", "geolab.viz.plot").__name__
     'math'
-    >>> require("no_such_package_xyz", "plot", "geolab.plot")
+    >>> require("no_such_package_xyz", "plot", "geolab.viz.plot")
     Traceback (most recent call last):
     ...
-    ImportError: geolab.plot needs no_such_package_xyz, which is not installed; install geolab with its 'plot' extra: pip install 'geolab[plot]'
+    ImportError: geolab.viz.plot needs no_such_package_xyz, which is not installed; install geolab with its 'plot' extra: pip install 'geolab[plot]'
     """
     try:
         return importlib.import_module(module)

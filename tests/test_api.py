@@ -130,7 +130,7 @@ def test_sample_counts_points_as_the_plots_do(curve):
     import matplotlib
 
     matplotlib.use("Agg")
-    from geolab import plot
+    from geolab.viz import plot
 
     u, C = curve.sample(10)
     assert u.shape == (10,) and C.shape == u.shape + (curve.dimension,)

@@ -1,6 +1,6 @@
 """Basis functions N_{i,p}: the notes' exact pieces, properties, and cross-checks.
 
-References: the recursion :func:`geolab.basis.basis_function` (the notes' definition, written
+References: the recursion :func:`geolab.splines.basis.basis_function` (the notes' definition, written
 out literally), scipy's ``BSpline`` (``design_matrix``, ``basis_element``, derivatives) and
 sympy's ``bspline_basis`` (exact pieces).
 """

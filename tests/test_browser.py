@@ -6,7 +6,7 @@ workspace and runtime folders and a known token; Chromium is the system's own (`
 from Debian's packages), driven by Playwright's Python API. No browser is ever downloaded.
 
 The kernel gets the environment of a person, not of the test suite: no static pyvista backend
-and no Agg matplotlib, so the 3D views use geolab.scene's interactive (trame) backend and the
+and no Agg matplotlib, so the 3D views use geolab.viz.scene's interactive (trame) backend and the
 test checks that they load in the page. The server runs under a URL prefix with the variable
 a JupyterHub sets (``JUPYTERHUB_SERVICE_PREFIX``), as every student's server on a hub or on
 Binder does, so the 3D views take the hub's route: through jupyter-server-proxy.

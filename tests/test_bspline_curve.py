@@ -1,7 +1,7 @@
 """B-spline curves: the notes' counting and cubic example, properties, scipy cross-checks.
 
 The fast evaluation (piecewise power form, in blocks) is compared with the naive sum
-Σ_i N_{i,p}(u) P_i built from the recursion :func:`geolab.basis.basis_function`, with scipy's
+Σ_i N_{i,p}(u) P_i built from the recursion :func:`geolab.splines.basis.basis_function`, with scipy's
 ``BSpline`` (values and derivatives) and with finite differences.
 """
 
@@ -13,7 +13,7 @@ from hypothesis import given, strategies as st
 from scipy.interpolate import BSpline
 
 from geolab import BSplineCurve, basis_function, clamped_knots, uniform_knots
-from geolab.bspline_curve import _BLOCK
+from geolab.splines.bspline_curve import _BLOCK
 
 
 # -- random curves ----------------------------------------------------------------------------

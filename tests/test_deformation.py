@@ -1,4 +1,4 @@
-"""Procedural deformations (geolab.deformation) and the bar they are shown on.
+"""Procedural deformations (geolab.meshes.deformation) and the bar they are shown on.
 
 Cross-checks: the twist against scipy's Rotation applied point by point, the bend's image of the
 axis against an exact circle and its interior against a rotation about the line of centres
@@ -14,10 +14,10 @@ from hypothesis.extra.numpy import arrays
 from scipy.spatial.transform import Rotation
 
 import geolab
-import geolab.deformation
+import geolab.meshes.deformation
 from geolab import bar, bend, signed_volume, stretch, taper, twist
-from geolab._checks import check_mesh
-from geolab.mesh import euler_characteristic
+from geolab.checks import check_mesh
+from geolab.meshes.connectivity import euler_characteristic
 
 DEFORMATIONS = {"twist": twist, "bend": bend, "taper": taper, "stretch": stretch}
 AXES = {"x": (0, 1, 2), "y": (1, 2, 0), "z": (2, 0, 1)}
@@ -355,6 +355,6 @@ def test_bad_input_gets_a_value_error_naming_the_argument(f, kwargs, message):
 def test_flat_exports_and_doctests():
     for name in ("twist", "bend", "taper", "stretch", "signed_volume", "bar"):
         assert name in geolab.__all__ and hasattr(geolab, name)
-    for module in (geolab.deformation, geolab.primitives):
+    for module in (geolab.meshes.deformation, geolab.meshes.primitives):
         result = doctest.testmod(module, optionflags=doctest.NORMALIZE_WHITESPACE)
         assert result.failed == 0 and result.attempted > 0

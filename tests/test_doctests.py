@@ -3,7 +3,7 @@
 ``pytest --doctest-modules`` over the package would import the presentation layer too; here
 the modules are found with ``pkgutil`` instead, the mathematics layer always (every module
 directly under ``geolab`` except the course tooling), and the presentation modules
-(``geolab.plot``, ``geolab.widgets``, ``geolab.scene``) only if they import cleanly in this
+(``geolab.viz.plot``, ``geolab.viz.widgets``, ``geolab.viz.scene``) only if they import cleanly in this
 headless environment. Each module must have examples, and none may fail.
 """
 
@@ -18,7 +18,7 @@ import geolab
 
 #: course tooling: graders and exercise helpers, not part of the two documented layers
 TOOLING = ("geolab.grading",)
-PRESENTATION = ("geolab.plot", "geolab.widgets", "geolab.scene")
+PRESENTATION = ("geolab.viz.plot", "geolab.viz.widgets", "geolab.viz.scene")
 
 
 def _modules():
@@ -47,11 +47,12 @@ def _run(module):
 
 @pytest.mark.parametrize("name", MATHEMATICS)
 def test_doctests_of_the_mathematics_layer(name):
-    result = _run(importlib.import_module(name))
+    module = importlib.import_module(name)
+    result = _run(module)
     assert result.failed == 0, f"{name}: {result.failed} of {result.attempted} examples failed"
-    # every public module documents itself with runnable examples (a package __init__ that
-    # only re-exports is exempt)
-    if not name.endswith("__init__") and name != "geolab":
+    # every public module documents itself with runnable examples (a package face that only
+    # re-exports its modules is exempt)
+    if not hasattr(module, "__path__") or name == "geolab.checks":
         assert result.attempted > 0, f"{name} has no examples in its docstrings"
 
 
@@ -66,5 +67,5 @@ def test_doctests_of_the_presentation_layer_where_it_imports(name):
 
 
 def test_the_mathematics_layer_was_found():
-    for expected in ("geolab.basis", "geolab.bspline_curve", "geolab.nurbs_surface"):
+    for expected in ("geolab.splines.basis", "geolab.splines.bspline_curve", "geolab.splines.nurbs_surface"):
         assert expected in MATHEMATICS

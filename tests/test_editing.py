@@ -14,12 +14,12 @@ from hypothesis import given, strategies as st
 from scipy.spatial.transform import Rotation
 
 import geolab
-import geolab.editing as ge
-import geolab.selection as gs
-import geolab._rotations as gr
-from geolab.editing import LaplacianEditor, best_rotations
-from geolab.laplacian import cotangent_laplacian, uniform_laplacian
-from geolab.primitives import grid_patch, icosphere, tetrahedron, torus
+import geolab.meshes.editing as ge
+import geolab.meshes.selection as gs
+import geolab.meshes.rotations as gr
+from geolab.meshes.editing import LaplacianEditor, best_rotations
+from geolab.meshes.laplacian import cotangent_laplacian, uniform_laplacian
+from geolab.meshes.primitives import grid_patch, icosphere, tetrahedron, torus
 
 
 def jittered(V, seed, amount=0.01):
@@ -364,7 +364,7 @@ def test_pure_arap_global_step_is_the_dense_least_squares_minimiser_at_fixed_rot
     written here as one stacked residual, one row per spoke (i, j) and per handle, and solved by
     numpy's dense lstsq (the weights are positive on this icosphere, so √w_ij exists).
     """
-    from geolab.laplacian import cotangent_weights
+    from geolab.meshes.laplacian import cotangent_weights
 
     V, F = icosphere(2)
     handles = gs.select_sphere(V, V[0], 0.45)

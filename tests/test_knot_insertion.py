@@ -59,7 +59,7 @@ def pick_knot(draw, curve):
 
 def snap(curve, u):
     """A parameter within round-off of a knot is that knot (as insert_knot does)."""
-    from geolab._checks import KNOT_RTOL
+    from geolab.checks import KNOT_RTOL
 
     a, b = curve.domain
     near = np.abs(curve.knots - u) <= KNOT_RTOL * (b - a)

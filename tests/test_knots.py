@@ -6,7 +6,7 @@ import pytest
 from hypothesis import given, strategies as st
 
 from geolab import basis_functions, clamped_knots, overlap_counts, uniform_knots, valid_domain
-from geolab.knots import IntervalLocator, find_spans, nonempty_span_range
+from geolab.splines.knots import IntervalLocator, find_spans, nonempty_span_range
 
 
 @st.composite

@@ -11,8 +11,8 @@ import pytest
 from hypothesis import given, strategies as st
 
 import geolab
-import geolab.laplacian as gl
-from geolab.primitives import grid_patch, icosphere, octahedron, tetrahedron, torus
+import geolab.meshes.laplacian as gl
+from geolab.meshes.primitives import grid_patch, icosphere, octahedron, tetrahedron, torus
 
 igl = pytest.importorskip("igl")
 

@@ -1,4 +1,4 @@
-"""Loop subdivision (geolab.loop): counts, exact stencils, libigl and VTK, limit, creases.
+"""Loop subdivision (geolab.meshes.loop): counts, exact stencils, libigl and VTK, limit, creases.
 
 What each peer really does (read from their sources and confirmed by the tests below):
 
@@ -25,7 +25,7 @@ import geolab
 from geolab import (edges, euler_characteristic, grid_patch, icosahedron, icosphere,
                     loop_beta, loop_limit_positions, loop_matrix, loop_subdivide,
                     loop_subdivided_creases, octahedron, tetrahedron, torus)
-from geolab._checks import mesh_scale
+from geolab.checks import mesh_scale
 
 from bad_meshes import BAD_MESHES  # noqa: E402  (tests/ is on the path)
 
@@ -94,7 +94,7 @@ def test_counts_and_euler_characteristic(name, steps):
 
 
 def faces_of_edge(F, a, b):
-    """The faces that contain both a and b, found by a plain scan (independent of geolab.mesh)."""
+    """The faces that contain both a and b, found by a plain scan (independent of geolab.meshes.connectivity)."""
     return [f for f in F.tolist() if a in f and b in f]
 
 
@@ -457,5 +457,5 @@ def test_flat_exports_and_doctests():
     for name in ("loop_beta", "loop_matrix", "loop_subdivide", "loop_limit_positions",
                  "loop_subdivided_creases", "half_edge_topology"):
         assert name in geolab.__all__ and hasattr(geolab, name)
-    result = doctest.testmod(geolab.loop, optionflags=doctest.NORMALIZE_WHITESPACE)
+    result = doctest.testmod(geolab.meshes.loop, optionflags=doctest.NORMALIZE_WHITESPACE)
     assert result.failed == 0 and result.attempted > 0

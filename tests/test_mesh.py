@@ -1,4 +1,4 @@
-"""The mesh core: connectivity (geolab.mesh), the mesh checks, the generated meshes.
+"""The mesh core: connectivity (geolab.meshes.connectivity), the mesh checks, the generated meshes.
 
 Cross-checks are against libigl and trimesh, which build their own connectivity; property tests
 draw random valid meshes (connected patches of an icosphere and of a grid).
@@ -9,9 +9,9 @@ import pytest
 from hypothesis import given, strategies as st
 
 import geolab
-from geolab import mesh as gm
-from geolab._checks import check_mesh
-from geolab.primitives import grid_patch, icosahedron, icosphere, octahedron, tetrahedron, torus
+from geolab.meshes import connectivity as gm
+from geolab.checks import check_mesh
+from geolab.meshes.primitives import grid_patch, icosahedron, icosphere, octahedron, tetrahedron, torus
 
 from bad_meshes import BAD_MESHES  # noqa: E402  (tests/ is on the path)
 

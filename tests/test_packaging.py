@@ -29,13 +29,14 @@ PACKAGE = ROOT / "geolab"
 HEAVY = ("matplotlib", "pyvista", "vtk", "ipywidgets", "sympy", "scipy.sparse", "scipy.spatial",
          "nbformat", "nbclient", "IPython")
 
-#: The presentation layer and the course tooling: everything else in geolab/ is mathematics.
-#: (The pyvista scenes are ``scene.py`` and its companions ``scene_*.py``.)
-NOT_MATHEMATICS = ("plot", "widgets", "scene", "grading", "grade", "exercises", "_grading_kernel")
+#: The presentation layer and the course tooling, one folder each: everything else in geolab/
+#: (the validation layer ``checks``, the two halves ``splines`` and ``meshes``, the package's
+#: face and its private helpers) is mathematics.
+NOT_MATHEMATICS = ("viz", "grading")
 
 
 def _is_presentation(module):
-    return module in NOT_MATHEMATICS or module.startswith("scene_")
+    return module in NOT_MATHEMATICS
 
 #: What a mathematics module may import: numpy, scipy and the standard library.
 ALLOWED_THIRD_PARTY = ("numpy", "scipy")
@@ -109,12 +110,14 @@ def _imports(path, package=None):
 
 
 def test_the_mathematics_modules_are_found():
-    names = {p.stem for p in _mathematics_modules()}
-    assert {"__init__", "_checks", "knots", "basis", "bspline_curve", "tessellation"} <= names
-    assert not names & {"scene", "grade", "exercises"}
+    names = {p.relative_to(PACKAGE).as_posix() for p in _mathematics_modules()}
+    assert {"__init__.py", "checks/__init__.py", "splines/knots.py", "splines/basis.py",
+            "meshes/loop.py", "meshes/editing.py"} <= names
+    assert not {n for n in names if n.startswith(("viz/", "grading/"))}
 
 
-@pytest.mark.parametrize("path", list(_mathematics_modules()), ids=lambda p: p.stem)
+@pytest.mark.parametrize("path", list(_mathematics_modules()),
+                         ids=lambda p: p.relative_to(PACKAGE).as_posix())
 def test_mathematics_imports_only_numpy_scipy_and_the_standard_library(path):
     stdlib = set(sys.stdlib_module_names)
     problems = []
@@ -137,12 +140,12 @@ def test_mathematics_imports_only_numpy_scipy_and_the_standard_library(path):
 def test_the_layering_check_can_fail(tmp_path):
     # the scan above sees top-level and nested imports, relative ones resolved
     fake = tmp_path / "probe.py"
-    fake.write_text("import numpy as np\nfrom scipy.spatial import cKDTree\nfrom .plot import STYLE\n"
+    fake.write_text("import numpy as np\nfrom scipy.spatial import cKDTree\nfrom .viz.plot import STYLE\n"
                     "from scipy import sparse\ndef f():\n    import sympy\n    import matplotlib\n")
     found = {(name, inside) for name, _, inside in _imports(fake, package="geolab")}
     assert ("numpy", False) in found
     assert ("scipy.spatial", False) in found
-    assert ("geolab.plot", False) in found
+    assert ("geolab.viz.plot", False) in found
     assert ("scipy.sparse", False) in found
     assert ("sympy", True) in found and ("matplotlib", True) in found
 
@@ -220,16 +223,16 @@ def test_binder_installs_with_the_constraints():
 def test_a_missing_extra_is_named(monkeypatch):
     monkeypatch.setitem(sys.modules, "matplotlib", None)  # as if it were not installed
     with pytest.raises(ImportError, match=r"pip install 'geolab\[plot\]'"):
-        _optional.require("matplotlib", "plot", "geolab.plot")
+        _optional.require("matplotlib", "plot", "geolab.viz.plot")
 
 
 def test_a_missing_extra_is_named_when_importing_the_presentation_layer():
     code = ("import sys; sys.modules['pyvista'] = None\n"
-            "try:\n    import geolab.scene\n"
+            "try:\n    import geolab.viz.scene\n"
             "except ImportError as exc:\n    print(exc)\n")
     out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True,
                          check=True, cwd=ROOT)
-    assert "geolab.scene needs pyvista" in out.stdout
+    assert "geolab.viz.scene needs pyvista" in out.stdout
     assert "pip install 'geolab[plot]'" in out.stdout
 
 
@@ -239,7 +242,7 @@ def test_a_broken_dependency_is_not_mistaken_for_a_missing_extra(monkeypatch, tm
     (tmp_path / "_geolab_probe_pkg" / "__init__.py").write_text("import _geolab_absent_dep\n")
     monkeypatch.syspath_prepend(str(tmp_path))
     with pytest.raises(ModuleNotFoundError) as info:
-        _optional.require("_geolab_probe_pkg", "plot", "geolab.plot")
+        _optional.require("_geolab_probe_pkg", "plot", "geolab.viz.plot")
     assert info.value.name == "_geolab_absent_dep"
     assert "geolab[plot]" not in str(info.value)
     sys.modules.pop("_geolab_probe_pkg", None)

@@ -1,4 +1,4 @@
-"""Tests of geolab.plot: the shared style, and that the figures draw what geolab computes.
+"""Tests of geolab.viz.plot: the shared style, and that the figures draw what geolab computes.
 
 The drawn data are compared with the readable recursion ``geolab.basis_function`` and with
 direct curve evaluation, so a figure that shows the wrong function fails here.
@@ -17,7 +17,7 @@ from matplotlib.colors import to_rgba  # noqa: E402
 
 import geolab  # noqa: E402
 from geolab import BSplineCurve, basis_function, uniform_knots, valid_domain  # noqa: E402
-from geolab import plot  # noqa: E402
+from geolab.viz import plot  # noqa: E402
 
 WHITE = (1.0, 1.0, 1.0, 1.0)
 

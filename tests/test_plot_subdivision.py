@@ -8,7 +8,7 @@ import numpy as np  # noqa: E402
 import pytest  # noqa: E402
 
 import geolab  # noqa: E402
-from geolab import plot  # noqa: E402
+from geolab.viz import plot  # noqa: E402
 
 P = np.array([[0.0, 0.0], [2.0, 0.0], [3.0, 1.5], [2.0, 3.0], [0.0, 3.0]])
 

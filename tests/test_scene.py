@@ -1,4 +1,4 @@
-"""Tests of geolab.scene: meshes handed to pyvista keep their counts, scenes render off screen."""
+"""Tests of geolab.viz.scene: meshes handed to pyvista keep their counts, scenes render off screen."""
 
 import subprocess
 import sys
@@ -8,7 +8,7 @@ import pytest
 
 pv = pytest.importorskip("pyvista")
 
-from geolab import scene  # noqa: E402
+from geolab.viz import scene  # noqa: E402
 
 
 def grid_mesh(n=6):
@@ -145,7 +145,7 @@ def test_live_backend_with_every_pyvista_layout(monkeypatch, new_package, old_mo
 
 def test_trame_server_starts_without_the_wasm_views():
     # pyvista enables trame-vtklocal when it can import it, which downloads VTK.wasm; while
-    # geolab.scene starts a live view the import fails as for a missing package, and after
+    # geolab.viz.scene starts a live view the import fails as for a missing package, and after
     # it the module is back, the very same object.
     widgets = pytest.importorskip("trame.widgets")
     # trame-vtklocal comes with pyvista[jupyter] from pyvista 0.44 on; without it there is

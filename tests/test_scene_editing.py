@@ -1,13 +1,13 @@
-"""The editing scenes (geolab.scene_editing) and the live handle slider (geolab.widgets.editing)."""
+"""The editing scenes (geolab.viz.scene.editing) and the live handle slider (geolab.viz.widgets.editing)."""
 
 import numpy as np
 import pytest
 
 from geolab import LaplacianEditor, region_boundary, select_sphere
-from geolab.primitives import grid_patch
+from geolab.meshes.primitives import grid_patch
 
-scene_editing = pytest.importorskip("geolab.scene_editing")
-widgets_editing = pytest.importorskip("geolab.widgets.editing")
+scene_editing = pytest.importorskip("geolab.viz.scene.editing")
+widgets_editing = pytest.importorskip("geolab.viz.widgets.editing")
 
 
 def patch():

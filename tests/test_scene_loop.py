@@ -1,5 +1,5 @@
-"""Lesson 7's presentation helpers: stencil diagrams (geolab.plot.stencils), 3D views and the
-steps slider (geolab.scene_loop)."""
+"""Lesson 7's presentation helpers: stencil diagrams (geolab.viz.plot.stencils), 3D views and the
+steps slider (geolab.viz.scene.loop)."""
 
 import doctest
 
@@ -10,8 +10,8 @@ pytest.importorskip("pyvista")
 
 import geolab  # noqa: E402
 from geolab import loop_subdivide, octahedron  # noqa: E402
-from geolab.plot import stencils  # noqa: E402
-from geolab import scene_loop  # noqa: E402
+from geolab.viz.plot import stencils  # noqa: E402
+from geolab.viz.scene import loop as scene_loop  # noqa: E402
 
 
 def test_stencil_diagrams_write_the_weights():

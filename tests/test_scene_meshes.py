@@ -5,9 +5,9 @@ import pytest
 
 pv = pytest.importorskip("pyvista")
 
-from geolab import mesh as gm  # noqa: E402
-from geolab.primitives import icosphere  # noqa: E402
-from geolab.scene import EXAMPLE_MESHES, from_polydata, load_example_mesh, to_polydata  # noqa: E402
+from geolab.meshes import connectivity as gm  # noqa: E402
+from geolab.meshes.primitives import icosphere  # noqa: E402
+from geolab.viz.scene import EXAMPLE_MESHES, from_polydata, load_example_mesh, to_polydata  # noqa: E402
 
 
 def test_polydata_round_trip_keeps_vertices_and_faces():

@@ -1,4 +1,4 @@
-"""Several meshes in one pyvista scene (geolab.scene_panels), rendered off screen."""
+"""Several meshes in one pyvista scene (geolab.viz.scene.panels), rendered off screen."""
 
 import numpy as np
 import pytest
@@ -6,7 +6,7 @@ import pytest
 pytest.importorskip("pyvista")
 
 from geolab import bar, bend, twist  # noqa: E402
-from geolab.scene_panels import panels_plotter  # noqa: E402
+from geolab.viz.scene.panels import panels_plotter  # noqa: E402
 
 
 def test_one_panel_per_mesh_each_drawn():

@@ -1,4 +1,4 @@
-"""The editor's sparse factorisation (geolab._sparse): both fill-reducing orderings.
+"""The editor's sparse factorisation (geolab.meshes._sparse): both fill-reducing orderings.
 
 Solutions are checked against scipy's ``spsolve`` (SuperLU with COLAMD: a different ordering and
 pivoting, so an independent solve) and by their residual; nested dissection must leave less fill
@@ -10,9 +10,9 @@ import pytest
 import scipy.sparse as sp
 from scipy.sparse.linalg import spsolve
 
-import geolab._sparse as sparse_mod
+import geolab.meshes._sparse as sparse_mod
 from geolab import LaplacianEditor, select_sphere, torus, uniform_laplacian
-from geolab._sparse import ND_MIN_SIZE, SPDFactor, nested_dissection_available
+from geolab.meshes._sparse import ND_MIN_SIZE, SPDFactor, nested_dissection_available
 
 needs_metis = pytest.mark.skipif(not nested_dissection_available(),
                                  reason="pymetis (geolab[fast]) is not installed")

@@ -13,7 +13,7 @@ import pytest
 from hypothesis import given, strategies as st
 from scipy.interpolate import BSpline
 
-import geolab.subdivision_curves
+import geolab.splines.subdivision_curves
 from geolab import (
     CURVE_SCHEMES,
     curve_subdivision_matrix,
@@ -311,7 +311,7 @@ def test_point_counts():
 
 
 def test_doctests():
-    result = doctest.testmod(geolab.subdivision_curves, optionflags=doctest.ELLIPSIS)
+    result = doctest.testmod(geolab.splines.subdivision_curves, optionflags=doctest.ELLIPSIS)
     assert result.attempted > 0 and result.failed == 0
 
 

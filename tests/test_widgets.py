@@ -1,4 +1,4 @@
-"""Tests of geolab.widgets, driven from code as a notebook user would drive them with the mouse.
+"""Tests of geolab.viz.widgets, driven from code as a notebook user would drive them with the mouse.
 
 Setting a slider's ``value`` runs the same callbacks as dragging it in JupyterLab, so these
 tests check local control end to end: the curve held by the widget moves only on the support
@@ -18,7 +18,7 @@ pytest.importorskip("matplotlib")
 from matplotlib.colors import to_rgba  # noqa: E402
 
 from geolab import BSplineCurve, basis_function, uniform_knots  # noqa: E402
-from geolab import widgets  # noqa: E402
+from geolab.viz import widgets  # noqa: E402
 
 ROOT = pathlib.Path(__file__).resolve().parents[1]
 SANITIZE_CFG = ROOT / "tests" / "nbval_sanitize.cfg"

@@ -11,7 +11,7 @@ pytest.importorskip("ipywidgets")
 pytest.importorskip("matplotlib")
 
 from geolab import bar, bend, signed_volume, stretch, taper, twist  # noqa: E402
-from geolab import widgets  # noqa: E402
+from geolab.viz import widgets  # noqa: E402
 
 
 @pytest.fixture(scope="module")

@@ -14,7 +14,7 @@ pytest.importorskip("ipywidgets")
 pytest.importorskip("matplotlib")
 
 from geolab import BSplineCurve, NurbsCurve, nurbs_circle, uniform_knots  # noqa: E402
-from geolab import widgets  # noqa: E402
+from geolab.viz import widgets  # noqa: E402
 
 
 def notes_cubic(w=None):
@@ -209,12 +209,12 @@ def test_surface_weight_slider_bad_input():
         widgets.surface_weight_slider(bumpy_surface(), 0, -1)
 
 
-# -- the NURBS figures of geolab.plot (what the widgets and lessons 3-5 draw) -----------------
+# -- the NURBS figures of geolab.viz.plot (what the widgets and lessons 3-5 draw) -----------------
 
 
 def test_plot_nurbs_curve_draws_the_curve_and_names_the_weights():
     import matplotlib.pyplot as plt
-    from geolab import plot
+    from geolab.viz import plot
 
     curve = notes_cubic([1, 1, 1, 3, 1, 1, 1])
     fig, ax = plot.plot_nurbs_curve(curve)
@@ -234,7 +234,7 @@ def test_plot_nurbs_curve_draws_the_curve_and_names_the_weights():
 
 def test_plot_rational_basis_draws_a_partition_of_unity():
     import matplotlib.pyplot as plt
-    from geolab import plot
+    from geolab.viz import plot
 
     curve = notes_cubic([0.5, 1, 2, 3, 1, 1, 4])
     fig, ax = plot.plot_rational_basis(curve, highlight=3)
@@ -252,7 +252,8 @@ def test_plot_rational_basis_draws_a_partition_of_unity():
 
 def test_plot_knot_insertion_and_grid_figures():
     import matplotlib.pyplot as plt
-    from geolab import grid_quads, insert_knot, plot, quads_to_triangles
+    from geolab import grid_quads, insert_knot, quads_to_triangles
+    from geolab.viz import plot
 
     curve = notes_cubic()
     refined = insert_knot(curve, 5.5)
@@ -372,7 +373,7 @@ def test_surface_slider_state_is_read_only(name):
 
 def test_one_update_serves_every_control():
     # the blitting redraw is written once, in the base class
-    from geolab.widgets.base import CurveControl
+    from geolab.viz.widgets.base import CurveControl
 
     for cls in (widgets.WeightSliders, widgets.SurfaceWeightSlider, widgets.ControlPointMover):
         assert cls.update is CurveControl.update, cls

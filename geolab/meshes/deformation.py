@@ -1,0 +1,362 @@
+r"""Procedural deformations of a point set: twist, bend, taper and stretch (Barr 1984).
+
+A few numbers (an amount, an axis, a centre) move every vertex of a mesh at once, by a formula
+of its position alone. The faces ``F`` are never needed: each function maps points ``V`` of
+shape (#V, 3) to new points of the same shape, and a mesh keeps its connectivity.
+
+Conventions shared by all four functions
+----------------------------------------
+* ``axis`` is ``"x"``, ``"y"`` or ``"z"``: the direction a along which the deformation varies.
+  The two other coordinates (b, c) follow in cyclic order, so that (a, b, c) is right-handed:
+  (x, y, z) for ``axis="z"`` gives (b, c) = (x, y); ``axis="x"`` gives (y, z); ``axis="y"``
+  gives (z, x).
+* ``center`` is the point the deformation is centred on, shape (3,). Coordinates are measured
+  from it: t = (v - center)_a along the axis and (s_b, s_c) = (v - center)_(b, c) across it.
+  The default (None) is the centre of V's bounding box, ``(V.min(0) + V.max(0)) / 2``, so a
+  mesh is deformed about its own middle. That default depends on V: to undo a deformation (or
+  to compare two meshes), pass the same ``center`` explicitly to both calls.
+* ``amount = 0`` returns an unchanged copy of V, exactly.
+* Everything is vectorised (no loop over vertices); bad arguments raise a ``ValueError``
+  naming the argument before any work is done.
+
+References
+----------
+A. H. Barr, "Global and local deformations of solid primitives", Computer Graphics
+(SIGGRAPH '84) 18(3), 21-30, 1984.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+from ..checks import as_choice, as_float_array, as_vertices
+
+__all__ = ["twist", "bend", "taper", "stretch", "signed_volume", "AXES"]
+
+#: The axes a deformation can act along, with the two coordinates across each in cyclic
+#: (right-handed) order: a -> (b, c).
+AXES = {"x": (0, 1, 2), "y": (1, 2, 0), "z": (2, 0, 1)}
+
+
+def _amount(amount, name="amount"):
+    if isinstance(amount, (bool, np.bool_)):
+        raise ValueError(f"{name} must be a number, got the boolean {amount!r}")
+    value = as_float_array(amount, name, ndim=None, finite=False)
+    if value.ndim != 0:
+        raise ValueError(f"{name} must be a single number, got an array of shape {value.shape}")
+    value = float(value)
+    if not np.isfinite(value):
+        raise ValueError(f"{name} must be a finite number, got {value!r}")
+    return value
+
+
+def _axis(axis, name="axis"):
+    return AXES[as_choice(axis, name, tuple(AXES))]
+
+
+def _center(V, center):
+    if center is None:
+        return 0.5 * (V.min(axis=0) + V.max(axis=0))
+    c = as_float_array(center, "center")
+    if c.shape != (3,):
+        raise ValueError(f"center must be one 3-D point, shape (3,), got shape {c.shape}")
+    return c
+
+
+def _setup(V, amount, axis, center):
+    """Checked (V, amount, (a, b, c), center), in the order the arguments are documented."""
+    V = as_vertices(V)
+    amount = _amount(amount)
+    abc = _axis(axis)
+    return V, amount, abc, _center(V, center)
+
+
+def twist(V, amount, axis="z", center=None):
+    r"""Twist V about an axis: each cross-section turns by an angle proportional to its height.
+
+    With t the coordinate along the axis and (s_b, s_c) across it, both measured from
+    ``center`` (see the module's conventions), Barr's twist is
+
+    .. math::
+
+        \theta(t) = \tau\,t, \qquad
+        \begin{pmatrix} s_b' \\ s_c' \end{pmatrix} =
+        \begin{pmatrix} \cos\theta & -\sin\theta \\ \sin\theta & \cos\theta \end{pmatrix}
+        \begin{pmatrix} s_b \\ s_c \end{pmatrix}, \qquad t' = t,
+
+    with τ = ``amount``: a rotation angle **per unit length** along the axis (radians per unit).
+    The cross-section through ``center`` stays put; the one at height t turns by τ·t, counter-
+    clockwise seen from the axis' positive end. To twist by a total angle Θ over a mesh of
+    length ℓ along the axis, pass ``amount = Θ / ℓ``. Distances to the axis and heights along it
+    are kept, and ``twist(twist(V, tau, center=c), -tau, center=c)`` is V again.
+
+    Parameters
+    ----------
+    V : array_like, shape (#V, 3)
+        Points (a mesh's vertices), one per row.
+    amount : float
+        τ, the twist rate in radians per unit length.
+    axis : {"x", "y", "z"}
+    center : array_like, shape (3,), optional
+        A point of the axis, where the twist angle is zero; the bounding-box centre of V if None.
+
+    Returns
+    -------
+    ndarray, shape (#V, 3)
+        The twisted points (a new array).
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> V = np.array([[1.0, 0.0, 0.0], [1.0, 0.0, 1.0]])
+    >>> np.round(twist(V, np.pi / 2, axis="z", center=[0, 0, 0]), 12).tolist()
+    [[1.0, 0.0, 0.0], [0.0, 1.0, 1.0]]
+    """
+    V, tau, (a, b, c), center = _setup(V, amount, axis, center)
+    if tau == 0.0:
+        return V.copy()
+    S = V - center
+    theta = tau * S[:, a]
+    cos, sin = np.cos(theta), np.sin(theta)
+    out = S.copy()
+    out[:, b] = cos * S[:, b] - sin * S[:, c]
+    out[:, c] = sin * S[:, b] + cos * S[:, c]
+    return out + center
+
+
+def _as_bool(value, name):
+    if not isinstance(value, (bool, np.bool_)):
+        raise ValueError(f"{name} must be True or False, got {value!r}")
+    return bool(value)
+
+
+def stretch(V, amount, axis="z", center=None, preserve_volume=False):
+    r"""Stretch V along an axis by the relative change in length ``amount``.
+
+    With t along the axis and (s_b, s_c) across it, measured from ``center``,
+
+    .. math::
+
+        t' = (1 + e)\,t, \qquad
+        (s_b', s_c') = \sigma\,(s_b, s_c), \qquad
+        \sigma = \begin{cases} 1 & \text{(default)} \\
+                               1/\sqrt{1 + e} & \text{(preserve\_volume=True)} \end{cases}
+
+    with e = ``amount`` > -1: a length ℓ along the axis becomes (1 + e)·ℓ (e = 0.2 lengthens by
+    20 %, e = -0.5 halves). The map is linear in v - center with determinant (1 + e)·σ², so
+    volumes scale by 1 + e, and with ``preserve_volume=True`` by (1 + e)/(1 + e) = 1: the
+    volume of a closed mesh is kept (exactly, up to round-off; the cross-section shrinks as
+    the length grows). Barr's scaling deformation with the factors (σ, σ, 1 + e).
+
+    Parameters
+    ----------
+    V : array_like, shape (#V, 3)
+    amount : float, > -1
+        e, the relative change in length along the axis.
+    axis : {"x", "y", "z"}
+    center : array_like, shape (3,), optional
+        The point that stays put; the bounding-box centre of V if None.
+    preserve_volume : bool
+        Shrink (or widen) the cross-section by 1/sqrt(1 + e) so that volumes are kept.
+
+    Returns
+    -------
+    ndarray, shape (#V, 3)
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> V = np.array([[1.0, 1.0, -1.0], [1.0, 1.0, 1.0]])
+    >>> stretch(V, 0.5, axis="z", center=[0, 0, 0]).tolist()
+    [[1.0, 1.0, -1.5], [1.0, 1.0, 1.5]]
+    >>> np.round(stretch(V, 3.0, center=[0, 0, 0], preserve_volume=True), 12).tolist()
+    [[0.5, 0.5, -4.0], [0.5, 0.5, 4.0]]
+    """
+    V, e, (a, b, c), center = _setup(V, amount, axis, center)
+    preserve_volume = _as_bool(preserve_volume, "preserve_volume")
+    if not e > -1.0:
+        raise ValueError(f"amount must be greater than -1 (a relative change in length; -1 "
+                         f"would squash V flat), got {e!r}")
+    if e == 0.0:
+        return V.copy()
+    S = V - center
+    S[:, a] *= 1.0 + e
+    if preserve_volume:
+        sigma = 1.0 / np.sqrt(1.0 + e)
+        S[:, b] *= sigma
+        S[:, c] *= sigma
+    return S + center
+
+
+def taper(V, amount, axis="z", center=None):
+    r"""Taper V: scale each cross-section by a factor that changes linearly along the axis.
+
+    With t along the axis and (s_b, s_c) across it, measured from ``center``,
+
+    .. math::
+
+        \rho(t) = 1 + \alpha\,t, \qquad (s_b', s_c') = \rho(t)\,(s_b, s_c), \qquad t' = t,
+
+    with α = ``amount`` the relative change of the cross-section per unit length: the
+    cross-section through ``center`` keeps its size, the one at height t is scaled by
+    1 + α·t (Barr's taper with a linear scaling function). Points on the axis do not move.
+    ρ(t) must stay positive on V (else the cross-section would shrink to a point or turn
+    over), which is checked.
+
+    Parameters
+    ----------
+    V : array_like, shape (#V, 3)
+    amount : float
+        α, the taper rate (per unit length).
+    axis : {"x", "y", "z"}
+    center : array_like, shape (3,), optional
+        Where ρ = 1; the bounding-box centre of V if None.
+
+    Returns
+    -------
+    ndarray, shape (#V, 3)
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> V = np.array([[1.0, 0.0, -1.0], [1.0, 0.0, 0.0], [1.0, 0.0, 1.0]])
+    >>> taper(V, 0.5, center=[0, 0, 0]).tolist()
+    [[0.5, 0.0, -1.0], [1.0, 0.0, 0.0], [1.5, 0.0, 1.0]]
+    """
+    V, alpha, (a, b, c), center = _setup(V, amount, axis, center)
+    if alpha == 0.0:
+        return V.copy()
+    S = V - center
+    r = 1.0 + alpha * S[:, a]
+    if not np.all(r > 0):
+        i = int(np.argmin(r))
+        raise ValueError(f"amount = {alpha!r} makes the scale factor 1 + amount*t = {r[i]:.6g} <= 0 "
+                         f"at V[{i}] (t = {S[i, a]:.6g} from the centre): the cross-section "
+                         f"would collapse or turn over; use |amount| < 1/max|t|")
+    S[:, b] *= r
+    S[:, c] *= r
+    return S + center
+
+
+def _region(region, V, a, name="region"):
+    if region is None:
+        return float(V[:, a].min()), float(V[:, a].max())
+    lo_hi = as_float_array(region, name)
+    if lo_hi.shape != (2,):
+        raise ValueError(f"{name} must be two positions (lo, hi) along the axis, got shape "
+                         f"{lo_hi.shape}")
+    lo, hi = float(lo_hi[0]), float(lo_hi[1])
+    if not lo <= hi:
+        raise ValueError(f"{name} must have lo <= hi, got ({lo!r}, {hi!r})")
+    return lo, hi
+
+
+def bend(V, amount, axis="z", center=None, direction=None, region=None):
+    r"""Bend V: the part of it in a region along the axis is bent around a circle (Barr 1984).
+
+    Coordinates are measured from ``center``: t along ``axis``, u along ``direction`` (the way
+    the bend turns) and w along the third axis, which is kept. With κ = ``amount`` the bending
+    rate (the curvature, 1/radius) and the region [lo, hi] of positions along the axis
+    (absolute coordinates, converted to t), let
+
+    .. math::
+
+        \hat t = \min(\max(t, t_{lo}), t_{hi}), \qquad \theta = \kappa\,\hat t .
+
+    Inside the region (t = t̂) the point turns by θ about the line of centres at u = 1/κ:
+
+    .. math::
+
+        t' = \frac{\sin\theta}{\kappa} - u\,\sin\theta, \qquad
+        u' = u\,\cos\theta + \frac{1 - \cos\theta}{\kappa},
+
+    and beyond the region each end continues rigidly along the tangent of the arc's end:
+    t' += (t - t̂) cos θ, u' += (t - t̂) sin θ. So the axis line (u = w = 0) becomes a circular
+    arc of radius 1/|κ| about (t, u) = (0, 1/κ) on [t_lo, t_hi], then straight lines; its length
+    is kept (the bend is an isometry of the centre line), the cross-section through ``center``
+    stays put, and κ < 0 bends towards -u. The map is evaluated without dividing by κ, through
+    sin θ / κ = t̂ sinc(θ) and (1 - cos θ)/κ = t̂ sinc(θ/2) sin(θ/2) (sinc x = sin x / x), so
+    small κ are accurate.
+
+    Parameters
+    ----------
+    V : array_like, shape (#V, 3)
+    amount : float
+        κ, the bending rate: curvature 1/R of the bent axis, radians per unit length.
+    axis : {"x", "y", "z"}
+        The axis that gets bent (the long direction of a bar).
+    center : array_like, shape (3,), optional
+        Where the bend angle is zero; the bounding-box centre of V if None.
+    direction : {"x", "y", "z"}, optional
+        The direction towards which the axis bends (the centre of curvature lies at
+        ``center + direction / κ``); it must differ from ``axis``. Default: the next axis in
+        cyclic order (z -> x, x -> y, y -> z).
+    region : (float, float), optional
+        (lo, hi), the positions along the axis (absolute coordinates) between which V is bent;
+        outside it V moves rigidly. The default is V's whole extent along the axis, so that
+        everything is bent.
+
+    Returns
+    -------
+    ndarray, shape (#V, 3)
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> V = np.array([[0.0, 0.0, 0.0], [0.0, 0.0, np.pi / 2]])
+    >>> np.round(bend(V, 1.0, axis="z", center=[0, 0, 0]), 12).tolist()  # a quarter circle
+    [[0.0, 0.0, 0.0], [1.0, 0.0, 1.0]]
+    """
+    V, kappa, (a, b, c), center = _setup(V, amount, axis, center)
+    if direction is None:
+        d = b
+    else:
+        d = _axis(direction, "direction")[0]
+        if d == a:
+            raise ValueError(f"direction must differ from axis ({axis!r}), got {direction!r}")
+    lo, hi = _region(region, V, a)
+    if kappa == 0.0:
+        return V.copy()
+    S = V - center
+    t, u = S[:, a], S[:, d]
+    t_hat = np.clip(t, lo - center[a], hi - center[a])
+    theta = kappa * t_hat
+    cos, sin = np.cos(theta), np.sin(theta)
+    sin_over_kappa = t_hat * np.sinc(theta / np.pi)                       # sin θ / κ
+    versine_over_kappa = t_hat * np.sinc(theta / (2 * np.pi)) * np.sin(theta / 2)  # (1 - cos θ)/κ
+    beyond = t - t_hat
+    out = S.copy()
+    out[:, a] = sin_over_kappa - u * sin + beyond * cos
+    out[:, d] = u * cos + versine_over_kappa + beyond * sin
+    return out + center
+
+
+def signed_volume(V, F):
+    r"""The signed volume enclosed by a closed, consistently oriented triangle mesh.
+
+    By the divergence theorem it is a sum over the faces of the tetrahedra they span with the
+    origin, :math:`\mathrm{vol} = \frac16 \sum_f x_a \cdot (x_b \times x_c)`; positive when the
+    faces run counter-clockwise seen from outside. The volume that :func:`stretch` with
+    ``preserve_volume=True`` keeps.
+
+    Parameters
+    ----------
+    V : array_like, shape (#V, 3)
+    F : array_like of int, shape (#F, 3)
+
+    Returns
+    -------
+    float
+
+    Examples
+    --------
+    >>> from geolab.meshes.primitives import bar
+    >>> V, F = bar(size=(1.0, 2.0, 3.0))
+    >>> round(signed_volume(V, F), 12)
+    6.0
+    """
+    from ..checks import as_faces
+
+    V = as_vertices(V)
+    F = as_faces(F, len(V))
+    return float(np.einsum("ij,ij->", V[F[:, 0]], np.cross(V[F[:, 1]], V[F[:, 2]])) / 6.0)

@@ -1,0 +1,24 @@
+"""The spline half of the course (lessons 1–6): knots and basis functions, B-spline and NURBS
+curves and surfaces, knot insertion, tessellation, surfaces of revolution and subdivision
+curves. numpy and scipy only; nothing here draws.
+
+One module a concept, in the order of the lessons; this face gathers their ``__all__``.
+"""
+
+from . import (basis, bspline_curve, knot_insertion, knots, nurbs_curve, nurbs_surface,
+               revolution, subdivision_curves, tessellation)
+from .basis import *  # noqa: F403
+from .bspline_curve import *  # noqa: F403
+from .knot_insertion import *  # noqa: F403
+from .knots import *  # noqa: F403
+from .nurbs_curve import *  # noqa: F403
+from .nurbs_surface import *  # noqa: F403
+from .revolution import *  # noqa: F403
+from .subdivision_curves import *  # noqa: F403
+from .tessellation import *  # noqa: F403
+
+#: The modules in the order of the lessons.
+MODULES = (knots, basis, bspline_curve, nurbs_curve, knot_insertion, nurbs_surface, tessellation,
+           revolution, subdivision_curves)
+
+__all__ = [name for module in MODULES for name in module.__all__]

@@ -1,0 +1,184 @@
+r"""Figures of subdivision curves (lesson 6): one step, several levels, the matrix of a step.
+
+- :func:`plot_subdivision_step` draws the control polygon P_i, the new points put in the
+  middle of every edge (the split), and where the step moves every point (arrows to Q_j);
+- :func:`plot_subdivision_levels` draws the polygons of several steps over the limit curve;
+- :func:`plot_subdivision_matrix` draws the sparse matrix S of one step (``Q = S @ P``) as a
+  grid whose rows are the stencils, each weight written as a fraction.
+
+They take arrays (from :func:`geolab.subdivide_curve` and
+:func:`geolab.curve_subdivision_matrix`) and draw them; like the rest of :mod:`geolab.viz.plot`,
+each takes an optional ``ax`` and returns ``(fig, ax)``.
+"""
+
+from __future__ import annotations
+
+from fractions import Fraction
+
+import numpy as np
+
+from ...checks import as_bool, as_points
+from .style import STYLE, _figure_for, point_label
+
+__all__ = ["plot_subdivision_step", "plot_subdivision_levels", "plot_subdivision_matrix"]
+
+
+def _planar(P, name):
+    pts = as_points(P, name)
+    if pts.shape[1] != 2:
+        raise ValueError(f"{name} must be planar (points of dimension 2) to be plotted, got "
+                         f"dimension {pts.shape[1]}")
+    return pts
+
+
+def _ring(P, closed):
+    """The polygon's points in drawing order, the first repeated at the end when closed."""
+    return np.vstack([P, P[:1]]) if closed else P
+
+
+def _split(P, closed):
+    """P_0, P_1/2, P_1, P_3/2, ...: the polygon with every edge midpoint P_(i+1/2) inserted."""
+    nxt = np.roll(P, -1, axis=0) if closed else P[1:]
+    mids = (P[: len(nxt)] + nxt) / 2
+    out = np.empty((len(P) + len(mids), P.shape[1]))
+    out[0::2] = P
+    out[1::2] = mids
+    return out
+
+
+def _finish_plane(ax, title):
+    """Equal axes labelled x, y, the title in the style's colour, and the legend."""
+    ax.set_aspect("equal", adjustable="datalim")
+    ax.set_xlabel("$x$")
+    ax.set_ylabel("$y$")
+    if title is not None:
+        ax.set_title(title, color=STYLE["textcolor"])
+    ax.legend(loc="best", fontsize=9)
+
+
+def plot_subdivision_step(P, Q, closed=True, ax=None, title=None, labels=True, split=True):
+    """One step of a subdivision curve: the polygon P_i, its split and the moved points Q_j.
+
+    Parameters
+    ----------
+    P : (n+1, 2) array_like
+        The control polygon before the step.
+    Q : (m, 2) array_like
+        The points after the step, in the order :func:`geolab.subdivide_curve` returns them.
+    closed : bool
+    ax : Axes, optional
+    title : str, optional
+    labels : bool
+        Write ``$P_i$`` beside the old points.
+    split : bool
+        Also draw the midpoints P_(i+1/2) of the edges and, when Q has one point per point of
+        the split polygon P_0, P_1/2, P_1, P_3/2, … (the cubic and four-point rules), an arrow
+        from each to where the step moves it.
+
+    Returns
+    -------
+    fig, ax
+    """
+    P = _planar(P, "P")
+    Q = _planar(Q, "Q")
+    closed = as_bool(closed, "closed")
+    fig, ax = _figure_for(ax)
+    old = _ring(P, closed)
+    ax.plot(old[:, 0], old[:, 1], ls="--", marker="o", ms=7, lw=1.2,
+            color=STYLE["polygon_color"], label=r"control polygon $P_i$", zorder=2)
+    if labels:
+        for i, (x, y) in enumerate(P):
+            ax.annotate(point_label(i), (x, y), xytext=(6, 6), textcoords="offset points",
+                        color=STYLE["textcolor"], fontsize=11)
+    if split:
+        S = _split(P, closed)
+        ax.plot(S[1::2, 0], S[1::2, 1], ls="none", marker="s", ms=6, mfc="white",
+                color=STYLE["curve_color"], label=r"split: edge midpoints $P_{i+1/2}$", zorder=3)
+        if len(S) == len(Q):
+            moved = np.linalg.norm(Q - S, axis=1) > 1e-12 * (1 + np.abs(S).max())
+            for start, end in zip(S[moved], Q[moved]):
+                ax.annotate("", end, start, arrowprops=dict(arrowstyle="->", lw=1.0,
+                                                            color=STYLE["highlight_color"]))
+    new = _ring(Q, closed)
+    ax.plot(new[:, 0], new[:, 1], ls="-", marker="o", ms=4, lw=1.6,
+            color=STYLE["highlight_color"], label=r"after the step: $Q_j$", zorder=4)
+    _finish_plane(ax, title)
+    return fig, ax
+
+
+def plot_subdivision_levels(levels, closed=True, limit=None, ax=None, title=None,
+                            limit_label="limit curve"):
+    """The polygons of several subdivision steps, coarse to fine, over the limit curve.
+
+    Parameters
+    ----------
+    levels : sequence of (m_k, 2) arrays
+        The polygon after 0, 1, 2, … steps.
+    closed : bool
+    limit : (s, 2) array_like, optional
+        Points of the limit curve (e.g. the B-spline sampled densely), drawn as a line.
+    ax : Axes, optional
+    title, limit_label : str, optional
+
+    Returns
+    -------
+    fig, ax
+    """
+    closed = as_bool(closed, "closed")
+    fig, ax = _figure_for(ax)
+    if limit is not None:
+        C = _planar(limit, "limit")
+        ax.plot(C[:, 0], C[:, 1], color="black", lw=3.0, alpha=0.25, label=limit_label,
+                zorder=1)
+    count = len(levels)
+    for k, Pk in enumerate(levels):
+        pts = _ring(_planar(Pk, f"levels[{k}]"), closed)
+        shade = k / max(count - 1, 1)
+        ax.plot(pts[:, 0], pts[:, 1], marker="o", ms=max(6 - 1.2 * k, 1.5), lw=1.0 + 0.3 * k,
+                color=STYLE["colors"][k % len(STYLE["colors"])], alpha=0.5 + 0.5 * shade,
+                ls="--" if k == 0 else "-",
+                label=rf"$\ell = {k}$: {len(Pk)} points" if k else rf"$P_i$: {len(Pk)} points",
+                zorder=2 + k)
+    _finish_plane(ax, title)
+    return fig, ax
+
+
+def plot_subdivision_matrix(S, ax=None, title=None, fractions=True):
+    """The matrix S of one step drawn as a grid: row j is the stencil of new point Q_j.
+
+    Parameters
+    ----------
+    S : (m, n+1) sparse matrix or array
+        From :func:`geolab.curve_subdivision_matrix`.
+    ax : Axes, optional
+    title : str, optional
+    fractions : bool
+        Write every nonzero weight in its cell as a fraction (e.g. ``9/16``).
+
+    Returns
+    -------
+    fig, ax
+    """
+    A = S.toarray() if hasattr(S, "toarray") else np.asarray(S, dtype=float)
+    if A.ndim != 2:
+        raise ValueError(f"S must be a 2-D matrix, got shape {A.shape}")
+    m, n = A.shape
+    fig, ax = _figure_for(ax, figsize=(1.0 + 0.55 * n, 0.8 + 0.32 * m))
+    bound = max(np.abs(A).max(), 1e-300)
+    ax.imshow(A, cmap="RdBu_r", vmin=-bound, vmax=bound, aspect="auto",
+              interpolation="nearest")
+    if fractions:
+        for j, i in zip(*np.nonzero(A)):
+            text = str(Fraction(float(A[j, i])).limit_denominator(1 << 20))
+            ax.text(i, j, text, ha="center", va="center", fontsize=8,
+                    color="white" if abs(A[j, i]) > 0.6 * bound else "black")
+    ax.set_xticks(range(n))
+    ax.set_xticklabels([point_label(i) for i in range(n)])
+    ax.set_yticks(range(m))
+    ax.set_yticklabels([f"$Q_{{{j}}}$" for j in range(m)], fontsize=8)
+    ax.set_xlabel("old point (column $i$)")
+    ax.set_ylabel("new point (row $j$)")
+    ax.grid(False)
+    if title is not None:
+        ax.set_title(title, color=STYLE["textcolor"])
+    return fig, ax

@@ -1,0 +1,50 @@
+r"""Interactive controls (ipywidgets) for the lessons; ``import geolab`` never loads them.
+
+Every public name is re-exported here, flat (``from geolab.viz.widgets import weight_sliders``):
+
+- :mod:`~geolab.viz.widgets.base`: :class:`FigureView` (a matplotlib figure shown as a PNG and
+  redrawn in place), :func:`float_slider` and :class:`CurveControl`, the base of every control;
+- :mod:`~geolab.viz.widgets.curves`: :func:`control_point_mover`, drag one control point P_i and
+  see local control (lesson 2);
+- :mod:`~geolab.viz.widgets.nurbs`: :func:`weight_sliders` and :func:`surface_weight_slider`,
+  logarithmic sliders for NURBS weights (lessons 3 and 5).
+
+A control keeps its state (current curve, widgets, last figure) on itself, so it behaves the
+same when dragged in JupyterLab, when stored in a saved notebook and when driven from a test
+by setting ``slider.value``. Nothing is printed into the cell while a slider moves, so saved
+outputs do not depend on how many redraws happened and strict nbval compares them reliably.
+"""
+
+from ..._optional import require as _require
+
+_require("ipywidgets", "plot", "geolab.viz.widgets")  # a clear message when the extra is missing
+
+from .base import SLIDER_STEPS, CurveControl, FigureView, controls_box, float_slider
+from .curves import SLIDER_MARGIN, ControlPointMover, control_point_mover
+from .nurbs import (
+    WEIGHT_RANGE,
+    SurfaceWeightSlider,
+    WeightSliders,
+    distance_to_point,
+    surface_weight_slider,
+    weight_slider,
+    weight_sliders,
+)
+
+__all__ = [
+    "FigureView",
+    "float_slider",
+    "controls_box",
+    "CurveControl",
+    "ControlPointMover",
+    "control_point_mover",
+    "WEIGHT_RANGE",
+    "weight_slider",
+    "WeightSliders",
+    "weight_sliders",
+    "SurfaceWeightSlider",
+    "surface_weight_slider",
+]
+# lesson 10: procedural deformation
+from .deformation import DeformationSliders, deformation_sliders  # noqa: E402
+__all__ += ["DeformationSliders", "deformation_sliders"]

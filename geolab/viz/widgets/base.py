@@ -1,0 +1,268 @@
+r"""Building blocks of the geolab widgets: a figure shown as an image, sliders, a control base.
+
+:class:`FigureView` keeps one matplotlib figure that pyplot does not track and shows it as a
+PNG in an ``ipywidgets.Image``, redrawn in place. :class:`_Blit` makes a redraw cheaper still
+by keeping a bitmap of everything that does not move and drawing only the moving artists over
+it. :func:`float_slider` is a slider in the shared look, and :class:`CurveControl` is the base
+of every control: it owns the current curve, the view and a status line, and a subclass only
+builds its widgets and says how to draw.
+"""
+
+from __future__ import annotations
+
+import io
+
+import numpy as np
+import ipywidgets
+
+from ...checks import as_int
+from .. import plot
+
+
+#: Number of slider steps across a slider's range.
+SLIDER_STEPS = 400
+
+
+class FigureView:
+    """A matplotlib figure shown as a PNG inside an ``ipywidgets.Image``, redrawn in place.
+
+    Parameters
+    ----------
+    nrows, ncols : int
+        The axes grid, as for :func:`geolab.viz.plot.new_figure`.
+    **kwargs
+        Passed on to :func:`geolab.viz.plot.new_figure` (``figsize``, ``gridspec_kw``, ...).
+
+    Attributes
+    ----------
+    figure : matplotlib.figure.Figure
+        Not tracked by pyplot, so it is never shown twice or leaked by repeated redraws.
+    axes : Axes or array of Axes
+    image : ipywidgets.Image
+        Holds the last rendering (``image.value`` is PNG bytes).
+    """
+
+    def __init__(self, nrows=1, ncols=1, **kwargs):
+        self.figure, self.axes = plot.new_figure(nrows, ncols, managed=False, **kwargs)
+        width = int(round(self.figure.get_figwidth() * self.figure.dpi))
+        # Never wider than the cell: the picture shrinks (keeping its proportions) in a narrow
+        # notebook and is shown at its own size, no larger, in a wide one.
+        self.image = ipywidgets.Image(format="png", layout=ipywidgets.Layout(
+            width="100%", max_width=f"{width}px", height="auto", object_fit="contain",
+            margin="0"))  # (a widget's default margin would push a full-width image out)
+
+    def render(self):
+        """Draw the figure into ``self.image`` and return the PNG bytes.
+
+        The first rendering lays the axes out (constrained layout); later ones keep that
+        layout, which makes a redraw several times faster and keeps the picture still.
+        """
+        buf = io.BytesIO()
+        # Light compression: the PNG is encoded on every slider step, and speed matters more
+        # than a few kilobytes on the wire.
+        self.figure.savefig(buf, format="png", facecolor=self.figure.get_facecolor(),
+                            pil_kwargs={"compress_level": 1})
+        if self.figure.get_layout_engine() is not None:
+            # None (not "none", whose placeholder engine still makes savefig draw twice)
+            self.figure.set_layout_engine(None)
+        self.image.value = buf.getvalue()
+        return self.image.value
+
+
+def slider_look():
+    """The options every geolab slider shares: live updates, a wide label, a fixed width."""
+    return dict(
+        continuous_update=True,
+        style={"description_width": "initial"},
+        layout=ipywidgets.Layout(width="260px"),
+    )
+
+
+def controls_box(children):
+    """A row of controls that wraps onto further rows when the cell is too narrow for it."""
+    return ipywidgets.HBox(list(children), layout=ipywidgets.Layout(
+        flex_flow="row wrap", align_items="center", width="100%", max_width="100%"))
+
+
+def float_slider(description, value, lo, hi, steps=SLIDER_STEPS, **kwargs):
+    """A ``FloatSlider`` in the shared look: ``steps`` steps across ``[lo, hi]``."""
+    lo, hi = float(lo), float(hi)
+    if not hi > lo:
+        raise ValueError(f"slider range for {description!r} must have hi > lo, got [{lo}, {hi}]")
+    options = dict(
+        description=description,
+        min=lo,
+        max=hi,
+        step=(hi - lo) / as_int(steps, "steps", minimum=1),
+        value=float(np.clip(value, lo, hi)),
+        readout_format=".2f",
+        **slider_look(),
+    )
+    options.update(kwargs)
+    return ipywidgets.FloatSlider(**options)
+
+
+class CurveControl:
+    """Base for controls that change a curve from sliders and redraw a figure.
+
+    Subclasses set ``self.curve`` and build their widgets, list the widgets in
+    ``self.controls``, and implement :meth:`draw`; they call :meth:`update` when the curve
+    changed. ``self.widget`` (a ``VBox``) is what a notebook displays, and an instance displays
+    itself directly (``mover`` as the last line of a cell shows the widget).
+
+    Subclasses whose slider steps move only a few artists return them from
+    :meth:`_dynamic_artists`; :meth:`update` then blits them (one implementation for every
+    control). The state a user may not write (``curve``, ``original``, ``view``, ``redraws``,
+    and a subclass's ``index``) is read-only; subclasses change the curve with
+    :meth:`_set_curve`.
+
+    Attributes
+    ----------
+    curve : the current curve (read-only)
+    original : the curve the control was created with (read-only)
+    view : FigureView (read-only)
+    status : ipywidgets.HTML, a line of text under the figure
+    widget : ipywidgets.VBox
+    figure : matplotlib Figure (``view.figure``), the last figure drawn
+    redraws : int, how many times the figure was drawn (read-only)
+    """
+
+    def __init__(self, curve, view):
+        self._original = curve
+        self._curve = curve
+        self._view = view
+        self.status = ipywidgets.HTML()
+        self.controls = []
+        self._redraws = 0
+        self._widget = None
+        self._artists = None  # what a slider step moves, set by draw() (None: draw everything)
+        self._blit = _Blit(view)
+
+    # -- read-only state: a user changes it through the widgets, never by assignment ----------
+    @property
+    def curve(self):
+        """The current curve (read-only: move a slider, or call a method, to change it)."""
+        return self._curve
+
+    @property
+    def original(self):
+        """The curve the control was made with (read-only)."""
+        return self._original
+
+    @property
+    def view(self):
+        """The :class:`FigureView` the control draws into (read-only)."""
+        return self._view
+
+    @property
+    def redraws(self):
+        """How many times the figure was drawn (read-only)."""
+        return self._redraws
+
+    def _set_curve(self, curve):
+        self._curve = curve
+
+    @property
+    def figure(self):
+        return self.view.figure
+
+    @property
+    def P(self):
+        """The current control points, shape (n+1, d) (read-only)."""
+        return self.curve.P
+
+    def image_bytes(self):
+        """The PNG shown by the widget (the last rendering of :attr:`figure`)."""
+        return bytes(self.view.image.value)
+
+    @property
+    def widget(self):
+        """The control as one ipywidgets box: the controls (wrapping onto more rows in a
+        narrow cell, never clipped), the figure, the status line."""
+        if self._widget is None:
+            self._widget = ipywidgets.VBox(
+                [controls_box(self.controls), self.view.image, self.status],
+                layout=ipywidgets.Layout(width="100%", max_width="100%"),
+            )
+        return self._widget
+
+    def draw(self):  # pragma: no cover - abstract
+        """Draw the whole figure for the current state."""
+        raise NotImplementedError
+
+    def _draw_moved(self):
+        """Update the figure after a slider move; by default, draw everything again."""
+        self.draw()
+
+    def _dynamic_artists(self):
+        """The artists a slider step changes, to be blitted over a kept background; None (the
+        default) renders the whole figure on every step instead."""
+        return None
+
+    def update(self, full=True):
+        """Redraw the figure for the current state and render it into the image.
+
+        ``full=True`` (or before the first drawing) draws everything and renders the figure.
+        ``full=False`` (a slider moved) lets a subclass update only what changed
+        (:meth:`_draw_moved`); if it names the changed artists (:meth:`_dynamic_artists`),
+        the step is blitted: the unchanging part of the figure (axes, ticks, legends) is
+        rendered once and kept as a bitmap, and only those artists are drawn over it before
+        the PNG is encoded, several times faster than rendering the figure.
+        """
+        if full or self._artists is None:
+            self.draw()
+            self.view.render()  # the first rendering also fixes the layout
+            self._blit.reset()
+        else:
+            self._draw_moved()
+            dynamic = self._dynamic_artists()
+            if dynamic is None:
+                self.view.render()
+            else:
+                self._blit(dynamic)
+        self._redraws += 1
+
+    def _repr_mimebundle_(self, **kwargs):
+        bundle = self.widget._repr_mimebundle_(**kwargs)
+        # A short, stable plain-text form (the default one lists every child widget).
+        bundle["text/plain"] = repr(self)
+        return bundle
+
+
+class _Blit:
+    """Redraw a few artists of a :class:`FigureView` over a kept bitmap of all the others.
+
+    The first call renders the figure without the given artists and keeps that bitmap; each
+    call then restores it, draws the artists (projecting 3D ones first) and encodes the PNG.
+    Call :meth:`reset` after anything else in the figure changed.
+    """
+
+    def __init__(self, view):
+        self.view = view
+        self.background = None
+
+    def reset(self):
+        self.background = None
+
+    def __call__(self, dynamic):
+        from PIL import Image
+
+        figure = self.view.figure
+        canvas = figure.canvas
+        if self.background is None:
+            for artist in dynamic:  # left out of this one drawing, to get the background
+                artist.set_animated(True)
+            canvas.draw()
+            self.background = canvas.copy_from_bbox(figure.bbox)
+            for artist in dynamic:  # a plain savefig (showing .figure) draws them all again
+                artist.set_animated(False)
+        canvas.restore_region(self.background)
+        for artist in dynamic:
+            if hasattr(artist, "do_3d_projection"):
+                artist.do_3d_projection()
+            figure.draw_artist(artist)
+        buf = io.BytesIO()
+        pixels = np.asarray(canvas.buffer_rgba())
+        Image.fromarray(pixels).save(buf, format="png", compress_level=1)  # as FigureView
+        self.view.image.value = buf.getvalue()
+        return self.view.image.value
