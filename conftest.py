@@ -32,7 +32,27 @@ else:
     settings.load_profile("geolab")
 
 
-def pytest_collection_modifyitems(items):
-    """The two browser modules (one JupyterLab and Chromium each) take longest: put them first,
-    so that xdist's scope scheduling starts one on each worker and fills in around them."""
+#: Test files whose every test gets a marker, so that the quick tier (`python3 course.py test
+#: --quick`: ``-m "not browser and not kernel and not slow"``, no nbval) leaves them out.
+FILE_MARKERS = (
+    ("tests/test_browser", "browser"),
+    ("tests/test_grader", "kernel"),
+    ("tests/test_grading_sandbox", "kernel"),
+    ("tests/test_grading_fairness", "kernel"),
+    ("tests/test_exercises", "kernel"),
+)
+
+
+def pytest_collection_modifyitems(config, items):
+    """Mark tests by file (see FILE_MARKERS), and put the browser modules first.
+
+    The two browser modules (one JupyterLab and Chromium each) take longest: first, so that
+    xdist's scope scheduling starts one on each worker and fills in around them.
+    """
+    import pytest
+
+    for item in items:
+        for prefix, marker in FILE_MARKERS:
+            if item.nodeid.startswith(prefix):
+                item.add_marker(getattr(pytest.mark, marker))
     items.sort(key=lambda item: 0 if item.nodeid.startswith("tests/test_browser") else 1)

@@ -4,6 +4,8 @@
     python3 course.py lab      # install everything, open the lessons in JupyterLab
     python3 course.py test     # install everything, run every test (unit, property,
                                # cross-check, browser, and every notebook under strict nbval)
+    python3 course.py test --quick   # the quick tier: no browser, no nbval, no kernels (< 1 min)
+    python3 course.py lint     # ruff (lint and format check) and mypy, as CI runs them
     python3 course.py freeze   # developers: rewrite constraints.txt from the .venv's versions
 
 Everything is installed into ``.venv`` beside this file (or ``$GEOLAB_VENV``), at the exact
@@ -298,18 +300,55 @@ def lab(args):
     run(cmd + list(args), cwd=ROOT, env=env)
 
 
+#: What `course.py test` gives pytest: the whole suite, two workers, strict nbval.
+FULL_TIER = ["-n", "2", "--dist", "loadscope", "--nbval",
+             "--nbval-sanitize-with", "tests/nbval_sanitize.cfg"]
+#: What `course.py test --quick` gives pytest: no browser, no notebooks, no kernels, nothing slow.
+QUICK_TIER = ["tests", "-n", "2", "-m", "not browser and not kernel and not slow"]
+
+
+def pytest_command(args):
+    """The pytest command line of `course.py test [--quick] [pytest arguments]`."""
+    args = list(args)
+    tier = FULL_TIER
+    if "--quick" in args:
+        args.remove("--quick")
+        tier = QUICK_TIER
+    return [venv_python(), "-m", "pytest"] + tier + args
+
+
 def test(args):
     ensure_venv()
     ensure_installed("test")
     check_system_libraries()
     env = _headless_settings().headless_environ(override=True)
-    cmd = [venv_python(), "-m", "pytest"] + list(args)
+    cmd = pytest_command(args)
     say(" ".join(str(c) for c in cmd))
     sys.exit(subprocess.run([str(c) for c in cmd], cwd=ROOT, env=env).returncode)
 
 
+#: What `course.py lint` runs, in this order: ruff's linter, ruff's formatter (check only) and
+#: mypy, all configured in pyproject.toml.
+LINTERS = (["ruff", "check"], ["ruff", "format", "--check"], ["mypy"])
+
+
+def lint(args):
+    """Lint, format-check and type-check the package, the tests and the benchmarks."""
+    ensure_venv()
+    ensure_installed("test")
+    failed = []
+    for tool in LINTERS:
+        cmd = [venv_python(), "-m"] + tool + list(args)
+        say(" ".join(str(c) for c in cmd))
+        if subprocess.run([str(c) for c in cmd], cwd=ROOT).returncode:
+            failed.append(" ".join(tool))
+    if failed:
+        raise SetupError("these checks failed: {}".format(", ".join(failed)))
+    say("lint, format and type checks passed")
+
+
 def main(argv):
-    commands = {"lab": lab, "test": test, "freeze": freeze}
+    commands = {"lab": lab, "test": test, "lint": lint, "freeze": freeze}
     try:
         check_python()
         if not argv or argv[0] not in commands:

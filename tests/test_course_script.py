@@ -154,3 +154,37 @@ def test_headless_settings_come_from_the_one_file(course):
     assert env["PYVISTA_JUPYTER_BACKEND"] == "static"  # the tests always render static images
     assert set(settings.HEADLESS_3D) == {"PYVISTA_OFF_SCREEN", "PYVISTA_JUPYTER_BACKEND",
                                          "VTK_DEFAULT_OPENGL_WINDOW", "MPLBACKEND"}
+
+
+def test_the_full_and_the_quick_tier(course):
+    full = [str(c) for c in course.pytest_command(["-k", "basis"])]
+    assert full[1:3] == ["-m", "pytest"] and "--nbval" in full and full[-2:] == ["-k", "basis"]
+    quick = [str(c) for c in course.pytest_command(["--quick", "-x"])]
+    assert "--nbval" not in quick and "--quick" not in quick and quick[-1] == "-x"
+    marker = quick[quick.index("-m", 3) + 1]
+    assert marker == "not browser and not kernel and not slow"
+
+
+def test_every_marker_the_quick_tier_leaves_out_is_declared(course):
+    tomllib = pytest.importorskip("tomllib")  # Python >= 3.11 reads TOML
+    declared = {m.split(":")[0] for m in tomllib.loads((ROOT / "pyproject.toml").read_text())[
+        "tool"]["pytest"]["ini_options"]["markers"]}
+    marker = course.QUICK_TIER[course.QUICK_TIER.index("-m") + 1]
+    used = {word for word in marker.split() if word not in ("not", "and", "or")}
+    assert used <= declared, used - declared
+
+
+def test_lint_runs_ruff_and_mypy_and_reports_failures(course, monkeypatch):
+    ran = []
+
+    class Done:
+        def __init__(self, code):
+            self.returncode = code
+
+    monkeypatch.setattr(course, "ensure_venv", lambda *a: None)
+    monkeypatch.setattr(course, "ensure_installed", lambda *a: None)
+    monkeypatch.setattr(course.subprocess, "run",
+                        lambda cmd, **kw: ran.append(cmd[2:]) or Done("format" in cmd))
+    with pytest.raises(course.SetupError, match="ruff format"):
+        course.lint([])
+    assert ran == [["ruff", "check"], ["ruff", "format", "--check"], ["mypy"]]

@@ -272,3 +272,66 @@ def test_hypothesis_profiles():
     thorough = hypothesis.settings.get_profile("thorough")
     assert default.derandomize and not thorough.derandomize
     assert thorough.max_examples >= 10 * default.max_examples
+
+
+def test_the_version_is_written_once(project):
+    # pyproject.toml reads it from geolab.__version__; nothing else writes a version down
+    import geolab
+
+    assert "version" not in project and "version" in project.get("dynamic", [])
+    pyproject = (ROOT / "pyproject.toml").read_text()
+    assert 'version = { attr = "geolab.__version__" }' in pyproject
+    assert re.fullmatch(r"\d+\.\d+\.\d+", geolab.__version__)
+    written = [p for p in PACKAGE.rglob("*.py")
+               if re.search(r"^__version__\s*=", p.read_text(encoding="utf-8"), re.M)]
+    assert written == [PACKAGE / "__init__.py"]
+
+
+#: (module to import, package hidden as if not installed, extra the message must name)
+MISSING_EXTRAS = [
+    ("geolab.viz.plot", "matplotlib", "plot"),
+    ("geolab.viz.scene", "pyvista", "plot"),
+    ("geolab.viz.scene.editing", "pyvista", "plot"),
+    ("geolab.viz.scene.loop", "pyvista", "plot"),
+    ("geolab.viz.scene.panels", "pyvista", "plot"),
+    ("geolab.viz.widgets", "ipywidgets", "plot"),
+    ("geolab.viz.widgets.editing", "pyvista", "plot"),
+    ("geolab.viz.widgets.editing", "ipywidgets", "plot"),
+    ("geolab.grading.grade", "nbformat", "grade"),
+    ("geolab.grading.exercises", "nbformat", "grade"),
+    ("geolab.grading.kernel", "jupyter_client", "grade"),
+]
+
+
+def test_every_missing_extra_is_named_on_import():
+    # one interpreter per case would take seconds: one child imports each with its package
+    # hidden, forgetting geolab's modules in between
+    code = """
+import importlib, json, sys
+cases = json.loads(sys.argv[1])
+out = []
+for module, hidden, extra in cases:
+    for name in [m for m in sys.modules if m.startswith(("geolab", hidden))]:
+        del sys.modules[name]
+    sys.modules[hidden] = None
+    try:
+        importlib.import_module(module)
+        out.append("imported")
+    except ImportError as exc:
+        out.append(f"{type(exc).__name__}: {exc}")
+    del sys.modules[hidden]
+print(json.dumps(out))
+"""
+    done = subprocess.run([sys.executable, "-c", code, json.dumps(MISSING_EXTRAS)],
+                          capture_output=True, text=True, check=True, cwd=ROOT)
+    messages = json.loads(done.stdout.splitlines()[-1])
+    for (module, hidden, extra), message in zip(MISSING_EXTRAS, messages, strict=True):
+        assert f"needs {hidden}, which is not installed" in message, (module, hidden, message)
+        assert f"pip install 'geolab[{extra}]'" in message, (module, hidden, message)
+
+
+def test_the_matplotlib_layers_do_not_load_pyvista():
+    # figures and sliders work where VTK cannot be installed; the 3D views load it on use
+    modules = _modules_after("import geolab.viz.plot, geolab.viz.widgets")
+    assert _loaded(modules, "matplotlib") and _loaded(modules, "ipywidgets")
+    assert not _loaded(modules, "pyvista") and not _loaded(modules, "vtk")

@@ -305,21 +305,22 @@ def test_insertion_detail_counts_removed_and_new_points():
 
 
 def test_tessellation_views_show_the_grid_as_quads_and_triangles():
-    pv = pytest.importorskip("pyvista")
+    pytest.importorskip("pyvista")
     from geolab import grid_quads, quads_to_triangles
+    from geolab.viz import scene
 
     u, v = np.meshgrid(np.linspace(0, 1, 4), np.linspace(0, 1, 3), indexing="ij")
     V = np.column_stack([u.ravel(), v.ravel(), (u * v).ravel()])
     Q = grid_quads(4, 3)
     F = quads_to_triangles(Q)
-    plotter = plot.quads_view(V, Q, F)
+    plotter = scene.quads_view(V, Q, F)
     try:
         quads = plotter.actors["quads"].mapper.dataset
         assert quads.n_cells == len(Q) == 6 and "surface" not in plotter.actors
         assert all(quads.get_cell(c).n_points == 4 for c in range(quads.n_cells))
     finally:
         plotter.close()
-    plotter = plot.grid_points_view(V, F)
+    plotter = scene.grid_points_view(V, F)
     try:
         assert plotter.actors["samples"].mapper.dataset.n_points == len(V)
     finally:

@@ -11,3 +11,10 @@
 Nothing here is imported by ``import geolab``; it needs the ``grade`` extra (nbformat,
 jupyter_client, ipykernel, nbclient, nbgrader).
 """
+
+from .._optional import require as _require
+
+# every tool here reads notebooks and talks to kernels: say which extra brings them
+for _module in ("nbformat", "jupyter_client"):
+    _require(_module, "grade", "geolab.grading")
+del _module

@@ -13,15 +13,16 @@ then ``plot.plot_curve(...)`` without knowing the modules behind it:
   pieces, the counting figure, the untrimmed sum (lessons 1 and 2);
 - :mod:`~geolab.viz.plot.insertion`: one knot insertion in close-up, polygons labelled once
   (lesson 4);
-- :mod:`~geolab.viz.scene.views`: pyvista views of lesson 5's grid points, quads and triangles
-  (pyvista is loaded only when one is called);
 - :mod:`~geolab.viz.plot.surfaces`: the (u, v) parameter grid, control nets and meshes in 3D
-  (lesson 5).
+  (lesson 5);
+- :mod:`~geolab.viz.plot.subdivision`: subdivision steps, levels and matrices (lesson 6).
+
+Everything here is matplotlib; the pyvista views (lesson 5's grid points, quads and triangles
+among them) are in :mod:`geolab.viz.scene`.
 
 A drawing function's ``n`` is the number of sample points, as in ``curve.sample(n)``
 (:func:`sample_count` gives the default, :data:`SAMPLES_PER_INTERVAL` per interval). Each
-drawing function takes an optional ``ax`` and returns ``(fig, ax)`` (the pyvista views of
-:mod:`~geolab.viz.scene.views` return a Plotter instead), so several of them
+drawing function takes an optional ``ax`` and returns ``(fig, ax)``, so several of them
 can share one figure. Figures come from pyplot and show inline in a notebook;
 ``new_figure(managed=False)`` gives one pyplot does not track, which the widgets redraw in
 place.
@@ -52,10 +53,10 @@ from .nurbs import (
     weight_label,
 )
 from .surfaces import limits3d, plot_control_net, plot_mesh3d, plot_parameter_grid
-from ..scene.views import grid_points_view, quads_view, triangles_view
 from .insertion import label_polygons, plot_insertion_detail
 from .pieces import (plot_basis_pieces, plot_counting, plot_indicator_basis,
                      plot_untrimmed_curve, untrimmed_points)
+from .subdivision import plot_subdivision_levels, plot_subdivision_matrix, plot_subdivision_step
 
 __all__ = [
     "STYLE",
@@ -95,13 +96,8 @@ __all__ = [
     # knot insertion in detail (lesson 4)
     "label_polygons",
     "plot_insertion_detail",
-    # pyvista views of the tessellation steps (lesson 5)
-    "grid_points_view",
-    "quads_view",
-    "triangles_view",
+    # subdivision curves (lesson 6)
+    "plot_subdivision_step",
+    "plot_subdivision_levels",
+    "plot_subdivision_matrix",
 ]
-# lesson 6: subdivision curves
-from .subdivision import (plot_subdivision_levels, plot_subdivision_matrix,  # noqa: E402
-                          plot_subdivision_step)
-
-__all__ += ["plot_subdivision_step", "plot_subdivision_levels", "plot_subdivision_matrix"]

@@ -419,3 +419,7 @@ def load_example_mesh(name):
     mesh = pv.read(path).clean()
     V, F = from_polydata(mesh)
     return check_mesh(V, F)
+
+
+# the tessellation steps of lesson 5, one view each (their module imports this one)
+from .views import grid_points_view, quads_view, triangles_view  # noqa: E402

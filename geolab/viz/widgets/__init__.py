@@ -7,7 +7,12 @@ Every public name is re-exported here, flat (``from geolab.viz.widgets import we
 - :mod:`~geolab.viz.widgets.curves`: :func:`control_point_mover`, drag one control point P_i and
   see local control (lesson 2);
 - :mod:`~geolab.viz.widgets.nurbs`: :func:`weight_sliders` and :func:`surface_weight_slider`,
-  logarithmic sliders for NURBS weights (lessons 3 and 5).
+  logarithmic sliders for NURBS weights (lessons 3 and 5);
+- :mod:`~geolab.viz.widgets.deformation`: :func:`deformation_sliders`, the procedural
+  deformations on sliders (lesson 10);
+- :mod:`~geolab.viz.widgets.editing`: :class:`HandleDragControl`, a handle of the Laplacian
+  editor turned by a slider, drawn by pyvista (lesson 9). It is loaded on first use, so that
+  the other controls do not import pyvista.
 
 A control keeps its state (current curve, widgets, last figure) on itself, so it behaves the
 same when dragged in JupyterLab, when stored in a saved notebook and when driven from a test
@@ -21,6 +26,7 @@ _require("ipywidgets", "plot", "geolab.viz.widgets")  # a clear message when the
 
 from .base import SLIDER_STEPS, CurveControl, FigureView, controls_box, float_slider
 from .curves import SLIDER_MARGIN, ControlPointMover, control_point_mover
+from .deformation import DeformationSliders, deformation_sliders
 from .nurbs import (
     WEIGHT_RANGE,
     SurfaceWeightSlider,
@@ -30,6 +36,9 @@ from .nurbs import (
     weight_slider,
     weight_sliders,
 )
+
+#: Names loaded on first use, with the module that defines them (it imports pyvista).
+_LAZY = {"HandleDragControl": "editing"}
 
 __all__ = [
     "FigureView",
@@ -44,7 +53,18 @@ __all__ = [
     "weight_sliders",
     "SurfaceWeightSlider",
     "surface_weight_slider",
+    "DeformationSliders",
+    "deformation_sliders",
+    "HandleDragControl",
 ]
-# lesson 10: procedural deformation
-from .deformation import DeformationSliders, deformation_sliders  # noqa: E402
-__all__ += ["DeformationSliders", "deformation_sliders"]
+
+
+def __getattr__(name):
+    if name in _LAZY:
+        import importlib
+
+        module = importlib.import_module(f"{__name__}.{_LAZY[name]}")
+        value = getattr(module, name)
+        globals()[name] = value
+        return value
+    raise AttributeError(f"module {__name__!r} has no attribute {name!r}")
