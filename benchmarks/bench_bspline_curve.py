@@ -21,6 +21,8 @@ Run with ``python benchmarks/bench_bspline_curve.py``.
 
 from fractions import Fraction
 
+from functools import partial
+
 import numpy as np
 from scipy.interpolate import BSpline
 
@@ -33,10 +35,9 @@ N_PARAMS = 100_000
 N_GEOMDL = 2_000
 REPEATS = 25
 
+#: each timing is the best of REPEATS interleaved rounds
+best_times = partial(_best_times, repeats=REPEATS)
 
-def best_times(*fs, repeats=REPEATS):
-    """The best time of each f over ``repeats`` rounds, taking turns (``_timing.best_times``)."""
-    return _best_times(*fs, repeats=repeats)
 
 
 def bspline_form(curve, u, block=8192):

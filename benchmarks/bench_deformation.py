@@ -17,6 +17,8 @@ Run with ``python benchmarks/bench_deformation.py``.
 """
 
 
+from functools import partial
+
 import numpy as np
 from scipy.spatial.transform import Rotation
 
@@ -27,10 +29,9 @@ from _timing import best_times as _best_times
 N = 1_000_000
 REPEATS = 7
 
+#: each timing is the best of REPEATS interleaved rounds
+best_times = partial(_best_times, repeats=REPEATS)
 
-def best_times(*fs, repeats=REPEATS):
-    """The best time of each f over ``repeats`` rounds, taking turns (``_timing.best_times``)."""
-    return _best_times(*fs, repeats=repeats)
 
 
 def main():

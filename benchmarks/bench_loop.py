@@ -25,13 +25,14 @@ Run:  python benchmarks/bench_loop.py [--level 6] [--repeats 7]
 from __future__ import annotations
 
 import argparse
-import time
 
 import numpy as np
 from scipy.spatial import cKDTree
 
 from geolab import icosphere, loop_matrix, loop_subdivide
 from geolab.checks import mesh_scale
+
+from _timing import interleaved
 
 
 def peers(V, F):
@@ -63,17 +64,6 @@ def peers(V, F):
         runs["trimesh"] = (lambda: trimesh.remesh.subdivide_loop(V, F, 1), "loop")
     return runs
 
-
-def interleaved(runs, repeats):
-    """Best wall time of each function over ``repeats`` rounds, one call of each per round."""
-    best = {name: np.inf for name in runs}
-    results = {}
-    for _ in range(repeats):
-        for name, fn in runs.items():
-            start = time.perf_counter()
-            results[name] = fn()
-            best[name] = min(best[name], time.perf_counter() - start)
-    return best, results
 
 
 def check_agreement(V, F, results, rules, float32=("VTK",)):
