@@ -223,8 +223,6 @@ def test_sanitizer_covers_widget_model_ids(fresh):
 
 def test_saved_lesson_widget_output_is_sanitized():
     path = ROOT / "notebooks" / "02_bspline_curves.ipynb"
-    if not path.exists():
-        pytest.skip("lesson 2 not written yet")
     nb = json.loads(path.read_text())
     outputs = [
         out
