@@ -12,8 +12,8 @@ algorithm A5.1; W. Boehm, "Inserting new knots into B-spline curves", CAD 12, 19
     \alpha_i = \frac{u - u_i}{u_{i+p} - u_i}, \qquad i = k-p+1, \dots, k,
 
 while Q_i = P_i for i ≤ k−p and Q_i = P_{i−1} for i ≥ k+1. For a rational (NURBS) shape the
-rule is applied to the homogeneous points (w_i P_i, w_i), and for a surface to every row (or
-column) of the control net at once.
+rule is applied to the homogeneous points (w_i P_i, w_i), and for a surface (B-spline or NURBS)
+to every row (or column) of the control net at once.
 
 The rule needs nothing from the ends of the knot vector, so it is the same on clamped knots and
 on the notes' unclamped uniform knots 0, 1, …, k; any u in the closed trimmed domain
@@ -39,8 +39,10 @@ from ..checks import (
     check_knots_for_degree,
 )
 from .bspline_curve import BSplineCurve
+from .bspline_surface import BSplineSurface
 from .knots import find_spans, nonempty_span_range
 from .nurbs_curve import NurbsCurve
+from .nurbs_surface import NurbsSurface
 
 __all__ = ["insert_knot", "refine_knots", "insertion_coefficients", "InsertionStep"]
 
@@ -146,40 +148,56 @@ def insertion_coefficients(knots, p, u):
     return InsertionStep(k, _alphas(t, p, x, k))
 
 
+#: The shapes knot insertion accepts, and whether each is rational (its homogeneous points
+#: (w P, w) are refined) or polynomial (its points P are).
+_CURVES = {BSplineCurve: False, NurbsCurve: True}
+_SURFACES = {BSplineSurface: False, NurbsSurface: True}
+
+
 def _direction_of(shape, direction):
-    """Check ``direction`` against the kind of shape: None for curves, "u"/"v" for surfaces."""
-    if isinstance(shape, (BSplineCurve, NurbsCurve)):
+    """Check ``shape``'s class and ``direction``: None for curves, "u"/"v" for surfaces."""
+    kind = type(shape)
+    if kind in _CURVES:
         if direction is not None:
             raise ValueError(f"direction applies only to surfaces; got {direction!r} for a curve")
         return None
-    if hasattr(shape, "homogeneous_points") and hasattr(shape, "knots_v"):  # a NurbsSurface
+    if kind in _SURFACES:
         if direction is None:
             raise ValueError('direction must be given for a surface: "u" or "v"')
         return as_choice(direction, "direction", ("u", "v"))
     raise ValueError(
-        "shape must be a BSplineCurve, NurbsCurve or NurbsSurface, got "
-        f"{type(shape).__name__}"
+        "shape must be a BSplineCurve, NurbsCurve, BSplineSurface or NurbsSurface, got "
+        f"{kind.__name__}"
     )
 
 
 def _apply(shape, direction, inserts):
-    """Run ``inserts(knots, p, Pw, degree_name) -> (knots, Pw)`` and rebuild the shape."""
-    if isinstance(shape, BSplineCurve):
+    """Run ``inserts(knots, p, Pw, degree_name) -> (knots, Pw)`` and rebuild the shape.
+
+    ``shape`` and ``direction`` were checked by :func:`_direction_of`.
+    """
+    kind = type(shape)
+    if kind in _CURVES:
         _check_degree(shape.p, "shape")
+        if _CURVES[kind]:
+            t, Q = inserts(shape.knots, shape.p, shape.homogeneous_points, "p")
+            return NurbsCurve.from_homogeneous(Q, shape.p, t)
         t, Q = inserts(shape.knots, shape.p, shape.P, "p")
         return BSplineCurve(Q, shape.p, t)
-    if isinstance(shape, NurbsCurve):
-        _check_degree(shape.p, "shape")
-        t, Q = inserts(shape.knots, shape.p, shape.homogeneous_points, "p")
-        return NurbsCurve.from_homogeneous(Q, shape.p, t)
-    Pw = shape.homogeneous_points  # (n+1, m+1, d+1)
+    rational = _SURFACES[kind]
+    net = shape.homogeneous_points if rational else shape.P  # (n+1, m+1, e)
     if direction == "u":
         _check_degree(shape.p, "shape")
-        t, Q = inserts(shape.knots_u, shape.p, Pw, "p")
-        return type(shape).from_homogeneous(Q, shape.p, shape.q, t, shape.knots_v)
-    _check_degree(shape.q, "shape", "q")
-    t, Q = inserts(shape.knots_v, shape.q, np.swapaxes(Pw, 0, 1), "q")
-    return type(shape).from_homogeneous(np.swapaxes(Q, 0, 1), shape.p, shape.q, shape.knots_u, t)
+        t, Q = inserts(shape.knots_u, shape.p, net, "p")
+        knots_u, knots_v = t, shape.knots_v
+    else:
+        _check_degree(shape.q, "shape", "q")
+        t, Q = inserts(shape.knots_v, shape.q, np.swapaxes(net, 0, 1), "q")
+        Q = np.swapaxes(Q, 0, 1)
+        knots_u, knots_v = shape.knots_u, t
+    if rational:
+        return NurbsSurface.from_homogeneous(Q, shape.p, shape.q, knots_u, knots_v)
+    return BSplineSurface(Q, shape.p, shape.q, knots_u, knots_v)
 
 
 def insert_knot(shape, u, times=1, direction=None):
@@ -187,7 +205,8 @@ def insert_knot(shape, u, times=1, direction=None):
 
     Parameters
     ----------
-    shape : BSplineCurve, NurbsCurve or NurbsSurface
+    shape : BSplineCurve, NurbsCurve, BSplineSurface or NurbsSurface
+        Exactly one of these classes; anything else is a ``ValueError`` naming ``shape``.
     u : float
         The new knot, in the closed trimmed domain (of the ``direction`` for a surface).
     times : int, optional
@@ -220,7 +239,8 @@ def refine_knots(shape, new_knots, direction=None):
 
     Parameters
     ----------
-    shape : BSplineCurve, NurbsCurve or NurbsSurface
+    shape : BSplineCurve, NurbsCurve, BSplineSurface or NurbsSurface
+        Exactly one of these classes; anything else is a ``ValueError`` naming ``shape``.
     new_knots : (r,) array_like
         Knots to insert, each in the closed trimmed domain, in any order and possibly repeated;
         no knot may end up with a multiplicity above p (q in v).
