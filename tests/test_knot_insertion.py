@@ -2,13 +2,15 @@
 
 import numpy as np
 import pytest
-from hypothesis import given, strategies as st
+from hypothesis import assume, given, strategies as st
 from scipy.interpolate import BSpline
 
 from geolab import (
     BSplineCurve,
+    BSplineSurface,
     basis_functions,
     NurbsCurve,
+    NurbsSurface,
     clamped_knots,
     insert_knot,
     insertion_coefficients,
@@ -79,10 +81,7 @@ def max_deviation(before, after):
 def test_insertion_never_moves_the_curve(curve, data):
     u = snap(curve, pick_knot(data.draw, curve))
     room = curve.p - multiplicity(curve.knots, u)
-    if room < 1:
-        with pytest.raises(ValueError, match="^u = .*multiplicity"):
-            insert_knot(curve, u)
-        return
+    assume(room >= 1)  # (a full knot is refused: the test below)
     times = data.draw(st.integers(1, room))
     finer = insert_knot(curve, u, times)
     assert type(finer) is type(curve)
@@ -101,13 +100,24 @@ def test_control_points_agree_with_scipy(curve, data):
     a, b = curve.domain
     u = snap(curve, data.draw(st.floats(a, b, allow_nan=False)))
     room = curve.p - multiplicity(curve.knots, u)
-    if room < 1:
-        return
+    assume(room >= 1)
     times = data.draw(st.integers(1, room))
     ours = insert_knot(curve, u, times)
     ref = BSpline(curve.knots, curve.P, curve.p).insert_knot(u, times)
     assert np.array_equal(ours.knots, ref.t)
     assert np.allclose(ours.P, ref.c, atol=1e-12, rtol=1e-12)
+
+
+@given(curves(), st.data())
+def test_a_knot_filled_up_to_the_degree_is_refused_and_the_curve_kept(curve, data):
+    """Fill a knot up to multiplicity p (from any start), then one more insertion is refused."""
+    u = snap(curve, pick_knot(data.draw, curve))
+    room = curve.p - multiplicity(curve.knots, u)
+    full = insert_knot(curve, u, room) if room >= 1 else curve
+    assert multiplicity(full.knots, u) >= curve.p
+    assert max_deviation(curve, full) < 1e-12
+    with pytest.raises(ValueError, match="^u = .*multiplicity"):
+        insert_knot(full, u)
 
 
 def test_unclamped_right_end_against_direct_evaluation():
@@ -156,10 +166,7 @@ def test_refinement_keeps_the_shape_and_matches_least_squares(curve, data):
     counts = {}
     for x in np.r_[curve.knots, new]:
         counts[x] = counts.get(x, 0) + 1
-    if any(counts[x] > curve.p for x in new):
-        with pytest.raises(ValueError, match="multiplicity"):
-            refine_knots(curve, new)
-        return
+    assume(all(counts[x] <= curve.p for x in new))  # (too many: the test below)
     finer = refine_knots(curve, new)
     assert len(finer.P) == len(curve.P) + len(new)
     assert max_deviation(curve, finer) < 1e-12
@@ -179,6 +186,19 @@ def test_refinement_keeps_the_shape_and_matches_least_squares(curve, data):
     Q = np.linalg.lstsq(N[:, acts], target, rcond=None)[0]
     got = finer.homogeneous_points if homogeneous else finer.P
     assert np.allclose(got[acts], Q, atol=1e-8 * max(1.0, np.abs(old).max()))
+
+
+@given(curves(), st.data())
+def test_refinement_refuses_a_multiplicity_above_the_degree(curve, data):
+    """Ask for one copy too many of a knot (plus other valid ones): refused as a whole."""
+    u = snap(curve, pick_knot(data.draw, curve))
+    extra = max(1, curve.p + 1 - multiplicity(curve.knots, u))  # one above the degree
+    a, b = curve.domain
+    others = [x for x in data.draw(st.lists(st.floats(a, b), max_size=3))
+              if snap(curve, x) != u]
+    request = data.draw(st.permutations([u] * extra + others))
+    with pytest.raises(ValueError, match="^new_knots holds .*exceed the degree"):
+        refine_knots(curve, request)
 
 
 def test_refined_circle_is_still_exact():
@@ -219,31 +239,35 @@ def test_bad_input():
 
 @st.composite
 def surfaces(draw):
-    from geolab import NurbsSurface
-
+    """A random NURBS or B-spline surface on clamped or uniform (notes) knots."""
     p, q = draw(st.integers(1, 3)), draw(st.integers(1, 3))
     n1, m1 = draw(st.integers(p + 1, p + 4)), draw(st.integers(q + 1, q + 4))
     rng = np.random.default_rng(draw(st.integers(0, 2**31)))
     ku = clamped_knots(n1, p) if draw(st.booleans()) else uniform_knots(n1 + p)
     kv = clamped_knots(m1, q) if draw(st.booleans()) else None
-    return NurbsSurface(rng.uniform(-3, 3, (n1, m1, 3)), rng.uniform(0.3, 3, (n1, m1)), p, q,
-                        ku, kv)
+    P = rng.uniform(-3, 3, (n1, m1, 3))
+    if draw(st.booleans()):
+        return NurbsSurface(P, rng.uniform(0.3, 3, (n1, m1)), p, q, ku, kv)
+    return BSplineSurface(P, p, q, ku, kv)
 
 
-@given(surfaces(), st.sampled_from(["u", "v"]), st.data())
-def test_surface_insertion_never_moves_the_surface(S, direction, data):
+def surface_knot(S, direction, data):
+    """(knots, degree, x): a parameter of the direction's domain, snapped onto a near knot."""
     knots, degree = (S.knots_u, S.p) if direction == "u" else (S.knots_v, S.q)
     domain = S.domain_u if direction == "u" else S.domain_v
     x = data.draw(st.floats(*domain, allow_nan=False))
     near = np.abs(knots - x) <= 1e-12 * (domain[1] - domain[0])
-    x = float(knots[near][0]) if near.any() else x
+    return knots, degree, (float(knots[near][0]) if near.any() else x)
+
+
+@given(surfaces(), st.sampled_from(["u", "v"]), st.data())
+def test_surface_insertion_never_moves_the_surface(S, direction, data):
+    knots, degree, x = surface_knot(S, direction, data)
     room = degree - multiplicity(knots, x)
-    if room < 1:
-        with pytest.raises(ValueError, match=f"exceed the degree {'pq'[direction == 'v']}"):
-            insert_knot(S, x, direction=direction)
-        return
+    assume(room >= 1)  # (a full knot is refused: the test below)
     times = data.draw(st.integers(1, room))
     T = insert_knot(S, x, times, direction=direction)
+    assert type(T) is type(S)
     axis = 0 if direction == "u" else 1
     assert T.P.shape[axis] == S.P.shape[axis] + times
     assert T.P.shape[1 - axis] == S.P.shape[1 - axis]
@@ -251,10 +275,20 @@ def test_surface_insertion_never_moves_the_surface(S, direction, data):
     v = np.linspace(*S.domain_v, 29)
     assert np.abs(T(u, v) - S(u, v)).max() < 1e-12 * max(1, np.abs(S.P).max())
     if HAS_SCIPY_INSERT:  # the homogeneous net agrees with scipy's insertion, row by row
-        Pw = np.moveaxis(S.homogeneous_points, axis, 0)
-        ref = BSpline(knots, Pw, degree).insert_knot(x, times)
+        rational = isinstance(S, NurbsSurface)
+        net, finer = (S.homogeneous_points, T.homogeneous_points) if rational else (S.P, T.P)
+        ref = BSpline(knots, np.moveaxis(net, axis, 0), degree).insert_knot(x, times)
         assert np.array_equal(ref.t, T.knots_u if direction == "u" else T.knots_v)
-        assert np.allclose(np.moveaxis(T.homogeneous_points, axis, 0), ref.c, atol=1e-12)
+        assert np.allclose(np.moveaxis(finer, axis, 0), ref.c, atol=1e-12)
+
+
+@given(surfaces(), st.sampled_from(["u", "v"]), st.data())
+def test_a_full_surface_knot_is_refused(S, direction, data):
+    knots, degree, x = surface_knot(S, direction, data)
+    room = degree - multiplicity(knots, x)
+    full = insert_knot(S, x, room, direction=direction) if room >= 1 else S
+    with pytest.raises(ValueError, match=f"exceed the degree {'pq'[direction == 'v']}"):
+        insert_knot(full, x, direction=direction)
 
 
 def test_surface_refinement_and_bad_directions():
