@@ -1,4 +1,5 @@
-"""One API across BSplineCurve, NurbsCurve and NurbsSurface: the conventions, tested alike.
+"""One API across BSplineCurve, NurbsCurve, BSplineSurface and NurbsSurface: the conventions,
+tested alike.
 
 * derivatives: the keyword ``derivative`` of the call (an int on curves, a pair (k, l) on
   surfaces), and no method of that name;
@@ -9,8 +10,11 @@
 * homogeneous forms: ``homogeneous_points``, an array (w P, w), the inverse of
   ``from_homogeneous``;
 * read-only data: documented ``@property`` everywhere;
-* ``with_points`` / ``with_weights`` keep degree and knots and share the knot tables;
-* ``sample(n)`` counts n points in all, as the plots do;
+* ``with_points`` / ``with_weights`` keep degree, knots (and weights) and share the knots and
+  their tables, checking only the new argument; the caller's arrays are copied, never frozen;
+* ``sample(n)`` counts n points in all, as the plots do; the defaults, per knot interval plus
+  one in each direction;
+* ``insert_knot`` accepts exactly the four classes;
 * ``normal`` of a plane curve and ``principal_normal`` of any curve are two names.
 """
 
@@ -19,7 +23,12 @@ import inspect
 import numpy as np
 import pytest
 
-from geolab import BSplineCurve, NurbsCurve, NurbsSurface, nurbs_circle, nurbs_sphere
+from geolab import (BSplineCurve, BSplineSurface, NurbsCurve, NurbsSurface, insert_knot,
+                    nurbs_circle, nurbs_sphere, refine_knots)
+from geolab.splines._curve import SAMPLES_PER_SEGMENT
+from geolab.splines._surface import SURFACE_SAMPLES_PER_INTERVAL
+
+SURFACES = (BSplineSurface, NurbsSurface)
 
 
 def curves():
@@ -28,12 +37,12 @@ def curves():
     return [BSplineCurve(P, 3), NurbsCurve(P, rng.uniform(0.5, 2, 6), 3), nurbs_circle()]
 
 
-@pytest.mark.parametrize("cls", [BSplineCurve, NurbsCurve, NurbsSurface])
+@pytest.mark.parametrize("cls", [BSplineCurve, NurbsCurve, BSplineSurface, NurbsSurface])
 def test_read_only_data_are_documented_properties(cls):
-    names = ["P", "p", "dimension"] + (
-        ["q", "w", "knots_u", "knots_v", "domain_u", "domain_v", "homogeneous_points"]
-        if cls is NurbsSurface else ["knots", "domain", "n_segments"])
-    if cls is NurbsCurve:
+    names = ["P", "p", "dimension", "domain"] + (
+        ["q", "knots_u", "knots_v", "domain_u", "domain_v", "n_intervals"]
+        if cls in SURFACES else ["knots", "n_segments"])
+    if cls in (NurbsCurve, NurbsSurface):
         names += ["w", "homogeneous_points"]
     for name in names:
         attr = inspect.getattr_static(cls, name, None)
@@ -43,7 +52,7 @@ def test_read_only_data_are_documented_properties(cls):
         assert attr.__doc__ and attr.__doc__.strip(), f"{cls.__name__}.{name} has no docstring"
 
 
-@pytest.mark.parametrize("cls", [BSplineCurve, NurbsCurve, NurbsSurface])
+@pytest.mark.parametrize("cls", [BSplineCurve, NurbsCurve, BSplineSurface, NurbsSurface])
 def test_derivatives_are_a_keyword_of_the_call_and_not_a_method(cls):
     assert not hasattr(cls, "derivative")
     assert "derivative" in inspect.signature(cls.__call__).parameters
@@ -68,8 +77,9 @@ def test_curve_shapes(curve):
         assert curve.homogeneous_points.shape == (n1, d + 1)
 
 
-def test_surface_shapes():
-    S = nurbs_sphere()
+@pytest.mark.parametrize("cls", SURFACES)
+def test_surface_shapes(cls):
+    S = nurbs_sphere() if cls is NurbsSurface else nurbs_sphere().to_bspline()
     n1, m1 = S.P.shape[:2]
     u = np.full((2, 3), 0.4)
     v = np.linspace(0, 1, 5)
@@ -79,7 +89,8 @@ def test_surface_shapes():
     assert S.normal(u, v).shape == (2, 3, 5, 3)
     Nu, Nv = S.basis(u, v, derivative=(1, 0))
     assert Nu.shape == (2, 3, n1) and Nv.shape == (5, m1)
-    assert S.homogeneous_points.shape == (n1, m1, 4)
+    if cls is NurbsSurface:
+        assert S.homogeneous_points.shape == (n1, m1, 4)
     # the grid convention: S[r, s] = S(u_r, v_s), to round-off (a grid and a single point may
     # take different SIMD paths through the same sums, so the last bit can differ by machine)
     np.testing.assert_allclose(S(u, v)[1, 2, 3], S(0.4, v[3]), rtol=0, atol=1e-15)
@@ -169,3 +180,95 @@ def test_with_points_and_with_weights_still_check_their_argument():
     moved = curve.with_points(np.ones((5, 3)))  # another dimension is allowed
     np.testing.assert_allclose(moved(np.linspace(*curve.domain, 4)), 1.0, rtol=0, atol=1e-15)
     assert moved.P.flags.writeable is False and curve(curve.domain[0]).shape == (2,)
+
+
+def _shapes():
+    rng = np.random.default_rng(8)
+    P, Q = rng.normal(size=(5, 2)), rng.normal(size=(4, 5, 3))
+    return [BSplineCurve(P, 2), NurbsCurve(P, rng.uniform(0.5, 2, 5), 2),
+            BSplineSurface(Q, 2, 3), NurbsSurface(Q, rng.uniform(0.5, 2, (4, 5)), 2, 3)]
+
+
+def _evaluate(shape):
+    if isinstance(shape, (BSplineSurface, NurbsSurface)):
+        return shape(np.linspace(*shape.domain_u, 5), np.linspace(*shape.domain_v, 6))
+    return shape(np.linspace(*shape.domain, 7))
+
+
+@pytest.mark.parametrize("shape", _shapes(), ids=lambda s: type(s).__name__)
+def test_with_points_has_one_meaning(shape):
+    """Same degree(s), knots and weights, another net of the same count in any dimension;
+    the new points are checked and copied, the knots shared and not checked again."""
+    rng = np.random.default_rng(9)
+    Q = rng.normal(size=shape.P.shape[:-1] + (3,))
+    moved = shape.with_points(Q)
+    assert type(moved) is type(shape) and moved.dimension == 3
+    if isinstance(shape, (BSplineSurface, NurbsSurface)):
+        assert (moved.p, moved.q) == (shape.p, shape.q)
+        assert moved.knots_u is shape.knots_u and moved.knots_v is shape.knots_v
+        fresh_args = (shape.p, shape.q, shape.knots_u, shape.knots_v)
+    else:
+        assert moved.p == shape.p and moved.knots is shape.knots
+        fresh_args = (shape.p, shape.knots)
+    if hasattr(shape, "w"):
+        assert np.array_equal(moved.w, shape.w)
+        fresh = type(shape)(Q, shape.w, *fresh_args)
+    else:
+        fresh = type(shape)(Q, *fresh_args)
+    np.testing.assert_allclose(_evaluate(moved), _evaluate(fresh), rtol=0, atol=1e-14)
+    before = _evaluate(moved)
+    Q[...] = 0.0  # the new points were copied
+    assert Q.flags.writeable and np.array_equal(_evaluate(moved), before)
+    with pytest.raises(ValueError, match="^P"):
+        shape.with_points(Q[:2])
+
+
+@pytest.mark.parametrize("shape", _shapes(), ids=lambda s: type(s).__name__)
+def test_the_callers_arrays_are_copied_and_left_writeable(shape):
+    P = np.array(shape.P)
+    extra = [np.array(shape.w)] if hasattr(shape, "w") else []
+    knots = ([np.array(shape.knots_u), np.array(shape.knots_v)]
+             if isinstance(shape, (BSplineSurface, NurbsSurface)) else [np.array(shape.knots)])
+    degrees = (shape.p, shape.q) if len(knots) == 2 else (shape.p,)
+    made = type(shape)(P, *extra, *degrees, *knots)
+    before = _evaluate(made)
+    for arr in [P, *extra, *knots]:
+        assert arr.flags.writeable
+        arr[...] = arr[::-1] if arr.ndim == 1 else 0.0  # reversed knots: refused, if read
+    np.testing.assert_array_equal(_evaluate(made), before)
+
+
+@pytest.mark.parametrize("shape", _shapes(), ids=lambda s: type(s).__name__)
+def test_sampling_defaults_follow_one_rule(shape):
+    """By default, a fixed number per non-empty knot interval, plus one, in each direction."""
+    if isinstance(shape, (BSplineSurface, NurbsSurface)):
+        nu, nv = (SURFACE_SAMPLES_PER_INTERVAL * k + 1 for k in shape.n_intervals)
+        u, v, S = shape.sample()
+        assert S.shape == (nu, nv, shape.dimension)
+        assert (u[0], u[-1]) == shape.domain_u and (v[0], v[-1]) == shape.domain_v
+        assert shape.tessellate()[0].shape == (nu * nv, shape.dimension)
+        # uniform knots: p + 1 + ... intervals counted directly from the knots
+        assert shape.n_intervals == (len(shape.knots_u) - 2 * shape.p - 1,
+                                     len(shape.knots_v) - 2 * shape.q - 1)
+    else:
+        u, C = shape.sample()
+        assert u.shape == (SAMPLES_PER_SEGMENT * shape.n_segments + 1,)
+
+
+class _NotASurface(NurbsSurface):
+    """A subclass: insert_knot dispatches on the exact class, not on what an object has."""
+
+
+def test_insert_knot_dispatches_on_the_exact_class():
+    S = nurbs_sphere()
+    for bad in (np.zeros((4, 2)), object.__new__(_NotASurface), "curve"):
+        with pytest.raises(ValueError, match="^shape must be a BSplineCurve, NurbsCurve, "
+                                             "BSplineSurface or NurbsSurface, got"):
+            insert_knot(bad, 0.5, direction="u")
+        with pytest.raises(ValueError, match="^shape"):
+            refine_knots(bad, [0.5])
+    B = S.to_bspline()
+    assert type(insert_knot(B, 0.3, direction="u")) is BSplineSurface
+    assert type(insert_knot(S, 0.3, direction="v")) is NurbsSurface
+    with pytest.raises(ValueError, match="^direction must be given"):
+        insert_knot(B, 0.3)
