@@ -6,8 +6,10 @@ Figures, 3D scenes and widgets live in :mod:`geolab.viz.plot`, :mod:`geolab.viz.
 
 Conventions of the spline classes
 ---------------------------------
-:class:`BSplineCurve`, :class:`NurbsCurve` and :class:`NurbsSurface` share one API (the two
-curves through :class:`geolab.splines._curve.Curve`):
+:class:`BSplineCurve`, :class:`NurbsCurve`, :class:`BSplineSurface` and :class:`NurbsSurface`
+share one API: the two curves through the base :class:`geolab.splines._curve.Curve`, the two
+tensor-product surfaces through the base :class:`geolab.splines._surface.Surface`; each NURBS
+class adds its weights to its polynomial twin (all weights equal give the twin exactly).
 
 * evaluation ``curve(u, derivative=r)`` and ``surface(u, v, derivative=(k, l))``: derivatives
   are a keyword of the call, never a method;
@@ -17,13 +19,23 @@ curves through :class:`geolab.splines._curve.Curve`):
   basis ``N[..., i] = N^(r)_{i,p}(u)``, shape ``u.shape + (n+1,)`` (a pair ``(Nu, Nv)`` on a
   surface), checked like the call; ``NurbsCurve.rational_basis`` is the rational one;
 * ``homogeneous_points`` is the array ``(w P, w)`` on both NURBS classes, the inverse of
-  ``from_homogeneous``;
-* read-only data (``P``, ``w``, ``p``, ``q``, ``knots``, ``domain``, ...) are documented
-  properties; ``with_points`` / ``with_weights`` keep degree and knots and share the
-  knot-only tables;
-* ``curve.sample(n)`` takes n sample points in all (default 60 per segment + 1), as the plots
-  count their ``n``;
-  ``surface.sample(nu, nv)`` and ``tessellate(nu, nv)`` take an nu × nv grid;
+  ``from_homogeneous``; ``to_bspline()`` forgets the weights;
+* read-only data (``P``, ``w``, ``p``, ``q``, ``knots``, ``knots_u``, ``domain``, ...) are
+  documented properties; ``domain`` is ``(a, b)`` on a curve and the pair
+  ``(domain_u, domain_v)`` on a surface. Every constructor copies what it is given: the
+  caller's arrays are never kept or made read-only;
+* ``with_points(P)`` means one thing everywhere: the same degree(s), knots and (NURBS)
+  weights with new control points of the same count (the same (n+1, m+1) net), in any
+  dimension d, given as points P (not homogeneous); only P is checked, and the knots and
+  the tables built from them are shared, not copied or checked again. ``with_weights(w)``
+  likewise, with new weights;
+* sampling follows one rule: ``curve.sample(n)`` takes n points in all (as the plots count
+  their ``n``), ``surface.sample(nu, nv)`` and ``surface.tessellate(nu, nv)`` an nu × nv grid;
+  by default a fixed number per non-empty knot interval, plus one, in each direction:
+  :data:`geolab.splines._curve.SAMPLES_PER_SEGMENT` = 60 per curve segment and
+  :data:`geolab.splines._surface.SURFACE_SAMPLES_PER_INTERVAL` = 16 per interval of a surface (a grid grows with the product of its two counts);
+* ``insert_knot`` and ``refine_knots`` accept exactly these four classes (``direction="u"``
+  or ``"v"`` for a surface) and refuse anything else with a ``ValueError`` naming ``shape``;
 * ``curve.normal(u)`` is the plane normal of a 2-D curve, ``curve.principal_normal(u)`` the
   principal normal in any dimension, ``surface.normal(u, v)`` the unit S_u × S_v;
 * every degeneracy test (vanishing tangent, curvature, S_u × S_v) uses

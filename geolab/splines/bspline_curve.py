@@ -232,8 +232,11 @@ class BSplineCurve(Curve):
     def with_points(self, P):
         """The same curve (degree, knots) with other control points of the same count.
 
-        The tables that depend only on the knots are shared with this curve, so dragging a
-        control point (a new curve per frame) costs only the new points' coefficients.
+        ``P`` has this curve's number of points, in any dimension d; it is checked and copied.
+        The knots and the tables that depend only on them are shared with this curve, not
+        copied or checked again, so dragging a control point (a new curve per frame) costs
+        only the new points' coefficients. (The one meaning of ``with_points`` on every
+        spline class, see :mod:`geolab`.)
         """
         pts = as_points(P, n_expected=self._P.shape[0])
         return self._replace_points(pts)

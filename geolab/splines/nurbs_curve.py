@@ -126,13 +126,15 @@ class NurbsCurve(Curve):
     def with_points(self, P):
         """The same curve (weights, degree, knots) with other control points of the same count.
 
-        As :meth:`BSplineCurve.with_points`, the tables that depend only on the knots are
-        shared with this curve.
+        As :meth:`BSplineCurve.with_points`: ``P`` (points, not homogeneous) is checked and
+        copied; the knots and the tables that depend only on them are shared with this curve,
+        not copied or checked again.
         """
         return self._replace(as_points(P, n_expected=self._P.shape[0]), self._w)
 
     def with_weights(self, w):
-        """The same control points, degree and knots with other weights (tables shared)."""
+        """The same control points, degree and knots with other weights (checked and copied;
+        the knots and their tables shared, as in :meth:`with_points`)."""
         return self._replace(self._P, as_weights(w, "w", shape=self._w.shape))
 
     def to_bspline(self):
