@@ -1,6 +1,8 @@
 """Benchmark: tessellating a bicubic NURBS surface (20 x 20 control points) into triangles.
 
-Three ways to get the same (V, F) mesh from the same surface, side by side:
+Three ways to get the same (V, F) mesh from the same surface, side by side (and, for the
+polynomial B-spline surface on the same net, geolab's ``BSplineSurface.tessellate`` against
+``NdBSpline`` on P):
 
 * geolab: ``NurbsSurface.tessellate(nu, nv)`` (basis matrices on the grid, two matrix
   products, one division; quads split into triangles with numpy).
@@ -10,7 +12,8 @@ Three ways to get the same (V, F) mesh from the same surface, side by side:
   default it runs at a smaller grid, and geolab is timed at that grid too for a like-for-like
   ratio; ``--full`` also runs it (once) at the full size.
 
-Each timing is the best of several repeats. The meshes are checked to agree before any number
+Each timing is the best of several repeats, the candidates taking turns
+(``_timing.best_times``). The meshes are checked to agree before any number
 is printed.
 
 Run:  python benchmarks/bench_tessellation.py [--full] [--samples 200] [--geomdl-samples 50]
@@ -19,22 +22,12 @@ Run:  python benchmarks/bench_tessellation.py [--full] [--samples 200] [--geomdl
 from __future__ import annotations
 
 import argparse
-import time
 
 import numpy as np
 from scipy.interpolate import NdBSpline
 
-from geolab import NurbsSurface, clamped_knots, grid_quads, quads_to_triangles
-
-
-def best_of(fn, repeats):
-    """The smallest wall time of ``repeats`` calls, and the last result."""
-    best = np.inf
-    for _ in range(repeats):
-        start = time.perf_counter()
-        out = fn()
-        best = min(best, time.perf_counter() - start)
-    return best, out
+from _timing import best_times
+from geolab import BSplineSurface, NurbsSurface, clamped_knots, grid_quads, quads_to_triangles
 
 
 def make_surface(n=20, p=3, seed=0):
@@ -46,14 +39,18 @@ def make_surface(n=20, p=3, seed=0):
 
 
 def scipy_tessellate(S, nu, nv):
-    spline = NdBSpline((S.knots_u, S.knots_v), S.homogeneous_points, (S.p, S.q))
+    """NdBSpline on the combined net: (w P, w) then a division for a NURBS surface, P for a
+    B-spline surface."""
+    rational = isinstance(S, NurbsSurface)
+    net = S.homogeneous_points if rational else S.P
+    spline = NdBSpline((S.knots_u, S.knots_v), net, (S.p, S.q))
 
     def run():
         u = np.linspace(*S.domain_u, nu)
         v = np.linspace(*S.domain_v, nv)
         uu, vv = np.meshgrid(u, v, indexing="ij")
         A = spline(np.column_stack([uu.ravel(), vv.ravel()]))
-        V = A[:, :3] / A[:, 3:]
+        V = A[:, :3] / A[:, 3:] if rational else A
         return V, quads_to_triangles(grid_quads(nu, nv))
 
     return run
@@ -91,25 +88,41 @@ def main():
     print(f"bicubic NURBS surface, {S.P.shape[0]}x{S.P.shape[1]} control points, "
           f"{n}x{n} samples -> {2 * (n - 1) ** 2} triangles; best of {args.repeats}")
 
-    t_geo, (V, F) = best_of(lambda: S.tessellate(n, n), args.repeats)
-    t_sci, (Vs, Fs) = best_of(scipy_tessellate(S, n, n), args.repeats)
-    dev_sci = np.abs(V - Vs).max()
-    assert dev_sci < 1e-12 and np.array_equal(F, Fs), dev_sci
-
-    t_geo_small, (Vg, Fg) = best_of(lambda: S.tessellate(ng, ng), args.repeats)
-    t_gml, (Vm, Fm) = best_of(geomdl_tessellate(S, ng), 2)
+    B = BSplineSurface(S.P, S.p, S.q, S.knots_u, S.knots_v)
+    runs = {
+        "geo": lambda: S.tessellate(n, n),
+        "sci": scipy_tessellate(S, n, n),
+        "geo_b": lambda: B.tessellate(n, n),
+        "sci_b": scipy_tessellate(B, n, n),
+        "geo_small": lambda: S.tessellate(ng, ng),
+    }
+    out = {key: run() for key, run in runs.items()}  # checked before anything is timed
+    V, F = out["geo"]
+    dev_sci = np.abs(V - out["sci"][0]).max()
+    assert dev_sci < 1e-12 and np.array_equal(F, out["sci"][1]), dev_sci
+    dev_b = np.abs(out["geo_b"][0] - out["sci_b"][0]).max()
+    assert dev_b < 1e-12 and np.array_equal(out["geo_b"][1], out["sci_b"][1]), dev_b
+    gml = geomdl_tessellate(S, ng)
+    Vm, Fm = gml()
+    Vg, Fg = out["geo_small"]
     dev_gml = np.abs(Vg - Vm).max()
     assert dev_gml < 1e-12 and np.array_equal(Fg, Fm), dev_gml
+    t_geo, t_sci, t_geo_b, t_sci_b, t_geo_small = best_times(*runs.values(),
+                                                             repeats=args.repeats)
+    (t_gml,) = best_times(gml, repeats=2)
 
     rows = [
         (f"geolab      {n}x{n}", t_geo, "1"),
         (f"scipy NdBSpline {n}x{n}", t_sci, f"geolab/scipy = {t_geo / t_sci:.3f}"),
+        (f"geolab B-spline {n}x{n}", t_geo_b, ""),
+        (f"scipy NdBSpline on P {n}x{n}", t_sci_b, f"geolab/scipy = {t_geo_b / t_sci_b:.3f}"),
         (f"geolab      {ng}x{ng}", t_geo_small, ""),
         (f"geomdl      {ng}x{ng}", t_gml, f"geomdl/geolab = {t_gml / t_geo_small:,.0f}x"),
     ]
     if args.full:
-        t_full, (Vf, _) = best_of(geomdl_tessellate(S, n), 1)
-        assert np.abs(Vf - V).max() < 1e-12
+        full = geomdl_tessellate(S, n)
+        assert np.abs(full()[0] - V).max() < 1e-12
+        (t_full,) = best_times(full, repeats=1)
         rows.append((f"geomdl      {n}x{n}", t_full, f"geomdl/geolab = {t_full / t_geo:,.0f}x"))
     else:
         est = t_gml * (n / ng) ** 2
@@ -117,7 +130,7 @@ def main():
                      f"geomdl/geolab ~ {est / t_geo:,.0f}x (scaled by sample count)"))
     for name, t, note in rows:
         print(f"  {name:<28s} {1e3 * t:10.2f} ms   {note}")
-    print(f"agreement: max |V_geolab - V_scipy| = {dev_sci:.1e}, "
+    print(f"agreement: max |V_geolab - V_scipy| = {dev_sci:.1e} (B-spline {dev_b:.1e}), "
           f"max |V_geolab - V_geomdl| = {dev_gml:.1e}; identical faces")
     print(f"target geolab <= 0.5 x scipy: {'met' if t_geo <= 0.5 * t_sci else 'NOT met'}")
 
