@@ -315,6 +315,16 @@ class Curve:
         return Nrm.reshape(x.shape + (self.dimension,))
 
 
+def _frozen(array):
+    """A read-only float copy of ``array``: never the caller's own array, never frozen in place.
+
+    Every spline class keeps its data (points, weights, knots) this way.
+    """
+    out = np.array(array, dtype=float, copy=True)
+    out.flags.writeable = False
+    return out
+
+
 def _unit(vectors, tol, why):
     """Rows of ``vectors`` normalised, or a ValueError naming u if one is at most ``tol`` long."""
     length = np.linalg.norm(vectors, axis=1, keepdims=True)

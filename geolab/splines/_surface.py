@@ -34,6 +34,7 @@ import numpy as np
 
 from ..checks import as_float_array, as_int, as_parameters, as_spline_knots
 from ..checks import degeneracy_tolerance
+from ._curve import _frozen
 from .basis import basis_matrix
 from .tessellation import grid_quads, quads_to_triangles, weld_vertices
 
@@ -61,13 +62,6 @@ def _as_net(P, name="P"):
             f"{name} must be a control net of shape (n+1, m+1, d), got shape {net.shape}"
         )
     return net
-
-
-def _frozen(array):
-    """A read-only copy of ``array`` (never the caller's own array, never frozen in place)."""
-    out = np.array(array, dtype=float, copy=True)
-    out.flags.writeable = False
-    return out
 
 
 def _intervals(knots, p):

@@ -49,7 +49,7 @@ from math import factorial
 import numpy as np
 
 from ..checks import as_degree, as_points, as_spline_knots
-from ._curve import Curve, Segment
+from ._curve import Curve, Segment, _frozen
 from .basis import nonzero_basis
 from .knots import IntervalLocator, nonempty_span_range
 
@@ -219,10 +219,8 @@ class BSplineCurve(Curve):
         self._p = as_degree(p)
         pts = as_points(P)
         t, self._domain = as_spline_knots(knots, pts.shape[0], self._p)
-        self._P = pts.copy()
-        self._knots = t.copy()
-        self._P.flags.writeable = False
-        self._knots.flags.writeable = False
+        self._P = _frozen(pts)
+        self._knots = _frozen(t)
         k = t.size - 1
         self._spans = nonempty_span_range(t, self._p, k - self._p)
         self._spline = self  # the curve owning the knots and tables (see Curve)
@@ -246,8 +244,7 @@ class BSplineCurve(Curve):
         their tables are shared, not redone."""
         curve = object.__new__(type(self))
         curve.__dict__.update(self.__dict__)
-        curve._P = pts.copy()
-        curve._P.flags.writeable = False
+        curve._P = _frozen(pts)
         curve._spline = curve
         curve._coefficients = {}
         return curve

@@ -24,7 +24,7 @@ from math import comb
 import numpy as np
 
 from ..checks import as_float_array, as_points, as_weights
-from ._curve import Curve
+from ._curve import Curve, _frozen
 from .basis import dense_basis
 from .bspline_curve import BSplineCurve
 
@@ -83,10 +83,7 @@ class NurbsCurve(Curve):
             )
         homogeneous = np.hstack([pts * weights[:, None], weights[:, None]])
         self._spline = BSplineCurve(homogeneous, p, knots)  # checks p, knots and counts
-        self._P = pts.copy()
-        self._w = weights.copy()
-        self._P.flags.writeable = False
-        self._w.flags.writeable = False
+        self._P, self._w = _frozen(pts), _frozen(weights)
 
     @classmethod
     def from_homogeneous(cls, Pw, p, knots=None):
@@ -117,10 +114,7 @@ class NurbsCurve(Curve):
         curve = object.__new__(type(self))
         homogeneous = np.hstack([pts * weights[:, None], weights[:, None]])
         curve._spline = self._spline._replace_points(homogeneous)
-        curve._P = pts.copy()
-        curve._w = weights.copy()
-        curve._P.flags.writeable = False
-        curve._w.flags.writeable = False
+        curve._P, curve._w = _frozen(pts), _frozen(weights)
         return curve
 
     def with_points(self, P):

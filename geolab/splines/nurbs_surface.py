@@ -34,7 +34,8 @@ from math import comb
 import numpy as np
 
 from ..checks import as_degree, as_float_array, as_weights
-from ._surface import Surface, _as_net, _frozen
+from ._curve import _frozen
+from ._surface import Surface, _as_net
 from .bspline_surface import BSplineSurface
 
 __all__ = ["NurbsSurface"]
