@@ -7,16 +7,9 @@ from hypothesis import given, strategies as st
 from scipy.interpolate import BSpline, NdBSpline
 
 from geolab import (BSplineSurface, NurbsSurface, basis_function, clamped_knots, insert_knot,
-                    refine_knots, uniform_knots)
+                    refine_knots)
 from geolab.splines._surface import SURFACE_SAMPLES_PER_INTERVAL, Surface
-
-
-def knot_vector(rng, kind, n_points, p):
-    if kind == "clamped":
-        return clamped_knots(n_points, p)
-    if kind == "uniform":
-        return uniform_knots(n_points + p)
-    return np.cumsum(np.r_[0, rng.uniform(0.3, 2.0, n_points + p)])
+from test_nurbs_surface import knot_vector  # (tests/ is on the path)
 
 
 @st.composite
