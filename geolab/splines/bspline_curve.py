@@ -49,7 +49,7 @@ from math import factorial
 import numpy as np
 
 from ..checks import as_degree, as_points, as_spline_knots
-from ._curve import Curve, Segment
+from ._curve import Curve, Segment, _frozen
 from .basis import nonzero_basis
 from .knots import IntervalLocator, nonempty_span_range
 
@@ -219,10 +219,8 @@ class BSplineCurve(Curve):
         self._p = as_degree(p)
         pts = as_points(P)
         t, self._domain = as_spline_knots(knots, pts.shape[0], self._p)
-        self._P = pts.copy()
-        self._knots = t.copy()
-        self._P.flags.writeable = False
-        self._knots.flags.writeable = False
+        self._P = _frozen(pts)
+        self._knots = _frozen(t)
         k = t.size - 1
         self._spans = nonempty_span_range(t, self._p, k - self._p)
         self._spline = self  # the curve owning the knots and tables (see Curve)
@@ -232,8 +230,11 @@ class BSplineCurve(Curve):
     def with_points(self, P):
         """The same curve (degree, knots) with other control points of the same count.
 
-        The tables that depend only on the knots are shared with this curve, so dragging a
-        control point (a new curve per frame) costs only the new points' coefficients.
+        ``P`` has this curve's number of points, in any dimension d; it is checked and copied.
+        The knots and the tables that depend only on them are shared with this curve, not
+        copied or checked again, so dragging a control point (a new curve per frame) costs
+        only the new points' coefficients. (The one meaning of ``with_points`` on every
+        spline class, see :mod:`geolab`.)
         """
         pts = as_points(P, n_expected=self._P.shape[0])
         return self._replace_points(pts)
@@ -243,8 +244,7 @@ class BSplineCurve(Curve):
         their tables are shared, not redone."""
         curve = object.__new__(type(self))
         curve.__dict__.update(self.__dict__)
-        curve._P = pts.copy()
-        curve._P.flags.writeable = False
+        curve._P = _frozen(pts)
         curve._spline = curve
         curve._coefficients = {}
         return curve
