@@ -61,7 +61,8 @@ from .exercises import (
 from .feedback import load_hints, write_feedback
 from .kernel import Limits
 from .runner import Outcome, run_plan, short
-from .scan import forbidden_uses, parse_rule, question_cells, star_imports_geolab
+from .guard import spec_of
+from .scan import parse_rule, question_uses
 
 __all__ = ["Mark", "Source", "load_sources", "grade_notebook", "grade_paths", "main",
            "DEFAULT_TIMEOUT", "DEFAULT_GRACE", "FIELDS"]
@@ -98,7 +99,15 @@ class Source:
     @property
     def rule(self):
         meta = self.nb.metadata.get("geolab", {})
-        return parse_rule(meta.get("answers_must_not_use", []) if isinstance(meta, dict) else [])
+        meta = meta if isinstance(meta, dict) else {}
+        return parse_rule(meta.get("answers_must_not_use", []), meta.get("answers_may_use", []))
+
+    @property
+    def guard(self):
+        """The rule for the run-time guard in the kernel (:mod:`.guard`)."""
+        meta = self.nb.metadata.get("geolab", {})
+        meta = meta if isinstance(meta, dict) else {}
+        return spec_of(meta.get("answers_must_not_use", []), meta.get("answers_may_use", []))
 
     @property
     def hints(self):
@@ -224,24 +233,17 @@ def _visible(source):
 
 # -- grading ---------------------------------------------------------------------------------
 def _copying(source, plan):
-    """{test grade_id: forbidden names its answer cells use} (the forbidden-names rule)."""
+    """{test grade_id: forbidden names its answers' definitions use} (the syntax scan)."""
     rule = source.rule
     if not rule:
         return {}
-    student = [(i, cell.source) for i, (role, cell, _) in enumerate(plan)
-               if role in ("answer", "added") and cell is not None]
-    uses = forbidden_uses([c for _, c in student], rule)
     out = {}
     for index, (role, cell, name) in enumerate(plan):
         if role != "test":
             continue
-        before = [(j, c) for j, (i, c) in enumerate(student) if i < index]
-        cells, where = question_cells(cell.source, [c for _, c in before], rule)
-        found = {u for k in cells for u in uses[before[k][0]]}
-        # A name the answer needs that `from geolab import *` provided is geolab's own.
-        found |= {f"geolab.{n}" for n, k in where.items()
-                  if n in rule.names and star_imports_geolab(before[k][1])}
-        found = sorted(found)
+        before = [c.source for i, (r, c, _) in enumerate(plan[:index])
+                  if r in ("answer", "added") and c is not None]
+        found = question_uses(cell.source, before, rule)
         if found:
             out[name] = found
     return out
@@ -288,7 +290,7 @@ def grade_notebook(path, sources, timeout=DEFAULT_TIMEOUT, grace=DEFAULT_GRACE, 
         copying = _copying(source, plan)
         # A question lost to copying is not run (its answer is not the student's own).
         to_run = [step for step in plan if not (step[0] == "test" and step[2] in copying)]
-        results = run_plan(to_run, timeout, grace, limits)
+        results = run_plan(to_run, timeout, grace, limits, guard=source.guard)
     except Exception as exc:  # whatever happens, the other submissions still get graded
         reason = short(f"grading failed: {type(exc).__name__}: {exc}")
         return [Mark(label, q, 0.0, pts, reason) for q, pts in source.questions]
@@ -301,8 +303,8 @@ def grade_notebook(path, sources, timeout=DEFAULT_TIMEOUT, grace=DEFAULT_GRACE, 
         reason = outcome.reason
         if question in notes:
             reason = f"{reason} ({notes[question]})"
-        hint = "" if outcome.passed or question in copying else (
-            source.hints.for_failure(question, reason))
+        hint = "" if outcome.passed or question in copying or outcome.forbidden else (
+            source.hints.for_failure(question, outcome.detail or reason))
         if not outcome.passed:
             details[question] = (short(reason, 1000), outcome.last_call, hint)
             reason = short(reason, 300)

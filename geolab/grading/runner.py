@@ -10,6 +10,15 @@ decides nothing, and an object with a rigged ``==`` never leaves it.
 A cell or call past the timeout is interrupted; the kernel keeps what it had defined. If it
 does not come back within the grace period, it is restarted and the cells that had run are
 replayed (a cell that breaks the kernel again on replay is left out).
+
+With a ``guard`` (the rule of :func:`geolab.grading.guard.spec_of`), the run-time guard is
+installed in the kernel before any cell runs, and again after each restart: a test whose calls
+reached a forbidden function while the student's answer ran fails, whatever the values.
+
+What a test reports never shows the hidden tests' inputs or values: a failure in the hidden
+part of a test cell (after ``### BEGIN HIDDEN TESTS``) is reported by its exception name
+only, and a call made from there is described without its arguments or result. The full
+text stays in :attr:`Outcome.detail`, where the hints are matched.
 """
 
 from __future__ import annotations
@@ -21,8 +30,10 @@ import time
 import traceback
 from dataclasses import dataclass
 
+from .guard import kernel_cell
 from .kernel import Interrupted, Kernel, KernelLost
 from .scan import free_names
+from .wire import decode
 
 #: Longest reason text kept per question.
 MAX_REASON = 400
@@ -54,12 +65,44 @@ class GradingKernelLost(BaseException):
 
 @dataclass
 class Outcome:
-    """What one test cell gave: passed, the reason, the last call of the student's code."""
+    """What one test cell gave: passed, the reason, the last call of the student's code.
+
+    ``reason`` and ``last_call`` are what the student may see (nothing of the hidden tests'
+    inputs or values); ``detail`` is the full reason, for choosing the hint.
+    """
 
     passed: bool
     reason: str
     last_call: str = ""
     output: str = ""
+    detail: str = ""
+    forbidden: bool = False  # the run-time guard saw a forbidden function
+
+    def __post_init__(self):
+        self.detail = self.detail or self.reason
+
+
+HIDDEN_BEGIN, HIDDEN_END = "### BEGIN HIDDEN TESTS", "### END HIDDEN TESTS"
+
+
+def hidden_lines(source):
+    """The line numbers (1-based) of a test cell that lie in its hidden part."""
+    lines, hidden = set(), False
+    for number, line in enumerate(source.splitlines(), start=1):
+        marker = line.strip()
+        if marker == HIDDEN_BEGIN:
+            hidden = True
+        elif marker == HIDDEN_END:
+            hidden = False
+        elif hidden:
+            lines.add(number)
+    return lines
+
+
+def _forbidden_reason(found):
+    names = ", ".join(sorted(found))
+    return (f"your answer used {names} while the test ran it: this exercise asks you to write "
+            "that yourself (the rule is in the exercise's text)")
 
 
 def _brief(value, limit=160):
@@ -138,8 +181,30 @@ class TestRun:
         self.session = None
         self.last_call = ""
         self.failure = None  # "interrupted" or "lost", with its text
+        self.filename = f"<test {name}>"
+        self.hidden = hidden_lines(source)
+        self.forbidden = set()
+
+    def _line(self, tb=None):
+        """The line of the test cell running now (or, with a traceback, where it failed)."""
+        line = None
+        if tb is not None:
+            for frame in traceback.extract_tb(tb):
+                if frame.filename == self.filename:
+                    line = frame.lineno
+            return line
+        import sys
+
+        frame = sys._getframe(1)
+        while frame is not None:
+            if frame.f_code.co_filename == self.filename:
+                return frame.f_lineno
+            frame = frame.f_back
+        return None
 
     def call(self, name, args, kwargs):
+        if self._line() in self.hidden:
+            return self._hidden_call(name, args, kwargs)
         shown = ", ".join([_brief(a, 60) for a in args]
                           + [f"{k}={_brief(v, 60)}" for k, v in kwargs.items()])
         try:
@@ -154,6 +219,7 @@ class TestRun:
             raise GradingKernelLost(str(error)) from None
         except (TypeError, ValueError) as error:  # an argument that is not plain data
             raise RuntimeError(f"the grader cannot send this argument to {name}: {error}") from None
+        self._after(out, args, kwargs)
         if "error" in out:
             exc = _exception(out["error"])
             self.last_call = f"{name}({shown}) raised {type(exc).__name__}: {_brief(str(exc), 120)}"
@@ -161,12 +227,44 @@ class TestRun:
         self.last_call = f"{name}({shown}) returned {_brief(out['value'])}"
         return out["value"]
 
+    def _hidden_call(self, name, args, kwargs):
+        """A call from the hidden tests: described without its inputs or its result."""
+        try:
+            out = self.session.call(name, args, kwargs)
+        except Interrupted as error:
+            self.failure = ("interrupted", str(error))
+            self.last_call = f"{name}(...) on a hidden input did not return"
+            raise GradingTimeout(str(error)) from None
+        except KernelLost as error:
+            self.failure = ("lost", str(error))
+            self.last_call = f"{name}(...) on a hidden input did not return"
+            raise GradingKernelLost(str(error)) from None
+        except (TypeError, ValueError) as error:
+            raise RuntimeError(f"the grader cannot send this argument to {name}: {error}") from None
+        self._after(out, args, kwargs)
+        if "error" in out:
+            exc = _exception(out["error"])
+            self.last_call = f"{name}(...) on a hidden input raised {type(exc).__name__}"
+            raise exc
+        self.last_call = f"{name}(...) on a hidden input returned a value"
+        return out["value"]
+
+    def _after(self, out, args, kwargs):
+        """Record forbidden uses; copy arguments the answer changed in place into the test's."""
+        self.forbidden.update(str(x) for x in out.get("forbidden") or [])
+        for key, data in out.get("changed") or []:
+            try:
+                target = args[key] if isinstance(key, int) else kwargs[key]
+                _copy_into(target, decode(data))
+            except (IndexError, KeyError, TypeError, ValueError):
+                continue
+
     def run(self, deadline):
         """Run the test; an :class:`Outcome`. Raises KernelLost if the kernel must restart."""
         printer = _Printer()
         namespace = {"__name__": "__main__", "__builtins__": builtins, "print": printer}
         try:
-            code = compile(self.source, f"<test {self.name}>", "exec")
+            code = compile(self.source, self.filename, "exec")
         except SyntaxError as error:
             return Outcome(False, f"the test itself does not compile: {error}")
         try:
@@ -180,8 +278,6 @@ class TestRun:
                 if kind == "callable":
                     namespace[name] = Proxy(name, self)
                 elif isinstance(kind, dict) and "value" in kind:
-                    from .wire import decode
-
                     namespace[name] = decode(kind["value"])
                 elif isinstance(kind, dict) and _trusted_module(kind.get("module")):
                     # A module the set-up cell imported (`np`): the grader's own copy.
@@ -195,7 +291,7 @@ class TestRun:
         except Interrupted as error:
             return Outcome(False, str(error), self.last_call, printer.buffer.getvalue())
         except Exception as error:
-            return Outcome(False, _reason(error), self.last_call, printer.buffer.getvalue())
+            return self._failed(error, printer)
         finally:
             try:
                 if self.failure is None or self.failure[0] != "lost":
@@ -205,7 +301,35 @@ class TestRun:
                     raise
             finally:
                 self.session.listener.close()
+        if self.forbidden:
+            return Outcome(False, _forbidden_reason(self.forbidden), self.last_call,
+                           printer.buffer.getvalue(), forbidden=True)
         return Outcome(True, "passed", self.last_call, printer.buffer.getvalue())
+
+    def _failed(self, error, printer):
+        full = _reason(error)
+        if self.forbidden:
+            return Outcome(False, _forbidden_reason(self.forbidden), self.last_call,
+                           printer.buffer.getvalue(), detail=full, forbidden=True)
+        if self._line(error.__traceback__) in self.hidden:
+            shown = (f"{type(error).__name__} in the hidden tests (they use other inputs than "
+                     "the visible ones; their inputs, values and message are not shown)")
+            return Outcome(False, shown, self.last_call, printer.buffer.getvalue(), detail=full)
+        return Outcome(False, full, self.last_call, printer.buffer.getvalue())
+
+
+def _copy_into(target, new):
+    """Change the test's argument in place as the answer changed the kernel's copy."""
+    import numpy as np
+
+    if isinstance(target, np.ndarray) and isinstance(new, np.ndarray):
+        if target.flags.writeable and target.shape == new.shape:
+            np.copyto(target, new, casting="unsafe")
+    elif type(target) is list and isinstance(new, list):
+        target[:] = new
+    elif type(target) is dict and isinstance(new, dict):
+        target.clear()
+        target.update(new)
 
 
 def _reason(error):
@@ -219,20 +343,32 @@ def _reason(error):
     return f"{name}: {text}" if text else name
 
 
-def run_plan(plan, timeout, grace=5.0, limits=None):
-    """Run the plan in one kernel; return {test grade_id: :class:`Outcome`} and notes.
+def run_plan(plan, timeout, grace=5.0, limits=None, guard=None):
+    """Run the plan in one kernel; return ``{test grade_id: Outcome}``.
 
-    Returns ``(results, events)``: ``events`` lists, in order, what happened to cells that
-    failed, timed out or broke the kernel (for the reasons and the feedback).
+    ``plan`` lists ``(role, cell, name)`` steps (see :mod:`.grade`); a test's
+    :class:`Outcome` reason also says, after "before it:", which earlier cells failed, timed
+    out or broke the kernel. ``guard``: the rule to enforce at run time
+    (:func:`geolab.grading.guard.spec_of`), installed before any cell and after each restart.
     """
     results, done, failures = {}, [], []
     kernel = Kernel(timeout, grace, limits)
     broken = [False]
+    guard_cell = kernel_cell(guard) if guard and any(guard.get(k) for k in (
+        "geolab", "methods", "peers")) else None
+
+    def arm():
+        if guard_cell is None:
+            return
+        status, reason = kernel.run(guard_cell)
+        if status != "ok":
+            raise RuntimeError(f"the grader could not install its guard: {reason}")
 
     def restart():
         """A fresh kernel with the cells that had run replayed, so later questions see them."""
         while True:
             kernel.restart()
+            arm()
             for i, code in enumerate(done):
                 try:
                     status, _ = kernel.run(code)
@@ -244,6 +380,7 @@ def run_plan(plan, timeout, grace=5.0, limits=None):
 
     try:
         kernel.start()
+        arm()
         for role, cell, name in plan:
             if role == "answer" and cell is None:
                 failures.append(f"answer cell {name} missing from the submission")

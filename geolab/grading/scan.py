@@ -1,15 +1,25 @@
 """The forbidden-names rule, checked on the syntax tree of the student's cells.
 
-Each exercise lists, in its notebook metadata ``geolab.answers_must_not_use``, the geolab names
-its answers must not use (``"insert_knot"``, ``"geolab.grid_quads"``, a method as
-``".segment("`` or ``"NurbsSurface.tessellate"``). :func:`forbidden_uses` finds, in the source
-of the student's cells, every use of such a name through geolab: an attribute of geolab or of
-one of its submodules under any alias (``import geolab as g; g.insert_knot``,
+Each exercise lists, in its notebook metadata ``geolab.answers_must_not_use``, what its answers
+must not use, and in ``geolab.answers_may_use`` what the text allows from the same modules (the
+format is in ``solutions/README.md``): geolab names, which cover their whole module
+(``"basis_function"`` covers ``geolab.splines.basis.basis_matrix``), geolab methods
+(``".segment"``, ``"NurbsSurface.tessellate"``) and peer-library paths
+(``"scipy.interpolate.BSpline"``, ``"igl.loop"``). :func:`forbidden_uses` finds, in the source
+of the student's cells, every use of such a name: an attribute of geolab or of one of its
+submodules under any alias (``import geolab as g; g.insert_knot``,
 ``g = importlib.import_module("geolab")``, ``sys.modules["geolab"]``), a ``from geolab import``
 (also ``*`` and ``as``), ``getattr``/``vars``/``__dict__`` with the name as a literal, a
-``getattr`` of geolab with a computed name, and, for a method, the attribute on any object.
-:func:`question_cells` tells which cells a test cell depends on (the names it calls, and what
-those use in turn), so that a question gets 0 only for what its own answer uses.
+``getattr`` of geolab with a computed name, for a method the attribute on any object, and a
+peer path through its imports (``from scipy.interpolate import BSpline``,
+``import igl as i; i.loop``). Cells are read as IPython runs them (magics transformed, and the
+code given to ``%time``, ``%timeit``, ``%prun``, ``%%time`` read too).
+
+:func:`question_uses` is what the grader applies: it follows, from the names a test cell calls,
+the definitions those names have in the student's cells and the names those read, and scans
+those definitions only; a statement that binds nothing (a scratch ``print``) is never followed.
+The run-time guard (:mod:`.guard`) catches what a syntax tree cannot see (names built at run
+time, ``eval``, ``exec``).
 """
 
 from __future__ import annotations
@@ -20,33 +30,70 @@ import functools
 import threading
 from dataclasses import dataclass, field
 
+from .guard import classify
+
 __all__ = ["Rule", "parse_rule", "forbidden_uses", "defined_names", "loaded_names",
-           "free_names", "question_cells", "star_imports_geolab"]
+           "free_names", "question_cells", "question_uses", "star_imports_geolab",
+           "ipython_source"]
 
 
 @dataclass
 class Rule:
-    """The names of geolab (functions, classes) and the methods an exercise forbids."""
+    """What an exercise forbids: geolab names (functions, classes; the listed ones and the
+    rest of their modules), methods, and peer-library paths."""
 
     names: set = field(default_factory=set)
     methods: set = field(default_factory=set)
+    peers: set = field(default_factory=set)
+    labels: dict = field(default_factory=dict)  # name -> how the reason names it
 
     def __bool__(self):
-        return bool(self.names or self.methods)
+        return bool(self.names or self.methods or self.peers)
 
 
-def parse_rule(entries):
-    """A :class:`Rule` from the metadata list: ``geolab.x`` and ``x`` are geolab's ``x``;
-    ``.m`` or ``Class.m`` (with or without a trailing ``(``) is the method ``m``."""
+def _module_names(name, may):
+    """The other functions and classes of the geolab module defining `name` (minus `may`)."""
+    try:
+        import sys
+
+        import geolab  # the grader's own geolab
+
+        obj = getattr(geolab, name, None)
+        home = getattr(obj, "__module__", None)
+        module = sys.modules.get(home) if isinstance(home, str) else None
+    except Exception:
+        return {}
+    if module is None or not home.startswith("geolab"):
+        return {}
+    import types
+
+    return {attr: f"{home}.{attr} (in the module of geolab.{name})"
+            for attr, value in vars(module).items()
+            if isinstance(value, (types.FunctionType, type)) and attr not in may
+            and getattr(value, "__module__", None) == home}
+
+
+def parse_rule(entries, may_use=()):
+    """A :class:`Rule` from the metadata lists (see solutions/README.md).
+
+    ``geolab.x`` and ``x`` are geolab's ``x``, and the rest of its module except ``may_use``;
+    ``.m`` or ``Class.m`` (with or without a trailing ``(``) is the method ``m``; any other
+    dotted entry is a peer-library path.
+    """
     rule = Rule()
+    may = {str(n).strip().rsplit(".", 1)[-1] for n in may_use or []}
     for entry in entries or []:
-        text = str(entry).strip().rstrip("(").strip()
-        if text.startswith("geolab."):
-            text = text[len("geolab."):]
-        if "." in text:
-            rule.methods.add(text.rsplit(".", 1)[1])
-        elif text:
-            rule.names.add(text)
+        kind = classify(entry)
+        if kind[0] == "geolab" and kind[1]:
+            rule.names.add(kind[1])
+            rule.labels[kind[1]] = f"geolab.{kind[1]}"
+            for attr, label in _module_names(kind[1], may).items():
+                rule.names.add(attr)
+                rule.labels.setdefault(attr, label)
+        elif kind[0] == "method":
+            rule.methods.add(kind[2])
+        elif kind[0] == "peer":
+            rule.peers.add(kind[1])
     return rule
 
 
@@ -119,7 +166,78 @@ def _is_geolab_expr(node, aliases):
 
 
 def _describe(name, rule):
-    return f"geolab.{name}" if name in rule.names else f".{name}"
+    if name in rule.names:
+        return rule.labels.get(name, f"geolab.{name}")
+    return f".{name}"
+
+
+def _module_aliases(trees):
+    """Names bound to a dotted path by imports: ``{name: "scipy.interpolate"}``."""
+    out = {}
+    for tree in trees:
+        for node in ast.walk(tree):
+            if isinstance(node, ast.Import):
+                for a in node.names:
+                    if a.asname:
+                        out[a.asname] = a.name
+                    else:
+                        head = a.name.split(".")[0]
+                        out[head] = head
+            elif isinstance(node, ast.ImportFrom) and node.module and not node.level:
+                for a in node.names:
+                    if a.name != "*":
+                        out[a.asname or a.name] = f"{node.module}.{a.name}"
+            elif isinstance(node, ast.Assign) and isinstance(node.value, ast.Call):
+                func = node.value.func
+                fname = func.attr if isinstance(func, ast.Attribute) else getattr(
+                    func, "id", None)
+                path = _const_str(node.value.args[0]) if node.value.args else None
+                if fname in ("import_module", "__import__") and path:
+                    for target in node.targets:
+                        if isinstance(target, ast.Name):
+                            out[target.id] = path
+    return out
+
+
+def _dotted(node, modules):
+    """The dotted path an expression names through the imports (``si.BSpline``), or None."""
+    if isinstance(node, ast.Name):
+        return modules.get(node.id)
+    if isinstance(node, ast.Attribute):
+        base = _dotted(node.value, modules)
+        return f"{base}.{node.attr}" if base else None
+    return None
+
+
+def _peer_hit(path, rule):
+    if not path:
+        return None
+    for peer in rule.peers:
+        if path == peer or path.startswith(peer + "."):
+            return peer
+    return None
+
+
+def _peer_uses(tree, rule, modules):
+    found = set()
+    for node in ast.walk(tree):
+        hit = None
+        if isinstance(node, ast.ImportFrom) and node.module and not node.level:
+            for a in node.names:
+                hit = hit or _peer_hit(f"{node.module}.{a.name}", rule) or _peer_hit(
+                    node.module, rule)
+        elif isinstance(node, ast.Attribute):
+            hit = _peer_hit(_dotted(node, modules), rule)
+        elif isinstance(node, ast.Name) and isinstance(node.ctx, ast.Load):
+            hit = _peer_hit(modules.get(node.id), rule)
+        elif isinstance(node, ast.Call) and getattr(node.func, "id", None) == "getattr" and (
+                len(node.args) >= 2):
+            base, literal = _dotted(node.args[0], modules), _const_str(node.args[1])
+            if base and literal:
+                hit = _peer_hit(f"{base}.{literal}", rule)
+        if hit:
+            found.add(hit)
+    return found
 
 
 def forbidden_uses(sources, rule, all_sources=None):
@@ -137,11 +255,12 @@ def forbidden_uses(sources, rule, all_sources=None):
         star = star or any(
             isinstance(n, ast.ImportFrom) and _is_geolab_module_name(n.module)
             and any(a.name == "*" for a in n.names) for n in ast.walk(t))
+    modules = _module_aliases(alias_trees)
     out = []
     for tree in trees:
         found = set()
         if tree is not None and rule:
-            found = _uses(tree, rule, aliases, own, star)
+            found = _uses(tree, rule, aliases, own, star) | _peer_uses(tree, rule, modules)
         out.append(sorted(found))
     return out
 
@@ -190,12 +309,66 @@ def _uses(tree, rule, aliases, own, star):
 _PARSE_LOCK = threading.Lock()
 
 
-def _parse(source):
+#: Line and cell magics that run the Python code given to them.
+CODE_MAGICS = frozenset({"time", "timeit", "prun", "capture", "debug"})
+
+
+@functools.lru_cache(maxsize=1)
+def _transformer():
+    try:
+        from IPython.core.inputtransformer2 import TransformerManager
+    except ImportError:  # no IPython: plain Python only
+        return None
+    return TransformerManager()
+
+
+def ipython_source(source):
+    """The Python code IPython runs for a cell (magics and ``!`` lines transformed)."""
+    manager = _transformer()
+    if manager is None:
+        return source
     try:
         with _PARSE_LOCK:
-            return ast.parse(source)
+            return manager.transform_cell(source)
+    except Exception:
+        return source
+
+
+def _magic_code(tree):
+    """The statements given as code to %time, %timeit, %%time... in a transformed cell."""
+    extra = []
+    for node in ast.walk(tree):
+        if not (isinstance(node, ast.Call) and isinstance(node.func, ast.Attribute)
+                and node.func.attr in ("run_line_magic", "run_cell_magic") and node.args):
+            continue
+        if _const_str(node.args[0]) not in CODE_MAGICS:
+            continue
+        for arg in node.args[1:]:
+            code = _const_str(arg)
+            if code:
+                sub = _parse(code, ipython=True)
+                if sub is not None:
+                    extra.extend(sub.body)
+    return extra
+
+
+def _parse(source, ipython=True):
+    text = ipython_source(source) if ipython else source
+    try:
+        with _PARSE_LOCK:
+            tree = ast.parse(text)
     except (SyntaxError, ValueError):
-        return None
+        if text == source:
+            return None
+        try:
+            with _PARSE_LOCK:
+                tree = ast.parse(source)
+        except (SyntaxError, ValueError):
+            return None
+    extra = _magic_code(tree)
+    if extra:
+        tree.body.extend(extra)
+    return tree
 
 
 def defined_names(tree, star_geolab=True, rule=None):
@@ -284,6 +457,70 @@ def question_cells(test_source, cells, rule=None):
                     wanted |= reads[index] - seen
                 break
     return sorted(out), where
+
+
+def _statement_free(node):
+    """The global names a top-level statement reads (what it needs from other cells)."""
+    tree = ast.Module(body=[node], type_ignores=[])
+    bound = set()
+    for sub in ast.walk(tree):
+        if isinstance(sub, ast.Name) and isinstance(sub.ctx, (ast.Store, ast.Del)):
+            bound.add(sub.id)
+        elif isinstance(sub, ast.arg):
+            bound.add(sub.arg)
+        elif isinstance(sub, (ast.Import, ast.ImportFrom)):
+            bound |= {a.asname or a.name.split(".")[0] for a in sub.names if a.name != "*"}
+        elif isinstance(sub, ast.ExceptHandler) and sub.name:
+            bound.add(sub.name)
+    if isinstance(node, (ast.FunctionDef, ast.AsyncFunctionDef, ast.ClassDef)):
+        bound.discard(node.name)  # a recursive function reads itself
+    return loaded_names(tree) - bound - set(dir(builtins))
+
+
+def question_uses(test_source, cells, rule):
+    """The forbidden names that the definitions a test depends on use, sorted.
+
+    ``cells`` are the sources of the student's cells in the order they run (all before the
+    test). Each name the test reads leads to the last top-level statement that binds it (a
+    ``def``, ``class``, assignment, import, or a compound statement holding one); the names
+    that statement reads lead further. Only those statements are scanned: a statement that
+    binds nothing, or a definition nothing needs, costs nothing.
+    """
+    if not rule:
+        return []
+    trees = [_parse(c) for c in cells]
+    alias_trees = [t for t in trees if t is not None]
+    aliases = _aliases(alias_trees)
+    modules = _module_aliases(alias_trees)
+    own = set()
+    for t in alias_trees:
+        own |= defined_names(t, star_geolab=False)
+    statements = []  # (names bound, node), in the order they run
+    for tree in alias_trees:
+        for node in tree.body:
+            one = ast.Module(body=[node], type_ignores=[])
+            statements.append((defined_names(one, rule=rule), node))
+    wanted, seen, used, found = set(free_names(test_source)), set(), set(), set()
+    while wanted:
+        name = wanted.pop()
+        seen.add(name)
+        for index in range(len(statements) - 1, -1, -1):
+            bound, node = statements[index]
+            if name not in bound:
+                continue
+            if isinstance(node, ast.ImportFrom) and _is_geolab_module_name(node.module) and any(
+                    a.name == "*" for a in node.names) and name in rule.names:
+                found.add(_describe(name, rule))
+            if index not in used:
+                used.add(index)
+                one = ast.Module(body=[node], type_ignores=[])
+                star = any(isinstance(n, ast.ImportFrom) and _is_geolab_module_name(n.module)
+                           and any(a.name == "*" for a in n.names)
+                           for _, s in statements[:index] for n in ast.walk(s))
+                found |= _uses(one, rule, aliases, own, star) | _peer_uses(one, rule, modules)
+                wanted |= _statement_free(node) - seen
+            break
+    return sorted(found)
 
 
 def star_imports_geolab(source):

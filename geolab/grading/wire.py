@@ -6,17 +6,27 @@ a value into JSON-ready data, :func:`decode` turns it back; nothing else is ever
 an object with a rigged ``==`` or a patched numpy in the kernel cannot reach a test.
 
 Encoded forms: JSON numbers, strings, booleans and null as themselves (floats as
-``{"f": repr}`` so that NaN and infinities survive), ``{"l": [...]}`` a list, ``{"t": [...]}``
-a tuple, ``{"d": [[key, value], ...]}`` a dict, ``{"c": [re, im]}`` a complex,
-``{"a": base64, "dtype": str, "shape": [...]}`` a numeric numpy array, and
+``{"f": repr}`` so that NaN and infinities survive), ``{"i": digits}`` an int beyond 64 bits,
+``{"q": [numerator, denominator]}`` a :class:`fractions.Fraction`, ``{"r": [start, stop,
+step]}`` a range, ``{"l": [...]}`` a list (also of a list subclass, by its items),
+``{"t": [...]}`` a tuple (also a named tuple), ``{"s": [...]}`` a set or frozenset,
+``{"d": [[key, value], ...]}`` a dict, ``{"c": [re, im]}`` a complex, ``{"a": base64,
+"dtype": str, "shape": [...]}`` a numeric numpy array or scalar, in its own dtype (float32
+stays float32; ``"m": 1`` for an ``np.matrix``; an object array goes as nested lists), and
 ``{"o": type name, "r": repr}`` anything else (decoded as an :class:`Opaque`, which no
 conversion to a number accepts).
 
-The kernel runs this very file's source (see :data:`KERNEL_SIDE`), so keep it to the standard
-library and numpy.
+The kernel runs this very file's source: :mod:`.kernel` sends it (``WIRE_SOURCE``) and runs
+it as the module ``geolab_grading_wire``, whose :func:`kernel_call` and
+:func:`kernel_describe` serve the grader's requests. So keep it to the standard library and
+numpy. :func:`kernel_call` also reports what the run-time guard (:mod:`.guard`) recorded while
+the answer ran (``"forbidden"``), and the arguments the answer changed in place
+(``"changed"``), which the grader copies back into the test's own objects, so that a test
+sees an input changed in place as it would in Jupyter.
 """
 
 import base64
+import fractions
 import json
 
 MAX_DEPTH = 20
@@ -53,29 +63,58 @@ def encode(value, depth=0):
     if value is None or kind is bool or kind is str:
         return value
     if kind is int:
-        return value if abs(value) < 2**63 else {"o": "int", "r": str(value)[:200]}
+        if abs(value) < 2**63:
+            return value
+        return _big_int(value)
     if kind is float:
         return {"f": repr(value)}
     if kind is complex:
         return {"c": [repr(value.real), repr(value.imag)]}
-    if kind in (list, tuple):
-        if len(value) > MAX_ITEMS:
-            return {"o": kind.__name__, "r": f"{len(value)} items"}
-        return {"l" if kind is list else "t": [encode(v, depth + 1) for v in value]}
+    if kind is fractions.Fraction:
+        num, den = _big_int(value.numerator), _big_int(value.denominator)
+        if "i" in num and "i" in den:
+            return {"q": [num["i"], den["i"]]}
+        return {"o": "Fraction", "r": "too large"}
+    if kind is range:
+        return {"r": [value.start, value.stop, value.step]}
+    if isinstance(value, (list, tuple, set, frozenset)) and not isinstance(value, str):
+        try:
+            items = list(value)
+        except Exception:
+            return {"o": kind.__name__, "r": "cannot be listed"}
+        if len(items) > MAX_ITEMS:
+            return {"o": kind.__name__, "r": f"{len(items)} items"}
+        tag = "l" if isinstance(value, list) else "t" if isinstance(value, tuple) else "s"
+        return {tag: [encode(v, depth + 1) for v in items]}
     if kind is dict:
         return {"d": [[encode(k, depth + 1), encode(v, depth + 1)] for k, v in value.items()]}
-    if kind is np.ndarray and value.dtype.kind in NUMERIC_KINDS and value.size <= MAX_ITEMS:
-        data = np.ascontiguousarray(value)
-        return {"a": base64.b64encode(data.tobytes()).decode("ascii"),
-                "dtype": data.dtype.str, "shape": list(data.shape)}
+    if isinstance(value, np.ndarray) and kind in (np.ndarray, np.matrix):
+        if value.dtype.kind in NUMERIC_KINDS and value.size <= MAX_ITEMS:
+            data = np.ascontiguousarray(np.asarray(value))
+            out = {"a": base64.b64encode(data.tobytes()).decode("ascii"),
+                   "dtype": data.dtype.str, "shape": list(data.shape)}
+            if kind is np.matrix:
+                out["m"] = 1
+            return out
+        if value.dtype.kind == "O" and value.size <= MAX_ITEMS and kind is np.ndarray:
+            return encode(value.tolist(), depth + 1)
     if isinstance(value, np.generic) and value.dtype.kind in NUMERIC_KINDS:
         return {"a": base64.b64encode(np.asarray(value).tobytes()).decode("ascii"),
                 "dtype": value.dtype.str, "shape": None}
+    if isinstance(value, np.str_):
+        return str.__str__(value)
     try:
         text = repr(value)[:200]
     except BaseException:  # a repr that raises: the type name is enough
         text = "?"
     return {"o": type(value).__name__, "r": text}
+
+
+def _big_int(value):
+    try:
+        return {"i": str(int(value))}
+    except ValueError:  # more digits than Python converts
+        return {"o": "int", "r": "too many digits"}
 
 
 def decode(data):
@@ -90,10 +129,19 @@ def decode(data):
         return float(data["f"])
     if "c" in data:
         return complex(float(data["c"][0]), float(data["c"][1]))
+    if "i" in data:
+        return int(str(data["i"]))
+    if "q" in data:
+        return fractions.Fraction(int(str(data["q"][0])), int(str(data["q"][1])))
+    if "r" in data and "o" not in data:
+        start, stop, step = (int(x) for x in data["r"])
+        return range(start, stop, step)
     if "l" in data:
         return [decode(v) for v in data["l"]]
     if "t" in data:
         return tuple(decode(v) for v in data["t"])
+    if "s" in data:
+        return {_hashable(decode(v)) for v in data["s"]}
     if "d" in data:
         return {_hashable(decode(k)): decode(v) for k, v in data["d"]}
     if "a" in data:
@@ -103,7 +151,8 @@ def decode(data):
         flat = np.frombuffer(base64.b64decode(data["a"]), dtype=dtype).copy()
         if data["shape"] is None:
             return flat[0]
-        return flat.reshape(data["shape"])
+        array = flat.reshape(data["shape"])
+        return np.asmatrix(array) if data.get("m") and array.ndim == 2 else array
     if "o" in data:
         return Opaque(str(data["o"]), str(data.get("r", "")))
     raise ValueError(f"not wire data: {data!r:.80}")
@@ -149,13 +198,40 @@ def error_data(error):
 
 
 def kernel_call(user_ns, name, payload):
-    """In the kernel: call user_ns[name](*args, **kwargs) and encode the outcome as JSON."""
+    """In the kernel: call user_ns[name](*args, **kwargs) and encode the outcome as JSON.
+
+    ``_geolab_guard_log`` is where the run-time guard (:mod:`.guard`) writes each forbidden
+    function the answer reached (it finds this frame on the stack): the reply carries them as
+    ``"forbidden"``. Arguments that the answer changed in place come back as ``"changed"``:
+    ``[[position or keyword, encoded new value], ...]``.
+    """
+    _geolab_guard_log = []
+    before, args, kwargs = None, (), {}
     try:
         args, kwargs = loads(payload)
+        before = _mutable_state(args, kwargs)
         value = user_ns[name](*args, **kwargs)
-        return json.dumps({"value": encode(value)}, allow_nan=False)
+        out = {"value": encode(value)}
     except Exception as error:
-        return json.dumps({"error": error_data(error)})
+        out = {"error": error_data(error)}
+    if before:
+        after = _mutable_state(args, kwargs)
+        changed = [[key, after[key]] for key in before if after.get(key) != before[key]]
+        if changed:
+            out["changed"] = changed
+    if _geolab_guard_log:
+        out["forbidden"] = sorted({str(x)[:200] for x in _geolab_guard_log})[:20]
+    return json.dumps(out, allow_nan=False)
+
+
+def _mutable_state(args, kwargs):
+    """{position or keyword: encoded value} of the arguments that can change in place."""
+    import numpy as np
+
+    kinds = (list, dict, np.ndarray)
+    state = {i: encode(a) for i, a in enumerate(args) if type(a) in kinds}
+    state.update({k: encode(v) for k, v in kwargs.items() if type(v) in kinds})
+    return state
 
 
 def kernel_describe(user_ns, names):
