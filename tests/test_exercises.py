@@ -27,6 +27,7 @@ import pytest
 from traitlets.config.loader import PyFileConfigLoader
 
 from geolab.grading.feedback import hints_path, load_hints
+from geolab.grading.guard import classify
 from geolab.grading.scan import forbidden_uses, parse_rule
 from geolab.grading.exercises import (
     HIDDEN_BEGIN,
@@ -130,12 +131,18 @@ def test_solutions_write_the_algorithm_themselves(src):
     """The geolab names listed in the metadata: stated in the text, unused by the solution."""
     nb = read(src)
     banned = nb.metadata.get("geolab", {}).get("answers_must_not_use", [])
+    allowed = nb.metadata.get("geolab", {}).get("answers_may_use", [])
     text = "\n".join(c.source for c in nb.cells if c.cell_type == "markdown")
     assert "**Write the algorithm yourself.**" in text, "state the rule (solutions/README.md)"
     for name in banned:
+        if classify(name)[0] == "peer":  # a peer library's function: by its full path
+            assert f"`{name}`" in text, f"the text must name {name}"
+            continue
         bare = name.strip(".(").rsplit(".", 1)[-1]
         assert f"`geolab.{bare}`" in text or f"`.{bare}`" in text, f"the text must name {bare}"
-    rule = parse_rule(banned)
+    for name in allowed:
+        assert f"`geolab.{name.rsplit('.', 1)[-1]}`" in text, f"the text must allow {name}"
+    rule = parse_rule(banned, allowed)
     answers = [c.source for c in nb.cells if is_solution_cell(c) and c.cell_type == "code"]
     uses = forbidden_uses(answers, rule)
     assert not any(uses), f"a solution uses {uses}: write the algorithm instead"
