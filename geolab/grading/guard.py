@@ -290,11 +290,14 @@ class _Guard:
         geolab = sys.modules["geolab"]
         self._register_geolab()
         targets = {}
+        for name in self.geolab_names:  # the listed names first: they keep their own label
+            obj = getattr(geolab, name, None)
+            if obj is not None:
+                targets.setdefault(id(obj), (obj, f"geolab.{name}"))
         for name in self.geolab_names:
             obj = getattr(geolab, name, None)
             if obj is None:
                 continue
-            targets.setdefault(id(obj), (obj, f"geolab.{name}"))
             home = getattr(obj, "__module__", None)
             module = sys.modules.get(home) if isinstance(home, str) else None
             if module is None or not home.startswith("geolab"):
