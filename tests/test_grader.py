@@ -325,14 +325,14 @@ CASES = {
         QUADS,
         lambda: submission(QUADS, answers=_solved(QUADS, answer_quads="pass"),
                            add_after={"setup": "from geolab import *"}),
-        {"test_triangles"},
+        {"test_triangles", "test_edges"},
         ["uses geolab.grid_quads"],
     ),
     "numpy_raises_for_the_student": (
         RATIONAL,
         lambda: submission(RATIONAL, answers=_solved(
             RATIONAL, answer_point=NURBS_POINT_WITHOUT_LENGTH_CHECK)),
-        {"test_basis", "test_point"},
+        {"test_basis", "test_point", "test_vanish"},
         ["should name the argument 'w'", "by accident"],
     ),
 }

@@ -122,7 +122,12 @@ def _trusted_roots():
 
 
 def _codes(obj, out):
-    """Add the code objects of a function (and the functions nested in it) to out."""
+    """Add the code objects of a function (and the functions nested in it) to out; a
+    decorated function (``functools.lru_cache``) is followed to the function it wraps."""
+    for _ in range(10):
+        if getattr(obj, "__code__", None) is not None or getattr(obj, "__wrapped__", None) is None:
+            break
+        obj = obj.__wrapped__
     code = getattr(obj, "__code__", None)
     stack = [code] if isinstance(code, types.CodeType) else []
     while stack:
@@ -166,7 +171,8 @@ class _Guard:
             for value in list(vars(module).values()):
                 if id(value) in self.wrapped:
                     continue
-                if isinstance(value, types.FunctionType) and value.__module__ == name:
+                if callable(value) and not isinstance(value, type) and getattr(
+                        value, "__module__", None) == name:
                     _codes(value, self.geolab_code)
                 elif isinstance(value, type) and value.__module__ == name:
                     for attr in list(vars(value).values()):
@@ -305,13 +311,13 @@ class _Guard:
             for attr, value in list(vars(module).items()):
                 if attr in self.may or getattr(value, "__module__", None) != home:
                     continue
-                if isinstance(value, (types.FunctionType, type)):
+                if callable(value) and not isinstance(value, types.ModuleType):
                     targets.setdefault(id(value), (
                         value, f"{home}.{attr} (in the module of geolab.{name})"))
         for obj, label in targets.values():
             if isinstance(obj, type):
                 self.wrap_class(obj, label)
-            elif isinstance(obj, types.FunctionType):
+            elif callable(obj):
                 self.replace_everywhere(obj, self.wrap(obj, label), ("geolab",))
         classes = [v for n, m in list(sys.modules.items())
                    if m is not None and (n == "geolab" or n.startswith("geolab."))

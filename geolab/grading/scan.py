@@ -69,7 +69,7 @@ def _module_names(name, may):
 
     return {attr: f"{home}.{attr} (in the module of geolab.{name})"
             for attr, value in vars(module).items()
-            if isinstance(value, (types.FunctionType, type)) and attr not in may
+            if callable(value) and not isinstance(value, types.ModuleType) and attr not in may
             and getattr(value, "__module__", None) == home}
 
 
@@ -141,11 +141,17 @@ def _submodules():
 
     import geolab  # the grader's own geolab: which submodules exist
 
-    return frozenset(m.name for m in pkgutil.iter_modules(geolab.__path__))
+    names, paths = set(), list(geolab.__path__)
+    while paths:  # every level (geolab.splines.basis), without importing anything
+        for module in pkgutil.iter_modules([paths.pop()]):
+            names.add(module.name)
+            if module.ispkg:
+                paths.append(f"{module.module_finder.path}/{module.name}")
+    return frozenset(names)
 
 
 def _module_like(name):
-    """A name that is one of geolab's submodules (``knot_insertion``, ``plot``, ...)."""
+    """A name that is one of geolab's submodules, at any level (``splines``, ``basis``)."""
     return name in _submodules()
 
 

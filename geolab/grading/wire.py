@@ -216,7 +216,8 @@ def kernel_call(user_ns, name, payload):
         out = {"error": error_data(error)}
     if before:
         after = _mutable_state(args, kwargs)
-        changed = [[key, after[key]] for key in before if after.get(key) != before[key]]
+        changed = [[key, encode(args[key] if isinstance(key, int) else kwargs[key])]
+                   for key in before if after.get(key) != before[key]]
         if changed:
             out["changed"] = changed
     if _geolab_guard_log:
@@ -225,13 +226,24 @@ def kernel_call(user_ns, name, payload):
 
 
 def _mutable_state(args, kwargs):
-    """{position or keyword: encoded value} of the arguments that can change in place."""
+    """{position or keyword: fingerprint} of the arguments that can change in place (cheap:
+    bytes of an array, a pickle of a list or dict; what cannot be pickled is not followed)."""
+    import pickle
+
     import numpy as np
 
+    def fingerprint(value):
+        if type(value) is np.ndarray:
+            return (value.dtype.str, value.shape, value.tobytes())
+        try:
+            return pickle.dumps(value, protocol=4)
+        except Exception:
+            return None
+
     kinds = (list, dict, np.ndarray)
-    state = {i: encode(a) for i, a in enumerate(args) if type(a) in kinds}
-    state.update({k: encode(v) for k, v in kwargs.items() if type(v) in kinds})
-    return state
+    state = {i: fingerprint(a) for i, a in enumerate(args) if type(a) in kinds}
+    state.update({k: fingerprint(v) for k, v in kwargs.items() if type(v) in kinds})
+    return {key: value for key, value in state.items() if value is not None}
 
 
 def kernel_describe(user_ns, names):
