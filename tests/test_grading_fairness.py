@@ -460,3 +460,86 @@ def test_a_prediction_or_construction_feedback_gives_no_answer(graded):
         assert "Lesson" in text
         if name in answers:
             assert answers[name] not in text, (case, text)
+
+
+GUARD_SCRIPT = r'''
+import json, sys
+import numpy as np
+
+space = {"__name__": "geolab_grading_guard"}
+exec(compile(open(sys.argv[1]).read(), "<geolab grading guard>", "exec"), space)
+space["install"](space["spec_of"](
+    ["find_spans", "BSplineCurve", "igl.loop", "igl.cotmatrix", "trimesh.remesh.subdivide_loop",
+     "pyvista.PolyData.subdivide", "scipy.interpolate.BSpline",
+     "scipy.spatial.transform.Rotation"], ["valid_domain"]))
+
+
+def kernel_call(f):  # as wire.kernel_call: the guard is armed while this frame runs
+    _geolab_guard_log = []
+    try:
+        f()
+        error = None
+    except Exception as e:
+        error = type(e).__name__
+    return [error, sorted(set(_geolab_guard_log))]
+
+
+# imported after the guard: each peer module is replaced as it loads (the import hook)
+import geolab, igl, trimesh, pyvista as pv
+from scipy.interpolate import make_interp_spline
+import scipy.spatial.transform as transform
+
+V, F = geolab.icosphere(1)
+knots = geolab.uniform_knots(8)
+cases = {
+    "basis_functions": lambda: geolab.basis_functions(knots, 3, 4.5),
+    "valid_domain": lambda: geolab.valid_domain(knots, 3),
+    "uniform_knots": lambda: geolab.uniform_knots(3),
+    "BSplineCurve": lambda: geolab.BSplineCurve(np.zeros((5, 2)), 3, knots)(4.0),
+    "igl.loop": lambda: igl.loop(V, F),
+    "igl.cotmatrix": lambda: igl.cotmatrix(V, F),
+    "Trimesh.subdivide_loop": lambda: trimesh.Trimesh(V, F, process=False).subdivide_loop(),
+    "trimesh.remesh": lambda: trimesh.remesh.subdivide_loop(V, F),
+    "PolyData.subdivide": lambda: pv.PolyData(
+        V, np.hstack([np.full((len(F), 1), 3), F])).subdivide(1),
+    "make_interp_spline": lambda: make_interp_spline(np.arange(6.0), np.arange(6.0))(2.5),
+    "Rotation": lambda: transform.Rotation.from_rotvec([0, 0, 1.0]).as_matrix(),
+    "svd": lambda: np.linalg.svd(np.eye(3)),
+}
+out = {name: kernel_call(f) for name, f in cases.items()}
+out["unarmed"] = [len(geolab.uniform_knots(3)), len(igl.loop(V, F)[0])]
+print(json.dumps(out))
+'''
+
+
+def test_the_guard_on_peer_libraries_and_allowed_geolab(tmp_path):
+    """In a fresh process, as in a kernel: the peer functions an exercise names are replaced
+    when their modules load, every route to them (another function of the same library too)
+    is stopped and logged while armed, geolab's allowed functions still work (they use the
+    covered helpers of their module), and nothing is stopped when unarmed."""
+    import json
+    import os
+    import subprocess
+    import sys
+
+    script = tmp_path / "guarded.py"
+    script.write_text(GUARD_SCRIPT)
+    env = dict(os.environ, PYVISTA_OFF_SCREEN="true")
+    run = subprocess.run([sys.executable, str(script), str(ROOT / "geolab/grading/guard.py")],
+                         capture_output=True, text=True, env=env, timeout=300, cwd=tmp_path)
+    assert run.returncode == 0, run.stderr[-2000:]
+    out = json.loads(run.stdout.strip().splitlines()[-1])
+    for allowed in ("basis_functions", "valid_domain", "svd"):
+        assert out[allowed] == [None, []], (allowed, out[allowed])
+    stopped = {
+        "uniform_knots": "geolab.splines.knots.uniform_knots (in the module of geolab.find_spans)",
+        "BSplineCurve": "geolab.BSplineCurve", "igl.loop": "igl.loop",
+        "igl.cotmatrix": "igl.cotmatrix", "Trimesh.subdivide_loop": "trimesh.remesh.subdivide_loop",
+        "trimesh.remesh": "trimesh.remesh.subdivide_loop",
+        "PolyData.subdivide": "pyvista.PolyData.subdivide",
+        "make_interp_spline": "scipy.interpolate.BSpline",
+        "Rotation": "scipy.spatial.transform.Rotation",
+    }
+    for case, label in stopped.items():
+        assert out[case] == ["ForbiddenError", [label]], (case, out[case])
+    assert out["unarmed"] == [4, 162]
