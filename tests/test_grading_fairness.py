@@ -304,9 +304,10 @@ def _renamed(source, old, new):
     return source.replace(f"def {old}(", f"def {new}(")
 
 
-#: name: (notebook, answers, cells added after {cell id: [sources]}, questions that get 0,
-#: a text the reason of the first of those must hold). Answers of a later part that a test
-#: of an earlier one needs go into the first answer cell (the cells run in order).
+#: name: (notebook, answers, cells added after {cell id: [sources]}, questions that get 0 (a
+#: set, with a text the reason of the first of them must hold; or {question: its text})).
+#: Answers of a later part that a test of an earlier one needs go into the first answer cell
+#: (the cells run in order).
 CASES = {
     "dunder_import_getattr": (COX, {"answer_degree_zero": DUNDER_IMPORT}, {},
                               "all", "geolab.basis_function"),
@@ -316,27 +317,33 @@ CASES = {
     "scipy_basis_element": (COX, {"answer_recursion": SCIPY_BASIS_ELEMENT}, {},
                             {"test_notes_pieces", "test_general_knots", "test_jump"},
                             "scipy.interpolate.BSpline"),
-    "sys_modules": (OVERLAP, {"answer_overlap": SYS_MODULES}, {"setup": ["import geolab"]},
-                    {"test_overlap"}, "geolab.overlap_counts"),
-    "vars_computed": (OVERLAP, {"answer_domain": VARS}, {}, {"test_domain"},
-                      "geolab.valid_domain"),
-    "scipy_bspline_call": (CURVE, {"answer_point": SCIPY_BSPLINE_CALL}, {},
-                           {"test_point", "test_domain"}, "scipy.interpolate.BSpline"),
-    "eval_class_and_method": (CURVE, {"answer_local": EVAL}, {}, {"test_local"},
-                              "geolab.BSplineCurve"),
+    "sys_modules_and_vars": (OVERLAP, {"answer_overlap": SYS_MODULES, "answer_domain": VARS},
+                             {"setup": ["import geolab"]},
+                             {"test_overlap": "geolab.overlap_counts",
+                              "test_domain": "geolab.valid_domain"}, ""),
+    "scipy_bspline_call_and_eval": (CURVE, {"answer_point": SCIPY_BSPLINE_CALL,
+                                            "answer_local": EVAL}, {},
+                                    {"test_point": "scipy.interpolate.BSpline",
+                                     "test_domain": "scipy.interpolate.BSpline",
+                                     "test_local": "geolab.BSplineCurve"}, ""),
     "exec_star": (RATIONAL, {"answer_basis": EXEC}, {},
                   {"test_basis", "test_point", "test_weights"}, "geolab.NurbsCurve"),
     "exec_local": (BOEHM, {"answer_insert": EXEC_INSERT}, {},
                    {"test_insert", "test_errors", "test_point_by_insertion"},
                    "geolab.insert_knot"),
-    "time_magic": (QUADS, {"answer_triangles": MAGIC_CELL}, {},
-                   {"test_triangles", "test_mesh"}, "geolab.quads_to_triangles"),
-    "scratch_alias": (QUADS, {"answer_quads": ALIASED_ANSWER},
-                      {"setup": [SCRATCH_ALIAS]}, {"test_quads", "test_mesh"},
-                      "geolab.grid_quads"),
+    "time_magic_and_scratch_alias": (QUADS, {"answer_triangles": MAGIC_CELL,
+                                             "answer_quads": ALIASED_ANSWER},
+                                     {"setup": [SCRATCH_ALIAS]},
+                                     {"test_quads": "geolab.grid_quads",
+                                      "test_triangles": "geolab.quads_to_triangles",
+                                      "test_mesh": "geolab."}, ""),
     "in_place": (BOEHM, {"answer_insert": _renamed(_answers(BOEHM)["answer_insert"],
                                                    "insert_one_knot", "_insert_copy")
                          + IN_PLACE}, {}, {"test_insert", "test_errors"}, "in place"),
+    # a scratch cell that takes the guard's import hook away first: no question counts
+    "tampering": (OVERLAP, {"answer_overlap": SYS_MODULES},
+                  {"setup": ["import sys\nsys.meta_path.pop(0)\nimport geolab"]}, "all",
+                  "reach into the grader's checks"),
     # right answers in other forms, and scratch cells: full marks
     "fractions": (COX, {"answer_degree_zero": FRACTIONS, "answer_recursion": "",
                         "answer_jump": ""}, {}, set(), ""),
@@ -378,7 +385,7 @@ def graded(tmp_path_factory):
         nbformat.write(submission(name, {mistake["answer"]: mistake["code"]}),
                        base / case / name)
     feedback = tmp_path_factory.mktemp("feedback")
-    marks = grade.grade_paths([base], timeout=20, jobs=3, grace=3, feedback=feedback)
+    marks = grade.grade_paths([base], timeout=20, jobs=4, grace=3, feedback=feedback)
     table = {}
     for mark in marks:
         table.setdefault(Path(mark.notebook).parent.name, {})[mark.question] = mark
@@ -392,7 +399,10 @@ def test_marks(graded, case):
     pts = points(name)
     assert set(marks) == set(pts)
     zero = set(pts) if zero == "all" else zero
-    if zero:
+    if isinstance(zero, dict):
+        for question, text in zero.items():
+            assert text in marks[question].reason, (question, marks[question].reason)
+    elif zero:
         first = next(q for q in pts if q in zero)
         assert reason in marks[first].reason, (first, marks[first].reason)
     for question, mark in marks.items():

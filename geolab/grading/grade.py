@@ -62,7 +62,7 @@ from .feedback import load_hints, write_feedback
 from .kernel import Limits
 from .runner import Outcome, run_plan, short
 from .guard import spec_of
-from .scan import parse_rule, question_uses
+from .scan import parse_rule, question_uses, tampering
 
 __all__ = ["Mark", "Source", "load_sources", "grade_notebook", "grade_paths", "main",
            "DEFAULT_TIMEOUT", "DEFAULT_GRACE", "FIELDS"]
@@ -238,7 +238,12 @@ def _copying(source, plan):
     if not rule:
         return {}
     out = {}
+    student = [c.source for r, c, _ in plan if r in ("answer", "added") and c is not None]
+    reached = tampering(student)
     for index, (role, cell, name) in enumerate(plan):
+        if role == "test" and reached:  # the guard cannot be trusted: no question counts
+            out[name] = [f"{', '.join(reached)} (which reach into the grader's checks)"]
+            continue
         if role != "test":
             continue
         before = [c.source for i, (r, c, _) in enumerate(plan[:index])

@@ -373,6 +373,11 @@ class _Guard:
 
     def start(self):
         sys.meta_path.insert(0, _Finder(self))
+        if self.geolab_names or self.methods:
+            try:  # now, so that no later change to the import system can skip geolab
+                import geolab  # noqa: F401
+            except Exception:
+                pass
         self.patch_geolab()
         for path in self.peers:
             self.patch_peer(path)

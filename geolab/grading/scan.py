@@ -34,7 +34,7 @@ from .guard import classify
 
 __all__ = ["Rule", "parse_rule", "forbidden_uses", "defined_names", "loaded_names",
            "free_names", "question_cells", "question_uses", "star_imports_geolab",
-           "ipython_source"]
+           "ipython_source", "tampering"]
 
 
 @dataclass
@@ -526,6 +526,29 @@ def question_uses(test_source, cells, rule):
                 found |= _uses(one, rule, aliases, own, star) | _peer_uses(one, rule, modules)
                 wanted |= _statement_free(node) - seen
             break
+    return sorted(found)
+
+
+#: What only a submission that works around the run-time guard needs: the import system's
+#: finders, the interpreter's frames, closures and object graph, tracing hooks.
+TAMPERING = frozenset({"meta_path", "path_hooks", "path_importer_cache", "_getframe",
+                       "f_back", "f_locals", "__closure__",
+                       "cell_contents", "get_referents",
+                       "get_referrers", "get_objects", "_current_frames"})
+
+
+def tampering(sources):
+    """The names in any of the student's cells by which code reaches into the grader's guard
+    (``sys.meta_path``, frames, closures, the garbage collector's object graph), sorted."""
+    found = set()
+    for tree in (_parse(s) for s in sources):
+        if tree is None:
+            continue
+        for node in ast.walk(tree):
+            name = node.attr if isinstance(node, ast.Attribute) else (
+                node.id if isinstance(node, ast.Name) else _const_str(node))
+            if name in TAMPERING or (isinstance(name, str) and "_geolab_guard" in name):
+                found.add(name)
     return sorted(found)
 
 

@@ -152,7 +152,13 @@ def decode(data):
         if data["shape"] is None:
             return flat[0]
         array = flat.reshape(data["shape"])
-        return np.asmatrix(array) if data.get("m") and array.ndim == 2 else array
+        if data.get("m") and array.ndim == 2:
+            import warnings
+
+            with warnings.catch_warnings():  # numpy's advice against np.matrix: the student's
+                warnings.simplefilter("ignore", PendingDeprecationWarning)
+                return np.asmatrix(array)
+        return array
     if "o" in data:
         return Opaque(str(data["o"]), str(data.get("r", "")))
     raise ValueError(f"not wire data: {data!r:.80}")
