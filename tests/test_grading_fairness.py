@@ -185,6 +185,17 @@ def insert_one_knot(knots, p, P, u):
     return new_knots, Q
 '''
 
+# Refuses k <= 2p, but not an empty domain of repeated knots: a hidden refusal fails, whose
+# message (written by the visible part's helper _refused) names the hidden knots.
+NO_EMPTY_DOMAIN_CHECK = '''
+def trimmed_domain(knots, p):
+    k = len(knots) - 1
+    if k <= 2 * p:
+        raise ValueError(f"knots with k={k} intervals leave no trimmed domain for p={p}")
+    return float(knots[p]), float(knots[k - p])
+'''
+HIDDEN_KNOTS = "1.0, 1.0, 1.0, 2.0"  # of that hidden refusal
+
 # -- right answers in other forms ------------------------------------------------------------
 FRACTIONS = '''
 from fractions import Fraction
@@ -340,6 +351,8 @@ CASES = {
     "in_place": (BOEHM, {"answer_insert": _renamed(_answers(BOEHM)["answer_insert"],
                                                    "insert_one_knot", "_insert_copy")
                          + IN_PLACE}, {}, {"test_insert", "test_errors"}, "in place"),
+    "hidden_refusal": (OVERLAP, {"answer_domain": NO_EMPTY_DOMAIN_CHECK}, {},
+                       {"test_domain": "AssertionError in the hidden tests"}, ""),
     # a scratch cell that takes the guard's import hook away first: no question counts
     "tampering": (OVERLAP, {"answer_overlap": SYS_MODULES},
                   {"setup": ["import sys\nsys.meta_path.pop(0)\nimport geolab"]}, "all",
@@ -448,7 +461,7 @@ def _hidden_literals():
 
 def test_no_hidden_input_or_value_reaches_the_feedback(graded):
     """The crafted submissions fail hidden tests: no feedback file shows their inputs."""
-    windows = _hidden_literals()
+    windows = _hidden_literals() + [HIDDEN_KNOTS]
     assert len(windows) > 20, "the check is not vacuous: the hidden tests hold such lists"
     files = list(graded[1].rglob("*.md"))
     assert len(files) == len(CASES) + len(MISTAKES)

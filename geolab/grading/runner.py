@@ -186,21 +186,24 @@ class TestRun:
         self.forbidden = set()
 
     def _line(self, tb=None):
-        """The line of the test cell running now (or, with a traceback, where it failed)."""
+        """The line of the test cell's own top-level code running now (or, with a traceback,
+        where it failed). A helper function of the test (``_refused``, defined in the visible
+        part) called from the hidden part counts as the hidden part: the outermost frame of the
+        cell decides."""
         line = None
         if tb is not None:
-            for frame in traceback.extract_tb(tb):
+            for frame in traceback.extract_tb(tb):  # outermost first
                 if frame.filename == self.filename:
-                    line = frame.lineno
-            return line
+                    return frame.lineno
+            return None
         import sys
 
         frame = sys._getframe(1)
         while frame is not None:
             if frame.f_code.co_filename == self.filename:
-                return frame.f_lineno
+                line = frame.f_lineno
             frame = frame.f_back
-        return None
+        return line
 
     def call(self, name, args, kwargs):
         if self._line() in self.hidden:
