@@ -27,6 +27,12 @@ installed package) decides; library frames between (numpy, trimesh calling its o
 passed over, and a chain with no decisive frame is the student's. Unarmed (the student's own
 cells, exploring) a guard just calls the function.
 
+What it does not hold: a method of a compiled class (an extension type, whose attributes
+cannot be set) is left as it is, though a compiled *function* of a module (``igl.loop``) is
+replaced; and code in the same process can always reach the original functions by
+introspection (frames, closures, the import system), which the syntax scan
+(:func:`geolab.grading.scan.tampering`) refuses to grade instead.
+
 This module uses only the standard library: it runs in the kernel from its source.
 """
 
