@@ -22,7 +22,10 @@ positions); the region of influence is the whole mesh. Printed, with ratios:
 
 Each time is the best of several repeats (the machine may be shared). Agreement is checked
 before any time is printed. Run with
-``python benchmarks/bench_editing.py [--candidates]`` (about two minutes on one core).
+``python benchmarks/bench_editing.py [--candidates]`` (about two minutes on one core), or
+``python benchmarks/bench_editing.py --construct`` to time only the construction of one rigid
+cotangent editor, ``LaplacianEditor(V, F, handles, rigid=True, laplacian="cotangent")`` (the
+mesh check, the topology, the weights and the factorisations; issue 15).
 """
 
 import argparse
@@ -31,6 +34,8 @@ import time
 import numpy as np
 import scipy.sparse as sp
 from scipy.sparse.linalg import spsolve
+
+from _timing import best_times
 
 from geolab import LaplacianEditor, select_sphere, torus, uniform_laplacian
 
@@ -120,10 +125,22 @@ def candidates(Q):
         print(f"  {name:<40}{t_f:>9.2f} s{t_s * 1e3:>8.0f} ms{res:>11.1e}")
 
 
+def construct(V, F, handles, repeats=3):
+    """Print the best construction time of one rigid cotangent editor (nothing else)."""
+    (t,) = best_times(lambda: LaplacianEditor(V, F, handles, rigid=True, laplacian="cotangent"),
+                      repeats=repeats)
+    print(f"torus {NU} x {NV}: {V.shape[0]:,} vertices, {F.shape[0]:,} faces, "
+          f"{handles.size} handle vertices")
+    print(f"LaplacianEditor(V, F, handles, rigid=True, laplacian='cotangent'): "
+          f"{t:.2f} s (best of {repeats})")
+
+
 def main():
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--candidates", action="store_true",
                         help="also time the sparse factorisation candidates")
+    parser.add_argument("--construct", action="store_true",
+                        help="time only the construction of a rigid cotangent editor")
     args = parser.parse_args()
 
     V, F = torus(1.0, 0.35, NU, NV)
@@ -131,6 +148,9 @@ def main():
     drag = select_sphere(V, V[0], 0.2)
     anchor = select_sphere(V, -V[0], 0.2)
     handles = np.concatenate([drag, anchor])
+    if args.construct:
+        construct(V, F, handles)
+        return
     c = V[drag].mean(axis=0)
     print(f"torus {NU} x {NV}: {n:,} vertices, {F.shape[0]:,} faces; handles: {drag.size} "
           f"dragged + {anchor.size} fixed vertices; region: the whole mesh")

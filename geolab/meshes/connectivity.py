@@ -3,8 +3,16 @@
 A mesh is a pair of plain arrays, as in libigl and gpytoolbox: ``V`` of shape (#V, 3) holds
 the vertex positions as rows and ``F`` of shape (#F, 3) the triangles as rows of vertex
 indices, counter-clockwise seen from outside. Everything here looks at ``F`` only (and at the
-number of vertices): subdivision, the Laplacians, editing and the argument checks all read the
-mesh's combinatorics from this one module.
+number of vertices). The edges come from one sort, made where the mesh is checked
+(:func:`geolab.checks.check_mesh_topology`, which returns a
+:class:`~geolab.checks.MeshTopology`); subdivision, the Laplacians, selection and editing read
+the mesh's combinatorics from that object and from the functions here, never from a sort of
+their own.
+
+Validation: every function checks F at :func:`geolab.check_mesh`'s level (see
+:mod:`geolab.meshes`); those without ``n_vertices`` take ``F.max() + 1``. Each accepts
+``topology=``, the :class:`~geolab.checks.MeshTopology` of a mesh already checked, and then
+neither checks nor sorts again.
 
 Conventions
 -----------
@@ -33,6 +41,8 @@ from __future__ import annotations
 
 import numpy as np
 
+from ..checks import checked_faces
+
 __all__ = [
     "edges",
     "edge_topology",
@@ -48,28 +58,15 @@ __all__ = [
 ]
 
 
-def _as_F(F):
-    """F as an int64 (#F, 3) array, without the full mesh checks (callers validated it)."""
-    F = np.asarray(F)
-    if F.ndim != 2 or F.shape[1] != 3:
-        raise ValueError(f"F must be triangles as rows, shape (#F, 3), got shape {F.shape}")
-    return F.astype(np.int64, copy=False)
-
-
-def _half_edges(F):
-    """The 3·#F directed face edges as two arrays (tails, heads), face-major, corner-minor."""
-    tails = F.reshape(-1)
-    heads = F[:, [1, 2, 0]].reshape(-1)
-    return tails, heads
-
-
-def edge_topology(F):
+def edge_topology(F, *, topology=None):
     """The unique edges of F, the edge of every face edge, and the faces of every edge.
 
     Parameters
     ----------
     F : (#F, 3) int array
-        Triangles as rows of vertex indices.
+        Triangles as rows of vertex indices (a valid mesh, :func:`geolab.check_mesh`).
+    topology : MeshTopology, optional
+        F's topology from :func:`geolab.check_mesh_topology`: nothing is checked or sorted.
 
     Returns
     -------
@@ -80,8 +77,7 @@ def edge_topology(F):
         ``F[f, (c + 1) % 3]``.
     edge_faces : (#E, 2) int64 array
         The faces on either side of each edge, the smaller face index first; ``-1`` in the
-        second column for a boundary edge. (An edge of three or more faces, which a valid mesh
-        does not have, keeps its first two.)
+        second column for a boundary edge.
 
     Examples
     --------
@@ -90,35 +86,11 @@ def edge_topology(F):
     >>> E.tolist(), FE.tolist(), EF.tolist()
     ([[0, 1], [0, 2], [1, 2], [1, 3], [2, 3]], [[0, 2, 1], [2, 3, 4]], [[0, -1], [0, -1], [0, 1], [1, -1], [1, -1]])
     """
-    F = _as_F(F)
-    tails, heads = _half_edges(F)
-    lo = np.minimum(tails, heads)
-    hi = np.maximum(tails, heads)
-    n = int(hi.max()) + 1 if hi.size else 1
-    keys = lo * n + hi
-    order = np.argsort(keys, kind="stable")
-    sorted_keys = keys[order]
-    first = np.ones(sorted_keys.size, dtype=bool)
-    first[1:] = sorted_keys[1:] != sorted_keys[:-1]
-    edge_of_sorted = np.cumsum(first) - 1
-    edge_ids = np.empty_like(edge_of_sorted)
-    edge_ids[order] = edge_of_sorted
-    starts = order[first]
-    E = np.stack([lo[starts], hi[starts]], axis=1)
-    face_edges = edge_ids.reshape(-1, 3)
-
-    # faces per edge: the first and the second half-edge of each edge in the sorted order
-    face_of_sorted = order // 3
-    edge_faces = np.full((E.shape[0], 2), -1, dtype=np.int64)
-    start_pos = np.flatnonzero(first)
-    edge_faces[:, 0] = face_of_sorted[start_pos]
-    counts = np.diff(np.append(start_pos, sorted_keys.size))
-    two = counts >= 2
-    edge_faces[two, 1] = face_of_sorted[start_pos[two] + 1]
-    return E, face_edges, edge_faces
+    t = checked_faces(F, topology=topology)
+    return t.E, t.face_edges, t.edge_faces
 
 
-def edges(F):
+def edges(F, *, topology=None):
     """The unique undirected edges of F, shape (#E, 2), each ``(a, b)`` with ``a < b``.
 
     Examples
@@ -127,10 +99,19 @@ def edges(F):
     >>> edges(np.array([[0, 1, 2]])).tolist()
     [[0, 1], [0, 2], [1, 2]]
     """
-    return edge_topology(F)[0]
+    return checked_faces(F, topology=topology).E
 
 
-def boundary_edges(F):
+def _boundary_edges(t):
+    """The boundary half-edges of a MeshTopology as (a, b) rows, lexicographically sorted."""
+    mask = t.boundary[t.face_edges].reshape(-1)
+    tails = t.F.reshape(-1)
+    heads = t.F[:, [1, 2, 0]].reshape(-1)
+    B = np.stack([tails[mask], heads[mask]], axis=1)
+    return B[np.lexsort((B[:, 1], B[:, 0]))]
+
+
+def boundary_edges(F, *, topology=None):
     """The edges that belong to one face only, oriented as that face runs, shape (#B, 2).
 
     Following the faces' counter-clockwise order, a boundary edge ``(a, b)`` has the mesh on its
@@ -142,31 +123,26 @@ def boundary_edges(F):
     >>> boundary_edges(np.array([[0, 1, 2], [0, 2, 3]])).tolist()
     [[0, 1], [1, 2], [2, 3], [3, 0]]
     """
-    F = _as_F(F)
-    _, face_edges, edge_faces = edge_topology(F)
-    on_boundary = edge_faces[:, 1] < 0
-    mask = on_boundary[face_edges].reshape(-1)
-    tails, heads = _half_edges(F)
-    B = np.stack([tails[mask], heads[mask]], axis=1)
-    return B[np.lexsort((B[:, 1], B[:, 0]))]
+    return _boundary_edges(checked_faces(F, topology=topology))
 
 
-def boundary_vertices(F, n_vertices):
+def boundary_vertices(F, n_vertices, *, topology=None):
     """A boolean mask of shape (n_vertices,): True on the vertices of boundary edges."""
-    mask = np.zeros(int(n_vertices), dtype=bool)
-    mask[boundary_edges(F).reshape(-1)] = True
+    t = checked_faces(F, n_vertices, topology=topology)
+    mask = np.zeros(t.n_vertices, dtype=bool)
+    mask[_boundary_edges(t).reshape(-1)] = True
     return mask
 
 
-def boundary_loops(F):
+def boundary_loops(F, *, topology=None):
     """The closed boundary curves of F, each an int64 array of vertices in the faces' order.
 
     Each loop starts at its smallest vertex index and runs with the mesh on its left. Loops are
     sorted by their first vertex. The ordering is found by pointer jumping (list ranking), so
     it costs O(#B log #B) array work and no Python loop over vertices.
 
-    Requires a manifold boundary (each boundary vertex has one outgoing boundary edge), which
-    :func:`geolab.checks.check_mesh` guarantees.
+    F must be a valid mesh (:func:`geolab.checks.check_mesh`), which makes its boundary
+    manifold: each boundary vertex has one outgoing boundary edge (a bowtie is refused).
 
     Examples
     --------
@@ -174,7 +150,7 @@ def boundary_loops(F):
     >>> [loop.tolist() for loop in boundary_loops(np.array([[0, 1, 2], [2, 3, 0]]))]
     [[0, 1, 2, 3]]
     """
-    B = boundary_edges(F)
+    B = _boundary_edges(checked_faces(F, topology=topology))
     if B.shape[0] == 0:
         return []
     verts, local = np.unique(B, return_inverse=True)
@@ -205,7 +181,20 @@ def boundary_loops(F):
     return sorted(pieces, key=lambda loop: int(loop[0]))
 
 
-def adjacency_matrix(F, n_vertices):
+def _adjacency(t):
+    """The 0/1 vertex adjacency of a MeshTopology, symmetric CSR with sorted indices."""
+    from scipy.sparse import csr_matrix
+
+    n = t.n_vertices
+    E = t.E
+    rows = np.concatenate([E[:, 0], E[:, 1]])
+    cols = np.concatenate([E[:, 1], E[:, 0]])
+    A = csr_matrix((np.ones(rows.size), (rows, cols)), shape=(n, n))
+    A.sort_indices()
+    return A
+
+
+def adjacency_matrix(F, n_vertices, *, topology=None):
     """The vertex adjacency of F as a symmetric CSR matrix of shape (n_vertices, n_vertices).
 
     Entry (i, j) is 1.0 where ``i`` and ``j`` share an edge, 0 elsewhere (and on the diagonal).
@@ -216,24 +205,16 @@ def adjacency_matrix(F, n_vertices):
     >>> adjacency_matrix(np.array([[0, 1, 2]]), 3).toarray().tolist()
     [[0.0, 1.0, 1.0], [1.0, 0.0, 1.0], [1.0, 1.0, 0.0]]
     """
-    from scipy.sparse import csr_matrix
-
-    E = edges(F)
-    n = int(n_vertices)
-    rows = np.concatenate([E[:, 0], E[:, 1]])
-    cols = np.concatenate([E[:, 1], E[:, 0]])
-    A = csr_matrix((np.ones(rows.size), (rows, cols)), shape=(n, n))
-    A.sort_indices()
-    return A
+    return _adjacency(checked_faces(F, n_vertices, topology=topology))
 
 
-def valence(F, n_vertices):
+def valence(F, n_vertices, *, topology=None):
     """The number of neighbours n_i of each vertex (its number of edges), shape (n_vertices,)."""
-    E = edges(F)
-    return np.bincount(E.reshape(-1), minlength=int(n_vertices)).astype(np.int64)
+    t = checked_faces(F, n_vertices, topology=topology)
+    return np.bincount(t.E.reshape(-1), minlength=t.n_vertices).astype(np.int64)
 
 
-def one_rings(F, n_vertices):
+def one_rings(F, n_vertices, *, topology=None):
     """The one-ring N_i of every vertex, in compressed form.
 
     Returns
@@ -250,46 +231,48 @@ def one_rings(F, n_vertices):
     >>> indices[indptr[0]:indptr[1]].tolist()
     [1, 2, 3]
     """
-    A = adjacency_matrix(F, n_vertices)
+    A = adjacency_matrix(F, n_vertices, topology=topology)
     return A.indptr.astype(np.int64), A.indices.astype(np.int64)
 
 
-def vertex_face_counts(F, n_vertices):
+def vertex_face_counts(F, n_vertices, *, topology=None):
     """How many faces meet at each vertex, shape (n_vertices,)."""
-    return np.bincount(_as_F(F).reshape(-1), minlength=int(n_vertices)).astype(np.int64)
+    t = checked_faces(F, n_vertices, topology=topology)
+    return np.bincount(t.F.reshape(-1), minlength=t.n_vertices).astype(np.int64)
 
 
-def euler_characteristic(F, n_vertices):
+def euler_characteristic(F, n_vertices, *, topology=None):
     """χ = #V − #E + #F (2 for a closed surface of genus 0, 0 for a torus, 1 for a disc)."""
-    F = _as_F(F)
-    return int(n_vertices) - edges(F).shape[0] + F.shape[0]
+    t = checked_faces(F, n_vertices, topology=topology)
+    return t.n_vertices - t.E.shape[0] + t.n_faces
 
 
-def half_edge_topology(F, n_vertices=None):
+def half_edge_topology(F, n_vertices=None, *, topology=None):
     """Everything :func:`edge_topology` gives, plus the twin of every face edge, from one sort.
 
     Face edge ``(f, c)`` is numbered ``h = 3 f + c`` (a *half-edge*, running from ``F[f, c]``
-    to ``F[f, (c + 1) % 3]``). Subdivision and the mesh checks read all of a mesh's
-    combinatorics from this one pass: a single sort of integer edge keys.
+    to ``F[f, (c + 1) % 3]``). These are the arrays of the
+    :class:`~geolab.checks.MeshTopology` that :func:`geolab.check_mesh_topology` returns (the
+    one sort of integer edge keys, made while checking the mesh).
 
     Parameters
     ----------
     F : (#F, 3) int array
     n_vertices : int, optional
-        The number of vertices (at least ``F.max() + 1``); taken from F when None.
+        The number of vertices; ``F.max() + 1`` when None.
+    topology : MeshTopology, optional
+        F's topology, already computed: nothing is checked or sorted.
 
     Returns
     -------
     E, face_edges, edge_faces
         As in :func:`edge_topology` (identical arrays).
     twin : (3·#F,) int64 array
-        ``twin[h]`` is the half-edge on the other side of the same edge (the first other one,
-        for an edge of three or more faces), ``-1`` on the boundary.
+        ``twin[h]`` is the half-edge on the other side of the same edge, ``-1`` on the boundary.
     edge_counts : (#E,) int64 array
-        How many face edges run along each edge (1 on the boundary, 2 inside, more where the
-        mesh is non-manifold).
+        How many face edges run along each edge (1 on the boundary, 2 inside).
     edge_half_edges : (#E, 2) int64 array
-        The first two half-edges of each edge, ``-1`` in the second column on the boundary;
+        The two half-edges of each edge, ``-1`` in the second column on the boundary;
         ``edge_half_edges // 3`` is ``edge_faces``.
 
     Examples
@@ -299,36 +282,4 @@ def half_edge_topology(F, n_vertices=None):
     >>> twin.tolist(), counts.tolist()
     ([-1, 3, -1, 1, -1, -1], [1, 1, 2, 1, 1])
     """
-    F = _as_F(F)
-    tails, heads = _half_edges(F)
-    lo = np.minimum(tails, heads)
-    hi = np.maximum(tails, heads)
-    m = tails.size
-    n = int(n_vertices) if n_vertices is not None else (int(hi.max()) + 1 if m else 1)
-    keys = lo * n + hi
-    # a key made unique by the half-edge's index sorts like a stable sort, only faster
-    if m and float(n) * n * m < 2.0**62:
-        order = np.argsort(keys * m + np.arange(m))
-    else:
-        order = np.argsort(keys, kind="stable")
-    sorted_keys = keys[order]
-    first = np.ones(m, dtype=bool)
-    first[1:] = sorted_keys[1:] != sorted_keys[:-1]
-    edge_of_sorted = np.cumsum(first) - 1
-    edge_ids = np.empty(m, dtype=np.int64)
-    edge_ids[order] = edge_of_sorted
-    start_pos = np.flatnonzero(first)
-    starts = order[start_pos]
-    E = np.stack([lo[starts], hi[starts]], axis=1)
-    face_edges = edge_ids.reshape(-1, 3)
-    counts = np.diff(np.append(start_pos, m))
-    edge_half_edges = np.full((E.shape[0], 2), -1, dtype=np.int64)
-    edge_half_edges[:, 0] = starts
-    two = counts >= 2
-    edge_half_edges[two, 1] = order[start_pos[two] + 1]
-    edge_faces = np.where(edge_half_edges >= 0, edge_half_edges // 3, -1)
-    twin = np.full(m, -1, dtype=np.int64)
-    h0, h1 = edge_half_edges[two, 0], edge_half_edges[two, 1]
-    twin[h0] = h1
-    twin[h1] = h0
-    return E, face_edges, edge_faces, twin, counts.astype(np.int64), edge_half_edges
+    return checked_faces(F, n_vertices, topology=topology).arrays()
