@@ -167,6 +167,9 @@ def check_mesh_topology(F, n_vertices, name_V="V", name_F="F"):
     used = np.bincount(tails, minlength=n)
     if np.any(used == 0):
         v = int(np.flatnonzero(used == 0)[0])
+        if name_V is None:  # F and a vertex count, no V
+            raise ValueError(f"n_vertices = {n}, but vertex {v} belongs to no face of {name_F}: "
+                             f"every vertex must belong to a face")
         raise ValueError(f"{name_V}[{v}] belongs to no face of {name_F}; remove unreferenced "
                          f"vertices")
     # bowtie vertices: corner h = 3f + c sits at vertex tails[h]; the next corner around that
@@ -236,7 +239,7 @@ def checked_faces(F, n_vertices=None, topology=None, name_F="F", name_n="n_verti
         return _given_topology(topology, F, n_vertices, name_F)
     n = as_n_vertices(n_vertices, F, name_n)
     faces = as_faces(F, n, name_F)
-    return check_mesh_topology(faces, n, "V", name_F)
+    return check_mesh_topology(faces, n, None, name_F)
 
 
 def checked_mesh(V, F, topology=None, name_V="V", name_F="F"):

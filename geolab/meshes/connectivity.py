@@ -58,6 +58,17 @@ __all__ = [
 ]
 
 
+def _split_faces(F, face_edges, n):
+    """The four children of every face, with the new vertex of edge e numbered ``n + e``:
+    the three corner triangles (at ``F[:, 0]``, ``F[:, 1]``, ``F[:, 2]``), then the middle one.
+    The one 1-to-4 split, shared by Loop subdivision and the icosphere."""
+    m = face_edges + n
+    a, b, c = F[:, 0], F[:, 1], F[:, 2]
+    mab, mbc, mca = m[:, 0], m[:, 1], m[:, 2]
+    return np.concatenate([np.stack([a, mab, mca], axis=1), np.stack([mab, b, mbc], axis=1),
+                           np.stack([mca, mbc, c], axis=1), np.stack([mab, mbc, mca], axis=1)])
+
+
 def edge_topology(F, *, topology=None):
     """The unique edges of F, the edge of every face edge, and the faces of every edge.
 

@@ -40,7 +40,8 @@ from __future__ import annotations
 
 import numpy as np
 
-from ..checks import MESH_RTOL, as_faces, as_vertices, check_mesh, mesh_scale
+from ..checks import MESH_RTOL, checked_faces, checked_mesh, mesh_scale
+from .connectivity import _adjacency
 
 __all__ = [
     "uniform_laplacian",
@@ -52,32 +53,7 @@ __all__ = [
 ]
 
 
-def _faces_with_all_vertices(F, n_vertices, name_F="F", name_n="n_vertices"):
-    """F checked as triangles over ``n_vertices`` vertices, each of which belongs to a face."""
-    if isinstance(n_vertices, bool) or not isinstance(n_vertices, (int, np.integer)):
-        raise ValueError(f"{name_n} must be an integer number of vertices, got {n_vertices!r}")
-    n = int(n_vertices)
-    if n < 1:
-        raise ValueError(f"{name_n} must be at least 1, got {n}")
-    F = as_faces(F, n, name_F)
-    # an edge of three or more faces is bad input (as check_mesh says for the cotangent weights)
-    lo = np.minimum(F, F[:, [1, 2, 0]]).reshape(-1).astype(np.int64)
-    hi = np.maximum(F, F[:, [1, 2, 0]]).reshape(-1).astype(np.int64)
-    keys, counts = np.unique(lo * n + hi, return_counts=True)
-    if np.any(counts > 2):
-        first = int(np.argmax(counts > 2))
-        a, b = int(keys[first]) // n, int(keys[first]) % n
-        raise ValueError(f"{name_F} has a non-manifold edge ({a}, {b}), shared by "
-                         f"{int(counts[first])} faces; an edge may belong to at most two faces")
-    used = np.bincount(F.reshape(-1), minlength=n)
-    if np.any(used == 0):
-        v = int(np.flatnonzero(used == 0)[0])
-        raise ValueError(f"vertex {v} belongs to no face of {name_F} ({name_n} = {n}): it has no "
-                         f"neighbours to average, so its differential coordinate is undefined")
-    return F
-
-
-def uniform_laplacian(F, n_vertices):
+def uniform_laplacian(F, n_vertices, *, topology=None):
     """The uniform Laplacian M of shape (n_vertices, n_vertices), CSR, with D = M X.
 
     Row i holds 1 on the diagonal and −1/n_i in the columns of the n_i neighbours of vertex i:
@@ -92,6 +68,8 @@ def uniform_laplacian(F, n_vertices):
         Triangles as rows of vertex indices.
     n_vertices : int
         The number of vertices #V; every vertex must belong to at least one face.
+    topology : MeshTopology, optional
+        F's topology from :func:`geolab.check_mesh_topology`: nothing is checked or sorted.
 
     Returns
     -------
@@ -101,8 +79,9 @@ def uniform_laplacian(F, n_vertices):
     Raises
     ------
     ValueError
-        If F is not a valid array of triangles over ``n_vertices`` vertices, an edge belongs to
-        three or more faces, or a vertex belongs to no face.
+        If F is not a valid mesh over ``n_vertices`` vertices (:func:`geolab.check_mesh`): among
+        others an edge of three or more faces, a vertex of no face, a bowtie vertex or two
+        neighbouring faces oriented differently, as :func:`cotangent_laplacian` refuses them.
 
     Examples
     --------
@@ -113,11 +92,9 @@ def uniform_laplacian(F, n_vertices):
     """
     from scipy.sparse import csr_matrix, diags
 
-    from .connectivity import adjacency_matrix
-
-    F = _faces_with_all_vertices(F, n_vertices)
-    n = int(n_vertices)
-    A = adjacency_matrix(F, n)
+    t = checked_faces(F, n_vertices, topology=topology)
+    n = t.n_vertices
+    A = _adjacency(t)
     n_i = np.diff(A.indptr).astype(float)
     M = diags(np.ones(n), format="csr") - diags(1.0 / n_i) @ A
     M = csr_matrix(M)
@@ -125,7 +102,7 @@ def uniform_laplacian(F, n_vertices):
     return M
 
 
-def differential_coordinates(V, F):
+def differential_coordinates(V, F, *, topology=None):
     """The differential coordinates D = M V, shape (#V, 3): d_i = x_i − (1/n_i) Σ_{j∈N_i} x_j.
 
     The direction of d_i roughly follows the surface normal at x_i and its length grows with the
@@ -150,8 +127,8 @@ def differential_coordinates(V, F):
     >>> float(abs(differential_coordinates(V, F)[:, 2]).max())   # flat: no normal component
     0.0
     """
-    V = as_vertices(V)
-    return uniform_laplacian(F, V.shape[0]) @ V
+    V, t = checked_mesh(V, F, topology)
+    return uniform_laplacian(t.F, t.n_vertices, topology=t) @ V
 
 
 def _corner_cotangents(V, F, name_F="F"):
@@ -171,7 +148,7 @@ def _corner_cotangents(V, F, name_F="F"):
     return cots
 
 
-def cotangent_weights(V, F):
+def cotangent_weights(V, F, *, topology=None):
     """The symmetric edge weights w_ij = ½ (cot α_ij + cot β_ij), as CSR (#V, #V), zero diagonal.
 
     α_ij and β_ij are the angles opposite the edge (i, j) in its two triangles (a boundary edge
@@ -189,7 +166,8 @@ def cotangent_weights(V, F):
     """
     from scipy.sparse import csr_matrix
 
-    V, F = check_mesh(V, F)
+    V, t = checked_mesh(V, F, topology)
+    F = t.F
     cots = _corner_cotangents(V, F)
     n = V.shape[0]
     # the angle at corner c faces the edge from corner c+1 to corner c+2
@@ -203,7 +181,7 @@ def cotangent_weights(V, F):
     return W
 
 
-def cotangent_laplacian(V, F):
+def cotangent_laplacian(V, F, *, topology=None):
     """The cotangent Laplacian L_c, CSR of shape (#V, #V), symmetric positive semi-definite.
 
         (L_c)_ij = −½ (cot α_ij + cot β_ij)   for an edge (i, j),
@@ -231,15 +209,19 @@ def cotangent_laplacian(V, F):
     >>> bool(np.linalg.eigvalsh(L.toarray()).min() > -1e-12)
     True
     """
+    return laplacian_of_weights(cotangent_weights(V, F, topology=topology))
+
+
+def laplacian_of_weights(W):
+    """diag(Σ_j w_ij) − W: the Laplacian of symmetric edge weights (CSR, sorted indices)."""
     from scipy.sparse import csr_matrix, diags
 
-    W = cotangent_weights(V, F)
     L = csr_matrix(diags(np.asarray(W.sum(axis=1)).ravel()) - W)
     L.sort_indices()
     return L
 
 
-def face_normals(V, F):
+def face_normals(V, F, *, topology=None):
     """Unit normals of the triangles, shape (#F, 3), pointing to the side the faces run
     counter-clockwise around (outwards for a closed, consistently oriented mesh).
 
@@ -252,8 +234,8 @@ def face_normals(V, F):
     >>> face_normals(V, np.array([[0, 1, 2]])).tolist()
     [[0.0, 0.0, 1.0]]
     """
-    V = as_vertices(V)
-    F = as_faces(F, V.shape[0])
+    V, t = checked_mesh(V, F, topology)
+    F = t.F
     N = np.cross(V[F[:, 1]] - V[F[:, 0]], V[F[:, 2]] - V[F[:, 0]])
     length = np.linalg.norm(N, axis=1)
     scale = mesh_scale(V)
@@ -265,7 +247,7 @@ def face_normals(V, F):
     return N / length[:, None]
 
 
-def vertex_normals(V, F):
+def vertex_normals(V, F, *, topology=None):
     """Area-weighted unit vertex normals, shape (#V, 3).
 
     n_i = Σ_{f ∋ i} A_f n_f / |Σ_{f ∋ i} A_f n_f|, with A_f n_f = ½ (x_1 − x_0) × (x_2 − x_0) the
@@ -289,8 +271,8 @@ def vertex_normals(V, F):
     >>> bool(abs(vertex_normals(V, F) - V).max() < 0.05)   # on a sphere: nearly the position
     True
     """
-    V = as_vertices(V)
-    F = as_faces(F, V.shape[0])
+    V, t = checked_mesh(V, F, topology)
+    F = t.F
     N_f = np.cross(V[F[:, 1]] - V[F[:, 0]], V[F[:, 2]] - V[F[:, 0]])
     idx = F.reshape(-1)
     N = np.stack([np.bincount(idx, weights=np.repeat(N_f[:, k], 3), minlength=V.shape[0])

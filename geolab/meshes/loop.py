@@ -39,7 +39,9 @@ from __future__ import annotations
 
 import numpy as np
 
-from ..checks import as_choice, as_faces, as_int, as_vertices, check_mesh_topology
+from ..checks import as_choice, as_int, as_integer_array, checked_faces, checked_mesh
+from ..checks.topology import sort_edges
+from .connectivity import _split_faces
 
 __all__ = ["loop_beta", "loop_matrix", "loop_subdivide", "loop_limit_positions",
            "loop_subdivided_creases"]
@@ -97,12 +99,9 @@ def loop_beta(n, rule="warren"):
     0.121094
     """
     rule = _check_rule(rule)
-    arr = np.asarray(n)
-    if arr.dtype.kind not in "iu":
-        if arr.dtype.kind == "b" or not (arr.dtype.kind == "f" and np.all(np.isfinite(arr))
-                                         and np.all(arr == np.round(arr))):
-            raise ValueError(f"n must be integer valences, got {n!r}")
-    arr = arr.astype(np.int64)
+    if isinstance(n, (bool, np.bool_)) or np.asarray(n).dtype.kind == "b":
+        raise ValueError(f"n must be integer valences, got {n!r}")
+    arr = as_integer_array(n, "n", "integer valences")
     if np.any(arr < 3):
         raise ValueError(f"n must be at least 3 (the valence of an interior vertex), got "
                          f"{int(arr.min())}")
@@ -117,13 +116,7 @@ def _as_creases(creases, E, n, name="creases"):
     arr = np.asarray(creases)
     if arr.size == 0:
         return np.zeros(0, dtype=np.int64)
-    if arr.dtype.kind not in "iu":
-        if arr.dtype.kind == "f" and np.all(np.isfinite(arr)) and np.all(arr == np.round(arr)):
-            arr = arr.astype(np.int64)
-        else:
-            raise ValueError(f"{name} must be vertex index pairs (integers), got dtype "
-                             f"{arr.dtype}")
-    arr = arr.astype(np.int64)
+    arr = as_integer_array(arr, name, "vertex index pairs (integers)")
     if arr.ndim != 2 or arr.shape[1] != 2:
         raise ValueError(f"{name} must be vertex pairs as rows, shape (m, 2), got shape "
                          f"{arr.shape}")
@@ -152,7 +145,7 @@ def _stencils(F, n, topology, rule, crease_ids):
     new row e is ``sum_c edge_w[e, c] v_{edge_cols[e, c]}`` (weights 0 where a sharp edge has
     only two entries).
     """
-    E, face_edges, edge_faces, twin, counts, edge_half = topology
+    E, edge_half = topology.E, topology.edge_half_edges
     n_edges = E.shape[0]
     sharp = edge_half[:, 1] < 0
     sharp[crease_ids] = True
@@ -181,15 +174,6 @@ def _stencils(F, n, topology, rule, crease_ids):
     return pairs, pair_w, centre_w, edge_cols, edge_w
 
 
-def _split_faces(F, face_edges, n):
-    """The four children of every face: three corner triangles, then the middle one."""
-    m = face_edges + n
-    a, b, c = F[:, 0], F[:, 1], F[:, 2]
-    mab, mbc, mca = m[:, 0], m[:, 1], m[:, 2]
-    return np.concatenate([np.stack([a, mab, mca], axis=1), np.stack([mab, b, mbc], axis=1),
-                           np.stack([mca, mbc, c], axis=1), np.stack([mab, mbc, mca], axis=1)])
-
-
 def _next_creases(crease_pairs, crease_ids, n):
     """Each crease (a, b) on edge e becomes (a, n + e) and (n + e, b), interleaved."""
     if crease_ids.size == 0:
@@ -204,14 +188,8 @@ def _next_creases(crease_pairs, crease_ids, n):
 
 
 def _checked_faces(F, n_vertices):
-    n = as_int(n_vertices, "n_vertices", minimum=3)
-    F = as_faces(F, n)
-    unused = np.flatnonzero(np.bincount(F.reshape(-1), minlength=n) == 0)
-    if unused.size:
-        raise ValueError(f"n_vertices = {n}, but vertex {int(unused[0])} belongs to no face of "
-                         f"F: every vertex must be used")
-    topology = check_mesh_topology(F, n)
-    return F, n, topology
+    topology = checked_faces(F, n_vertices)
+    return topology.F, topology.n_vertices, topology
 
 
 def loop_matrix(F, n_vertices, rule="warren", creases=None):
@@ -254,9 +232,9 @@ def loop_matrix(F, n_vertices, rule="warren", creases=None):
 
     rule = _check_rule(rule)
     F, n, topology = _checked_faces(F, n_vertices)
-    crease_ids = _as_creases(creases, topology[0], n)
+    crease_ids = _as_creases(creases, topology.E, n)
     S = _assemble(F, n, topology, rule, crease_ids, csr_matrix)
-    return S, _split_faces(F, topology[1], n)
+    return S, _split_faces(F, topology.face_edges, n)
 
 
 def _assemble(F, n, topology, rule, crease_ids, csr_matrix):
@@ -291,42 +269,17 @@ def _assemble(F, n, topology, rule, crease_ids, csr_matrix):
 def _step(V, F, n, topology, rule, crease_ids):
     """One step applied directly (gathers and bincounts, no matrix), and the new faces.
 
-    The same weights as :func:`_stencils`, arranged for speed: every interior vertex's
-    neighbour sum comes from the two endpoint gathers of the edges that the edge points need
-    anyway; only the (few) sharp edges and their vertices are handled apart.
+    The weights are :func:`_stencils`'s, the ones :func:`loop_matrix` assembles into S; here
+    they are applied to V without building S (the same numbers, ``S @ V``, in fewer passes).
     """
-    E, face_edges, _, _, _, edge_half = topology
-    sharp = edge_half[:, 1] < 0
-    sharp[crease_ids] = True
-    sharp_ids = np.flatnonzero(sharp)
-    a, b = E[:, 0], E[:, 1]
-    flat = F.reshape(-1)
-    h0, h1 = edge_half[:, 0], np.maximum(edge_half[:, 1], 0)
-    # the vertex opposite half-edge h = 3f + c is corner (c + 2) % 3 of face f
-    c0 = flat[h0 + np.array([2, -1, -1])[h0 % 3]]
-    c1 = flat[h1 + np.array([2, -1, -1])[h1 % 3]]
-    Va, Vb = V[a], V[b]
-    new = 0.375 * (Va + Vb) + 0.125 * (V[c0] + V[c1])
-    new[sharp_ids] = 0.5 * (Va[sharp_ids] + Vb[sharp_ids])
-    val = np.bincount(E.reshape(-1), minlength=n)
-    beta, centre = _beta_and_centre(val, rule)
-    old = centre[:, None] * V
+    pairs, pair_w, centre_w, edge_cols, edge_w = _stencils(F, n, topology, rule, crease_ids)
+    old = centre_w[:, None] * V
+    i = pairs[:, 0]
+    gathered = pair_w[:, None] * V[pairs[:, 1]]
     for d in range(V.shape[1]):
-        old[:, d] += beta * (np.bincount(a, weights=Vb[:, d], minlength=n)
-                             + np.bincount(b, weights=Va[:, d], minlength=n))
-    if sharp_ids.size:
-        sa, sb = a[sharp_ids], b[sharp_ids]
-        n_sharp = np.bincount(np.concatenate([sa, sb]), minlength=n)
-        crease = np.flatnonzero(n_sharp == 2)
-        corner = np.flatnonzero(n_sharp >= 3)
-        if crease.size:
-            ring = np.empty((n, V.shape[1]))
-            for d in range(V.shape[1]):
-                ring[:, d] = (np.bincount(sa, weights=Vb[sharp_ids, d], minlength=n)
-                              + np.bincount(sb, weights=Va[sharp_ids, d], minlength=n))
-            old[crease] = 0.75 * V[crease] + 0.125 * ring[crease]
-        old[corner] = V[corner]
-    return np.concatenate([old, new]), _split_faces(F, face_edges, n)
+        old[:, d] += np.bincount(i, weights=gathered[:, d], minlength=n)
+    new = np.einsum("ec,ecd->ed", edge_w, V[edge_cols])
+    return np.concatenate([old, new]), _split_faces(F, topology.face_edges, n)
 
 
 def loop_subdivide(V, F, steps=1, rule="warren", creases=None):
@@ -368,17 +321,15 @@ def loop_subdivide(V, F, steps=1, rule="warren", creases=None):
     >>> V1[0].tolist()    # (1 - 4·3/32)·(1, 0, 0) + 3/32·(0 ± 1 ...) = (5/8, 0, 0)
     [0.625, 0.0, 0.0]
     """
-    from .connectivity import half_edge_topology
-
     steps = as_int(steps, "steps", minimum=0)
     rule = _check_rule(rule)
     V1, F1, n, topology = _checked_mesh(V, F)
-    crease_ids = _as_creases(creases, topology[0], n)
+    crease_ids = _as_creases(creases, topology.E, n)
     for step in range(steps):  # a handful of levels, each one vectorised
         if step:  # the split of a valid mesh is valid: its topology needs no new checks
-            topology = half_edge_topology(F1, n)
-            crease_ids = _as_creases(crease_pairs, topology[0], n)
-        crease_pairs = _next_creases(topology[0][crease_ids], crease_ids, n)
+            topology = sort_edges(F1, n)
+            crease_ids = _as_creases(crease_pairs, topology.E, n)
+        crease_pairs = _next_creases(topology.E[crease_ids], crease_ids, n)
         V1, F1 = _step(V1, F1, n, topology, rule, crease_ids)
         n = V1.shape[0]
     return V1, F1
@@ -386,9 +337,8 @@ def loop_subdivide(V, F, steps=1, rule="warren", creases=None):
 
 def _checked_mesh(V, F):
     """check_mesh's checks, keeping the topology they computed: (V, F, #V, topology)."""
-    V = as_vertices(V)
-    F = as_faces(F, V.shape[0])
-    return V.copy(), F.copy(), V.shape[0], check_mesh_topology(F, V.shape[0])
+    V, topology = checked_mesh(V, F)
+    return V.copy(), topology.F, V.shape[0], topology
 
 
 def loop_subdivided_creases(creases, F, n_vertices):
@@ -418,7 +368,7 @@ def loop_subdivided_creases(creases, F, n_vertices):
     [[0, 4], [4, 1], [1, 7], [7, 2]]
     """
     F, n, topology = _checked_faces(F, n_vertices)
-    crease_ids = _as_creases(creases, topology[0], n)
+    crease_ids = _as_creases(creases, topology.E, n)
     if crease_ids.size == 0:
         return np.zeros((0, 2), dtype=np.int64)
     pairs = np.asarray(creases).astype(np.int64).reshape(-1, 2)
@@ -458,7 +408,7 @@ def loop_limit_positions(V, F, rule="warren"):
     """
     rule = _check_rule(rule)
     V, F, n, topology = _checked_mesh(V, F)
-    E, edge_half = topology[0], topology[5]
+    E, edge_half = topology.E, topology.edge_half_edges
     boundary = edge_half[:, 1] < 0
     on_boundary = np.zeros(n, dtype=bool)
     on_boundary[E[boundary].reshape(-1)] = True

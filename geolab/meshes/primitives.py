@@ -17,15 +17,9 @@ from __future__ import annotations
 import numpy as np
 
 from ..checks import as_float_array, as_int
+from ..checks import as_positive as _positive
 
 __all__ = ["tetrahedron", "octahedron", "icosahedron", "icosphere", "grid_patch", "torus"]
-
-
-def _positive(value, name):
-    x = float(as_float_array(value, name, ndim=0))
-    if not x > 0:
-        raise ValueError(f"{name} must be positive, got {x!r}")
-    return x
 
 
 def tetrahedron():
@@ -71,21 +65,12 @@ def icosahedron():
 
 def _midpoint_split(V, F):
     """One 1-to-4 split: a new vertex at the middle of every edge, appended after the old ones."""
-    from .connectivity import edge_topology
+    from ..checks.topology import sort_edges
+    from .connectivity import _split_faces
 
-    E, face_edges, _ = edge_topology(F)
-    n = V.shape[0]
-    V1 = np.concatenate([V, 0.5 * (V[E[:, 0]] + V[E[:, 1]])])
-    m = face_edges + n  # the new vertex on edge (c, c+1) of each face
-    a, b, c = F[:, 0], F[:, 1], F[:, 2]
-    mab, mbc, mca = m[:, 0], m[:, 1], m[:, 2]
-    F1 = np.concatenate([
-        np.stack([a, mab, mca], axis=1),
-        np.stack([mab, b, mbc], axis=1),
-        np.stack([mca, mbc, c], axis=1),
-        np.stack([mab, mbc, mca], axis=1),
-    ])
-    return V1, F1
+    t = sort_edges(F, V.shape[0])   # the icosahedron's splits are valid meshes by construction
+    V1 = np.concatenate([V, 0.5 * (V[t.E[:, 0]] + V[t.E[:, 1]])])
+    return V1, _split_faces(F, t.face_edges, V.shape[0])
 
 
 def icosphere(n=2, radius=1.0):
