@@ -17,6 +17,14 @@ numpy and the standard library only, and nothing else of geolab.
 The public part (``__all__``, re-exported by :mod:`geolab`): :func:`check_mesh`,
 :func:`check_mesh_topology`, :class:`MeshTopology` and the tolerance constants; the ``as_*``
 coercions are what the modules of :mod:`geolab.splines` and :mod:`geolab.meshes` call.
+
+Examples
+--------
+>>> V = [[0.0, 0, 0], [1, 0, 0], [0, 1, 0], [-1, 0, 0], [0, -1, 0]]
+>>> check_mesh(V, [[0, 1, 2], [0, 3, 4]])        # two triangles touching at vertex 0
+Traceback (most recent call last):
+...
+ValueError: F has a bowtie (non-manifold) vertex 0: 2 separate fans of faces meet there; every vertex needs one fan
 """
 
 from __future__ import annotations

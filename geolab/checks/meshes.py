@@ -11,6 +11,20 @@ number of vertices checks F at that level; a function given F alone takes
 The combinatorial checks sort the edges once (:func:`geolab.checks.topology.sort_edges`) and
 return what the sort found as a :class:`~geolab.checks.topology.MeshTopology`; a caller that
 holds one passes it on with ``topology=`` and nothing is checked or sorted again.
+
+Examples
+--------
+>>> t = check_mesh_topology(as_faces([[0, 1, 2], [2, 1, 3]], 4), 4)
+>>> t.E.tolist(), t.edge_faces[2].tolist()      # edge (1, 2) lies between faces 0 and 1
+([[0, 1], [0, 2], [1, 2], [1, 3], [2, 3]], [0, 1])
+>>> as_faces([[0, 1, 2.7]], 3)
+Traceback (most recent call last):
+...
+ValueError: F must hold integer vertex indices, got the non-integral value 2.7
+>>> check_mesh_topology(as_faces([[0, 1, 2], [0, 1, 3]], 4), 4)
+Traceback (most recent call last):
+...
+ValueError: F is inconsistently oriented: faces [0, 1] both run the edge 0 -> 1 in the same direction; neighbouring faces must run a shared edge in opposite directions
 """
 
 from __future__ import annotations

@@ -9,6 +9,17 @@ their edges from it instead of sorting again.
 Conventions (those of :mod:`geolab.meshes.connectivity`): an edge is a row ``(a, b)`` with
 ``a < b``, the edges numbered in lexicographic order; half-edge ``h = 3 f + c`` runs from
 ``F[f, c]`` to ``F[f, (c + 1) % 3]``.
+
+Examples
+--------
+>>> import numpy as np
+>>> t = sort_edges(np.array([[0, 1, 2], [2, 1, 3]]), 4)
+>>> t.E.tolist()
+[[0, 1], [0, 2], [1, 2], [1, 3], [2, 3]]
+>>> t.twin.tolist()              # half-edge 1 (1 -> 2) and half-edge 3 (2 -> 1) are twins
+[-1, 3, -1, 1, -1, -1]
+>>> t.E.flags.writeable
+False
 """
 
 from __future__ import annotations
