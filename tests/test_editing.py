@@ -176,15 +176,63 @@ def test_affine_fast_path_equals_a_full_solve(seed):
     assert err < 1e-10, f"deform_affine differs from deform by {err:.2e} (seed {seed})"
 
 
-def test_the_editor_is_immutable():
+def test_the_set_up_is_fixed_and_only_the_last_result_changes():
     V, F = icosphere(1)
-    ed = LaplacianEditor(V, F, [0])
-    with pytest.raises(AttributeError, match="immutable"):
+    ed = LaplacianEditor(V, F, [0, 5], rigid=True, iterations=3)
+    with pytest.raises(AttributeError, match="set-up is fixed"):
         ed.weight = 2.0
+    with pytest.raises(AttributeError):
+        ed._frozen  # noqa: B018  (no decoy slot: the docstring says what is fixed)
     with pytest.raises(ValueError):
         ed.roi[0] = 5
     V[0] = 10.0  # the caller's array is not the editor's
     assert abs(ed.V[0]).max() <= 1.0
+    V, F = icosphere(1)
+    rest = {name: np.array(getattr(ed, name)) for name in ("V", "F", "handles", "roi", "ring")}
+    assert ed.energies == [] and abs(ed.energy["total"]) < 1e-12
+    T = V[[0, 5]] + [[0.0, 0.0, 0.3], [0.0, 0.0, 0.0]]   # pull one handle, hold the other
+    X1 = ed.deform(T)
+    first = (ed.energy, ed.energies)
+    assert first[0]["total"] > 1e-3 and len(first[1]) == 4   # the record changed: documented
+    X2 = ed.deform(T)
+    assert np.array_equal(X1, X2), "a second deform with the same targets must not drift"
+    assert ed.energy == first[0] and ed.energies == first[1]
+    for name, value in rest.items():
+        assert np.array_equal(getattr(ed, name), value), f"{name} changed on deform"
+        assert not getattr(ed, name).flags.writeable
+    assert "mutable state" in LaplacianEditor.__doc__
+
+
+def _count_calls(names):
+    """Count the calls of geolab functions by name (through the profiler, so that however a
+    module imported them, every call is seen)."""
+    import sys
+
+    counts = dict.fromkeys(names, 0)
+    root = str(geolab.__path__[0])
+
+    def profile(frame, event, arg):
+        if event == "call" and frame.f_code.co_name in counts \
+                and frame.f_code.co_filename.startswith(root):
+            counts[frame.f_code.co_name] += 1
+
+    sys.setprofile(profile)
+    return counts, lambda: sys.setprofile(None)
+
+
+def test_one_rigid_cotangent_editor_checks_and_sorts_once():
+    """Issue 15: one mesh check, one sort of the edges, one set of cotangent weights."""
+    V, F = torus(1.0, 0.35, 24, 12)
+    handles = gs.select_sphere(V, V[0], 0.3)
+    names = ("check_mesh_topology", "sort_edges", "half_edge_topology", "edge_topology",
+             "_corner_cotangents")
+    counts, stop = _count_calls(names)
+    try:
+        LaplacianEditor(V, F, handles, rigid=True, laplacian="cotangent")
+    finally:
+        stop()
+    assert counts == {"check_mesh_topology": 1, "sort_edges": 1, "half_edge_topology": 0,
+                      "edge_topology": 0, "_corner_cotangents": 1}, counts
 
 
 # -- the rigid editor -------------------------------------------------------------------------

@@ -69,10 +69,12 @@ from __future__ import annotations
 
 import numpy as np
 
-from ..checks import as_choice, as_float_array, as_int, check_mesh
-from .rotations import best_rotations
+from ..checks import as_bool, as_choice, as_float_array, as_int, as_positive, checked_mesh
 from ._sparse import SPDFactor
-from .selection import as_index_set, region_boundary
+from .connectivity import _adjacency
+from .laplacian import cotangent_weights, laplacian_of_weights, uniform_laplacian
+from .rotations import best_rotations
+from .selection import _ring_of, as_index_set
 
 __all__ = ["LaplacianEditor", "best_rotations"]
 
@@ -140,28 +142,37 @@ class LaplacianEditor:
         a handle nor a fixed neighbour (nothing pins it), a non-positive ``weight``, an unknown
         ``laplacian``, a negative or non-finite ``laplacian_weight`` (or 0 without ``rigid``),
         or an invalid mesh.
+
+    Notes
+    -----
+    What is fixed and what changes. The set-up (the rest mesh, the handles, the region, the
+    factorised matrix and every array derived from them) is fixed when the editor is built: its
+    attributes cannot be set and its arrays are read-only, so one editor can serve any number of
+    drags. The one piece of mutable state is the record of the last result, which every
+    :meth:`deform` and :meth:`deform_affine` overwrites and :attr:`energy` and
+    :attr:`energies` read; it never changes what the next deform computes (a rigid edit always
+    starts at the rest mesh).
+
+    Built once per editor: one mesh check (:func:`geolab.check_mesh`, which also sorts the
+    edges once, :class:`geolab.MeshTopology`), one set of cotangent weights, one factorisation.
     """
 
     __slots__ = ("_V", "_F", "_handles", "_roi", "_ring", "_weight", "_rigid", "_iterations",
                  "_laplacian", "_lam", "_factor", "_L_rows", "_d", "_b0", "_hl", "_Y0", "_Z",
-                 "_rig", "_last", "_frozen")
+                 "_rig", "_last")
 
     def __init__(self, V, F, handles, roi=None, weight=1.0, rigid=False, iterations=10,
                  laplacian="uniform", laplacian_weight=1.0):
         from scipy.sparse import csr_matrix, diags
 
-        from .laplacian import cotangent_laplacian, cotangent_weights, uniform_laplacian
-
-        V, F = check_mesh(V, F)
-        V, F = V.copy(), F.copy()          # the editor's own, read-only copies
+        V, topology = checked_mesh(V, F)   # the one check and the one sort of the edges
+        V = V.copy()                       # the editor's own, read-only copies (topology.F is)
+        F = topology.F
         n = V.shape[0]
         handles = _as_handles(handles, n).copy()
         roi = np.arange(n, dtype=np.int64) if roi is None else as_index_set(roi, n, "roi")
-        w = as_float_array(weight, "weight")
-        if w.shape != () or not w > 0:
-            raise ValueError(f"weight must be a positive number, got {weight!r}")
-        if not isinstance(rigid, (bool, np.bool_)):
-            raise ValueError(f"rigid must be True or False, got {rigid!r}")
+        w = as_positive(weight, "weight")
+        rigid = as_bool(rigid, "rigid")
         iterations = as_int(iterations, "iterations", minimum=1)
         laplacian = as_choice(laplacian, "laplacian", ("uniform", "cotangent"))
         lam = as_float_array(laplacian_weight, "laplacian_weight")
@@ -177,14 +188,19 @@ class LaplacianEditor:
             v = int(handles[~inside[handles]][0])
             raise ValueError(f"handles: vertex {v} lies outside the region of influence roi; "
                              f"every handle must belong to roi")
-        ring = region_boundary(F, roi, n)
-        self._check_pinned(F, n, roi, inside, handles)
+        adjacency = _adjacency(topology)
+        ring = _ring_of(adjacency, roi)
+        self._check_pinned(adjacency, n, roi, inside, handles)
 
         pos = np.full(n, -1, dtype=np.int64)
         pos[roi] = np.arange(roi.size)
         hl = pos[handles]
         w2 = float(w) ** 2
-        L = uniform_laplacian(F, n) if laplacian == "uniform" else cotangent_laplacian(V, F)
+        W = Lc = None                     # the cotangent weights, built once if needed
+        if rigid or laplacian == "cotangent":
+            W = cotangent_weights(V, F, topology=topology)
+            Lc = laplacian_of_weights(W)
+        L = uniform_laplacian(F, n, topology=topology) if laplacian == "uniform" else Lc
         L_rows = csr_matrix(L[roi])
         A = csr_matrix(L_rows[:, roi])
         s = np.zeros(roi.size)
@@ -198,7 +214,7 @@ class LaplacianEditor:
         d = L_rows @ V
         rig = None
         if rigid:
-            rig = self._rigid_setup(V, F, roi, ring, inside, cotangent_weights(V, F))
+            rig = self._rigid_setup(V, roi, ring, W, Lc)
             Q = Q + 2.0 * rig.pop("Lc_oo")
             rig["AT"] = csr_matrix(A.T)
             V_ring_only = V.copy()
@@ -224,24 +240,26 @@ class LaplacianEditor:
             if isinstance(value, np.ndarray):
                 value.setflags(write=False)
             object.__setattr__(self, name, value)
+        # the one mutable piece: the record of the last result (see Notes)
         object.__setattr__(self, "_last", {"X": V, "T": V[handles], "energy": None,
                                            "energies": []})
-        object.__setattr__(self, "_frozen", True)
 
     def __setattr__(self, name, value):
-        raise AttributeError(f"LaplacianEditor is immutable: make a new editor instead of "
-                             f"setting {name!r}")
+        raise AttributeError(f"a LaplacianEditor's set-up is fixed: make a new editor instead "
+                             f"of setting {name!r}")
+
+    def _record(self, **result):
+        """Overwrite the record of the last result (the editor's one mutable state)."""
+        self._last.clear()
+        self._last.update({"energy": None, "energies": []}, **result)
 
     # -- set-up -------------------------------------------------------------------------------
 
     @staticmethod
-    def _check_pinned(F, n, roi, inside, handles):
+    def _check_pinned(Adj, n, roi, inside, handles):
         """Every connected part of Ω needs a handle or a fixed neighbour, else E has no minimum."""
         from scipy.sparse.csgraph import connected_components
 
-        from .connectivity import adjacency_matrix
-
-        Adj = adjacency_matrix(F, n)
         A_roi = Adj[roi][:, roi]
         n_parts, label = connected_components(A_roi, directed=False)
         pos = np.full(n, -1, dtype=np.int64)
@@ -259,9 +277,9 @@ class LaplacianEditor:
                              f"nothing pins it, so its position is undetermined")
 
     @staticmethod
-    def _rigid_setup(V, F, roi, ring, inside, W):
+    def _rigid_setup(V, roi, ring, W, Lc):
         """The constant pieces of the rigidity term: weights, rest edges, the block of L_c."""
-        from scipy.sparse import csr_matrix, diags, vstack
+        from scipy.sparse import csr_matrix, vstack
 
         n = V.shape[0]
         sub = np.union1d(roi, ring)          # every vertex with a rotation: Ω and its ring
@@ -275,7 +293,6 @@ class LaplacianEditor:
                     for k in range(3)], format="csr")   # (3 |sub|, #V): K_0, K_1, K_2 stacked
         rest = float(np.sum(W_sub.data * np.einsum("ij,ij->i", V[rows] - V[cols],
                                                    V[rows] - V[cols])))
-        Lc = csr_matrix(diags(np.asarray(W.sum(axis=1)).ravel()) - W)
         sub_pos = np.full(n, -1, dtype=np.int64)
         sub_pos[sub] = np.arange(sub.size)
         W_o = csr_matrix(W[roi])
@@ -357,7 +374,7 @@ class LaplacianEditor:
         rhs_h[self._hl] = self._weight ** 2 * T
         if not self._rigid:
             X = self._full(self._factor.solve(self._b0 + rhs_h))
-            object.__setattr__(self, "_last", {"X": X, "T": T, "energy": None, "energies": []})
+            self._record(X=X, T=T)
             return X.copy()
         X = np.array(self._V)                    # start at rest, as libigl's arap_solve does
         R, C_rig, C_lap, ell = self._local_step(X)
@@ -368,8 +385,7 @@ class LaplacianEditor:
             R, C_rig, C_lap, ell = self._local_step(X)
             terms = self._rigid_terms(X, T, R, C_rig, C_lap, ell)
             energies.append(terms["total"])
-        object.__setattr__(self, "_last", {"X": X, "T": T, "energy": terms,
-                                           "energies": energies})
+        self._record(X=X, T=T, energy=terms, energies=energies)
         return X.copy()
 
     def deform_affine(self, A, t=None):
@@ -399,8 +415,7 @@ class LaplacianEditor:
         X_roi += self._Y0
         T = self._V[self._handles] @ A.T + t
         # the energy is computed only if asked for, from (A, t): the caller may change X
-        object.__setattr__(self, "_last", {"X": None, "T": T, "energy": None, "energies": [],
-                                           "make_X": lambda: self._full(self._Y0 + self._Z @ G)})
+        self._record(X=None, T=T, make_X=lambda: self._full(self._Y0 + self._Z @ G))
         return self._full(X_roi)
 
     # -- the rigid iteration ------------------------------------------------------------------

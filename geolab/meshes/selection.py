@@ -28,7 +28,8 @@ from __future__ import annotations
 
 import numpy as np
 
-from ..checks import MESH_RTOL, as_faces, as_float_array, as_vertices, mesh_scale
+from ..checks import MESH_RTOL, as_float_array, as_integer_array, as_vertices, checked_faces, mesh_scale
+from .connectivity import _adjacency
 
 __all__ = ["select_sphere", "select_rings", "region_boundary"]
 
@@ -50,12 +51,7 @@ def as_index_set(indices, n_vertices, name):
         if arr.ndim != 1:
             raise ValueError(f"{name} must be a 1-D array of vertex indices, got shape "
                              f"{np.shape(indices)}")
-        if arr.size and arr.dtype.kind not in "iu":
-            if arr.dtype.kind == "f" and np.all(np.isfinite(arr)) and np.all(arr == np.round(arr)):
-                arr = arr.astype(np.int64)
-            else:
-                raise ValueError(f"{name} must hold integer vertex indices, got dtype {arr.dtype}")
-    arr = arr.astype(np.int64, copy=False)
+        arr = as_integer_array(arr, name)
     if arr.size == 0:
         raise ValueError(f"{name} is empty: it must hold at least one vertex index")
     bad = (arr < 0) | (arr >= n_vertices)
@@ -63,15 +59,6 @@ def as_index_set(indices, n_vertices, name):
         raise ValueError(f"{name} holds the vertex index {int(arr[bad][0])}, outside "
                          f"0..{n_vertices - 1}")
     return np.unique(arr)
-
-
-def _n_vertices(F, n_vertices, name="n_vertices"):
-    if n_vertices is None:
-        return int(np.asarray(F).max()) + 1 if np.size(F) else 0
-    if isinstance(n_vertices, bool) or not isinstance(n_vertices, (int, np.integer)) \
-            or n_vertices < 1:
-        raise ValueError(f"{name} must be a positive integer, got {n_vertices!r}")
-    return int(n_vertices)
 
 
 def select_sphere(V, center, radius):
@@ -119,7 +106,7 @@ def select_sphere(V, center, radius):
     return inside.astype(np.int64)
 
 
-def select_rings(F, seeds, rings, n_vertices=None):
+def select_rings(F, seeds, rings, n_vertices=None, *, topology=None):
     """The vertices within ``rings`` edges of the ``seeds`` (graph distance ≤ rings), sorted.
 
     ``rings = 0`` gives the seeds themselves, ``rings = 1`` adds their one-rings N_i, and so on.
@@ -132,6 +119,8 @@ def select_rings(F, seeds, rings, n_vertices=None):
     rings : int, ≥ 0
     n_vertices : int, optional
         #V; by default the largest index in F plus one.
+    topology : MeshTopology, optional
+        F's topology from :func:`geolab.check_mesh_topology`: nothing is checked or sorted.
 
     Returns
     -------
@@ -143,14 +132,12 @@ def select_rings(F, seeds, rings, n_vertices=None):
     >>> select_rings(np.array([[0, 1, 2], [0, 2, 3], [3, 2, 4]]), [1], 2).tolist()
     [0, 1, 2, 3, 4]
     """
-    from .connectivity import adjacency_matrix
-
-    n = _n_vertices(F, n_vertices)
-    F = as_faces(F, n)
+    t = checked_faces(F, n_vertices, topology=topology)
+    n = t.n_vertices
     if isinstance(rings, bool) or not isinstance(rings, (int, np.integer)) or rings < 0:
         raise ValueError(f"rings must be a non-negative integer, got {rings!r}")
     seeds = as_index_set(seeds, n, "seeds")
-    A = adjacency_matrix(F, n)
+    A = _adjacency(t)
     inside = np.zeros(n, dtype=bool)
     inside[seeds] = True
     for _ in range(int(rings)):
@@ -161,7 +148,7 @@ def select_rings(F, seeds, rings, n_vertices=None):
     return np.flatnonzero(inside).astype(np.int64)
 
 
-def region_boundary(F, roi, n_vertices=None):
+def region_boundary(F, roi, n_vertices=None, *, topology=None):
     """The fixed ring of a region: the vertices outside ``roi`` with a neighbour inside, sorted.
 
     In Laplacian editing these are the vertices that stay put and anchor the region (the notes'
@@ -174,6 +161,8 @@ def region_boundary(F, roi, n_vertices=None):
         The region of influence Ω.
     n_vertices : int, optional
         #V; by default the largest index in F plus one.
+    topology : MeshTopology, optional
+        F's topology from :func:`geolab.check_mesh_topology`: nothing is checked or sorted.
 
     Returns
     -------
@@ -185,12 +174,13 @@ def region_boundary(F, roi, n_vertices=None):
     >>> region_boundary(np.array([[0, 1, 2], [0, 2, 3]]), [0]).tolist()
     [1, 2, 3]
     """
-    from .connectivity import adjacency_matrix
+    t = checked_faces(F, n_vertices, topology=topology)
+    return _ring_of(_adjacency(t), as_index_set(roi, t.n_vertices, "roi"))
 
-    n = _n_vertices(F, n_vertices)
-    F = as_faces(F, n)
-    roi = as_index_set(roi, n, "roi")
-    inside = np.zeros(n, dtype=bool)
+
+def _ring_of(A, roi):
+    """The vertices outside the sorted index set ``roi`` with a neighbour in it (A: adjacency)."""
+    inside = np.zeros(A.shape[0], dtype=bool)
     inside[roi] = True
-    touched = (adjacency_matrix(F, n) @ inside.astype(float)) > 0
+    touched = (A @ inside.astype(float)) > 0
     return np.flatnonzero(touched & ~inside).astype(np.int64)
