@@ -15,6 +15,7 @@ from scipy.spatial.transform import Rotation
 
 import geolab
 import geolab.meshes.editing as ge
+from _counting import count_calls  # tests/ is on the path
 import geolab.meshes.selection as gs
 import geolab.meshes.rotations as gr
 from geolab.meshes.editing import LaplacianEditor, best_rotations
@@ -203,30 +204,13 @@ def test_the_set_up_is_fixed_and_only_the_last_result_changes():
     assert "mutable state" in LaplacianEditor.__doc__
 
 
-def _count_calls(names):
-    """Count the calls of geolab functions by name (through the profiler, so that however a
-    module imported them, every call is seen)."""
-    import sys
-
-    counts = dict.fromkeys(names, 0)
-    root = str(geolab.__path__[0])
-
-    def profile(frame, event, arg):
-        if event == "call" and frame.f_code.co_name in counts \
-                and frame.f_code.co_filename.startswith(root):
-            counts[frame.f_code.co_name] += 1
-
-    sys.setprofile(profile)
-    return counts, lambda: sys.setprofile(None)
-
-
 def test_one_rigid_cotangent_editor_checks_and_sorts_once():
     """Issue 15: one mesh check, one sort of the edges, one set of cotangent weights."""
     V, F = torus(1.0, 0.35, 24, 12)
     handles = gs.select_sphere(V, V[0], 0.3)
     names = ("check_mesh_topology", "sort_edges", "half_edge_topology", "edge_topology",
              "_corner_cotangents")
-    counts, stop = _count_calls(names)
+    counts, stop = count_calls(names)
     try:
         LaplacianEditor(V, F, handles, rigid=True, laplacian="cotangent")
     finally:

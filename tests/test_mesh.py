@@ -14,6 +14,7 @@ from geolab.checks import check_mesh
 from geolab.meshes.primitives import grid_patch, icosahedron, icosphere, octahedron, tetrahedron, torus
 
 from bad_meshes import BAD_MESHES  # noqa: E402  (tests/ is on the path)
+from _counting import count_calls  # noqa: E402
 
 igl = pytest.importorskip("igl")
 trimesh = pytest.importorskip("trimesh")
@@ -215,3 +216,102 @@ def test_bowties_are_found_at_any_valence(k):
     V3, F3 = V2[: len(V) + k], F2[: len(F) + k]
     with pytest.raises(ValueError, match=rf"bowtie \(non-manifold\) vertex {k}: 2 separate"):
         check_mesh(V3, F3)
+
+
+# -- validation once, at one level (issue 15) ---------------------------------------------------
+
+def _mesh_functions():
+    """Every public function of geolab.meshes that takes a mesh, called on (V, F): (name, call,
+    what it is given). ``given`` is "VF" (V and F), "Fn" (F and the vertex count) or "F"."""
+    from geolab import meshes as gms
+
+    VF = {name: (lambda f: lambda V, F: f(V, F))(getattr(gms, name)) for name in (
+        "cotangent_laplacian", "cotangent_weights", "differential_coordinates", "face_normals",
+        "vertex_normals", "loop_subdivide", "loop_limit_positions", "signed_volume")}
+    VF["LaplacianEditor"] = lambda V, F: gms.LaplacianEditor(V, F, [0])
+    Fn = {name: (lambda f: lambda V, F: f(F, len(V)))(getattr(gms, name)) for name in (
+        "boundary_vertices", "valence", "adjacency_matrix", "one_rings", "vertex_face_counts",
+        "euler_characteristic", "half_edge_topology", "uniform_laplacian", "loop_matrix")}
+    Fn["select_rings"] = lambda V, F: gms.select_rings(F, [0], 1, len(V))
+    Fn["region_boundary"] = lambda V, F: gms.region_boundary(F, [0], len(V))
+    only_F = {name: (lambda f: lambda V, F: f(F))(getattr(gms, name)) for name in (
+        "edges", "edge_topology", "boundary_edges", "boundary_loops")}
+    return ([(n, c, "VF") for n, c in VF.items()] + [(n, c, "Fn") for n, c in Fn.items()]
+            + [(n, c, "F") for n, c in only_F.items()])
+
+
+MESH_FUNCTIONS = _mesh_functions()
+
+
+@pytest.mark.parametrize("fname, call, given", MESH_FUNCTIONS, ids=[m[0] for m in MESH_FUNCTIONS])
+@pytest.mark.parametrize("V, F, name, words", BAD_MESHES)
+def test_every_mesh_function_refuses_every_bad_mesh_by_name(fname, call, given, V, F, name,
+                                                            words):
+    if name == "V" and given != "VF" and words != "belongs to no face":
+        pytest.skip("the function is not given V")
+    if name == "V" and given == "F":
+        pytest.skip("without a vertex count, F.max() + 1 vertices are all used")
+    if given == "F" and words == "missing vertex" and np.min(F) >= 0:
+        pytest.skip("without a vertex count, every index up to F.max() is a vertex")
+    if name == "V" and given == "Fn":
+        name = "n_vertices"   # the count stands in for V: an unused vertex is named by it
+    with pytest.raises(ValueError) as info:
+        call(V, np.asarray(F))
+    message = str(info.value)
+    assert message.startswith(name), (fname, message)
+    assert words in message, (fname, message)
+
+
+def test_the_cases_of_issue_15():
+    with pytest.raises(ValueError, match=r"^F must hold integer vertex indices.*2\.7"):
+        gm.edges([[0, 1, 2.7]])                         # once truncated to [0, 1, 2]
+    assert gm.edges([[0, 1, 2.0]]).tolist() == [[0, 1], [0, 2], [1, 2]]   # integral: fine
+    with pytest.raises(ValueError, match=r"^F\[0\] = \[0, 1, 5\] refers to a missing vertex"):
+        gm.valence([[0, 1, 5]], 3)                      # once 6 values
+    with pytest.raises(ValueError, match=r"^F\[0\] = \[0, 1, 5\] refers to a missing vertex"):
+        gm.boundary_vertices([[0, 1, 5]], 3)            # once a bare IndexError
+    bowtie = np.array([[0, 1, 2], [0, 3, 4]])
+    with pytest.raises(ValueError, match="^F has a bowtie"):
+        gm.boundary_loops(bowtie)                       # once [0, 1, 3, 2, 4], not a loop
+    misoriented = np.array([[0, 1, 2], [0, 1, 3]])
+    V = np.array([[0.0, 0, 0], [1, 0, 0], [0, 1, 0], [-1, 0, 0], [0, -1, 0]])
+    for F, words in ((bowtie, "bowtie"), (misoriented, "inconsistently oriented")):
+        n = int(F.max()) + 1
+        with pytest.raises(ValueError, match=f"^F .*{words}"):
+            geolab.cotangent_laplacian(V[:n], F)
+        with pytest.raises(ValueError, match=f"^F .*{words}"):
+            geolab.uniform_laplacian(F, n)              # once accepted both
+
+
+def test_a_topology_is_reused_and_checked_against_its_faces():
+    V, F = torus(1.0, 0.4, 12, 8)
+    t = geolab.check_mesh_topology(F, len(V))
+    assert isinstance(t, geolab.MeshTopology) and not t.E.flags.writeable
+    counts, stop = count_calls(["sort_edges"])
+    try:
+        with_t = [gm.edges(F, topology=t), gm.valence(F, len(V), topology=t),
+                  gm.adjacency_matrix(F, len(V), topology=t).toarray(),
+              geolab.uniform_laplacian(F, len(V), topology=t).toarray(),
+                  geolab.cotangent_laplacian(V, F, topology=t).toarray(),
+                  geolab.region_boundary(F, [0], len(V), topology=t)]
+        sorted_with_t = counts["sort_edges"]
+        without = [gm.edges(F), gm.valence(F, len(V)), gm.adjacency_matrix(F, len(V)).toarray(),
+                   geolab.uniform_laplacian(F, len(V)).toarray(),
+                   geolab.cotangent_laplacian(V, F).toarray(),
+                   geolab.region_boundary(F, [0], len(V))]
+    finally:
+        stop()
+    assert sorted_with_t == 0, "a function given topology= sorted the edges again"
+    assert counts["sort_edges"] == len(without)         # one sort a call, not more
+    for a, b in zip(with_t, without):
+        assert np.array_equal(a, b)
+    # against libigl's edges (independent of the sort)
+    E_igl = np.sort(igl.edges(F), axis=1)
+    assert np.array_equal(gm.edges(F, topology=t), E_igl[np.lexsort(E_igl.T[::-1])])
+    F_other = F[::-1].copy()
+    with pytest.raises(ValueError, match="^topology belongs to other faces than F"):
+        gm.edges(F_other, topology=t)
+    with pytest.raises(ValueError, match="^topology belongs to a mesh of"):
+        gm.valence(F, len(V) + 1, topology=t)
+    with pytest.raises(ValueError, match="^topology must be the MeshTopology"):
+        gm.edges(F, topology=gm.half_edge_topology(F))

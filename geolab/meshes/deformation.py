@@ -29,7 +29,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from ..checks import as_choice, as_float_array, as_vertices
+from ..checks import as_bool, as_choice, as_float_array, as_vertices, checked_mesh
 
 __all__ = ["twist", "bend", "taper", "stretch", "signed_volume", "AXES"]
 
@@ -124,12 +124,6 @@ def twist(V, amount, axis="z", center=None):
     return out + center
 
 
-def _as_bool(value, name):
-    if not isinstance(value, (bool, np.bool_)):
-        raise ValueError(f"{name} must be True or False, got {value!r}")
-    return bool(value)
-
-
 def stretch(V, amount, axis="z", center=None, preserve_volume=False):
     r"""Stretch V along an axis by the relative change in length ``amount``.
 
@@ -173,7 +167,7 @@ def stretch(V, amount, axis="z", center=None, preserve_volume=False):
     [[0.5, 0.5, -4.0], [0.5, 0.5, 4.0]]
     """
     V, e, (a, b, c), center = _setup(V, amount, axis, center)
-    preserve_volume = _as_bool(preserve_volume, "preserve_volume")
+    preserve_volume = as_bool(preserve_volume, "preserve_volume")
     if not e > -1.0:
         raise ValueError(f"amount must be greater than -1 (a relative change in length; -1 "
                          f"would squash V flat), got {e!r}")
@@ -355,8 +349,6 @@ def signed_volume(V, F):
     >>> round(signed_volume(V, F), 12)
     6.0
     """
-    from ..checks import as_faces
-
-    V = as_vertices(V)
-    F = as_faces(F, len(V))
+    V, t = checked_mesh(V, F)
+    F = t.F
     return float(np.einsum("ij,ij->", V[F[:, 0]], np.cross(V[F[:, 1]], V[F[:, 2]])) / 6.0)
