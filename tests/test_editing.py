@@ -441,7 +441,7 @@ def test_pure_arap_global_step_is_the_dense_least_squares_minimiser_at_fixed_rot
 def test_pure_arap_approaches_libigl_spokes_arap_as_the_handle_weight_grows():
     """Soft handles of weight w against libigl's hard ones: the converged results differ by
     O(1/w²) (measured: about 0.3 / w² on this mesh, of size 1.3)."""
-    igl = pytest.importorskip("igl")
+    igl = pytest.importorskip("igl")  # this test alone skips without libigl
     V, F = small_torus()
     handles, T = two_handles(V)
     data = igl.ARAPData()

@@ -14,7 +14,6 @@ import geolab
 import geolab.meshes.laplacian as gl
 from geolab.meshes.primitives import grid_patch, icosphere, octahedron, tetrahedron, torus
 
-igl = pytest.importorskip("igl")
 
 MESHES = {
     "tetrahedron": tetrahedron,
@@ -23,6 +22,12 @@ MESHES = {
     "grid": lambda: grid_patch(6, 4),
     "torus": lambda: torus(1.0, 0.3, 12, 8),
 }
+
+
+# optional cross-check libraries: each test that needs one skips alone when it is missing
+@pytest.fixture(scope="module")
+def igl():
+    return pytest.importorskip("igl")
 
 
 def jittered(V, seed, amount=0.02):
@@ -97,7 +102,7 @@ def test_D_under_translation_rotation_and_scaling(seed, shift, angle, s):
 
 
 @pytest.mark.parametrize("name", sorted(MESHES))
-def test_cotangent_laplacian_is_minus_libigl_cotmatrix(name):
+def test_cotangent_laplacian_is_minus_libigl_cotmatrix(name, igl):
     V, F = MESHES[name]()
     V = jittered(V, 2)
     L = gl.cotangent_laplacian(V, F)
@@ -118,7 +123,7 @@ def test_cotangent_laplacian_is_symmetric_psd_with_zero_row_sums():
 
 
 @pytest.mark.parametrize("name", sorted(MESHES))
-def test_normals_against_libigl(name):
+def test_normals_against_libigl(name, igl):
     V, F = MESHES[name]()
     V = jittered(V, 4)
     err = abs(gl.face_normals(V, F) - igl.per_face_normals(V, F, np.zeros(3))).max()

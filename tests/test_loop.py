@@ -17,7 +17,7 @@ from fractions import Fraction
 
 import numpy as np
 import pytest
-from hypothesis import given, strategies as st
+from hypothesis import assume, given, strategies as st
 from scipy.interpolate import BSpline
 from scipy.spatial import cKDTree
 
@@ -29,10 +29,19 @@ from geolab.checks import mesh_scale
 
 from bad_meshes import BAD_MESHES  # noqa: E402  (tests/ is on the path)
 
-igl = pytest.importorskip("igl")
-pv = pytest.importorskip("pyvista")
 
 RNG_SEED = 0
+
+
+# optional cross-check libraries: each test that needs one skips alone when it is missing
+@pytest.fixture(scope="module")
+def igl():
+    return pytest.importorskip("igl")
+
+
+@pytest.fixture(scope="module")
+def pv():
+    return pytest.importorskip("pyvista")
 
 
 def bipyramid(k):
@@ -193,7 +202,7 @@ def match_by_nearest(V_ours, V_theirs, tol):
 
 
 @pytest.mark.parametrize("name", sorted(ALL))
-def test_against_libigl_vertex_by_vertex(name):
+def test_against_libigl_vertex_by_vertex(name, igl):
     V, F = ALL[name]()
     V = jitter(V)
     tol = 1e-12 * mesh_scale(V)
@@ -214,18 +223,18 @@ def test_against_libigl_vertex_by_vertex(name):
         assert np.abs(other[:n] - Vi[:n]).max() > 1e-4, "libigl should not use Loop's β"
 
 
-def vtk_loop(V, F):
+def vtk_loop(V, F, pv):
     mesh = pv.PolyData.from_regular_faces(V, F).subdivide(1, "loop")
     return np.asarray(mesh.points, dtype=float), mesh.regular_faces
 
 
 @pytest.mark.parametrize("name", sorted(ALL))
-def test_against_vtk_with_loops_beta(name):
+def test_against_vtk_with_loops_beta(name, pv):
     V, F = ALL[name]()
     V = jitter(V)
     tol = 2e-7 * mesh_scale(V)  # VTK hands back float32 points
     V1, F1 = loop_subdivide(V, F, rule="loop")
-    Vv, Fv = vtk_loop(V, F)
+    Vv, Fv = vtk_loop(V, F, pv)
     assert Vv.shape == V1.shape and len(Fv) == len(F1)
     dist, idx = match_by_nearest(V1, Vv, tol)
     assert dist.max() <= tol, f"{name}: vertices differ by {dist.max():.3g} (tolerance {tol:.3g})"
@@ -437,7 +446,7 @@ def test_properties_on_random_meshes(mesh, rule, seed):
         geolab.check_mesh(V, F)
     except ValueError as exc:  # a patch may pinch a vertex; refused by name
         assert "bowtie" in str(exc)
-        return
+        assume(False)  # not counted as a checked example (hypothesis fails if most are)
     n = len(V)
     S, F1 = loop_matrix(F, n, rule=rule)
     assert S.shape == (n + len(edges(F)), n) and F1.shape == (4 * len(F), 3)
@@ -449,8 +458,53 @@ def test_properties_on_random_meshes(mesh, rule, seed):
     moved = loop_subdivide(V @ A + t, F, rule=rule)[0]
     np.testing.assert_allclose(moved, V1 @ A + t, atol=1e-12 * (1 + np.abs(V1 @ A + t).max()))
     np.testing.assert_allclose(S @ V, V1, atol=1e-14)
-    scale = 1 + np.abs(t).max() + np.abs(A).max()
-    np.testing.assert_allclose(S @ (V @ A + t), (S @ V) @ A + t, atol=1e-12 * scale)
+    # every weight against the plain-scan reference (exact fractions for Warren's β)
+    np.testing.assert_allclose(S.toarray(), reference_matrix(F, n, rule), rtol=0, atol=1e-15)
+
+
+def reference_matrix(F, n, rule):
+    """One Loop step's matrix from the notes' stencils, by a plain scan of the faces (no
+    geolab.meshes): exact fractions for Warren's β, floats for Loop's (it has a cosine). The
+    new vertices are numbered in the lexicographic order of their edges."""
+    faces_of = {}
+    for f, tri in enumerate(F.tolist()):
+        for c in range(3):
+            a, b = sorted((tri[c], tri[(c + 1) % 3]))
+            faces_of.setdefault((a, b), []).append(tri[(c + 2) % 3])
+    E = sorted(faces_of)
+    if rule == "warren":
+        beta = warren_beta
+    else:
+        def beta(k):
+            return (5 / 8 - (3 / 8 + np.cos(2 * np.pi / k) / 4) ** 2) / k
+    S = [[0] * n for _ in range(n + len(E))]
+    ring = {i: set() for i in range(n)}
+    boundary = {i: [] for i in range(n)}
+    for (a, b), opposite in faces_of.items():
+        ring[a].add(b)
+        ring[b].add(a)
+        if len(opposite) == 1:
+            boundary[a].append(b)
+            boundary[b].append(a)
+    for i in range(n):
+        if boundary[i]:
+            S[i][i] = Fraction(3, 4)
+            for a in boundary[i]:
+                S[i][a] = Fraction(1, 8)
+        else:
+            k = len(ring[i])
+            S[i][i] = 1 - k * beta(k)
+            for a in ring[i]:
+                S[i][a] = beta(k)
+    for e, (a, b) in enumerate(E):
+        opposite = faces_of[(a, b)]
+        if len(opposite) == 1:
+            S[n + e][a] = S[n + e][b] = Fraction(1, 2)
+        else:
+            S[n + e][a] = S[n + e][b] = Fraction(3, 8)
+            for c in opposite:
+                S[n + e][c] = Fraction(1, 8)
+    return np.array([[float(w) for w in row] for row in S])
 
 
 def test_flat_exports_and_doctests():

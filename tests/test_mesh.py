@@ -6,7 +6,7 @@ draw random valid meshes (connected patches of an icosphere and of a grid).
 
 import numpy as np
 import pytest
-from hypothesis import given, strategies as st
+from hypothesis import assume, given, strategies as st
 
 import geolab
 from geolab.meshes import connectivity as gm
@@ -16,8 +16,6 @@ from geolab.meshes.primitives import grid_patch, icosahedron, icosphere, octahed
 from bad_meshes import BAD_MESHES  # noqa: E402  (tests/ is on the path)
 from _counting import count_calls  # noqa: E402
 
-igl = pytest.importorskip("igl")
-trimesh = pytest.importorskip("trimesh")
 
 GENERATORS = {
     "tetrahedron": (tetrahedron, 2),
@@ -27,6 +25,17 @@ GENERATORS = {
     "grid": (lambda: grid_patch(5, 3), 1),
     "torus": (lambda: torus(1.0, 0.3, 12, 8), 0),
 }
+
+
+# optional cross-check libraries: each test that needs one skips alone when it is missing
+@pytest.fixture(scope="module")
+def igl():
+    return pytest.importorskip("igl")
+
+
+@pytest.fixture(scope="module")
+def trimesh():
+    return pytest.importorskip("trimesh")
 
 
 def signed_volume(V, F):
@@ -59,7 +68,7 @@ def test_platonic_solids_are_regular_and_icosphere_counts():
         assert np.bincount(gm.valence(F, len(V)))[5] == 12
 
 
-def test_edges_and_topology_against_trimesh():
+def test_edges_and_topology_against_trimesh(trimesh):
     V, F = torus(1.0, 0.4, 9, 7)
     E, FE, EF = gm.edge_topology(F)
     tm = trimesh.Trimesh(V, F, process=False)
@@ -74,7 +83,7 @@ def test_edges_and_topology_against_trimesh():
     assert np.all(EF >= 0)  # closed: two faces on every edge
 
 
-def test_adjacency_and_valence_against_libigl():
+def test_adjacency_and_valence_against_libigl(igl):
     V, F = grid_patch(4, 3)
     A = gm.adjacency_matrix(F, len(V))
     ref = igl.adjacency_matrix(F)
@@ -85,7 +94,7 @@ def test_adjacency_and_valence_against_libigl():
         assert set(indices[indptr[i]:indptr[i + 1]].tolist()) == set(np.flatnonzero(ref[[i]].toarray()).tolist())
 
 
-def test_boundary_of_a_grid_and_an_annulus():
+def test_boundary_of_a_grid_and_an_annulus(igl):
     V, F = grid_patch(4, 3)
     loops = gm.boundary_loops(F)
     assert len(loops) == 1
@@ -137,14 +146,14 @@ def patches(draw):
     return V[used], remap[Fp]
 
 
-@given(patches())
-def test_counts_agree_on_random_patches(mesh):
+@given(mesh=patches())
+def test_counts_agree_on_random_patches(trimesh, mesh):
     V, Fp = mesh
     try:
         V, Fp = check_mesh(V, Fp)
     except ValueError as exc:  # growing rings can pinch a vertex: a bowtie, refused by name
         assert "bowtie" in str(exc)
-        return
+        assume(False)  # not counted as a checked example
     n = len(V)
     E, FE, EF = gm.edge_topology(Fp)
     assert gm.valence(Fp, n).sum() == 2 * len(E)
@@ -283,7 +292,7 @@ def test_the_cases_of_issue_15():
             geolab.uniform_laplacian(F, n)              # once accepted both
 
 
-def test_a_topology_is_reused_and_checked_against_its_faces():
+def test_a_topology_is_reused_and_checked_against_its_faces(igl):
     V, F = torus(1.0, 0.4, 12, 8)
     t = geolab.check_mesh_topology(F, len(V))
     assert isinstance(t, geolab.MeshTopology) and not t.E.flags.writeable
