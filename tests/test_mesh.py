@@ -249,21 +249,28 @@ def _mesh_functions():
             + [(n, c, "F") for n, c in only_F.items()])
 
 
-MESH_FUNCTIONS = _mesh_functions()
-
-
-@pytest.mark.parametrize("fname, call, given", MESH_FUNCTIONS, ids=[m[0] for m in MESH_FUNCTIONS])
-@pytest.mark.parametrize("V, F, name, words", BAD_MESHES)
-def test_every_mesh_function_refuses_every_bad_mesh_by_name(fname, call, given, V, F, name,
-                                                            words):
+def _applicable(given, V, F, name, words):
+    """(applies, the argument the message must name) for a function given ``given``."""
     if name == "V" and given != "VF" and words != "belongs to no face":
-        pytest.skip("the function is not given V")
+        return False, name                 # the function is not given V
     if name == "V" and given == "F":
-        pytest.skip("without a vertex count, F.max() + 1 vertices are all used")
+        return False, name                 # without a count, F.max() + 1 vertices are all used
     if given == "F" and words == "missing vertex" and np.min(F) >= 0:
-        pytest.skip("without a vertex count, every index up to F.max() is a vertex")
+        return False, name                 # without a count, every index up to F.max() is one
     if name == "V" and given == "Fn":
-        name = "n_vertices"   # the count stands in for V: an unused vertex is named by it
+        return True, "n_vertices"          # the count stands in for V and is named
+    return True, name
+
+
+MESH_CASES = [(fname, call, V, F, named, words)
+              for fname, call, given in _mesh_functions()
+              for V, F, name, words in BAD_MESHES
+              for ok, named in [_applicable(given, V, F, name, words)] if ok]
+
+
+@pytest.mark.parametrize("fname, call, V, F, name, words", MESH_CASES,
+                         ids=[f"{c[0]}-{c[5]}" for c in MESH_CASES])
+def test_every_mesh_function_refuses_every_bad_mesh_by_name(fname, call, V, F, name, words):
     with pytest.raises(ValueError) as info:
         call(V, np.asarray(F))
     message = str(info.value)
