@@ -137,6 +137,35 @@ def test_mathematics_imports_only_numpy_scipy_and_the_standard_library(path):
     assert not problems, "\n".join(problems)
 
 
+def _checks_layer_problems(paths, package_of=None):
+    """The imports of geolab modules by the validation layer's files, outside geolab.checks."""
+    problems = []
+    for path in paths:
+        package = package_of or ".".join(("geolab",) + path.relative_to(PACKAGE).parent.parts)
+        for name, line, _ in _imports(path, package=package):
+            if name.split(".")[0] == "geolab" and name.split(".")[:2] != ["geolab", "checks"]:
+                problems.append(f"{path.name}:{line} imports {name}")
+    return problems
+
+
+def test_the_checks_import_nothing_else_of_geolab():
+    """The validation layer is the bottom of the stack: checks <- splines, meshes <- viz."""
+    paths = sorted((PACKAGE / "checks").glob("*.py"))
+    assert {p.name for p in paths} >= {"__init__.py", "meshes.py", "topology.py"}
+    problems = _checks_layer_problems(paths)
+    assert not problems, "\n".join(problems)
+
+
+def test_the_checks_rule_can_fail(tmp_path):
+    # the old layering: check_mesh_topology importing half_edge_topology from the meshes
+    probe = tmp_path / "probe.py"
+    probe.write_text("from .arrays import as_int\n"
+                     "def check_mesh_topology(F, n):\n"
+                     "    from ..meshes.connectivity import half_edge_topology\n")
+    problems = _checks_layer_problems([probe], package_of="geolab.checks")
+    assert problems == ["probe.py:3 imports geolab.meshes.connectivity"]
+
+
 def test_the_layering_check_can_fail(tmp_path):
     # the scan above sees top-level and nested imports, relative ones resolved
     fake = tmp_path / "probe.py"
