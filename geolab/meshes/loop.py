@@ -266,6 +266,15 @@ def _assemble(F, n, topology, rule, crease_ids, csr_matrix):
     return S
 
 
+def _vertex_rows(V, centre_w, pairs, pair_w, n):
+    """centre_w[i] v_i + Σ_k pair_w[k] v_{pairs[k, 1]} over the pairs with pairs[k, 0] = i."""
+    out = centre_w[:, None] * V
+    gathered = pair_w[:, None] * V[pairs[:, 1]]
+    for d in range(V.shape[1]):
+        out[:, d] += np.bincount(pairs[:, 0], weights=gathered[:, d], minlength=n)
+    return out
+
+
 def _step(V, F, n, topology, rule, crease_ids):
     """One step applied directly (gathers and bincounts, no matrix), and the new faces.
 
@@ -273,11 +282,7 @@ def _step(V, F, n, topology, rule, crease_ids):
     they are applied to V without building S (the same numbers, ``S @ V``, in fewer passes).
     """
     pairs, pair_w, centre_w, edge_cols, edge_w = _stencils(F, n, topology, rule, crease_ids)
-    old = centre_w[:, None] * V
-    i = pairs[:, 0]
-    gathered = pair_w[:, None] * V[pairs[:, 1]]
-    for d in range(V.shape[1]):
-        old[:, d] += np.bincount(i, weights=gathered[:, d], minlength=n)
+    old = _vertex_rows(V, centre_w, pairs, pair_w, n)
     new = np.einsum("ec,ecd->ed", edge_w, V[edge_cols])
     return np.concatenate([old, new]), _split_faces(F, topology.face_edges, n)
 
@@ -420,8 +425,4 @@ def loop_limit_positions(V, F, rule="warren"):
     both = np.concatenate([boundary, boundary])
     w = np.where(on_boundary[i], np.where(both, 1.0 / 6.0, 0.0), gamma[i])
     centre = np.where(on_boundary, 2.0 / 3.0, 1.0 - val * gamma)
-    L = centre[:, None] * V
-    gathered = w[:, None] * V[pairs[:, 1]]
-    for d in range(3):
-        L[:, d] += np.bincount(i, weights=gathered[:, d], minlength=n)
-    return L
+    return _vertex_rows(V, centre, pairs, w, n)
