@@ -13,6 +13,7 @@ from hypothesis import given, strategies as st
 import geolab
 import geolab.meshes.laplacian as gl
 from geolab.meshes.primitives import grid_patch, icosphere, octahedron, tetrahedron, torus
+from _libs import igl  # noqa: F401  (fixtures: each test skips alone without them)
 
 
 MESHES = {
@@ -22,12 +23,6 @@ MESHES = {
     "grid": lambda: grid_patch(6, 4),
     "torus": lambda: torus(1.0, 0.3, 12, 8),
 }
-
-
-# optional cross-check libraries: each test that needs one skips alone when it is missing
-@pytest.fixture(scope="module")
-def igl():
-    return pytest.importorskip("igl")
 
 
 def jittered(V, seed, amount=0.02):

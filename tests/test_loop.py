@@ -28,20 +28,10 @@ from geolab import (edges, euler_characteristic, grid_patch, icosahedron, icosph
 from geolab.checks import mesh_scale
 
 from bad_meshes import BAD_MESHES  # noqa: E402  (tests/ is on the path)
+from _libs import igl, pv  # noqa: F401  (fixtures: each test skips alone without them)
 
 
 RNG_SEED = 0
-
-
-# optional cross-check libraries: each test that needs one skips alone when it is missing
-@pytest.fixture(scope="module")
-def igl():
-    return pytest.importorskip("igl")
-
-
-@pytest.fixture(scope="module")
-def pv():
-    return pytest.importorskip("pyvista")
 
 
 def bipyramid(k):
@@ -370,7 +360,6 @@ def test_boundary_edges_behave_as_creases():
 
 
 # ---------------------------------------------------------------- bad input
-
 
 
 @pytest.mark.parametrize("V, F, name, words", BAD_MESHES)

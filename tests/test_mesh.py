@@ -14,6 +14,7 @@ from geolab.checks import check_mesh
 from geolab.meshes.primitives import grid_patch, icosahedron, icosphere, octahedron, tetrahedron, torus
 
 from bad_meshes import BAD_MESHES  # noqa: E402  (tests/ is on the path)
+from _libs import igl, trimesh  # noqa: F401  (fixtures: each test skips alone without them)
 from _counting import count_calls  # noqa: E402
 
 
@@ -25,17 +26,6 @@ GENERATORS = {
     "grid": (lambda: grid_patch(5, 3), 1),
     "torus": (lambda: torus(1.0, 0.3, 12, 8), 0),
 }
-
-
-# optional cross-check libraries: each test that needs one skips alone when it is missing
-@pytest.fixture(scope="module")
-def igl():
-    return pytest.importorskip("igl")
-
-
-@pytest.fixture(scope="module")
-def trimesh():
-    return pytest.importorskip("trimesh")
 
 
 def signed_volume(V, F):
@@ -164,8 +154,6 @@ def test_counts_agree_on_random_patches(trimesh, mesh):
     tm = trimesh.Trimesh(V, Fp, process=False)
     assert len(E) == len(tm.edges_unique)
     assert gm.vertex_face_counts(Fp, n).sum() == 3 * len(Fp)
-
-
 
 
 @pytest.mark.parametrize("V, F, name, words", BAD_MESHES)
