@@ -98,7 +98,7 @@ def edge_topology(F, *, topology=None):
     ([[0, 1], [0, 2], [1, 2], [1, 3], [2, 3]], [[0, 2, 1], [2, 3, 4]], [[0, -1], [0, -1], [0, 1], [1, -1], [1, -1]])
     """
     t = checked_faces(F, topology=topology)
-    return t.E, t.face_edges, t.edge_faces
+    return t.E.copy(), t.face_edges.copy(), t.edge_faces.copy()   # the caller's to change
 
 
 def edges(F, *, topology=None):
@@ -110,7 +110,7 @@ def edges(F, *, topology=None):
     >>> edges(np.array([[0, 1, 2]])).tolist()
     [[0, 1], [0, 2], [1, 2]]
     """
-    return checked_faces(F, topology=topology).E
+    return checked_faces(F, topology=topology).E.copy()
 
 
 def _boundary_edges(t):
@@ -293,4 +293,4 @@ def half_edge_topology(F, n_vertices=None, *, topology=None):
     >>> twin.tolist(), counts.tolist()
     ([-1, 3, -1, 1, -1, -1], [1, 1, 2, 1, 1])
     """
-    return checked_faces(F, n_vertices, topology=topology).arrays()
+    return tuple(a.copy() for a in checked_faces(F, n_vertices, topology=topology).arrays())
