@@ -33,9 +33,8 @@ import time
 
 import numpy as np
 import scipy.sparse as sp
-from scipy.sparse.linalg import spsolve
-
 from _timing import best_times
+from scipy.sparse.linalg import spsolve
 
 from geolab import LaplacianEditor, select_sphere, torus, uniform_laplacian
 

@@ -10,14 +10,15 @@ import doctest
 
 import numpy as np
 import pytest
-from hypothesis import given, strategies as st
+from _counting import count_calls  # tests/ is on the path
+from hypothesis import given
+from hypothesis import strategies as st
 from scipy.spatial.transform import Rotation
 
 import geolab
 import geolab.meshes.editing as ge
-from _counting import count_calls  # tests/ is on the path
-import geolab.meshes.selection as gs
 import geolab.meshes.rotations as gr
+import geolab.meshes.selection as gs
 from geolab.meshes.editing import LaplacianEditor, best_rotations
 from geolab.meshes.laplacian import cotangent_laplacian, uniform_laplacian
 from geolab.meshes.primitives import grid_patch, icosphere, tetrahedron, torus
@@ -183,7 +184,7 @@ def test_the_set_up_is_fixed_and_only_the_last_result_changes():
     with pytest.raises(AttributeError, match="set-up is fixed"):
         ed.weight = 2.0
     with pytest.raises(AttributeError):
-        ed._frozen  # noqa: B018  (no decoy slot: the docstring says what is fixed)
+        ed._frozen
     with pytest.raises(ValueError):
         ed.roi[0] = 5
     V[0] = 10.0  # the caller's array is not the editor's

@@ -8,13 +8,13 @@ import doctest
 
 import numpy as np
 import pytest
-from hypothesis import given, strategies as st
+from _libs import igl
+from hypothesis import given
+from hypothesis import strategies as st
 
 import geolab
 import geolab.meshes.laplacian as gl
 from geolab.meshes.primitives import grid_patch, icosphere, octahedron, tetrahedron, torus
-from _libs import igl  # noqa: F401  (fixtures: each test skips alone without them)
-
 
 MESHES = {
     "tetrahedron": tetrahedron,

@@ -17,19 +17,30 @@ from fractions import Fraction
 
 import numpy as np
 import pytest
-from hypothesis import assume, given, strategies as st
+from _libs import igl, pv
+from bad_meshes import BAD_MESHES
+from hypothesis import assume, given
+from hypothesis import strategies as st
 from scipy.interpolate import BSpline
 from scipy.spatial import cKDTree
 
 import geolab
-from geolab import (edges, euler_characteristic, grid_patch, icosahedron, icosphere,
-                    loop_beta, loop_limit_positions, loop_matrix, loop_subdivide,
-                    loop_subdivided_creases, octahedron, tetrahedron, torus)
+from geolab import (
+    edges,
+    euler_characteristic,
+    grid_patch,
+    icosahedron,
+    icosphere,
+    loop_beta,
+    loop_limit_positions,
+    loop_matrix,
+    loop_subdivide,
+    loop_subdivided_creases,
+    octahedron,
+    tetrahedron,
+    torus,
+)
 from geolab.checks import mesh_scale
-
-from bad_meshes import BAD_MESHES  # noqa: E402  (tests/ is on the path)
-from _libs import igl, pv  # noqa: F401  (fixtures: each test skips alone without them)
-
 
 RNG_SEED = 0
 

@@ -6,17 +6,23 @@ draw random valid meshes (connected patches of an icosphere and of a grid).
 
 import numpy as np
 import pytest
-from hypothesis import assume, given, strategies as st
+from _counting import count_calls
+from _libs import igl, trimesh
+from bad_meshes import BAD_MESHES
+from hypothesis import assume, given
+from hypothesis import strategies as st
 
 import geolab
-from geolab.meshes import connectivity as gm
 from geolab.checks import check_mesh
-from geolab.meshes.primitives import grid_patch, icosahedron, icosphere, octahedron, tetrahedron, torus
-
-from bad_meshes import BAD_MESHES  # noqa: E402  (tests/ is on the path)
-from _libs import igl, trimesh  # noqa: F401  (fixtures: each test skips alone without them)
-from _counting import count_calls  # noqa: E402
-
+from geolab.meshes import connectivity as gm
+from geolab.meshes.primitives import (
+    grid_patch,
+    icosahedron,
+    icosphere,
+    octahedron,
+    tetrahedron,
+    torus,
+)
 
 GENERATORS = {
     "tetrahedron": (tetrahedron, 2),

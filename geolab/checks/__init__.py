@@ -31,19 +31,50 @@ from __future__ import annotations
 
 # what the modules of geolab.splines and geolab.meshes import from here (``from ..checks
 # import as_faces``), gathered from the modules below
-from .arrays import (  # noqa: F401
-    as_bool, as_choice, as_float_array, as_index, as_int, as_integer_array, as_positive, show)
-from .meshes import (  # noqa: F401
-    as_faces, as_n_vertices, as_vertices, check_mesh, check_mesh_topology, checked_faces,
-    checked_mesh)
-from .splines import (  # noqa: F401
-    as_degree, as_knots, as_parameters, as_points, as_spline_knots, as_weights, check_domain,
-    check_enough_points, check_enough_polygon_points, check_knots_for_degree,
-    check_multiplicity, check_point_count)
-from .tolerances import (  # noqa: F401
-    DEGENERATE_RTOL, DOMAIN_RTOL, DOMAIN_ULPS, KNOT_RTOL, MESH_RTOL, WELD_RTOL,
-    degeneracy_tolerance, mesh_scale)
-from .topology import MeshTopology, sort_edges  # noqa: F401
+from .arrays import (
+    as_bool,
+    as_choice,
+    as_float_array,
+    as_index,
+    as_int,
+    as_integer_array,
+    as_positive,
+    show,
+)
+from .meshes import (
+    as_faces,
+    as_n_vertices,
+    as_vertices,
+    check_mesh,
+    check_mesh_topology,
+    checked_faces,
+    checked_mesh,
+)
+from .splines import (
+    as_degree,
+    as_knots,
+    as_parameters,
+    as_points,
+    as_spline_knots,
+    as_weights,
+    check_domain,
+    check_enough_points,
+    check_enough_polygon_points,
+    check_knots_for_degree,
+    check_multiplicity,
+    check_point_count,
+)
+from .tolerances import (
+    DEGENERATE_RTOL,
+    DOMAIN_RTOL,
+    DOMAIN_ULPS,
+    KNOT_RTOL,
+    MESH_RTOL,
+    WELD_RTOL,
+    degeneracy_tolerance,
+    mesh_scale,
+)
+from .topology import MeshTopology, sort_edges
 
 _show = show
 

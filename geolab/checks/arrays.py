@@ -12,7 +12,6 @@ import numbers
 import numpy as np
 
 
-
 def show(value):
     """repr() of a value for an error message, numpy scalars shown as plain Python numbers."""
     if isinstance(value, np.generic):

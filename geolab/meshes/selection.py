@@ -28,7 +28,14 @@ from __future__ import annotations
 
 import numpy as np
 
-from ..checks import MESH_RTOL, as_float_array, as_integer_array, as_vertices, checked_faces, mesh_scale
+from ..checks import (
+    MESH_RTOL,
+    as_float_array,
+    as_integer_array,
+    as_vertices,
+    checked_faces,
+    mesh_scale,
+)
 from .connectivity import _adjacency
 
 __all__ = ["select_sphere", "select_rings", "region_boundary"]
