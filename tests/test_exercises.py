@@ -133,6 +133,8 @@ def test_solutions_write_the_algorithm_themselves(src):
     text = "\n".join(c.source for c in nb.cells if c.cell_type == "markdown")
     assert "**Write the algorithm yourself.**" in text, "state the rule (solutions/README.md)"
     for name in banned:
+        if f"`{name}`" in text:  # named in full (a peer library's function: `igl.loop`)
+            continue
         bare = name.strip(".(").rsplit(".", 1)[-1]
         assert f"`geolab.{bare}`" in text or f"`.{bare}`" in text, f"the text must name {bare}"
     rule = parse_rule(banned)
