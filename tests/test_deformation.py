@@ -308,6 +308,8 @@ def test_taper_property(V, k, axis):
 @given(points, rates, axes)
 def test_bend_property(V, k, axis):
     a, d, w = AXES[axis]  # default direction: the next axis
+    V = V.copy()
+    V[:, d] *= 0.3  # |u| <= 0.6, so k u <= 0.9 < 1: no turned-over inner side
     W = bend(V, k, axis=axis, center=ORIGIN, region=(-2.0, 2.0))  # all inside
     np.testing.assert_array_equal(W[:, w], V[:, w])
     # distance to the line of centres (u = 1/k) is kept, and the turn angle is k t
@@ -358,3 +360,103 @@ def test_flat_exports_and_doctests():
     for module in (geolab.meshes.deformation, geolab.meshes.primitives):
         result = doctest.testmod(module, optionflags=doctest.NORMALIZE_WHITESPACE)
         assert result.failed == 0 and result.attempted > 0
+
+
+# ------------------------------------------------------- bend refusal, limits and Jacobians
+
+def test_bend_refuses_a_turned_over_inner_side_before_moving():
+    V, F = bar(size=(1.0, 1.0, 4.0), n=(2, 2, 8))
+    before = V.copy()
+    with pytest.raises(ValueError, match=r"^amount = 3.0 makes 1 - amount\*u"):
+        bend(V, 3.0)  # x = 0.5 on one side: 1 - 3 * 0.5 < 0
+    np.testing.assert_array_equal(V, before)
+    with pytest.raises(ValueError, match="^amount"):
+        bend(V, 2.0)  # exactly 1 - kappa u = 0 at the face x = 1/2
+    W = bend(V, 1.99)
+    check_mesh(W, F)
+    # only vertices inside the region count: the region [1, 2] holds every u, [lo, hi] beyond
+    # the mesh none
+    with pytest.raises(ValueError, match="^amount"):
+        bend(V, 3.0, region=(1.0, 2.0))
+    far = bend(V, 3.0, region=(5.0, 6.0))  # no vertex inside: every one moves rigidly
+    pairs = lambda X: np.linalg.norm(X[:, None] - X[None], axis=-1)
+    np.testing.assert_allclose(pairs(far), pairs(V), atol=1e-12)
+
+
+@pytest.mark.parametrize("axis", sorted(AXES))
+def test_limits_are_where_the_functions_start_refusing(axis):
+    V = random_points(seed=11) * [0.7, 1.3, 0.9] + [0.2, -0.1, 0.3]
+    o = np.array([0.1, 0.0, -0.2])
+    for f, limits in ((taper, geolab.taper_limits(V, axis, o)),
+                      (bend, geolab.bend_limits(V, axis, o, region=(-0.5, 0.8)))):
+        kwargs = dict(region=(-0.5, 0.8)) if f is bend else {}
+        for end in limits:
+            f(V, end * (1 - 1e-9), axis, o, **kwargs)  # just inside: accepted
+            with pytest.raises(ValueError, match="^amount"):
+                f(V, end * (1 + 1e-9), axis, o, **kwargs)
+
+
+def finite_difference_jacobian(f, V, h=1e-6):
+    J = np.empty((len(V), 3, 3))
+    for j in range(3):
+        step = np.zeros(3)
+        step[j] = h
+        J[:, :, j] = (f(V + step) - f(V - step)) / (2 * h)
+    return J
+
+
+@pytest.mark.parametrize("axis", sorted(AXES))
+def test_jacobians_against_finite_differences(axis):
+    V = random_points(seed=12)
+    o = np.array([0.1, 0.2, -0.1])
+    cases = [
+        (lambda X: twist(X, 0.9, axis, o), geolab.twist_jacobian(V, 0.9, axis, o), 1.0),
+        (lambda X: taper(X, 0.3, axis, o), geolab.taper_jacobian(V, 0.3, axis, o),
+         (1 + 0.3 * (V - o)[:, AXES[axis][0]]) ** 2),
+        (lambda X: stretch(X, 0.5, axis, o, True),
+         geolab.stretch_jacobian(V, 0.5, axis, o, True), 1.0),
+        (lambda X: bend(X, 0.4, axis, o, region=(-0.4, 0.5)),
+         geolab.bend_jacobian(V, 0.4, axis, o, region=(-0.4, 0.5)), None),
+    ]
+    for f, J, det in cases:
+        np.testing.assert_allclose(J, finite_difference_jacobian(f, V), rtol=0, atol=1e-8)
+        if det is not None:
+            np.testing.assert_allclose(np.linalg.det(J), det, rtol=1e-12)
+    a, d = AXES[axis][0], AXES[axis][1]
+    inside = (V[:, a] >= -0.4) & (V[:, a] <= 0.5)
+    det = np.linalg.det(cases[-1][1])
+    np.testing.assert_allclose(det[inside], 1 - 0.4 * (V - o)[inside, d], rtol=1e-12)
+    np.testing.assert_allclose(det[~inside], 1.0, rtol=1e-12)
+
+
+def test_transformed_normals_match_the_deformed_triangles():
+    # a tiny triangle at each point: its deformed normal tends to cof(J) n as its size -> 0
+    rng = np.random.default_rng(13)
+    P = rng.uniform(-0.5, 0.5, (300, 3))
+    e1, e2 = rng.standard_normal((2, 300, 3))
+    n = np.cross(e1, e2)
+    eps = 1e-6
+    f = lambda X: bend(twist(X, 0.8, center=ORIGIN), 0.6, center=ORIGIN)
+    J = np.einsum("kij,kjl->kil", geolab.bend_jacobian(twist(P, 0.8, center=ORIGIN), 0.6,
+                                                       center=ORIGIN),
+                  geolab.twist_jacobian(P, 0.8, center=ORIGIN))   # chain rule
+    deformed = np.cross(f(P + eps * e1) - f(P), f(P + eps * e2) - f(P))
+    deformed /= np.linalg.norm(deformed, axis=1)[:, None]
+    barr = geolab.transform_normals(J, n)
+    assert np.max(np.linalg.norm(barr - deformed, axis=1)) < 1e-4
+    naive = np.einsum("kij,kj->ki", J, n)  # J n is not a normal: far off
+    naive /= np.linalg.norm(naive, axis=1)[:, None]
+    assert np.max(np.linalg.norm(naive - deformed, axis=1)) > 0.1
+    with pytest.raises(ValueError, match="^J"):
+        geolab.transform_normals(np.eye(3), n[:1])
+    with pytest.raises(ValueError, match="^N"):
+        geolab.transform_normals(J, n[:3])
+
+
+def test_taper_volume_is_the_integral_of_det_j():
+    # the tapered bar's sides stay planar, so the mesh volume is exactly the integral of
+    # det J = (1 + alpha z)^2 over the 1 x 1 x 4 bar: 4 + 16 alpha^2 / 3
+    V, F = bar(size=(1.0, 1.0, 4.0), n=(2, 2, 6))
+    for alpha in (-0.3, 0.2, 0.45):
+        assert signed_volume(taper(V, alpha), F) == pytest.approx(4 + 16 * alpha**2 / 3,
+                                                                    rel=1e-13)

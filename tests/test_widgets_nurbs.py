@@ -382,7 +382,8 @@ def test_one_update_serves_every_control():
 def test_widget_lays_sliders_above_a_figure_that_shrinks_to_the_cell():
     ws = widgets.weight_sliders(notes_cubic())
     box = ws.widget
-    controls, image, status = box.children
+    controls, image, status, message = box.children
+    assert message is ws.message and message.value == ""  # the refusal line, empty
     assert set(ws.sliders) <= set(controls.children)
     assert controls.layout.flex_flow == "row wrap"  # sliders wrap, never clipped
     assert image.layout.width == "100%" and image.layout.height == "auto"

@@ -31,7 +31,9 @@ import numpy as np
 
 from ..checks import as_choice, as_float_array, as_vertices
 
-__all__ = ["twist", "bend", "taper", "stretch", "signed_volume", "AXES"]
+__all__ = ["twist", "bend", "taper", "stretch", "signed_volume", "AXES", "taper_limits",
+           "bend_limits", "twist_jacobian", "taper_jacobian", "stretch_jacobian",
+           "bend_jacobian", "transform_normals"]
 
 #: The axes a deformation can act along, with the two coordinates across each in cyclic
 #: (right-handed) order: a -> (b, c).
@@ -274,7 +276,11 @@ def bend(V, amount, axis="z", center=None, direction=None, region=None):
     t' += (t - t̂) cos θ, u' += (t - t̂) sin θ. So the axis line (u = w = 0) becomes a circular
     arc of radius 1/|κ| about (t, u) = (0, 1/κ) on [t_lo, t_hi], then straight lines; its length
     is kept (the bend is an isometry of the centre line), the cross-section through ``center``
-    stays put, and κ < 0 bends towards -u. The map is evaluated without dividing by κ, through
+    stays put, and κ < 0 bends towards -u. Inside the region the Jacobian determinant is
+    1 - κu (:func:`bend_jacobian`): a point with κu >= 1 lies at or beyond the centre of
+    curvature, where the inner side would turn over, so such an amount is refused with a
+    ``ValueError`` before any vertex moves (the open interval of accepted amounts is
+    :func:`bend_limits`). The map is evaluated without dividing by κ, through
     sin θ / κ = t̂ sinc(θ) and (1 - cos θ)/κ = t̂ sinc(θ/2) sin(θ/2) (sinc x = sin x / x), so
     small κ are accurate.
 
@@ -300,6 +306,11 @@ def bend(V, amount, axis="z", center=None, direction=None, region=None):
     -------
     ndarray, shape (#V, 3)
 
+    Raises
+    ------
+    ValueError
+        Bad arguments, or an ``amount`` with 1 - κu <= 0 at a vertex inside the region.
+
     Examples
     --------
     >>> import numpy as np
@@ -320,6 +331,16 @@ def bend(V, amount, axis="z", center=None, direction=None, region=None):
     S = V - center
     t, u = S[:, a], S[:, d]
     t_hat = np.clip(t, lo - center[a], hi - center[a])
+    inside = t == t_hat
+    stretch_factor = 1.0 - kappa * u[inside]          # det J inside the region (Barr's 1 - κu)
+    if stretch_factor.size and not np.all(stretch_factor > 0):
+        k = int(np.argmin(stretch_factor))
+        i = int(np.flatnonzero(inside)[k])
+        raise ValueError(
+            f"amount = {kappa!r} makes 1 - amount*u = {stretch_factor[k]:.6g} <= 0 at V[{i}] "
+            f"(u = {u[i]:.6g} from the centre towards the bend, inside the region): the inner "
+            f"side would pass the centre of curvature and turn over; inside the region use "
+            f"amount*u < 1 at every vertex, i.e. amount in the open interval bend_limits(V, ...)")
     theta = kappa * t_hat
     cos, sin = np.cos(theta), np.sin(theta)
     sin_over_kappa = t_hat * np.sinc(theta / np.pi)                       # sin θ / κ
@@ -360,3 +381,219 @@ def signed_volume(V, F):
     V = as_vertices(V)
     F = as_faces(F, len(V))
     return float(np.einsum("ij,ij->", V[F[:, 0]], np.cross(V[F[:, 1]], V[F[:, 2]])) / 6.0)
+
+
+# -------------------------------------------------------------- limits of the accepted amounts
+
+def _open_interval(values):
+    """The open interval of amounts k with 1 + k*v > 0 for every v in ``values``."""
+    values = np.asarray(values, dtype=float)
+    top, bottom = (values.max(), values.min()) if values.size else (0.0, 0.0)
+    lo = -1.0 / top if top > 0 else -np.inf
+    hi = -1.0 / bottom if bottom < 0 else np.inf
+    return float(lo), float(hi)
+
+
+def taper_limits(V, axis="z", center=None):
+    r"""The open interval (lo, hi) of taper rates α that :func:`taper` accepts on V.
+
+    The cross-section at height t is scaled by 1 + α t, which must be positive at every vertex:
+    α > -1/max t and α < 1/max(-t) (an infinite end where V has no t on that side).
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> V = np.array([[0.0, 0.0, -1.0], [0.0, 0.0, 2.0]])
+    >>> taper_limits(V, center=[0, 0, 0])
+    (-0.5, 1.0)
+    """
+    V, _, (a, b, c), center = _setup(V, 0.0, axis, center)
+    return _open_interval(V[:, a] - center[a])
+
+
+def _bend_frame(V, amount, axis, center, direction, region):
+    V, kappa, (a, b, c), center = _setup(V, amount, axis, center)
+    if direction is None:
+        d = b
+    else:
+        d = _axis(direction, "direction")[0]
+        if d == a:
+            raise ValueError(f"direction must differ from axis ({axis!r}), got {direction!r}")
+    lo, hi = _region(region, V, a)
+    S = V - center
+    t_hat = np.clip(S[:, a], lo - center[a], hi - center[a])
+    return V, kappa, a, d, S, t_hat
+
+
+def bend_limits(V, axis="z", center=None, direction=None, region=None):
+    r"""The open interval (lo, hi) of bending rates κ that :func:`bend` accepts on V.
+
+    Inside the region the Jacobian determinant of the bend is 1 - κu (u measured from
+    ``center`` along ``direction``), which must stay positive at every vertex there:
+    κ < 1/max u and κ > -1/max(-u). Arguments as for :func:`bend`.
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> V = np.array([[0.5, 0.0, -1.0], [-0.25, 0.0, 1.0]])
+    >>> bend_limits(V, center=[0, 0, 0])
+    (-4.0, 2.0)
+    """
+    V, _, a, d, S, t_hat = _bend_frame(V, 0.0, axis, center, direction, region)
+    return _open_interval(-S[t_hat == S[:, a], d])
+
+
+# ------------------------------------------------------------------------------- Jacobians
+
+def _jacobian_frame(V, amount, axis, center):
+    V, amount, (a, b, c), center = _setup(V, amount, axis, center)
+    J = np.zeros((len(V), 3, 3))
+    J[:, [0, 1, 2], [0, 1, 2]] = 1.0
+    return V - center, amount, (a, b, c), J
+
+
+def twist_jacobian(V, amount, axis="z", center=None):
+    r"""The Jacobian J = ∂v'/∂v of :func:`twist` at each point, shape (#V, 3, 3).
+
+    With θ = τt and (s_b', s_c') the turned point, the rows of (s_b', s_c', t') are
+
+    .. math::
+
+        J = \begin{pmatrix} \cos\theta & -\sin\theta & -\tau s_c' \\
+                            \sin\theta & \cos\theta & \tau s_b' \\ 0 & 0 & 1 \end{pmatrix},
+        \qquad \det J = 1 ,
+
+    written in the coordinates (b, c, a); ``J[k, i, j]`` is ∂v'_i/∂v_j in x, y, z.
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> J = twist_jacobian([[1.0, 0.0, 0.0]], 2.0, center=[0, 0, 0])
+    >>> J[0].tolist()
+    [[1.0, -0.0, -0.0], [0.0, 1.0, 2.0], [0.0, 0.0, 1.0]]
+    """
+    S, tau, (a, b, c), J = _jacobian_frame(V, amount, axis, center)
+    theta = tau * S[:, a]
+    cos, sin = np.cos(theta), np.sin(theta)
+    sb = cos * S[:, b] - sin * S[:, c]
+    sc = sin * S[:, b] + cos * S[:, c]
+    J[:, b, b], J[:, b, c], J[:, b, a] = cos, -sin, -tau * sc
+    J[:, c, b], J[:, c, c], J[:, c, a] = sin, cos, tau * sb
+    return J
+
+
+def taper_jacobian(V, amount, axis="z", center=None):
+    r"""The Jacobian of :func:`taper`, shape (#V, 3, 3): with ρ = 1 + αt,
+
+    .. math::
+
+        J = \begin{pmatrix} \rho & 0 & \alpha s_b \\ 0 & \rho & \alpha s_c \\ 0 & 0 & 1
+        \end{pmatrix}, \qquad \det J = \rho^2 .
+
+    Examples
+    --------
+    >>> J = taper_jacobian([[1.0, 0.0, 2.0]], 0.5, center=[0, 0, 0])
+    >>> J[0].tolist()
+    [[2.0, 0.0, 0.5], [0.0, 2.0, 0.0], [0.0, 0.0, 1.0]]
+    """
+    S, alpha, (a, b, c), J = _jacobian_frame(V, amount, axis, center)
+    rho = 1.0 + alpha * S[:, a]
+    J[:, b, b] = J[:, c, c] = rho
+    J[:, b, a], J[:, c, a] = alpha * S[:, b], alpha * S[:, c]
+    return J
+
+
+def stretch_jacobian(V, amount, axis="z", center=None, preserve_volume=False):
+    r"""The Jacobian of :func:`stretch`, shape (#V, 3, 3): the constant diag(σ, σ, 1 + e) in
+    (b, c, a), with det J = (1 + e)σ² (1 with ``preserve_volume=True``).
+
+    Examples
+    --------
+    >>> J = stretch_jacobian([[1.0, 0.0, 2.0]], 3.0, preserve_volume=True)
+    >>> J[0].tolist()
+    [[0.5, 0.0, 0.0], [0.0, 0.5, 0.0], [0.0, 0.0, 4.0]]
+    """
+    S, e, (a, b, c), J = _jacobian_frame(V, amount, axis, center)
+    sigma = 1.0 / np.sqrt(1.0 + e) if _as_bool(preserve_volume, "preserve_volume") else 1.0
+    if not e > -1.0:
+        raise ValueError(f"amount must be greater than -1, got {e!r}")
+    J[:, a, a] = 1.0 + e
+    J[:, b, b] = J[:, c, c] = sigma
+    return J
+
+
+def bend_jacobian(V, amount, axis="z", center=None, direction=None, region=None):
+    r"""The Jacobian of :func:`bend`, shape (#V, 3, 3), arguments as for :func:`bend`.
+
+    Inside the region (θ = κt), in the coordinates (u, t) of the bend's plane (w is kept):
+
+    .. math::
+
+        \frac{\partial(u', t')}{\partial(u, t)} =
+        \begin{pmatrix} \cos\theta & (1 - \kappa u)\sin\theta \\
+                        -\sin\theta & (1 - \kappa u)\cos\theta \end{pmatrix},
+        \qquad \det J = 1 - \kappa u ;
+
+    beyond it each end moves rigidly: the rotation by θ̂ = κ t̂ (the same matrix with
+    1 - κu replaced by 1), det J = 1. (At the ends of the region the map is continuous but
+    its Jacobian jumps.)
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> J = bend_jacobian([[0.5, 0.0, 0.0]], 1.0, center=[0, 0, 0])
+    >>> J[0].tolist()
+    [[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [-0.0, 0.0, 0.5]]
+    """
+    V, kappa, a, d, S, t_hat = _bend_frame(V, amount, axis, center, direction, region)
+    J = np.zeros((len(V), 3, 3))
+    J[:, [0, 1, 2], [0, 1, 2]] = 1.0
+    theta = kappa * t_hat
+    cos, sin = np.cos(theta), np.sin(theta)
+    scale = np.where(S[:, a] == t_hat, 1.0 - kappa * S[:, d], 1.0)
+    J[:, d, d], J[:, d, a] = cos, scale * sin
+    J[:, a, d], J[:, a, a] = -sin, scale * cos
+    return J
+
+
+def transform_normals(J, N):
+    r"""Barr's transformation of normals: n' ∝ det(J) J^{-T} n, the cofactor matrix applied.
+
+    A tangent vector t goes to J t; a normal must stay perpendicular to every J t, and
+    (J^{-T} n)·(J t) = n·t = 0 does. det(J) J^{-T} is the cofactor matrix of J, defined
+    without inverting J and pointing outwards when det J > 0. Barr (1984), section 2.
+
+    Parameters
+    ----------
+    J : array_like, shape (#N, 3, 3)
+        Jacobians at the points where the normals sit (e.g. :func:`bend_jacobian`).
+    N : array_like, shape (#N, 3)
+        Normals before the deformation (any length, not zero).
+
+    Returns
+    -------
+    ndarray, shape (#N, 3)
+        Unit normals after the deformation.
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> J = np.array([[[2.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]]])
+    >>> transform_normals(J, [[1.0, 1.0, 0.0]]).round(6).tolist()  # a shear-free stretch in x
+    [[0.447214, 0.894427, 0.0]]
+    """
+    J = as_float_array(J, "J")
+    N = as_float_array(N, "N")
+    if J.ndim != 3 or J.shape[1:] != (3, 3):
+        raise ValueError(f"J must have shape (#N, 3, 3), got {J.shape}")
+    if N.shape != (len(J), 3):
+        raise ValueError(f"N must have shape ({len(J)}, 3), one normal per Jacobian, got {N.shape}")
+    # cofactor matrix: columns are cross products of J's columns
+    c0, c1, c2 = J[:, :, 0], J[:, :, 1], J[:, :, 2]
+    cof = np.stack([np.cross(c1, c2), np.cross(c2, c0), np.cross(c0, c1)], axis=2)
+    out = np.einsum("kij,kj->ki", cof, N)
+    length = np.linalg.norm(out, axis=1)
+    if not np.all(length > 0):
+        raise ValueError("N must hold nonzero normals and J invertible matrices; got a zero "
+                         f"normal after the transformation at row {int(np.argmin(length))}")
+    return out / length[:, None]

@@ -84,16 +84,65 @@ def controls_box(children):
         flex_flow="row wrap", align_items="center", width="100%", max_width="100%"))
 
 
-def float_slider(description, value, lo, hi, steps=SLIDER_STEPS, **kwargs):
-    """A ``FloatSlider`` in the shared look: ``steps`` steps across ``[lo, hi]``."""
+def grid_step(lo, hi, steps=SLIDER_STEPS):
+    """The largest "round" step (1, 2, 2.5 or 5 times a power of ten) that cuts [lo, hi] into at
+    least ``steps`` steps.
+
+    A slider's front end snaps every value to ``min + k * step``: with a round step and a
+    ``min`` on that grid, round values (0, 0.3, ...) are grid points and show as themselves.
+
+    Examples
+    --------
+    >>> grid_step(-0.5, 1.0), grid_step(-0.45, 0.45), grid_step(0.0, 2 * 3.14159)
+    (0.0025, 0.002, 0.01)
+    """
+    lo, hi = float(lo), float(hi)
+    if not (np.isfinite(lo) and np.isfinite(hi) and hi > lo):
+        raise ValueError(f"a slider range must be finite with hi > lo, got [{lo}, {hi}]")
+    raw = (hi - lo) / as_int(steps, "steps", minimum=1)
+    power = 10.0 ** np.floor(np.log10(raw))
+    mantissa = max(m for m in (1.0, 2.0, 2.5, 5.0) if m * power <= raw * (1 + 1e-12))
+    return float(mantissa * power)
+
+
+def grid_range(lo, hi, step, anchor=0.0):
+    """The widest [lo', hi'] inside [lo, hi] whose ends are ``anchor`` plus whole steps.
+
+    Examples
+    --------
+    >>> grid_range(-1.5708, 1.5708, 0.005)
+    (-1.57, 1.57)
+    """
+    def on_grid(x):  # anchor + k step, rounded so that 0.3 prints as 0.3
+        return float(np.round(x, max(0, int(-np.floor(np.log10(step))) + 4)))
+
+    k_lo = np.ceil((lo - anchor) / step - 1e-9)
+    k_hi = np.floor((hi - anchor) / step + 1e-9)
+    if not k_hi > k_lo:
+        raise ValueError(f"the range [{lo}, {hi}] holds no two points of the grid "
+                         f"{anchor} + k * {step}")
+    return on_grid(anchor + k_lo * step), on_grid(anchor + k_hi * step)
+
+
+def float_slider(description, value, lo, hi, steps=SLIDER_STEPS, anchor=None, **kwargs):
+    """A ``FloatSlider`` in the shared look, with about ``steps`` steps across ``[lo, hi]``.
+
+    The step is round (:func:`grid_step`) and the ends lie on the grid through ``anchor``
+    (default: ``value``, clipped into the range), narrowed to fit inside [lo, hi]: the slider
+    never offers a value outside [lo, hi], and the anchor (a rest value) is one of its
+    positions, so the front end does not snap it to a neighbour.
+    """
     lo, hi = float(lo), float(hi)
     if not hi > lo:
         raise ValueError(f"slider range for {description!r} must have hi > lo, got [{lo}, {hi}]")
+    step = grid_step(lo, hi, steps)
+    value = float(np.clip(value, lo, hi))
+    lo, hi = grid_range(lo, hi, step, value if anchor is None else float(anchor))
     options = dict(
         description=description,
         min=lo,
         max=hi,
-        step=(hi - lo) / as_int(steps, "steps", minimum=1),
+        step=step,
         value=float(np.clip(value, lo, hi)),
         readout_format=".2f",
         **slider_look(),
@@ -102,7 +151,83 @@ def float_slider(description, value, lo, hi, steps=SLIDER_STEPS, **kwargs):
     return ipywidgets.FloatSlider(**options)
 
 
-class CurveControl:
+def set_slider_range(slider, lo, hi, anchor=0.0):
+    """Narrow or widen a ``FloatSlider`` to the grid points of its step inside [lo, hi].
+
+    The value is clipped into the new range (by the slider). min and max are set in an order
+    that never makes min > max on the way.
+    """
+    lo, hi = grid_range(lo, hi, slider.step, anchor)
+    if lo > slider.max:
+        slider.max, slider.min = hi, lo
+    else:
+        slider.min, slider.max = lo, hi
+
+
+class RefusalGuard:
+    """The course-wide rule for widget callbacks: a refused value never freezes a control.
+
+    Wrap every callback with :meth:`_guarded`. When the mathematics refuses a value (it raises
+    ``ValueError`` before changing anything), the wrapper
+
+    * shows the message in :attr:`message`, under the picture,
+    * leaves the state and the picture as they were (the last valid ones), and
+    * puts the widget that sent the value back to its previous value, so that the sliders
+      always show the state drawn and every later move works from a valid state.
+
+    The next accepted change clears the message. :attr:`refusals` counts the refused values.
+    """
+
+    def _init_refusals(self):
+        self.message = ipywidgets.HTML(layout=ipywidgets.Layout(margin="2px 0 0 0"))
+        self.refusals = 0
+        self._reverting = False
+
+    def _guarded(self, callback):
+        """``callback`` wrapped by the rule above (for ``observe`` and ``on_click``)."""
+        def guarded(change=None):
+            if self._reverting:
+                return None
+            try:
+                result = callback(change)
+            except ValueError as error:
+                self._refuse(error, change)
+                return None
+            self.message.value = ""
+            return result
+
+        guarded.__name__ = getattr(callback, "__name__", "callback")
+        guarded.__doc__ = getattr(callback, "__doc__", None)
+        return guarded
+
+    def _refuse(self, error, change=None):
+        import html
+
+        self.refusals += 1
+        what = ""
+        if isinstance(change, dict) and "owner" in change and "old" in change:
+            owner = change["owner"]
+            name = getattr(owner, "description", "") or "value"
+            what = f"{html.escape(str(name))} = {html.escape(_short(change['new']))} refused; "
+            self._reverting = True
+            try:
+                owner.value = change["old"]
+            finally:
+                self._reverting = False
+        self.message.value = (
+            f'<span style="color:#b00020">{what}{html.escape(str(error))} '
+            f"(the picture shows the last accepted values)</span>")
+
+
+def _short(value):
+    if isinstance(value, (tuple, list)):
+        return "(" + ", ".join(_short(v) for v in value) + ")"
+    if isinstance(value, float):
+        return f"{value:.4g}"
+    return str(value)
+
+
+class CurveControl(RefusalGuard):
     """Base for controls that change a curve from sliders and redraw a figure.
 
     Subclasses set ``self.curve`` and build their widgets, list the widgets in
@@ -115,6 +240,10 @@ class CurveControl:
     control). The state a user may not write (``curve``, ``original``, ``view``, ``redraws``,
     and a subclass's ``index``) is read-only; subclasses change the curve with
     :meth:`_set_curve`.
+
+    Every callback a subclass registers goes through :meth:`_guarded` (the course-wide rule
+    of :class:`RefusalGuard`): a refused value shows its message under the picture and changes
+    nothing.
 
     Attributes
     ----------
@@ -132,6 +261,7 @@ class CurveControl:
         self._curve = curve
         self._view = view
         self.status = ipywidgets.HTML()
+        self._init_refusals()
         self.controls = []
         self._redraws = 0
         self._widget = None
@@ -181,7 +311,7 @@ class CurveControl:
         narrow cell, never clipped), the figure, the status line."""
         if self._widget is None:
             self._widget = ipywidgets.VBox(
-                [controls_box(self.controls), self.view.image, self.status],
+                [controls_box(self.controls), self.view.image, self.status, self.message],
                 layout=ipywidgets.Layout(width="100%", max_width="100%"),
             )
         return self._widget

@@ -82,10 +82,10 @@ class ControlPointMover(CurveControl):
         self.reset = ipywidgets.Button(description="reset", layout=ipywidgets.Layout(width="80px"))
         self.controls = [self.point, self.x, self.y, self.reset]
         self._syncing = False
-        self.point.observe(self._on_point, names="value")
-        self.x.observe(self._on_slider, names="value")
-        self.y.observe(self._on_slider, names="value")
-        self.reset.on_click(self._on_reset)
+        self.point.observe(self._guarded(self._on_point), names="value")
+        self.x.observe(self._guarded(self._on_slider), names="value")
+        self.y.observe(self._guarded(self._on_slider), names="value")
+        self.reset.on_click(self._guarded(self._on_reset))
         self.update()
 
     # -- state ----------------------------------------------------------------------------

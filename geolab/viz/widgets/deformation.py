@@ -3,9 +3,17 @@ r"""Sliders for the procedural deformations of lesson 10: stretch, taper, twist 
 :func:`deformation_sliders` shows a triangle mesh in a matplotlib 3D view and gives each of the
 four deformations of :mod:`geolab.meshes.deformation` a slider for its amount (plus a range slider for
 the bent region and a check box for keeping the volume when stretching). The deformations are
-applied one after the other, always to the original mesh and about the same centre, in Barr's
-order: stretch, taper, twist, bend. A redraw moves only the mesh (blitting over a kept
+applied one after the other, always to the original mesh and about the same centre, in the
+order of :data:`DEFORMATION_ORDER` (stretch, taper, twist, bend; the order matters, since
+these maps do not commute in general). A redraw moves only the mesh (blitting over a kept
 background), so a drag stays fluid on meshes of a few thousand faces.
+
+The sliders never offer an amount the functions refuse: the taper's range follows the
+stretch (``taper_limits`` of the stretched mesh) and the bend's range follows the three
+others and the region (``bend_limits``), each kept a tenth inside the limit (the thinnest
+cross-section keeps at least a tenth of its size, and the inner side of a bend at least a
+tenth of its length). A value refused all the same (from code, or a stale value from the
+browser) follows the course-wide rule of :class:`~geolab.viz.widgets.base.RefusalGuard`.
 """
 
 from __future__ import annotations
@@ -18,10 +26,13 @@ from matplotlib.ticker import MaxNLocator
 from ...checks import as_choice, as_faces, as_float_array, as_vertices
 from ...meshes import deformation
 from .. import plot
-from .base import FigureView, _Blit, float_slider, slider_look
+from .base import FigureView, RefusalGuard, _Blit, float_slider, set_slider_range, slider_look
 
 #: The order in which :class:`DeformationSliders` applies the deformations.
 DEFORMATION_ORDER = ("stretch", "taper", "twist", "bend")
+
+#: How far inside a refusal limit a slider stops: the fraction of the limit it may reach.
+SAFE_FRACTION = 0.9
 
 #: Direction of the light that shades the faces (towards the viewer, from the upper left).
 _LIGHT = np.array([-0.4, -0.6, 0.7]) / np.linalg.norm([-0.4, -0.6, 0.7])
@@ -55,7 +66,7 @@ def shaded_colors(V, F, base="#8fb3de"):
     return rgba
 
 
-class DeformationSliders:
+class DeformationSliders(RefusalGuard):
     r"""A mesh in 3D and a slider per deformation amount; use :func:`deformation_sliders`.
 
     Attributes
@@ -67,7 +78,14 @@ class DeformationSliders:
     region : ipywidgets.FloatRangeSlider
         The positions (lo, hi) along the axis between which the mesh is bent (absolute
         coordinates, after the stretch, taper and twist). At its full range (the default)
-        the whole mesh is bent, however far a stretch has lengthened it.
+        the whole mesh is bent, however far a stretch has lengthened it. Its value is shown
+        in ``region_readout`` (the slider's own readout is too narrow for two numbers).
+    ranges : dict of str -> (float, float)
+        The ranges asked for (:func:`default_ranges`, updated by ``ranges``); a slider shows
+        the part of its range that the functions accept for the current other amounts
+        (``sliders[name].min``, ``.max``).
+    message : ipywidgets.HTML
+        Empty, or the message of the last refused value.
     preserve_volume : ipywidgets.Checkbox
         Stretch with the cross-section scaled by 1/sqrt(1 + e), keeping the volume.
     reset : ipywidgets.Button
@@ -102,12 +120,18 @@ class DeformationSliders:
             chosen.update({name: tuple(float(x) for x in r) for name, r in ranges.items()})
         self.ranges = chosen
         self.title = title
-        self.sliders = {name: float_slider(name, 0.0, *chosen[name], readout_format=".3f")
+        self._init_refusals()
+        for name, (r_lo, r_hi) in chosen.items():
+            if not (np.isfinite(r_lo) and np.isfinite(r_hi) and r_lo < 0.0 < r_hi):
+                raise ValueError(f"ranges[{name!r}] must be finite (lo, hi) with lo < 0 < hi "
+                                 f"(0 is the rest pose), got {(r_lo, r_hi)}")
+        self.sliders = {name: float_slider(name, 0.0, *chosen[name], anchor=0.0,
+                                           readout_format=".4g")
                         for name in DEFORMATION_ORDER}
         self.region = ipywidgets.FloatRangeSlider(
             description="bend region", value=(lo, hi), min=lo, max=hi,
-            step=self.length / 200, readout_format=".3g",  # "−16.8 – 16.8" fits the readout
-            **{**slider_look(), "layout": ipywidgets.Layout(width="340px")})  # two readouts
+            step=self.length / 200, readout=False, **slider_look())
+        self.region_readout = ipywidgets.HTML()
         self.preserve_volume = ipywidgets.Checkbox(value=False, description="preserve volume",
                                                    indent=False)
         self.reset = ipywidgets.Button(description="reset", layout=ipywidgets.Layout(width="80px"))
@@ -118,10 +142,11 @@ class DeformationSliders:
         self._syncing = False
         self.redraws = 0
         self.V = self.original.copy()
+        self._fit_ranges()
         self._limits = self._extreme_points()
         for widget in (*self.sliders.values(), self.region, self.preserve_volume):
-            widget.observe(self._on_change, names="value")
-        self.reset.on_click(self._on_reset)
+            widget.observe(self._guarded(self._on_change), names="value")
+        self.reset.on_click(self._guarded(self._on_reset))
         self._widget = None
         self.update()
 
@@ -152,23 +177,69 @@ class DeformationSliders:
         return X
 
     def set_amounts(self, **amounts):
-        """Set several amounts at once, with one redraw: ``set_amounts(twist=0.5, bend=0.2)``."""
+        """Set several amounts at once, with one redraw: ``set_amounts(twist=0.5, bend=0.2)``.
+
+        The amounts are set in the order of application, each slider's range fitted to the
+        ones before it; an amount the functions refuse raises a ``ValueError`` (naming it)
+        before anything changes, and one outside its slider's range is clipped to it.
+        """
         unknown = set(amounts) - set(DEFORMATION_ORDER)
         if unknown:
             raise ValueError(f"unknown deformations {sorted(unknown)}; expected some of "
                              f"{list(DEFORMATION_ORDER)}")
+        target = {**self.amounts, **{name: float(value) for name, value in amounts.items()}}
+        self.deformed(target)  # refuses before any slider moves
         self._syncing = True
         try:
-            for name, value in amounts.items():
-                self.sliders[name].value = float(value)
+            for name in DEFORMATION_ORDER:
+                if name in amounts:
+                    self.sliders[name].value = target[name]
+                self._fit_ranges(after=name)
         finally:
             self._syncing = False
         self._on_change()
 
+    def _region_or_none(self):
+        region = tuple(self.region.value)
+        return None if region == (self.region.min, self.region.max) else region
+
+    def _safe(self, limits, name):
+        """The requested range of ``name`` cut to SAFE_FRACTION of the open interval."""
+        lo, hi = self.ranges[name]
+        return max(lo, SAFE_FRACTION * limits[0]), min(hi, SAFE_FRACTION * limits[1])
+
+    def _fit_ranges(self, skip=None, after=None):
+        """Cut the taper and bend sliders to the amounts accepted for the current others.
+
+        Each range depends only on the deformations applied before it, so they are fitted in
+        the order of application, and a value outside its new range is clipped (by the
+        slider) before the next range is computed. ``skip`` (a slider) keeps its range: the
+        one whose value is being tried (a refused value then raises, from the function).
+        ``after`` (a name) fits only the sliders applied after it.
+        """
+        o, keep = self.center, self.preserve_volume.value
+        later = DEFORMATION_ORDER[DEFORMATION_ORDER.index(after) + 1:] if after else DEFORMATION_ORDER
+        syncing, self._syncing = self._syncing, True
+        try:
+            X = deformation.stretch(self.original, self.sliders["stretch"].value, self.axis, o,
+                                    keep)
+            if "taper" in later and self.sliders["taper"] is not skip:
+                set_slider_range(self.sliders["taper"],
+                                 *self._safe(deformation.taper_limits(X, self.axis, o), "taper"))
+            X = deformation.taper(X, self.sliders["taper"].value, self.axis, o)
+            X = deformation.twist(X, self.sliders["twist"].value, self.axis, o)
+            if "bend" in later and self.sliders["bend"] is not skip:
+                limits = deformation.bend_limits(X, self.axis, o, region=self._region_or_none())
+                set_slider_range(self.sliders["bend"], *self._safe(limits, "bend"))
+        finally:
+            self._syncing = syncing
+
     def _on_change(self, change=None):
         if self._syncing:
             return
-        self.V = self.deformed()
+        owner = change.get("owner") if isinstance(change, dict) else None
+        self._fit_ranges(skip=owner)
+        self.V = self.deformed()  # a refused amount raises here, before V changes
         self.update(full=False)
 
     def _on_reset(self, button=None):
@@ -186,12 +257,14 @@ class DeformationSliders:
         """Vertices of the mesh at the ends of every slider, to fix the view's limits once."""
         samples = [self.original]
         for name in DEFORMATION_ORDER:
-            for value in self.ranges[name]:
-                try:
-                    samples.append(self.deformed({name: value}))
-                except ValueError:  # a taper end that collapses the mesh: not reachable
-                    continue
-        return np.concatenate(samples)
+            for value in (self.sliders[name].min, self.sliders[name].max):
+                samples.append(self.deformed({name: value}, preserve_volume=False))
+        X = np.concatenate(samples)
+        # A margin of a twentieth of the largest extent: the view's box holds the mesh with
+        # room to spare (a face exactly at a limit pokes out of the drawn box in perspective).
+        lo, hi = X.min(axis=0), X.max(axis=0)
+        pad = 0.05 * float(np.max(hi - lo))
+        return np.array([lo - pad, hi + pad])
 
     # -- drawing -------------------------------------------------------------------------
     def _frame(self):
@@ -201,6 +274,10 @@ class DeformationSliders:
         length = float(np.ptp(self.V[:, a]))
         self.status.value = (", ".join(parts) + f"; extent along {self.axis}: {length:.3f} "
                              f"(was {self.length:.3f})")
+        r_lo, r_hi = self.region.value
+        whole = " (the whole mesh)" if self._region_or_none() is None else ""
+        self.region_readout.value = (f"bend region: {self.axis} from {r_lo:.4g} "
+                                     f"to {r_hi:.4g}{whole}")
         title = self.title or "procedural deformation"
         return self.V[self.F], shaded_colors(self.V, self.F), title
 
@@ -243,9 +320,9 @@ class DeformationSliders:
     def widget(self):
         if self._widget is None:
             controls = ipywidgets.VBox([*self.sliders.values(), self.region,
-                                        self.preserve_volume, self.reset])
+                                        self.region_readout, self.preserve_volume, self.reset])
             self._widget = ipywidgets.HBox(
-                [controls, ipywidgets.VBox([self.view.image, self.status])])
+                [controls, ipywidgets.VBox([self.view.image, self.status, self.message])])
         return self._widget
 
     def _repr_mimebundle_(self, **kwargs):

@@ -119,8 +119,8 @@ class WeightSliders(CurveControl):
         self._syncing = False
         self._original_distances = {}
         for i, slider in enumerate(self.sliders):
-            slider.observe(self._on_slider(i), names="value")
-        self.reset.on_click(self._on_reset)
+            slider.observe(self._guarded(self._on_slider(i)), names="value")
+        self.reset.on_click(self._guarded(self._on_reset))
         # All sliders in rows above the figure (wrapping to the cell's width), so that neither
         # their values nor the figure are clipped in a narrow notebook.
         self.controls = self.sliders + [self.reset]
@@ -166,8 +166,9 @@ class WeightSliders(CurveControl):
                 return
             w = np.array(self.curve.w, dtype=float)
             w[i] = change["new"]
+            curve = self.curve.with_weights(w)  # a refused weight raises here, changing nothing
             self._index = i
-            self._set_curve(self.curve.with_weights(w))
+            self._set_curve(curve)
             self.update(full=False)
 
         return callback
@@ -332,8 +333,8 @@ class SurfaceWeightSlider(CurveControl):
         self.reset = ipywidgets.Button(description="reset", layout=ipywidgets.Layout(width="80px"))
         self.controls = [self.slider, self.reset]
         self._original_distance = self.distance(surface)
-        self.slider.observe(self._on_slider, names="value")
-        self.reset.on_click(self._on_reset)
+        self.slider.observe(self._guarded(self._on_slider), names="value")
+        self.reset.on_click(self._guarded(self._on_reset))
         self.update()
 
     @property
