@@ -299,6 +299,44 @@ def show(plotter, backend=None, **kwargs):
     return plotter.show(jupyter_backend=chosen, **kwargs)
 
 
+def show_once(plotter, backend=None, **kwargs):
+    """Show a plotter like :func:`show`, then, for a picture (the static backend, or a script
+    off screen), close it and give its memory back.
+
+    A static picture needs nothing of the plotter once it is shown, while an open plotter
+    keeps its render window, its VTK objects and their buffers (tens of MB each): a lesson
+    that shows many views with :func:`show` grows by that much per view. After closing,
+    :func:`release_memory` returns the freed heap to the system. A live (trame) view needs
+    its plotter, so with a trame backend the plotter stays open.
+
+    Returns what :func:`show` returns.
+    """
+    chosen = choose_backend(backend)
+    result = show(plotter, backend=backend, **kwargs)
+    if chosen not in TRAME_BACKENDS:
+        plotter.close()
+        if hasattr(plotter, "deep_clean"):
+            plotter.deep_clean()
+        release_memory()
+    return result
+
+
+def release_memory():
+    """Collect garbage, then ask glibc to return freed heap pages to the system.
+
+    VTK frees its buffers into the C heap, where glibc keeps them for later use; the
+    process's resident memory falls only once they are handed back (``malloc_trim``). On a
+    C library without it (macOS, musl) only the garbage collection runs.
+    """
+    import gc
+
+    gc.collect()
+    name = ctypes.util.find_library("c")
+    if name and sys.platform.startswith("linux"):
+        with contextlib.suppress(OSError, AttributeError):
+            ctypes.CDLL(name).malloc_trim(0)
+
+
 #: pyvista's backends that draw through a trame server in the kernel.
 TRAME_BACKENDS = ("client", "server", "trame", "html")
 _MISSING = object()
