@@ -10,7 +10,8 @@ Prints one line per lesson and the sum over the lessons run: the memory a studen
 when every lesson stays open in its own tab. The course's budget is 400 MB per lesson.
 
 Run with ``python benchmarks/bench_memory.py`` (all ten lessons) or name some:
-``python benchmarks/bench_memory.py 05 08 10``. One run takes a few minutes; on a shared
+``python benchmarks/bench_memory.py 05 08 10``; ``--cells`` also prints the RSS after each
+code cell. One run takes a few minutes; on a shared
 machine the figures vary by some tens of MB from run to run (library caches, allocator).
 """
 
@@ -45,29 +46,35 @@ def lessons(selected=()):
     return paths
 
 
-def kernel_rss(path):
-    """(RSS in bytes after Run All, seconds) for one notebook in a fresh kernel."""
+def kernel_rss(path, per_cell=False):
+    """(RSS in bytes after Run All, seconds) for one notebook in a fresh kernel; ``per_cell``
+    prints the RSS after each code cell (to find where a lesson's memory goes)."""
     nb = nbformat.read(path, as_version=4)
     client = NotebookClient(nb, timeout=600, kernel_name="python3",
                             resources={"metadata": {"path": str(path.parent)}})
     start = time.perf_counter()
     with client.setup_kernel():  # the kernel stays up until the block ends
+        process = None
         for index, cell in enumerate(nb.cells):
             client.execute_cell(cell, index)
+            if process is None:
+                process = psutil.Process(client.km.provisioner.process.pid)
+            if per_cell and cell.cell_type == "code":
+                print(f"    cell {index:>3} ({cell.get('id', '')}): "
+                      f"{process.memory_info().rss / 1e6:.0f} MB", flush=True)
         seconds = time.perf_counter() - start
-        pid = client.km.provisioner.process.pid
-        rss = psutil.Process(pid).memory_info().rss
+        rss = process.memory_info().rss
     return rss, seconds
 
 
-def main(selected=()):
+def main(selected=(), per_cell=False):
     os.environ.update(ENVIRONMENT)
     os.environ["PYTHONPATH"] = os.pathsep.join(
         [str(ROOT)] + [p for p in os.environ.get("PYTHONPATH", "").split(os.pathsep) if p])
     total = 0
     print(f"{'lesson':<36} {'RSS after Run All':>18} {'run':>8}  budget {BUDGET_MB} MB")
     for path in lessons(selected):
-        rss, seconds = kernel_rss(path)
+        rss, seconds = kernel_rss(path, per_cell)
         total += rss
         mb = rss / 1e6
         print(f"{path.name:<36} {mb:>15.0f} MB {seconds:>6.1f} s  "
@@ -76,4 +83,5 @@ def main(selected=()):
 
 
 if __name__ == "__main__":
-    main(tuple(sys.argv[1:]))
+    arguments = sys.argv[1:]
+    main(tuple(a for a in arguments if a != "--cells"), per_cell="--cells" in arguments)
