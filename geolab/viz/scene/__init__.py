@@ -325,8 +325,12 @@ def release_memory():
     """Collect garbage, then ask glibc to return freed heap pages to the system.
 
     VTK frees its buffers into the C heap, where glibc keeps them for later use; the
-    process's resident memory falls only once they are handed back (``malloc_trim``). On a
-    C library without it (macOS, musl) only the garbage collection runs.
+    process's resident memory falls only once they are handed back (``malloc_trim``). glibc
+    also raises its threshold for giving large blocks their own pages after the first such
+    block is freed, and then keeps freed arrays of up to 32 MB in its heap; the threshold is
+    fixed at 1 MB (``mallopt(M_MMAP_THRESHOLD)``), so that a large array freed later goes back
+    to the system at once. On a C library without these (macOS, musl) only the garbage
+    collection runs.
     """
     import gc
 
@@ -334,7 +338,12 @@ def release_memory():
     name = ctypes.util.find_library("c")
     if name and sys.platform.startswith("linux"):
         with contextlib.suppress(OSError, AttributeError):
-            ctypes.CDLL(name).malloc_trim(0)
+            libc = ctypes.CDLL(name)
+            libc.mallopt(_M_MMAP_THRESHOLD, 1 << 20)
+            libc.malloc_trim(0)
+
+
+_M_MMAP_THRESHOLD = -3  # glibc's malloc.h
 
 
 #: pyvista's backends that draw through a trame server in the kernel.

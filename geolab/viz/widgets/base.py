@@ -114,7 +114,7 @@ def grid_range(lo, hi, step, anchor=0.0):
     (-1.57, 1.57)
     """
     def on_grid(x):  # anchor + k step, rounded so that 0.3 prints as 0.3
-        return float(np.round(x, max(0, int(-np.floor(np.log10(step))) + 4)))
+        return float(np.round(x, max(0, int(-np.floor(np.log10(step))) + 8)))
 
     k_lo = np.ceil((lo - anchor) / step - 1e-9)
     k_hi = np.floor((hi - anchor) / step + 1e-9)
