@@ -3,8 +3,9 @@
 Each lesson notebook runs top to bottom in a fresh kernel (``nbclient``, as a student's Run
 All), with the environment the saved notebooks are made in (off-screen pyvista, the static
 backend, matplotlib's Agg). After the last cell, the kernel's resident set size (RSS, what
-the kernel process holds in RAM: ``psutil.Process(pid).memory_info().rss``) is read from
-outside the kernel, then the kernel is shut down. The notebooks on disk are not changed.
+the kernel process holds in RAM, shared libraries included: ``psutil``'s ``rss``) is read
+from outside the kernel, with its USS (the part no other process shares, freed when the
+kernel stops), then the kernel is shut down. The notebooks on disk are not changed.
 
 Prints one line per lesson and the sum over the lessons run: the memory a student needs
 when every lesson stays open in its own tab. The course's budget is 400 MB per lesson.
@@ -47,7 +48,7 @@ def lessons(selected=()):
 
 
 def kernel_rss(path, per_cell=False):
-    """(RSS in bytes after Run All, seconds) for one notebook in a fresh kernel; ``per_cell``
+    """(RSS, USS in bytes after Run All, seconds) for one notebook in a fresh kernel; ``per_cell``
     prints the RSS after each code cell (to find where a lesson's memory goes)."""
     nb = nbformat.read(path, as_version=4)
     client = NotebookClient(nb, timeout=600, kernel_name="python3",
@@ -63,23 +64,25 @@ def kernel_rss(path, per_cell=False):
                 print(f"    cell {index:>3} ({cell.get('id', '')}): "
                       f"{process.memory_info().rss / 1e6:.0f} MB", flush=True)
         seconds = time.perf_counter() - start
-        rss = process.memory_info().rss
-    return rss, seconds
+        full = process.memory_full_info()
+    return full.rss, full.uss, seconds
 
 
 def main(selected=(), per_cell=False):
     os.environ.update(ENVIRONMENT)
     os.environ["PYTHONPATH"] = os.pathsep.join(
         [str(ROOT)] + [p for p in os.environ.get("PYTHONPATH", "").split(os.pathsep) if p])
-    total = 0
-    print(f"{'lesson':<36} {'RSS after Run All':>18} {'run':>8}  budget {BUDGET_MB} MB")
+    total = total_uss = 0
+    print(f"{'lesson':<36} {'RSS after Run All':>18} {'of it USS':>10} {'run':>8}  "
+          f"budget {BUDGET_MB} MB (RSS)")
     for path in lessons(selected):
-        rss, seconds = kernel_rss(path, per_cell)
+        rss, uss, seconds = kernel_rss(path, per_cell)
         total += rss
+        total_uss += uss
         mb = rss / 1e6
-        print(f"{path.name:<36} {mb:>15.0f} MB {seconds:>6.1f} s  "
+        print(f"{path.name:<36} {mb:>15.0f} MB {uss / 1e6:>7.0f} MB {seconds:>6.1f} s  "
               f"{'within' if mb <= BUDGET_MB else 'OVER'}", flush=True)
-    print(f"{'sum':<36} {total / 1e6:>15.0f} MB")
+    print(f"{'sum':<36} {total / 1e6:>15.0f} MB {total_uss / 1e6:>7.0f} MB")
 
 
 if __name__ == "__main__":

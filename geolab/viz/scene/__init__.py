@@ -46,7 +46,32 @@ import numpy as np  # noqa: E402
 from ...checks import as_faces, as_float_array, as_vertices  # noqa: E402
 from ..._optional import require as _require  # noqa: E402
 
-pv = _require("pyvista", "plot", "geolab.viz.scene")
+
+
+@contextlib.contextmanager
+def _without_mypy_plugin():
+    """Import pyvista without its mypy plugin, which is of no use at run time.
+
+    pyvista loads mypy (tens of MB in every kernel) whenever mypy is installed, only to define
+    a plugin for static type checking. While pyvista is imported, ``mypy`` is hidden (an entry
+    of None in ``sys.modules``, which makes ``importlib.util.find_spec`` answer None); then it is
+    visible again, so a user's own ``import mypy`` works. Nothing changes when mypy was
+    imported before, or is not installed.
+    """
+    if "mypy" in sys.modules:
+        yield
+        return
+    sys.modules["mypy"] = None
+    try:
+        yield
+    finally:
+        if sys.modules.get("mypy", _MISSING) is None:
+            del sys.modules["mypy"]
+
+
+_MISSING = object()
+with _without_mypy_plugin():
+    pv = _require("pyvista", "plot", "geolab.viz.scene")
 
 #: The backend for a person in a live Jupyter session: trame with client-side (vtk.js)
 #: rendering, which rotates and zooms in the browser without a round trip per frame.
@@ -348,7 +373,6 @@ _M_MMAP_THRESHOLD = -3  # glibc's malloc.h
 
 #: pyvista's backends that draw through a trame server in the kernel.
 TRAME_BACKENDS = ("client", "server", "trame", "html")
-_MISSING = object()
 
 
 @contextlib.contextmanager
