@@ -21,6 +21,7 @@ from __future__ import annotations
 
 import contextlib
 import ctypes.util
+import functools
 import importlib
 import os
 import sys
@@ -343,7 +344,42 @@ def show_once(plotter, backend=None, **kwargs):
         if hasattr(plotter, "deep_clean"):
             plotter.deep_clean()
         release_memory()
+        _trim_after_each_cell()
     return result
+
+
+def _trim_after_each_cell():
+    """In an IPython kernel, hand freed heap back to the system after every cell from now on.
+
+    Once a 3D view has been drawn, the kernel holds the renderer's libraries, and the heap
+    that later cells free would otherwise stay with the process. ``malloc_trim`` after a cell
+    takes a millisecond or so. Registered once per kernel.
+    """
+    ipython = sys.modules.get("IPython")
+    shell = ipython.get_ipython() if ipython is not None else None
+    if shell is None or getattr(shell, "_geolab_trims", False):
+        return
+    shell.events.register("post_run_cell", lambda result=None: _malloc_trim())
+    shell._geolab_trims = True
+
+
+def _malloc_trim():
+    libc = _glibc()
+    if libc is not None:
+        libc.malloc_trim(0)
+
+
+@functools.lru_cache(maxsize=1)
+def _glibc():
+    """The C library when it is glibc (it has ``malloc_trim`` and ``mallopt``), else None."""
+    if not sys.platform.startswith("linux"):
+        return None
+    name = ctypes.util.find_library("c")
+    try:
+        libc = ctypes.CDLL(name) if name else None
+        return libc if libc is not None and hasattr(libc, "malloc_trim") else None
+    except (OSError, AttributeError):
+        return None
 
 
 def release_memory():
@@ -354,21 +390,21 @@ def release_memory():
     also raises its threshold for giving large blocks their own pages after the first such
     block is freed, and then keeps freed arrays of up to 32 MB in its heap; the threshold is
     fixed at 1 MB (``mallopt(M_MMAP_THRESHOLD)``), so that a large array freed later goes back
-    to the system at once. On a C library without these (macOS, musl) only the garbage
+    to the system at once, and more than 4 MB free at the top of the heap is handed back
+    without waiting for the next call (``M_TRIM_THRESHOLD``). On a C library without these (macOS, musl) only the garbage
     collection runs.
     """
     import gc
 
     gc.collect()
-    name = ctypes.util.find_library("c")
-    if name and sys.platform.startswith("linux"):
-        with contextlib.suppress(OSError, AttributeError):
-            libc = ctypes.CDLL(name)
-            libc.mallopt(_M_MMAP_THRESHOLD, 1 << 20)
-            libc.malloc_trim(0)
+    libc = _glibc()
+    if libc is not None:
+        libc.mallopt(_M_MMAP_THRESHOLD, 1 << 20)
+        libc.mallopt(_M_TRIM_THRESHOLD, 4 << 20)
+        libc.malloc_trim(0)
 
 
-_M_MMAP_THRESHOLD = -3  # glibc's malloc.h
+_M_TRIM_THRESHOLD, _M_MMAP_THRESHOLD = -1, -3  # glibc's malloc.h
 
 
 #: pyvista's backends that draw through a trame server in the kernel.
