@@ -290,6 +290,10 @@ class DeformationSliders(RefusalGuard):
                                 linewidths=0.15)
         ax.add_collection3d(mesh)
         plot.limits3d(ax, self._limits)
+        # A low eye (15 degrees, matplotlib's default is 30): the top of a tall mesh in the
+        # middle of the box then stays below the box's back edge, inside the drawn box.
+        ax.view_init(elev=15, azim=-60)
+        ax.set_box_aspect(ax.get_box_aspect(), zoom=0.8)  # room for the axis labels below
         for axis in (ax.xaxis, ax.yaxis, ax.zaxis):  # few ticks: a thin side stays readable
             axis.set_major_locator(MaxNLocator(3))
         ax.set_title(title, color=plot.STYLE["textcolor"])
