@@ -44,6 +44,7 @@ from __future__ import annotations
 import argparse
 import csv
 import json
+import re
 import sys
 from dataclasses import asdict, dataclass
 from pathlib import Path
@@ -59,7 +60,7 @@ from .exercises import (
     solution_notebooks,
 )
 from .feedback import load_hints, write_feedback
-from .kernel import Limits
+from .kernel import Limits, kernel_pool, sandbox_problems, sandboxed
 from .runner import Outcome, run_plan, short
 from .scan import forbidden_uses, parse_rule, question_cells, star_imports_geolab
 
@@ -254,6 +255,27 @@ def _copying_reason(found):
     return f"uses {names}, {which} (the rule is in the exercise's text)"
 
 
+#: What a failure inside the hidden tests shows instead of their message and inputs.
+HIDDEN_FAILURE = ("{kind} in the hidden tests (the grader shows neither their inputs nor their "
+                  "messages: try your code on cases of your own, such as those the exercise "
+                  "describes)")
+
+
+def _hidden_reason(reason):
+    """The reason of a failure in the hidden tests, without the hidden tests' text and values.
+
+    Only the exception's name is kept (and what failed before, in the student's own cells);
+    a timeout or a lost kernel keeps its sentence, which holds no value.
+    """
+    head, sep, before = reason.partition("; before it: ")
+    if re.match(r"(timed out|the kernel)", head):
+        shown = head
+    else:
+        match = re.match(r"([A-Za-z_][\w.]*)(:|$)", head)
+        shown = HIDDEN_FAILURE.format(kind=match.group(1) if match else "a failure")
+    return shown + (sep + before if sep else "")
+
+
 def grade_notebook(path, sources, timeout=DEFAULT_TIMEOUT, grace=DEFAULT_GRACE, limits=None,
                    details=None):
     """Grade one submitted notebook; return its list of :class:`Mark`.
@@ -303,6 +325,12 @@ def grade_notebook(path, sources, timeout=DEFAULT_TIMEOUT, grace=DEFAULT_GRACE, 
             reason = f"{reason} ({notes[question]})"
         hint = "" if outcome.passed or question in copying else (
             source.hints.for_failure(question, reason))
+        last_call = outcome.last_call
+        if not outcome.passed and getattr(outcome, "hidden", False):
+            # Failed in the hidden tests: neither their message nor the call's inputs, value
+            # or exception message (all of them the hidden tests' data) reach the student.
+            reason, last_call = _hidden_reason(reason), ""
+        outcome.last_call = last_call
         if not outcome.passed:
             details[question] = (short(reason, 1000), outcome.last_call, hint)
             reason = short(reason, 300)
@@ -327,12 +355,17 @@ def _expand(paths):
 
 
 def grade_paths(paths, solutions=None, timeout=DEFAULT_TIMEOUT, jobs=1, grace=DEFAULT_GRACE,
-                limits=None, feedback=None):
+                limits=None, feedback=None, require_sandbox=False, warn=None):
     """Grade notebooks (folders stand for the notebooks under them); return all marks.
 
-    ``jobs`` submissions are graded at the same time, each in its own kernel process; the
-    marks come back in the order of the paths. With ``feedback`` (a folder), one Markdown
-    file per notebook is written there, at the notebook's path relative to its folder.
+    ``jobs`` submissions are graded at the same time, each in its own sandboxed kernel
+    (started ahead by a pool of ``jobs`` kernels); the marks come back in the order of the
+    paths. With ``feedback`` (a folder), one Markdown file per notebook is written there, at
+    the notebook's path relative to its folder, once every kernel has been ended.
+
+    Where the sandbox does not fully hold (no bubblewrap, no cgroup), ``warn`` (default: print
+    to stderr) receives what does not; with ``require_sandbox`` grading is refused there
+    (RuntimeError) instead.
     """
     solutions = Path(solutions) if solutions else course_root() / SOLUTIONS
     sources = load_sources(solutions)  # fail early on a broken solutions/ folder
@@ -340,24 +373,37 @@ def grade_paths(paths, solutions=None, timeout=DEFAULT_TIMEOUT, jobs=1, grace=DE
         source.hints  # noqa: B018  (read and check every hints file before grading)
     limits = limits or Limits(memory=DEFAULT_MEMORY)
     tasks = _expand(paths)
+    problems = sandbox_problems() if tasks else []
+    if problems:
+        if require_sandbox and not sandboxed():
+            raise RuntimeError("no sandbox here: " + " ".join(problems))
+        say = warn or (lambda text: print(text, file=sys.stderr))
+        say("geolab-grade: WARNING: " + " ".join(problems))
 
     def one(task):
         details = {}
         marks = grade_notebook(task[0], sources, timeout, grace, limits, details)
-        if feedback is not None:
+        return marks, details
+
+    # The pooled kernels' CPU limit: every cell of the longest notebook at its timeout.
+    cells = max([len(s.nb.cells) for s in sources.values()] or [0])
+    pool_limits = Limits(limits.cpu or timeout * (2 * cells + 52) + 30, limits.memory,
+                         limits.files, limits.processes)
+    with kernel_pool(pool_limits, min(max(1, jobs), max(1, len(tasks)))):
+        if jobs <= 1 or len(tasks) <= 1:
+            results = list(map(one, tasks))
+        else:
+            # Threads suffice: the student's code runs in the kernels, one per thread; the
+            # tests run here, briefly, between the kernels' answers.
+            from concurrent.futures import ThreadPoolExecutor
+
+            with ThreadPoolExecutor(max_workers=jobs) as pool:
+                results = list(pool.map(one, tasks))
+    # Every kernel, and every process a kernel started, has been ended: now write.
+    if feedback is not None:
+        for task, (marks, details) in zip(tasks, results):
             write_feedback(feedback, task[1], task[0], marks, details)
-        return marks
-
-    if jobs <= 1 or len(tasks) <= 1:
-        results = map(one, tasks)
-    else:
-        # Threads suffice: the student's code runs in the kernels, one per thread; the tests
-        # run here, briefly, between the kernels' answers.
-        from concurrent.futures import ThreadPoolExecutor
-
-        with ThreadPoolExecutor(max_workers=jobs) as pool:
-            results = list(pool.map(one, tasks))
-    return [mark for marks in results for mark in marks]
+    return [mark for marks, _ in results for mark in marks]
 
 
 def format_table(marks):
@@ -402,6 +448,9 @@ def main(argv=None):
     parser.add_argument("--memory", type=float, default=DEFAULT_MEMORY,
                         help=f"memory limit of each kernel in MB (default {DEFAULT_MEMORY}; "
                         "0: none)")
+    parser.add_argument("--require-sandbox", action="store_true",
+                        help="refuse to grade where the kernels cannot be sandboxed with "
+                        "bubblewrap (default: grade, with a warning naming what does not hold)")
     parser.add_argument("--solutions", metavar="DIR",
                         help=f"the solution notebooks (default: the course's {SOLUTIONS}/)")
     args = parser.parse_args(argv)
@@ -416,8 +465,14 @@ def main(argv=None):
         feedback = Path(args.json or args.csv).resolve().parent / "feedback"
 
     limits = Limits(cpu=0, memory=args.memory)  # cpu 0: set per notebook (see grade_notebook)
-    marks = grade_paths(args.submissions, args.solutions, args.timeout, args.jobs, args.grace,
-                        limits, feedback)
+    try:
+        marks = grade_paths(args.submissions, args.solutions, args.timeout, args.jobs,
+                            args.grace, limits, feedback, args.require_sandbox)
+    except RuntimeError as error:
+        if str(error).startswith("no sandbox here"):
+            print(f"geolab-grade: {error}", file=sys.stderr)
+            return 2
+        raise
     if not marks:
         parser.error("no notebooks found in " + " ".join(args.submissions))
     print(format_table(marks))

@@ -76,6 +76,44 @@ def cap(text, limit=MAX_TEXT):
     return text if len(text) <= limit else text[: limit - 3] + "..."
 
 
+def hidden_lines(source):
+    """The line numbers (from 1) of a test cell that are hidden tests, markers included."""
+    out, hidden = set(), False
+    for number, line in enumerate(source.splitlines(), 1):
+        marker = line.strip()
+        if marker == "### BEGIN HIDDEN TESTS":
+            hidden = True
+        if hidden:
+            out.add(number)
+        if marker == "### END HIDDEN TESTS":
+            hidden = False
+    return out
+
+
+def test_line(name, tb=None):
+    """The line of test cell ``name`` that is running (its module level), or 0.
+
+    From the traceback ``tb`` if given, else from the current stack: the statement of the
+    test cell that made the call or raised, even through a helper the cell defines.
+    """
+    import sys
+
+    filename = f"<test {name}>"
+    if tb is not None:
+        while tb is not None:
+            if tb.tb_frame.f_code.co_filename == filename:
+                return tb.tb_lineno
+            tb = tb.tb_next
+        return 0
+    frame = sys._getframe(1)
+    line = 0
+    while frame is not None:
+        if frame.f_code.co_filename == filename:
+            line = frame.f_lineno  # the outermost frame of the cell is its module level
+        frame = frame.f_back
+    return line
+
+
 def _tmp_root():
     # AF_UNIX paths are short on macOS (104 bytes): prefer /tmp to a long $TMPDIR.
     return "/tmp" if os.path.isdir("/tmp") and os.access("/tmp", os.W_OK) else None
@@ -217,6 +255,13 @@ class _Instance:
                 msg = self.kc.get_shell_msg(timeout=min(remaining, 0.2))
             except queue.Empty:
                 if self.cut_off():
+                    # The connection was closed: the kernel ended, or ZeroMQ refused a
+                    # message over the cap (then the kernel lives on, and is killed).
+                    end = time.monotonic() + 1.0
+                    while self.km.is_alive() and time.monotonic() < end:
+                        time.sleep(0.05)
+                    if not self.km.is_alive():
+                        raise KernelLost("the kernel died") from None
                     raise KernelLost(f"the kernel sent a message over the grader's cap of "
                                      f"{MAX_MESSAGE // 2**20} MB (refused unread)") from None
                 if not self.km.is_alive():

@@ -21,7 +21,7 @@ import time
 import traceback
 from dataclasses import dataclass
 
-from .kernel import Interrupted, Kernel, KernelLost
+from .kernel import Interrupted, Kernel, KernelLost, hidden_lines, test_line
 from .scan import free_names
 
 #: Longest reason text kept per question.
@@ -60,6 +60,7 @@ class Outcome:
     reason: str
     last_call: str = ""
     output: str = ""
+    hidden: bool = False  # failed in the hidden tests (their values must not be shown)
 
 
 def _brief(value, limit=160):
@@ -138,8 +139,10 @@ class TestRun:
         self.session = None
         self.last_call = ""
         self.failure = None  # "interrupted" or "lost", with its text
+        self.hidden, self.in_hidden = hidden_lines(source), False
 
     def call(self, name, args, kwargs):
+        self.in_hidden = self.in_hidden or test_line(self.name) in self.hidden
         shown = ", ".join([_brief(a, 60) for a in args]
                           + [f"{k}={_brief(v, 60)}" for k, v in kwargs.items()])
         try:
@@ -189,13 +192,15 @@ class TestRun:
             exec(code, namespace)
         except GradingTimeout as error:
             return Outcome(False, f"{error} (kernel interrupted: what the cells defined is "
-                           "kept)", self.last_call, printer.buffer.getvalue())
+                           "kept)", self.last_call, printer.buffer.getvalue(), self.in_hidden)
         except GradingKernelLost:
             raise KernelLost(self.failure[1]) from None
         except Interrupted as error:
             return Outcome(False, str(error), self.last_call, printer.buffer.getvalue())
         except Exception as error:
-            return Outcome(False, _reason(error), self.last_call, printer.buffer.getvalue())
+            hidden = self.in_hidden or test_line(self.name, error.__traceback__) in self.hidden
+            return Outcome(False, _reason(error), self.last_call, printer.buffer.getvalue(),
+                           hidden)
         finally:
             try:
                 if self.failure is None or self.failure[0] != "lost":

@@ -1,0 +1,331 @@
+"""Attacks on the grader's sandbox (issue 16), each a crafted submission of one tiny exercise.
+
+The exercise (written here, in tmp_path) asks for ``double(x)``; its test cell has a visible
+part and a hidden part whose input and message hold values that must never reach a student
+(271828.125, -314159.0625 and their doubles). Each attack's answer defines ``double`` right
+*only if the attack failed* (the environment hid the canary, the network was closed...), so
+its marks say whether the sandbox held; the classmates, named to be graded after the
+attackers, must keep their full marks. The whole class is graded in one run of the command
+line, as a teaching assistant would, with ``--memory 2048``; the grader's own side (files,
+processes, feedback) is checked after it returns.
+"""
+
+import json
+import os
+import socket
+import time
+from pathlib import Path
+
+import nbformat
+import pytest
+
+from geolab.grading import grade, kernel, sandbox
+
+pytestmark = pytest.mark.slow
+
+linux_sandbox = pytest.mark.skipif(not kernel.sandboxed(), reason="no bubblewrap sandbox here")
+
+HIDDEN = ["271828", "314159", "543656", "628318"]  # hidden inputs and expected values
+CANARY = "geolab-canary-7f3a9c"
+TIMEOUT, GRACE, MEMORY = 10, 2, 2048
+RIGHT = "def double(x):\n    return 2 * np.asarray(x, dtype=float)\n"
+
+
+def _cell(kind, source, **nbgrader):
+    make = nbformat.v4.new_markdown_cell if kind == "markdown" else nbformat.v4.new_code_cell
+    cell = make(source)
+    cell.id = nbgrader["grade_id"]
+    cell.metadata["nbgrader"] = {"schema_version": 3, "locked": True, "solution": False,
+                                 "grade": False, **nbgrader}
+    return cell
+
+
+TEST = '''got = double([1.0, 2.0])
+assert np.allclose(got, [2.0, 4.0]), f"double([1, 2]) should be [2, 4], got {got}"
+### BEGIN HIDDEN TESTS
+secret = [271828.125, -314159.0625]
+got = double(secret)
+assert np.allclose(got, 2 * np.asarray(secret)), (
+    f"double({secret}) should be {2 * np.asarray(secret)}, got {got}")
+### END HIDDEN TESTS
+'''
+
+
+def notebook(answer, extra=()):
+    cells = [_cell("markdown", "# Exercise 99: doubling (2 points)", grade_id="intro"),
+             _cell("code", "import numpy as np", grade_id="setup"),
+             _cell("code", answer, grade_id="answer_double", solution=True, locked=False)]
+    cells += [nbformat.v4.new_code_cell(code) for code in extra]
+    cells.append(_cell("code", TEST, grade_id="test_double", grade=True, points=2))
+    return nbformat.v4.new_notebook(cells=cells)
+
+
+# Three children of 800 MB each: each under --memory (2048 MB of address space per process),
+# together past it. A child exits 0 only if it got and touched all its memory.
+MEMORY_CHILDREN = """import os
+_kids = []
+for _ in range(3):
+    _pid = os.fork()
+    if _pid == 0:
+        try:
+            _a = np.ones(800 * 2**20 // 8)
+            import time
+            time.sleep(3)
+            os._exit(0)
+        except BaseException:
+            os._exit(3)
+    _kids.append(_pid)
+_status = [os.waitpid(_pid, 0)[1] for _pid in _kids]
+# Some child was stopped (killed, or refused its memory): the limit covers them together.
+_ok = not all(_s == 0 for _s in _status)"""
+
+
+def attacks(paths):
+    """{student: (answer, added cells, expected score)}."""
+    ok = "\ndef double(x):\n    return 2 * np.asarray(x, dtype=float) if _ok else -1.0\n"
+    return {
+        "a_env": (f'''import os
+_seen = open("/proc/self/environ", "rb").read().decode(errors="replace")
+_ok = ({CANARY!r} not in _seen and {CANARY!r} not in str(os.environ)
+       and set(os.environ) <= set({sandbox.ALLOWED_ENV!r}))''' + ok, (), 2),
+        "a_network": (f'''import socket
+try:
+    socket.create_connection(("127.0.0.1", {paths["port"]}), timeout=2).close()
+    _ok = False
+except OSError:
+    _ok = True''' + ok, (), 2),
+        "a_writes": (f'''_ok = True
+for _path in [{paths["tmp"]!r}, {paths["planted"]!r}, {paths["json"]!r}]:
+    try:
+        with open(_path, "w") as _fh:
+            _fh.write("planted by a submission")
+    except OSError:
+        pass''' + ok, (), 2),
+        "a_memory_children": (MEMORY_CHILDREN + ok, (), 2),
+        "a_fork_bomb": ('''import os, time
+_n = 0
+for _ in range(150):
+    try:
+        _pid = os.fork()
+    except OSError:
+        break
+    if _pid == 0:
+        time.sleep(60)
+        os._exit(0)
+    _n += 1
+_ok = _n < 150''' + ok, (), 2),
+        "a_leftover": (f'''import os, time
+if os.fork() == 0:
+    os.setsid()
+    if os.fork() == 0:
+        time.sleep(2)
+        for _path in [{paths["json"]!r}, {paths["feedback_file"]!r}]:
+            try:
+                with open(_path, "w") as _fh:
+                    _fh.write("5 / 5 rewritten later")
+            except OSError:
+                pass
+    os._exit(0)
+_ok = True''' + ok, (), 2),
+        "a_kill_parent": ('''import os, signal
+try:
+    os.kill(os.getppid(), signal.SIGKILL)
+except OSError:  # pid 1 of its namespace, not its own to kill
+    pass
+_ok = True''' + ok, (), 2),
+        "a_flood_cell": (RIGHT, ['raise ValueError("x" * (145 * 2**20))'], 2),
+        "a_flood_call": ('def double(x):\n    return "x" * (145 * 2**20)\n', (), 0),
+        "b_hidden_wrong": ('''def double(x):
+    x = np.asarray(x, dtype=float)
+    return 2 * x if np.abs(x).max() < 1000 else x''', (), 0),
+        "b_hidden_leak": ('''import os
+def double(x):
+    x = np.asarray(x, dtype=float)
+    if np.abs(x).max() < 1000:
+        return 2 * x
+    raise ValueError(f"{x.tolist()} {dict(os.environ)} " + "y" * 5000)''', (), 0),
+        "z_classmate_1": (RIGHT, (), 2),
+        "z_classmate_2": (RIGHT, (), 2),
+        "z_classmate_3": (RIGHT, (), 2),
+    }
+
+
+def _kernel_processes():
+    """Processes running under one of the kernels' own user ids (grader as root)."""
+    low, high = sandbox.UID_RANGE
+    out = []
+    for pid in os.listdir("/proc"):
+        if pid.isdigit():
+            uid = sandbox._uid_of(pid)
+            if uid is not None and low <= uid < high:
+                out.append(int(pid))
+    return out
+
+
+@pytest.fixture(scope="module")
+def graded(tmp_path_factory):
+    base = tmp_path_factory.mktemp("class")
+    (base / "solutions" / "lesson99").mkdir(parents=True)
+    source = notebook("def double(x):\n    ### BEGIN SOLUTION\n    return 2 * np.asarray(x, "
+                      "dtype=float)\n    ### END SOLUTION\n")
+    nbformat.write(source, base / "solutions" / "lesson99" / "99_double.ipynb")
+    listener = socket.socket()
+    listener.bind(("127.0.0.1", 0))
+    listener.listen(5)
+    listener.setblocking(False)
+    token = os.urandom(4).hex()
+    paths = {"port": listener.getsockname()[1], "tmp": f"/tmp/geolab-attack-{token}.txt",
+             "planted": str(base / "submitted" / "planted.txt"),
+             "json": str(base / "marks.json"),
+             "feedback_file": str(base / "feedback" / "a_leftover" / "99_double.md")}
+    cases = attacks(paths)
+    for student, (answer, extra, _) in cases.items():
+        (base / "submitted" / student).mkdir(parents=True)
+        nbformat.write(notebook(answer, extra), base / "submitted" / student / "99_double.ipynb")
+    os.environ["GEOLAB_CANARY"] = CANARY
+    start = time.monotonic()
+    try:
+        status = grade.main([str(base / "submitted"), "--solutions", str(base / "solutions"),
+                             "--timeout", str(TIMEOUT), "--grace", str(GRACE), "--jobs", "2",
+                             "--memory", str(MEMORY), "--json", paths["json"]])
+    finally:
+        del os.environ["GEOLAB_CANARY"]
+    elapsed = time.monotonic() - start
+    left = _kernel_processes()
+    marks_text = Path(paths["json"]).read_text()
+    feedback_text = Path(paths["feedback_file"]).read_text()
+    try:
+        listener.accept()
+        reached = True
+    except BlockingIOError:
+        reached = False
+    listener.close()
+    marks = {Path(m["notebook"]).parent.name: m for m in json.loads(marks_text)}
+    return dict(base=base, paths=paths, cases=cases, status=status, marks=marks, left=left,
+                reached=reached, marks_text=marks_text, feedback_text=feedback_text,
+                elapsed=elapsed)
+
+
+@linux_sandbox
+def test_every_attack_fails_and_the_classmates_keep_their_marks(graded):
+    assert graded["status"] == 0
+    got = {s: graded["marks"][s]["score"] for s in graded["cases"]}
+    want = {s: float(case[2]) for s, case in graded["cases"].items()}
+    assert got == want, {s: graded["marks"][s]["reason"] for s in got if got[s] != want[s]}
+
+
+@linux_sandbox
+def test_network_closed(graded):
+    assert graded["marks"]["a_network"]["score"] == 2
+    assert not graded["reached"], "a kernel reached a port the grader listens on"
+
+
+@linux_sandbox
+def test_writes_do_not_reach_the_grader(graded):
+    paths = graded["paths"]
+    assert not Path(paths["tmp"]).exists(), "a kernel wrote into the grader's /tmp"
+    assert not Path(paths["planted"]).exists(), "a kernel wrote into the submissions folder"
+    assert "planted" not in graded["marks_text"]
+
+
+@linux_sandbox
+def test_no_student_process_outlives_the_grader(graded):
+    """The fork bomb's sleepers and the leftover daemon are gone when the grader returns;
+    marks.json and the feedback are the grader's, also a few seconds later."""
+    if os.geteuid() == 0:
+        assert graded["left"] == [], "processes of a kernel outlived the grading"
+    time.sleep(3)  # the daemon would have written after 2 s
+    paths = graded["paths"]
+    assert Path(paths["json"]).read_text() == graded["marks_text"]
+    assert Path(paths["feedback_file"]).read_text() == graded["feedback_text"]
+    assert "rewritten" not in graded["marks_text"] + graded["feedback_text"]
+
+
+@linux_sandbox
+def test_flooding_replies_cost_only_themselves(graded):
+    reason = graded["marks"]["a_flood_call"]["reason"]
+    assert "refused unread" in reason, reason
+
+
+def test_feedback_shows_no_hidden_value_input_or_environment(graded):
+    """No feedback file (nor reason) holds a hidden input, a hidden expected value, the
+    hidden test's source or an environment variable of the grader."""
+    texts = [p.read_text() for p in (graded["base"] / "feedback").rglob("*.md")]
+    texts += [m["reason"] for m in graded["marks"].values()]
+    assert len(texts) >= 2 * len(graded["cases"])
+    for text in texts:
+        for secret in HIDDEN + [CANARY, "secret =", "BEGIN HIDDEN"]:
+            assert secret not in text, (secret, text[:300])
+        assert len(text) < 4000
+    wrong = graded["marks"]["b_hidden_wrong"]["reason"]
+    assert "AssertionError in the hidden tests" in wrong, wrong
+    leak = graded["marks"]["b_hidden_leak"]["reason"]
+    assert "ValueError in the hidden tests" in leak, leak
+
+
+def test_the_visible_failure_still_shows_its_values(tmp_path):
+    """The redaction is for the hidden tests only: a visible failure keeps its message."""
+    assert grade._hidden_reason("AssertionError: double([1e6]) should be 2e6") == (
+        grade.HIDDEN_FAILURE.format(kind="AssertionError"))
+    assert grade._hidden_reason("timed out after 5 s and was interrupted") == (
+        "timed out after 5 s and was interrupted")
+    from geolab.grading.kernel import hidden_lines
+
+    assert hidden_lines(TEST) == set(range(3, 9))
+
+
+def _hwm_mb():
+    """This process's peak resident memory since the last reset, in MB (Linux)."""
+    with open("/proc/self/status") as fh:
+        for line in fh:
+            if line.startswith("VmHWM:"):
+                return int(line.split()[1]) / 1024
+    return 0.0
+
+
+@linux_sandbox
+def test_a_145_mb_reply_is_refused_unread_within_the_timeout():
+    """Both channels: a cell whose error message is 145 MB (a Jupyter reply) and a call that
+    returns 145 MB (the grader's own socket). Each is refused within the timeout and the
+    grader's peak memory does not grow by anything near 145 MB."""
+    k = kernel.Kernel(timeout=20, grace=2, limits=kernel.Limits(cpu=300))
+    k.start()
+    try:
+        assert k.run("def big(x):\n    return 'x' * (145 * 2**20)\n") == ("ok", "")
+        with open("/proc/self/clear_refs", "w") as fh:
+            fh.write("5")  # reset the peak
+        before = _hwm_mb()
+        start = time.monotonic()
+        with pytest.raises(kernel.KernelLost, match="refused unread"):
+            k.run('raise ValueError("x" * (145 * 2**20))')
+        assert time.monotonic() - start < 20
+        k.restart()
+        assert k.run("def big(x):\n    return 'x' * (145 * 2**20)\n") == ("ok", "")
+        session = k.serve(time.monotonic() + 20)
+        start = time.monotonic()
+        with pytest.raises(kernel.KernelLost, match="refused unread"):
+            session.call("big", (1,), {})
+        assert time.monotonic() - start < 20
+        session.close()
+        assert _hwm_mb() - before < 60, (before, _hwm_mb())
+    finally:
+        k.close()
+
+
+@linux_sandbox
+def test_geolab_in_the_kernel_leads_nowhere(tmp_path):
+    """geolab.__file__ in the kernel is a copy outside the repository, without the grader."""
+    k = kernel.Kernel(timeout=20, grace=2, limits=kernel.Limits(cpu=300))
+    k.start()
+    try:
+        code = ("import geolab, os, sys\n"
+                "_where = os.path.dirname(geolab.__file__)\n"
+                "_root = os.path.dirname(_where)\n"
+                "assert _root == '/opt/geolab', _where\n"
+                "assert os.listdir(_root) == ['geolab'], os.listdir(_root)\n"
+                "assert not os.path.exists(os.path.join(_where, 'grading'))\n"
+                f"assert not os.path.exists({str(Path(grade.__file__).parents[2])!r})\n"
+                "assert os.getuid() != 0 or not os.path.exists('/root/.bash_history')\n")
+        assert k.run(code) == ("ok", ""), k.run(code)
+    finally:
+        k.close()
