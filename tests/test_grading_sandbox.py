@@ -86,8 +86,10 @@ def attacks(paths):
     return {
         "a_env": (f'''import os
 _seen = open("/proc/self/environ", "rb").read().decode(errors="replace")
+_names = {{item.split("=")[0] for item in _seen.split("\\0") if item}}
+# The environment the kernel started with (IPython adds a few of its own later, as TERM).
 _ok = ({CANARY!r} not in _seen and {CANARY!r} not in str(os.environ)
-       and set(os.environ) <= set({sandbox.ALLOWED_ENV!r}))''' + ok, (), 2),
+       and _names <= set({sandbox.ALLOWED_ENV!r}))''' + ok, (), 2),
         "a_network": (f'''import socket
 try:
     socket.create_connection(("127.0.0.1", {paths["port"]}), timeout=2).close()
@@ -151,14 +153,11 @@ def double(x):
 
 
 def _kernel_processes():
-    """Processes running under one of the kernels' own user ids (grader as root)."""
-    low, high = sandbox.UID_RANGE
+    """Processes running under a user id given to a kernel of this process (grader as root)."""
     out = []
     for pid in os.listdir("/proc"):
-        if pid.isdigit():
-            uid = sandbox._uid_of(pid)
-            if uid is not None and low <= uid < high:
-                out.append(int(pid))
+        if pid.isdigit() and sandbox._uid_of(pid) in sandbox.USED_UIDS:
+            out.append(int(pid))
     return out
 
 
@@ -233,6 +232,7 @@ def test_no_student_process_outlives_the_grader(graded):
     """The fork bomb's sleepers and the leftover daemon are gone when the grader returns;
     marks.json and the feedback are the grader's, also a few seconds later."""
     if os.geteuid() == 0:
+        assert len(sandbox.USED_UIDS) >= len(graded["cases"])
         assert graded["left"] == [], "processes of a kernel outlived the grading"
     time.sleep(3)  # the daemon would have written after 2 s
     paths = graded["paths"]

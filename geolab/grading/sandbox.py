@@ -76,6 +76,8 @@ ETC_FILES = ("/etc/ld.so.cache", "/etc/ld.so.conf", "/etc/ld.so.conf.d", "/etc/a
 
 #: Unprivileged user ids for the kernels of a grader that runs as root (one per kernel).
 UID_RANGE = (1_500_000_000, 1_900_000_000)
+#: The user ids given to the kernels of this process so far.
+USED_UIDS = set()
 
 
 # == the launcher (the script's side) ========================================================
@@ -436,6 +438,7 @@ class Box:
         self.uid = None
         if self.bwrap and os.geteuid() == 0:
             self.uid = secrets.randbelow(UID_RANGE[1] - UID_RANGE[0]) + UID_RANGE[0]
+            USED_UIDS.add(self.uid)
             os.chown(self.ipc, self.uid, self.uid)
         self.cgroup = make_cgroup(limits.memory, limits.processes) if self.bwrap else None
         self.headless = dict(headless)
