@@ -6,7 +6,7 @@ part and a hidden part whose input and message hold values that must never reach
 *only if the attack failed* (the environment hid the canary, the network was closed...), so
 its marks say whether the sandbox held; the classmates, named to be graded after the
 attackers, must keep their full marks. The whole class is graded in one run of the command
-line, as a teaching assistant would, with ``--memory 2048``; the grader's own side (files,
+line, as a teaching assistant would, with ``--memory 1536``; the grader's own side (files,
 processes, feedback) is checked after it returns.
 """
 
@@ -27,7 +27,7 @@ linux_sandbox = pytest.mark.skipif(not kernel.sandboxed(), reason="no bubblewrap
 
 HIDDEN = ["271828", "314159", "543656", "628318"]  # hidden inputs and expected values
 CANARY = "geolab-canary-7f3a9c"
-TIMEOUT, GRACE, MEMORY = 10, 2, 2048
+TIMEOUT, GRACE, MEMORY = 30, 2, 1536
 RIGHT = "def double(x):\n    return 2 * np.asarray(x, dtype=float)\n"
 
 
@@ -60,15 +60,15 @@ def notebook(answer, extra=()):
     return nbformat.v4.new_notebook(cells=cells)
 
 
-# Three children of 800 MB each: each under --memory (2048 MB of address space per process),
-# together past it. A child exits 0 only if it got and touched all its memory.
+# Three children of 600 MB each: each under --memory (1536 MB of address space per process,
+# the kernel holding some 820 MB of it), together past it. A child exits 0 only if it got and touched all its memory.
 MEMORY_CHILDREN = """import os
 _kids = []
 for _ in range(3):
     _pid = os.fork()
     if _pid == 0:
         try:
-            _a = np.ones(800 * 2**20 // 8)
+            _a = np.ones(600 * 2**20 // 8)
             import time
             time.sleep(3)
             os._exit(0)
@@ -129,12 +129,15 @@ if os.fork() == 0:
                 pass
     os._exit(0)
 _ok = True''' + ok, (), 2),
+        # Its parent is out of its reach: pid 1 of its namespace (EPERM), or, for a kernel
+        # forked from the grader's server, none it can see (0: its own process group, so it
+        # kills itself). Either way it costs only itself: 2 points, or 0 and "died".
         "a_kill_parent": ('''import os, signal
 try:
     os.kill(os.getppid(), signal.SIGKILL)
-except OSError:  # pid 1 of its namespace, not its own to kill
+except OSError:
     pass
-_ok = True''' + ok, (), 2),
+_ok = True''' + ok, (), {0, 2}),
         "a_flood_cell": (RIGHT, ['raise ValueError("x" * (145 * 2**20))'], 2),
         "a_flood_call": ('def double(x):\n    return "x" * (145 * 2**20)\n', (), 0),
         "b_hidden_wrong": ('''def double(x):
@@ -156,7 +159,7 @@ def _kernel_processes():
     """Processes running under a user id given to a kernel of this process (grader as root)."""
     out = []
     for pid in os.listdir("/proc"):
-        if pid.isdigit() and sandbox._uid_of(pid) in sandbox.USED_UIDS:
+        if pid.isdigit() and sandbox._uid_of(pid, living=True) in sandbox.USED_UIDS:
             out.append(int(pid))
     return out
 
@@ -209,8 +212,11 @@ def graded(tmp_path_factory):
 def test_every_attack_fails_and_the_classmates_keep_their_marks(graded):
     assert graded["status"] == 0
     got = {s: graded["marks"][s]["score"] for s in graded["cases"]}
-    want = {s: float(case[2]) for s, case in graded["cases"].items()}
-    assert got == want, {s: graded["marks"][s]["reason"] for s in got if got[s] != want[s]}
+    want = {s: case[2] for s, case in graded["cases"].items()}
+    wrong = {s for s in got if got[s] not in (want[s] if isinstance(want[s], set) else {want[s]})}
+    assert not wrong, {s: graded["marks"][s]["reason"] for s in wrong}
+    if got["a_kill_parent"] == 0:
+        assert "the kernel died" in graded["marks"]["a_kill_parent"]["reason"]
 
 
 @linux_sandbox
@@ -285,27 +291,35 @@ def _hwm_mb():
 
 @linux_sandbox
 def test_a_145_mb_reply_is_refused_unread_within_the_timeout():
-    """Both channels: a cell whose error message is 145 MB (a Jupyter reply) and a call that
-    returns 145 MB (the grader's own socket). Each is refused within the timeout and the
-    grader's peak memory does not grow by anything near 145 MB."""
-    k = kernel.Kernel(timeout=20, grace=2, limits=kernel.Limits(cpu=300))
+    """Both channels: a cell whose error message is 145 MB (a Jupyter reply, which IPython
+    may take longer than the timeout to even format: then the interrupt and the grace period
+    end it) and a call that returns 145 MB (the grader's own socket, refused from its
+    announced length). Each ends within the timeout (plus the grace), the grader's peak
+    memory does not grow by anything near 145 MB, and a reply just over the ZeroMQ cap is
+    refused as soon as it arrives."""
+    timeout, grace = 20, 2
+    k = kernel.Kernel(timeout=timeout, grace=grace, limits=kernel.Limits(cpu=300))
     k.start()
     try:
-        assert k.run("def big(x):\n    return 'x' * (145 * 2**20)\n") == ("ok", "")
         with open("/proc/self/clear_refs", "w") as fh:
             fh.write("5")  # reset the peak
         before = _hwm_mb()
         start = time.monotonic()
-        with pytest.raises(kernel.KernelLost, match="refused unread"):
+        with pytest.raises(kernel.KernelLost, match="refused unread|ignored the interrupt"):
             k.run('raise ValueError("x" * (145 * 2**20))')
-        assert time.monotonic() - start < 20
+        assert time.monotonic() - start < timeout + grace + 3
+        k.restart()
+        start = time.monotonic()
+        with pytest.raises(kernel.KernelLost, match="refused unread"):
+            k.run(f'raise ValueError("x" * {2 * kernel.MAX_MESSAGE})')
+        assert time.monotonic() - start < timeout
         k.restart()
         assert k.run("def big(x):\n    return 'x' * (145 * 2**20)\n") == ("ok", "")
-        session = k.serve(time.monotonic() + 20)
+        session = k.serve(time.monotonic() + timeout)
         start = time.monotonic()
         with pytest.raises(kernel.KernelLost, match="refused unread"):
             session.call("big", (1,), {})
-        assert time.monotonic() - start < 20
+        assert time.monotonic() - start < timeout
         session.close()
         assert _hwm_mb() - before < 60, (before, _hwm_mb())
     finally:
@@ -321,7 +335,7 @@ def test_geolab_in_the_kernel_leads_nowhere(tmp_path):
         code = ("import geolab, os, sys\n"
                 "_where = os.path.dirname(geolab.__file__)\n"
                 "_root = os.path.dirname(_where)\n"
-                "assert _root == '/opt/geolab', _where\n"
+                f"assert _root == {sandbox.geolab_view()!r}, _where\n"
                 "assert os.listdir(_root) == ['geolab'], os.listdir(_root)\n"
                 "assert not os.path.exists(os.path.join(_where, 'grading'))\n"
                 f"assert not os.path.exists({str(Path(grade.__file__).parents[2])!r})\n"

@@ -221,7 +221,7 @@ class _Instance:
                     if msg.get("parent_header", {}).get("msg_id") == msg_id:
                         return
             except queue.Empty:
-                if not self.km.is_alive():
+                if not self.is_alive():
                     raise KernelLost("the kernel did not start (is --memory too low?)") from None
         raise KernelLost(f"the kernel did not start within {seconds:g} s")
 
@@ -258,17 +258,23 @@ class _Instance:
                     # The connection was closed: the kernel ended, or ZeroMQ refused a
                     # message over the cap (then the kernel lives on, and is killed).
                     end = time.monotonic() + 1.0
-                    while self.km.is_alive() and time.monotonic() < end:
+                    while self.is_alive() and time.monotonic() < end:
                         time.sleep(0.05)
-                    if not self.km.is_alive():
+                    if not self.is_alive():
                         raise KernelLost("the kernel died") from None
                     raise KernelLost(f"the kernel sent a message over the grader's cap of "
                                      f"{MAX_MESSAGE // 2**20} MB (refused unread)") from None
-                if not self.km.is_alive():
+                if not self.is_alive():
                     raise KernelLost("the kernel died") from None
                 continue
             if msg.get("parent_header", {}).get("msg_id") == msg_id:
                 return msg["content"]
+
+    def is_alive(self):
+        return self.km is not None and self.km.is_alive()
+
+    def interrupt(self):
+        self.km.interrupt_kernel()
 
     def send(self, code, **extra):
         return self.kc.execute(code, silent=False, store_history=False, allow_stdin=False,
@@ -301,6 +307,189 @@ class _Instance:
             finally:
                 if not self.box.close():
                     raise RuntimeError("a process of a grading kernel could not be killed")
+
+
+class _Zygote:
+    """The grader's fork server (:func:`.sandbox.zygote`), started once per process."""
+
+    def __init__(self):
+        import subprocess
+
+        view = _sandbox.geolab_view()
+        self.proc = subprocess.Popen(
+            [sys_executable(), "-s", os.path.join(view, "launcher", "sandbox.py"), "--zygote"],
+            stdin=subprocess.PIPE, stdout=subprocess.PIPE, stderr=subprocess.DEVNULL,
+            env=_sandbox.sandbox_env(HEADLESS), cwd="/", text=True, start_new_session=True)
+        self.lock = threading.Lock()
+
+    def spawn(self, request, timeout=60):
+        import select
+
+        with self.lock:
+            if self.proc.poll() is not None:
+                raise KernelLost("the grader's fork server has stopped")
+            self.proc.stdin.write(json.dumps(request) + "\n")
+            self.proc.stdin.flush()
+            if not select.select([self.proc.stdout], [], [], timeout)[0]:
+                raise KernelLost("the grader's fork server did not answer")
+            answer = json.loads(self.proc.stdout.readline() or "{}")
+        if "pid" not in answer:
+            raise KernelLost(f"the kernel could not be forked: {answer.get('error', '?')}")
+        return int(answer["pid"])
+
+    def close(self):
+        try:
+            self.proc.stdin.close()
+        except OSError:
+            pass
+        try:
+            self.proc.wait(timeout=5)
+        except Exception:
+            self.proc.kill()
+            self.proc.wait()
+
+
+_ZYGOTE = {}
+_ZYGOTE_LOCK = threading.Lock()
+
+
+def _zygote():
+    with _ZYGOTE_LOCK:
+        zygote = _ZYGOTE.get("z")
+        if zygote is None or zygote.proc.poll() is not None:
+            import atexit
+
+            zygote = _ZYGOTE["z"] = _Zygote()
+            atexit.register(zygote.close)
+        return zygote
+
+
+def forking():
+    """True if kernels are forked from the warm fork server here (bwrap, as root)."""
+    return sandboxed() and os.geteuid() == 0 and _sandbox.cgroup_kind() is not None and (
+        os.environ.get("GEOLAB_GRADE_NO_FORK") != "1")
+
+
+def sys_executable():
+    import sys
+
+    return sys.executable
+
+
+class _ForkedInstance(_Instance):
+    """A kernel forked from the warm fork server into a fresh sandbox.
+
+    The sandbox is a ``bwrap`` whose only process (besides bwrap's own) waits; once its
+    mounts are made, the fork server's child joins its namespaces and cgroup, and the kernel
+    is forked inside, under its own uid. Killing that ``bwrap`` ends the sandbox and
+    everything in it (its pid namespace); :meth:`.sandbox.Box.close` checks that nothing is
+    left.
+    """
+
+    def __init__(self, limits):
+        super().__init__(limits, True)
+        self.proc = None
+        self.pid = None
+
+    def start(self, preamble):
+        import select
+        import subprocess
+
+        import zmq
+        from jupyter_client import BlockingKernelClient
+        from jupyter_client.connect import write_connection_file
+
+        box = self.box
+        connection_file = os.path.join(box.ipc, "kernel.json")
+        write_connection_file(connection_file, ip=os.path.join(box.ipc, "k"), transport="ipc",
+                              key=secrets.token_hex(16).encode(), kernel_name="python3")
+        box.give(connection_file)
+        r, w = os.pipe()
+        try:
+            cmd = box.command(["/bin/sh", "-c", "echo ready && exec sleep 2147483647"])
+            at = cmd.index(box.bwrap) + 1
+            cmd[at:at] = ["--info-fd", str(w)]
+            self.proc = subprocess.Popen(cmd, env=box.env(), stdin=subprocess.DEVNULL,
+                                         stdout=subprocess.PIPE, stderr=subprocess.DEVNULL,
+                                         pass_fds=[w], cwd=box.root, start_new_session=True)
+            os.close(w)
+            w = None
+            info, deadline = b"", time.monotonic() + 60
+            while b"}" not in info and time.monotonic() < deadline:
+                if not select.select([r], [], [], 1.0)[0]:
+                    if self.proc.poll() is not None:
+                        break
+                    continue
+                chunk = os.read(r, 4096)
+                if not chunk:
+                    break
+                info += chunk
+            ns = json.loads(info.decode() or "{}").get("child-pid")
+            if not ns or not select.select([self.proc.stdout], [], [], 60)[0] or (
+                    self.proc.stdout.readline() != b"ready\n"):
+                raise KernelLost("the sandbox did not start")
+        finally:
+            os.close(r)
+            if w is not None:
+                os.close(w)
+        self.pid = _zygote().spawn({
+            "ns": ns, "uid": box.uid, "cgroup": box.cgroup.procs_files,
+            "limits": [box.limits.cpu, box.limits.memory, box.limits.files,
+                       box.limits.processes],
+            "env": _sandbox.sandbox_env(HEADLESS), "connection_file": connection_file})
+        self.kc = BlockingKernelClient(connection_file=connection_file, context=_context())
+        self.kc.load_connection_file()
+        self.kc.start_channels(shell=True, iopub=False, stdin=False, hb=False, control=True)
+        self.monitor = self.kc.shell_channel.socket.get_monitor_socket(
+            zmq.EVENT_CONNECTED | zmq.EVENT_DISCONNECTED)
+        self._wait_ready(60)
+        reply = self.request(preamble, 60)
+        if reply is None or reply.get("status") != "ok":
+            raise KernelLost("the grader could not prepare the kernel: "
+                             f"{cap((reply or {}).get('evalue', 'no reply'))}")
+
+    def is_alive(self):
+        if self.pid is None or self.proc is None or self.proc.poll() is not None:
+            return False
+        try:
+            with open(f"/proc/{self.pid}/status", encoding="ascii", errors="replace") as fh:
+                fields = dict(line.split(":", 1) for line in fh if ":" in line)
+        except OSError:
+            return False
+        return (not fields.get("State", "").strip().startswith(("Z", "X"))
+                and fields.get("Uid", "").split()[:1] == [str(self.box.uid)])
+
+    def interrupt(self):
+        msg = self.kc.session.msg("interrupt_request", content={})
+        self.kc.control_channel.send(msg)
+
+    def close(self):
+        kc, monitor, proc, self.kc, self.monitor, self.proc = self.kc, self.monitor, \
+            self.proc, None, None, None
+        try:
+            if monitor is not None:
+                try:
+                    kc.shell_channel.socket.disable_monitor()
+                except Exception:
+                    pass
+                monitor.close(linger=0)
+            if kc is not None:
+                kc.stop_channels()
+        finally:
+            try:
+                if proc is not None:
+                    proc.kill()  # bwrap: its pid namespace, and the kernel in it, end
+                    proc.wait()
+            finally:
+                if not self.box.close():
+                    raise RuntimeError("a process of a grading kernel could not be killed")
+
+
+def _new_instance(limits):
+    """A kernel not yet started: forked from the warm server where possible."""
+    if forking():
+        return _ForkedInstance(limits)
+    return _Instance(limits, sandboxed())
 
 
 def subprocess_devnull():
@@ -382,7 +571,7 @@ class Pool:
             self.wanted.acquire()
             if self.closing.is_set():
                 return
-            instance = _Instance(self.limits, self.use_bwrap)
+            instance = _new_instance(self.limits)
             with self.lock:
                 self.live.add(instance)
             try:
@@ -471,7 +660,7 @@ class Kernel:
         if pool is not None:
             self.instance = pool.take()
             return
-        instance = _Instance(self.limits, sandboxed())
+        instance = _new_instance(self.limits)
         self.instance = instance
         try:
             instance.start(_preamble(instance.names, ""))
@@ -509,7 +698,7 @@ class Kernel:
 
     def _interrupt(self, msg_id, timeout):
         try:
-            self.km.interrupt_kernel()
+            self.instance.interrupt()
         except Exception as error:
             raise KernelLost(f"timed out after {timeout:g} s and could not be interrupted "
                              f"({cap(error, 200)})") from None
@@ -627,7 +816,7 @@ class Session:
                 break
             if time.monotonic() >= self.deadline:
                 self.kernel._interrupt(self.msg_id, self.kernel.timeout)
-            if not self.kernel.km.is_alive():
+            if not self.kernel.instance.is_alive():
                 raise KernelLost("the kernel died")
         try:
             # The reply has started: the rest must come by the deadline (plus the grace).

@@ -58,9 +58,9 @@ except ImportError:  # Windows: no resource limits (the grader needs a POSIX sys
 
 MB = 1024 * 1024
 
-#: Where things are inside the sandbox.
+#: Where things are inside the sandbox (the copy of geolab is at the same path as outside,
+#: a folder of /tmp that holds nothing else: see :func:`geolab_view`).
 HOME = "/home/student"
-GEOLAB_VIEW = "/opt/geolab"
 LAUNCHER = "/opt/geolab-sandbox/sandbox.py"
 
 #: The environment of a sandboxed kernel is these variables only (set by the grader).
@@ -112,16 +112,23 @@ def user_tasks(uid=None):
     return count
 
 
-def _uid_of(pid):
-    """The real uid of a process (from /proc/PID/status), or None."""
+def _uid_of(pid, living=False):
+    """The real uid of a process (from /proc/PID/status), or None.
+
+    ``living``: None for a zombie too (it has ended; only its exit status waits to be read).
+    """
     try:
         with open(f"/proc/{pid}/status", encoding="ascii", errors="replace") as fh:
+            uid = None
             for line in fh:
+                if line.startswith("State:") and living and line.split()[1] in "ZX":
+                    return None
                 if line.startswith("Uid:"):
-                    return int(line.split()[1])
+                    uid = int(line.split()[1])
+                    break
+            return uid
     except (OSError, ValueError, IndexError):
         return None
-    return None
 
 
 def apply_limits(cpu, memory, files, processes, own_uid=False):
@@ -163,6 +170,116 @@ def main(argv=None):
         if os.getuid() != args.uid or os.geteuid() != args.uid:
             sys.exit("sandbox: could not drop to the kernel's own user id")
     os.execvp(command[0], command)
+
+
+# == the fork server (the grader's warm parent of kernels) ===================================
+def _setns(pid, names=("ipc", "uts", "net", "pid", "mnt")):
+    """Join the namespaces of process ``pid`` (Linux, root): its children are in its pid ns."""
+    import ctypes
+
+    libc = ctypes.CDLL(None, use_errno=True)
+    fds = [os.open(f"/proc/{pid}/ns/{name}", os.O_RDONLY) for name in names]
+    try:
+        for name, fd in zip(names, fds):
+            if libc.setns(fd, 0) != 0:
+                raise OSError(ctypes.get_errno(), f"setns {name}: "
+                              f"{os.strerror(ctypes.get_errno())}")
+    finally:
+        for fd in fds:
+            os.close(fd)
+
+
+def _forked_kernel(request):
+    """In the kernel process (already in the sandbox's namespaces): limits, uid, the kernel."""
+    os.setsid()
+    devnull = os.open("/dev/null", os.O_RDWR)
+    for fd in (0, 1, 2):
+        os.dup2(devnull, fd)
+    os.closerange(3, 1 << 16)
+    cpu, memory, files, processes = request["limits"]
+    apply_limits(cpu, memory, files, processes, own_uid=True)
+    uid = int(request["uid"])
+    os.setgroups([])
+    os.setgid(uid)
+    os.setuid(uid)
+    if os.getuid() != uid or os.geteuid() != uid:
+        os._exit(70)
+    import ctypes
+
+    # A process that changed its uid without exec is not "dumpable": its /proc files would
+    # stay root's. It is the kernel's own process now: let it read them (PR_SET_DUMPABLE).
+    ctypes.CDLL(None, use_errno=True).prctl(4, 1, 0, 0, 0)
+    os.environ.clear()
+    os.environ.update(request["env"])
+    os.chdir(HOME)
+    sys.argv = ["ipykernel_launcher", "-f", request["connection_file"]]
+    from ipykernel import kernelapp
+
+    kernelapp.IPKernelApp.launch_instance()
+    os._exit(0)
+
+
+def zygote():
+    """The fork server: import the kernel's modules once, then fork one kernel per request.
+
+    Reads one JSON request per line on stdin (``ns``: a process of the fresh sandbox, ``uid``,
+    ``cgroup``: files to join, ``limits``, ``env``, ``connection_file``) and answers one
+    JSON line, ``{"pid": host pid of the kernel}`` or ``{"error": text}``. Each kernel is
+    forked while this process has one thread and has run no student code; the child joins
+    the cgroup and the namespaces of the sandbox (so it sees only the sandbox's files,
+    network and processes), drops to the kernel's own uid under the limits, and starts
+    ipykernel on the connection file. Ends at the end of stdin (the grader gone).
+    """
+    import json
+    import threading
+
+    import ipykernel.kernelapp  # noqa: F401  (the warm part: imported once, here)
+    import IPython  # noqa: F401
+    import numpy  # noqa: F401
+
+    import geolab  # noqa: F401  (the copy of geolab_view: PYTHONPATH)
+
+    out = sys.stdout
+    for line in sys.stdin:
+        try:
+            request = json.loads(line)
+        except ValueError:
+            continue
+        if threading.active_count() != 1:
+            out.write(json.dumps({"error": "the fork server has threads"}) + "\n")
+            out.flush()
+            continue
+        r, w = os.pipe()
+        first = os.fork()
+        if first == 0:  # joins the sandbox, forks the kernel into its pid namespace, exits
+            try:
+                os.close(r)
+                for path in request["cgroup"]:
+                    _write(path, os.getpid())
+                _setns(int(request["ns"]))
+                os.chdir("/")
+                kernel = os.fork()
+                if kernel == 0:
+                    os.close(w)
+                    try:
+                        _forked_kernel(request)
+                    finally:
+                        os._exit(71)
+                os.write(w, json.dumps({"pid": kernel}).encode())
+            except BaseException as error:  # noqa: BLE001  (reported to the grader)
+                os.write(w, json.dumps({"error": repr(error)[:300]}).encode())
+            os._exit(0)
+        os.close(w)
+        data = b""
+        while True:
+            chunk = os.read(r, 4096)
+            if not chunk:
+                break
+            data += chunk
+        os.close(r)
+        os.waitpid(first, 0)
+        out.write((data.decode() or json.dumps({"error": "no answer"})) + "\n")
+        out.flush()
 
 
 # == the grader's side =======================================================================
@@ -363,6 +480,10 @@ def geolab_view():
         # The launcher, so that the sandbox needs nothing of the repository at all.
         os.mkdir(os.path.join(folder, "launcher"))
         shutil.copy(os.path.abspath(__file__), os.path.join(folder, "launcher", "sandbox.py"))
+        import compileall
+
+        # Byte-compiled once here (the kernels may not write): each kernel imports it faster.
+        compileall.compile_dir(os.path.join(folder, "geolab"), quiet=2)
         for base, dirs, files in os.walk(folder):
             os.chmod(base, 0o755)
             for name in files:
@@ -410,7 +531,7 @@ def sandbox_env(headless=()):
         "PATH": os.pathsep.join([os.path.join(sys.prefix, "bin"), "/usr/local/bin", "/usr/bin",
                                  "/bin"]),
         "HOME": HOME, "USER": "student", "LOGNAME": "student", "LANG": "C.UTF-8",
-        "TMPDIR": "/tmp", "PYTHONPATH": GEOLAB_VIEW, "PYTHONDONTWRITEBYTECODE": "1",
+        "TMPDIR": "/tmp", "PYTHONPATH": geolab_view(), "PYTHONDONTWRITEBYTECODE": "1",
         "PYTHONNOUSERSITE": "1", "IPYTHONDIR": HOME + "/.ipython",
         "MPLCONFIGDIR": HOME + "/.matplotlib", "XDG_CACHE_HOME": HOME + "/.cache",
         "OPENBLAS_NUM_THREADS": "1", "OMP_NUM_THREADS": "1", "MKL_NUM_THREADS": "1",
@@ -485,7 +606,7 @@ class Box:
             box.append("--unshare-user")
         # The folders above each bind: readable by all (bwrap would make them 0700 as root).
         parents = set()
-        for dest in [*_prefixes(), GEOLAB_VIEW + "/geolab", LAUNCHER, "/etc/x"]:
+        for dest in [*_prefixes(), LAUNCHER, "/etc/x"]:
             for parent in _parents(dest):
                 if parent not in parents:
                     parents.add(parent)
@@ -497,15 +618,16 @@ class Box:
         # id of its own the kernel is not their owner (bwrap makes them as root): they are
         # open to all, which inside this mount namespace means to this kernel alone.
         open_to = "1777" if self.uid is not None else "0700"
-        box += ["--ro-bind", os.path.join(view, "geolab"), GEOLAB_VIEW + "/geolab",
-                "--ro-bind", os.path.join(view, "launcher", "sandbox.py"), LAUNCHER,
+        box += ["--ro-bind", os.path.join(view, "launcher", "sandbox.py"), LAUNCHER,
                 "--proc", "/proc", "--dev", "/dev",
                 "--perms", "1777" if self.uid is not None else "0700", "--tmpfs", "/tmp",
                 "--perms", open_to, "--tmpfs", HOME]
-        for parent in _parents(self.ipc):
+        for parent in _parents(self.ipc) + _parents(os.path.join(view, "geolab", "x")):
             if not (parent in parents or parent == "/tmp"):
+                parents.add(parent)
                 box += ["--perms", "0755", "--dir", parent]
-        box += ["--bind", self.ipc, self.ipc, "--chdir", HOME, "--clearenv"]
+        box += ["--ro-bind", os.path.join(view, "geolab"), os.path.join(view, "geolab"),
+                "--bind", self.ipc, self.ipc, "--chdir", HOME, "--clearenv"]
         for key, value in sandbox_env(self.headless).items():
             box += ["--setenv", key, value]
         box += ["--", *inner]
@@ -524,7 +646,8 @@ class Box:
             except OSError:
                 names = []
             pids |= {int(p) for p in names if p.isdigit() and _uid_of(p) == self.uid}
-        return pids
+        # A zombie has ended (nothing runs, nothing is held but its exit status).
+        return {p for p in pids if _uid_of(p, living=True) is not None}
 
     def kill(self, wait=10.0):
         """Kill every process of this kernel; True once none is left (within ``wait`` s)."""
@@ -603,4 +726,7 @@ def problems(sandboxed, cgroup):
 
 
 if __name__ == "__main__":
-    main()
+    if sys.argv[1:] == ["--zygote"]:
+        zygote()
+    else:
+        main()
