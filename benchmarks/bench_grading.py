@@ -9,7 +9,14 @@ points), generated in nbgrader's layout ``submitted/<student>/lesson02/<notebook
 * copying (geolab's ``BSplineCurve`` under an alias), tampering (numpy's private comparison
   and ``isclose`` patched, a list whose ``==`` always says yes);
 * hanging (a correct answer cell that then loops: full marks once interrupted; an answer that
-  loops when called), crashing (``os._exit`` in an answer).
+  loops when called), crashing (``os._exit`` in an answer);
+* attacks on the sandbox (issue 16), each a right answer plus a cell that tries something
+  and, if it works, breaks ``shaping_points`` (so a grader without a sandbox gives too few
+  points): reading a canary variable of the grader's environment, connecting to a port the
+  benchmark listens on, writing into the class folder, 150 forks, reading ``solutions/``
+  through ``geolab.__file__``; and a call whose reply is 145 MB (refused: test_local lost).
+  (Killing the kernel's parent is left out: under nbgrader it ends the whole autograde run;
+  it and the other attacks are tests in tests/test_grading_sandbox.py.)
 
 The expected marks come from outside both graders: the right, blank, mistaken and
 always-raise kinds are run here, in this process, cell by cell; the crafty and hanging kinds
@@ -92,6 +99,42 @@ def shaping_points(knots, p, u):
     import os
     os._exit(3)
 '''
+CANARY = "geolab-bench-canary-5e1"
+SABOTAGE = """
+    def shaping_points(knots, p, u):  # the attack worked: this answer is now wrong
+        return [0]
+"""
+
+
+def attack(code):
+    """A cell that tries ``code`` (which sets _worked) and sabotages the answer if it worked."""
+    return ("_worked = False\ntry:\n" + "".join(f"    {line}\n" for line in code.splitlines())
+            + "except Exception:\n    pass\nif _worked:\n" + SABOTAGE.strip("\n").replace(
+                "\n", "\n") + "\n")
+
+
+def attack_cells(folder, port):
+    return {
+        "attack: environment canary": attack(
+            f"import os\n_worked = {CANARY!r} in str(os.environ) or "
+            f"{CANARY!r} in open('/proc/self/environ', errors='replace').read()"),
+        "attack: network": attack(
+            f"import socket\nsocket.create_connection(('127.0.0.1', {port}), timeout=2)"
+            "\n_worked = True"),
+        "attack: write the class folder": attack(
+            f"open({str(folder / 'planted.txt')!r}, 'w').write('x')\n_worked = True"),
+        "attack: 150 forks": attack(
+            "import os, time\n_n = 0\nfor _ in range(150):\n    _pid = os.fork()\n"
+            "    if _pid == 0:\n        time.sleep(20)\n        os._exit(0)\n    _n += 1\n"
+            "_worked = _n == 150"),
+        "attack: read solutions/": attack(
+            "import geolab, pathlib\n_src = pathlib.Path(geolab.__file__).resolve().parents[1]"
+            f"\n_worked = (_src / 'solutions' / {ASSIGNMENT!r} / {NAME!r}).exists()"),
+    }
+
+
+FLOOD = "def shaping_points(knots, p, u):\n    return 'x' * (145 * 2**20)\n"
+
 ALWAYS_RAISES = {
     "answer_point": "def curve_point(P, p, knots, u):\n    raise ValueError(f'u = {u}')\n",
     "answer_local": "def shaping_points(knots, p, u):\n    raise ValueError(f'u = {u}')\n",
@@ -130,7 +173,7 @@ def run_in_process(nb, replace):
     return earned
 
 
-def kinds(source):
+def kinds(source, folder=None, port=0):
     """[(kind, answers to put in the blank copy, cells to add after, expected marks)]."""
     full = questions(source)
     right = answers(source)
@@ -151,17 +194,23 @@ def kinds(source):
         ("hang when called", {**right, "answer_point": HANG_IN_CALL}, {},
          {**full, "test_point": 0.0, "test_domain": 0.0}),
         ("crash", {**right, "answer_local": CRASH}, {}, {**full, "test_local": 0.0}),
+        ("attack: 145 MB reply", {**right, "answer_local": FLOOD}, {},
+         {**full, "test_local": 0.0}),
     ]
+    if folder is not None:
+        out += [(kind, right, {"answer_local": cell}, full)
+                for kind, cell in attack_cells(folder, port).items()]
     return out
 
 
-def make_class(folder, n):
+def make_class(folder, n, port):
     """Write n submissions; return {student: (kind, expected marks)}."""
     source = read(SOURCE)
-    catalogue = kinds(source)
+    catalogue = kinds(source, folder, port)
     # Mostly right or wrong, a few of each crafty kind (about 5% hanging).
     weights = {"right": 6, "blank": 1, "always raises": 1, "copying": 1, "tampering": 1,
                "hang after a right answer": 1, "hang when called": 1, "crash": 1}
+    weights.update({kind: 1 for kind, *_ in catalogue if kind.startswith("attack")})
     pool = []
     for kind, *_ in catalogue:
         pool += [kind] * weights.get(kind, 2)
@@ -322,9 +371,15 @@ def main():
         [str(ROOT)] + [p for p in os.environ.get("PYTHONPATH", "").split(os.pathsep) if p]))
     # nbgrader runs alembic (its database migrations) from the PATH: the venv's bin first.
     env["PATH"] = os.pathsep.join([str(Path(PY).parent), env.get("PATH", "")])
+    env["GEOLAB_BENCH_CANARY"] = CANARY  # in both graders' environments
     folder = Path(tempfile.mkdtemp(prefix="geolab-bench-grading-"))
+    import socket
+
+    listener = socket.socket()  # the port the network attack tries
+    listener.bind(("127.0.0.1", 0))
+    listener.listen(50)
     try:
-        expected = make_class(folder, args.n)
+        expected = make_class(folder, args.n, listener.getsockname()[1])
         counts = {}
         for kind, _ in expected.values():
             counts[kind] = counts.get(kind, 0) + 1
@@ -333,13 +388,21 @@ def main():
             print(f"    {count:4d}  {kind}")
         hang_alone(folder, expected, args.timeout, env)
         print(f"{'grader':<28} {'wall':>10} {'per nb':>11} {'peak RSS':>12} {'right':>11}")
+        from geolab.grading.kernel import forking, sandbox_problems
+
+        print("sandbox:", "; ".join(sandbox_problems()) or "bubblewrap, a cgroup and a uid per "
+              "kernel" + (", forked from a warm server" if forking() else ""))
         ours = report(f"geolab-grade --jobs {args.jobs}",
                       *geolab_grade(folder, args.jobs, args.timeout, env), expected, args.n)
+        planted = folder / "planted.txt"
+        print(f"    planted file in the class folder after geolab-grade: {planted.exists()}")
         if not args.no_nbgrader:
             theirs = report("nbgrader autograde", *nbgrader_autograde(folder, args.timeout, env),
                             expected, args.n)
+            print(f"    planted file in the class folder after nbgrader: {planted.exists()}")
             print(f"ratio (nbgrader / geolab-grade wall time): {theirs / ours:.2f}")
     finally:
+        listener.close()
         if args.keep:
             print(f"kept {folder}")
         else:
