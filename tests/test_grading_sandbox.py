@@ -343,3 +343,34 @@ def test_geolab_in_the_kernel_leads_nowhere(tmp_path):
         assert k.run(code) == ("ok", ""), k.run(code)
     finally:
         k.close()
+
+
+def _tiny_class(base, answers):
+    (base / "solutions" / "lesson99").mkdir(parents=True)
+    nbformat.write(notebook("def double(x):\n    ### BEGIN SOLUTION\n    return 2 * np.asarray("
+                            "x, dtype=float)\n    ### END SOLUTION\n"),
+                   base / "solutions" / "lesson99" / "99_double.ipynb")
+    for student, answer in answers.items():
+        (base / "submitted" / student).mkdir(parents=True)
+        nbformat.write(notebook(answer), base / "submitted" / student / "99_double.ipynb")
+
+
+def test_without_bubblewrap_the_grader_says_what_does_not_hold(monkeypatch, tmp_path, capsys):
+    """No bwrap (as on macOS): the grader names what does not hold and still grades; with
+    --require-sandbox it refuses (exit status 2) before starting any kernel."""
+    monkeypatch.setattr(sandbox, "bwrap_path", lambda: None)
+    monkeypatch.setattr(sandbox, "_PROBE", {})
+    problems = " ".join(kernel.sandbox_problems())
+    for part in ("bubblewrap (bwrap) is not installed", "NOT sandboxed", "network",
+                 "solutions/", "per process"):
+        assert part in problems, problems
+    _tiny_class(tmp_path, {"alice": RIGHT, "bob": "def double(x):\n    return x\n"})
+    args = [str(tmp_path / "submitted"), "--solutions", str(tmp_path / "solutions"),
+            "--timeout", "20", "--json", str(tmp_path / "marks.json")]
+    assert grade.main(args + ["--require-sandbox"]) == 2
+    assert "no sandbox here" in capsys.readouterr().err
+    assert not (tmp_path / "marks.json").exists()
+    assert grade.main(args) == 0
+    assert "WARNING" in capsys.readouterr().err
+    marks = json.loads((tmp_path / "marks.json").read_text())
+    assert [m["score"] for m in marks] == [2.0, 0.0]

@@ -2,7 +2,7 @@
 
     geolab-grade SUBMISSION.ipynb [FOLDER ...] [--timeout SECONDS] [--grace SECONDS]
                  [--jobs N] [--json FILE] [--csv FILE] [--feedback DIR] [--memory MB]
-                 [--solutions DIR]
+                 [--solutions DIR] [--require-sandbox]
 
 (also ``python -m geolab.grading``). A folder stands for every notebook under it, so
 ``geolab-grade submitted/`` grades a whole class collected by nbgrader.
@@ -19,22 +19,27 @@ How a submission is graded
 3. The forbidden-names rule (:mod:`.scan`): a question whose answer uses one of the exercise's
    ``answers_must_not_use`` gets 0, "uses geolab.insert_knot, which this exercise asks you to
    write".
-4. The student's cells run in a kernel of their own, sandboxed (:mod:`.kernel`): an empty
-   temporary folder as working directory and home, limits on CPU time, memory, file size and
-   processes. A cell past ``--timeout`` is interrupted and keeps what it had defined; a
-   kernel that does not come back within ``--grace`` is restarted and the cells before are
-   replayed. The reason column says which.
+4. The student's cells run in a kernel of their own, sandboxed (:mod:`.kernel`,
+   :mod:`.sandbox`): on Linux in bubblewrap, with no network, a read-only view of Python and
+   a copy of geolab (not the repository), empty home and /tmp, an allow-listed environment,
+   a cgroup and (as root) a user id of its own, so that memory and processes are limited for
+   the kernel and its children together and nothing it starts outlives it. A cell past
+   ``--timeout`` is interrupted and keeps what it had defined; a kernel that does not come
+   back within ``--grace`` is restarted and the cells before are replayed. The reason column
+   says which. Where the sandbox cannot be made, the grader says what does not hold (or,
+   with ``--require-sandbox``, refuses).
 5. Each test cell runs in the grader's own process (:mod:`.runner`), with trusted numpy and
    geolab; each call of a student function goes to the kernel and comes back as plain data.
    A test that runs without error earns its points, otherwise 0 with the reason: the
    assertion's message (expected, got, input), the last call of the student's code and the
-   exercise's hint for that failure (:mod:`.feedback`).
+   exercise's hint for that failure (:mod:`.feedback`). A failure inside the hidden tests
+   shows only the exception's name: never their message, inputs or values.
 
 A notebook that cannot be read gets 0 on every question of its source, with the reason;
 nothing that one submission does affects another. The marks are printed as a table and
 written, if asked, as JSON (a list of ``{notebook, question, score, max_score, reason}``) and
 CSV, and one Markdown feedback file per notebook in ``--feedback`` (default: ``feedback/``
-beside the marks file). Only this process writes them.
+beside the marks file). Only this process writes them, after every kernel has ended.
 
 This package knows notebooks, not geometry; ``import geolab`` does not load it.
 """

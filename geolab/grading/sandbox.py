@@ -476,13 +476,14 @@ def geolab_view():
         package = os.path.dirname(os.path.abspath(geolab.__file__))
         folder = tempfile.mkdtemp(prefix="geolab-view-")
         shutil.copytree(package, os.path.join(folder, "geolab"),
-                        ignore=shutil.ignore_patterns("__pycache__", "*.pyc", "grading"))
+                        ignore=shutil.ignore_patterns("grading"))
         # The launcher, so that the sandbox needs nothing of the repository at all.
         os.mkdir(os.path.join(folder, "launcher"))
         shutil.copy(os.path.abspath(__file__), os.path.join(folder, "launcher", "sandbox.py"))
         import compileall
 
-        # Byte-compiled once here (the kernels may not write): each kernel imports it faster.
+        # Byte-compiled here (the kernels may not write), reusing the up-to-date caches of the
+        # package (copied with their sources' times): each kernel imports it faster.
         compileall.compile_dir(os.path.join(folder, "geolab"), quiet=2)
         for base, dirs, files in os.walk(folder):
             os.chmod(base, 0o755)
