@@ -433,7 +433,8 @@ class _ForkedInstance(_Instance):
             if w is not None:
                 os.close(w)
         self.pid = _zygote().spawn({
-            "ns": ns, "uid": box.uid, "cgroup": box.cgroup.procs_files,
+            "ns": ns, "uid": box.uid,
+            "cgroup": box.cgroup.procs_files if box.cgroup is not None else [],
             "limits": [box.limits.cpu, box.limits.memory, box.limits.files,
                        box.limits.processes],
             "env": _sandbox.sandbox_env(HEADLESS), "connection_file": connection_file})
