@@ -21,7 +21,8 @@ from geolab.grading.exercises import grade_id, is_solution_cell, is_test_cell
 ROOT = Path(__file__).resolve().parent.parent
 SOLUTIONS = ROOT / "solutions"
 EXERCISES = ROOT / "exercises"
-TIMEOUT = 5  # seconds per cell: short, so that the hanging submissions finish quickly
+TIMEOUT = 10  # seconds per cell: short, so that the hanging submissions finish quickly, and
+#            long enough for a right answer on a loaded 2-core machine (4 kernels at once)
 GRACE = 2  # seconds an interrupted kernel has to come back
 
 COX = "01_cox_de_boor.ipynb"
