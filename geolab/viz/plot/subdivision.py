@@ -46,14 +46,33 @@ def _split(P, closed):
     return out
 
 
-def _finish_plane(ax, title):
-    """Equal axes labelled x, y, the title in the style's colour, and the legend."""
+def _outward(P, closed):
+    """Unit directions pointing from each point away from the midpoint of its neighbours."""
+    prv = np.roll(P, 1, axis=0)
+    nxt = np.roll(P, -1, axis=0)
+    if not closed:  # an end point has one neighbour: point away from it
+        prv[0], nxt[-1] = 2 * P[0] - P[1], 2 * P[-1] - P[-2]
+    away = P - (prv + nxt) / 2
+    along = nxt - prv
+    length = np.linalg.norm(away, axis=1)
+    flat = length < 1e-9 * (1 + np.abs(P).max())   # a straight corner: turn off the line
+    away[flat] = np.stack([-along[flat, 1], along[flat, 0]], axis=1)
+    return away / np.maximum(np.linalg.norm(away, axis=1, keepdims=True), 1e-300)
+
+
+def _finish_plane(ax, title, outside=False):
+    """Equal axes labelled x, y, the title in the style's colour, and the legend (to the right
+    of the axes when ``outside``, where it cannot cover a point or a label)."""
+    ax.margins(0.12)  # room for the point labels inside the axes, clear of the title
     ax.set_aspect("equal", adjustable="datalim")
     ax.set_xlabel("$x$")
     ax.set_ylabel("$y$")
     if title is not None:
         ax.set_title(title, color=STYLE["textcolor"])
-    ax.legend(loc="best", fontsize=9)
+    if outside:
+        ax.legend(loc="upper left", bbox_to_anchor=(1.01, 1.0), fontsize=9)
+    else:
+        ax.legend(loc="best", fontsize=9)
 
 
 def plot_subdivision_step(P, Q, closed=True, ax=None, title=None, labels=True, split=True):
@@ -87,8 +106,10 @@ def plot_subdivision_step(P, Q, closed=True, ax=None, title=None, labels=True, s
     ax.plot(old[:, 0], old[:, 1], ls="--", marker="o", ms=7, lw=1.2,
             color=STYLE["polygon_color"], label=r"control polygon $P_i$", zorder=2)
     if labels:
-        for i, (x, y) in enumerate(P):
-            ax.annotate(point_label(i), (x, y), xytext=(6, 6), textcoords="offset points",
+        for i, ((x, y), (dx, dy)) in enumerate(zip(P, _outward(P, closed))):
+            # away from the corner's two neighbours: where the cut-off curve does not go
+            ax.annotate(point_label(i), (x, y), xytext=(13 * dx, 13 * dy),
+                        textcoords="offset points", ha="center", va="center",
                         color=STYLE["textcolor"], fontsize=11)
     if split:
         S = _split(P, closed)
@@ -102,12 +123,12 @@ def plot_subdivision_step(P, Q, closed=True, ax=None, title=None, labels=True, s
     new = _ring(Q, closed)
     ax.plot(new[:, 0], new[:, 1], ls="-", marker="o", ms=4, lw=1.6,
             color=STYLE["highlight_color"], label=r"after the step: $Q_j$", zorder=4)
-    _finish_plane(ax, title)
+    _finish_plane(ax, title, outside=True)
     return fig, ax
 
 
 def plot_subdivision_levels(levels, closed=True, limit=None, ax=None, title=None,
-                            limit_label="limit curve"):
+                            limit_label="limit curve", steps=None):
     """The polygons of several subdivision steps, coarse to fine, over the limit curve.
 
     Parameters
@@ -119,25 +140,36 @@ def plot_subdivision_levels(levels, closed=True, limit=None, ax=None, title=None
         Points of the limit curve (e.g. the B-spline sampled densely), drawn as a line.
     ax : Axes, optional
     title, limit_label : str, optional
+    steps : sequence of int, optional
+        The level ℓ of each polygon, for its legend entry (default 0, 1, 2, …); level 0 is
+        the control polygon P_i.
 
     Returns
     -------
     fig, ax
     """
     closed = as_bool(closed, "closed")
+    count = len(levels)
+    if steps is None:
+        steps = range(count)
+    steps = [int(s) for s in steps]
+    if len(steps) != count or any(s < 0 for s in steps):
+        raise ValueError(f"steps must give one level >= 0 per polygon of levels ({count}), "
+                         f"got {steps}")
     fig, ax = _figure_for(ax)
     if limit is not None:
         C = _planar(limit, "limit")
         ax.plot(C[:, 0], C[:, 1], color="black", lw=3.0, alpha=0.25, label=limit_label,
                 zorder=1)
-    count = len(levels)
-    for k, Pk in enumerate(levels):
+    for k, (Pk, step) in enumerate(zip(levels, steps)):
         pts = _ring(_planar(Pk, f"levels[{k}]"), closed)
         shade = k / max(count - 1, 1)
-        ax.plot(pts[:, 0], pts[:, 1], marker="o", ms=max(6 - 1.2 * k, 1.5), lw=1.0 + 0.3 * k,
+        ax.plot(pts[:, 0], pts[:, 1], marker="o", ms=max(6 - 1.2 * step, 1.5),
+                lw=1.0 + 0.3 * min(step, 3),
                 color=STYLE["colors"][k % len(STYLE["colors"])], alpha=0.5 + 0.5 * shade,
                 ls="--" if k == 0 else "-",
-                label=rf"$\ell = {k}$: {len(Pk)} points" if k else rf"$P_i$: {len(Pk)} points",
+                label=(rf"$\ell = {step}$: {len(Pk)} points" if step or k
+                       else rf"$P_i$: {len(Pk)} points"),
                 zorder=2 + k)
     _finish_plane(ax, title)
     return fig, ax
