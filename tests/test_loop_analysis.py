@@ -66,10 +66,8 @@ def test_two_ring_keeps_one_ring_spectrum_plus_eighths_and_sixteenths(n, rule):
 
 def test_regular_two_ring_reproduces_quadratics():
     # eigenvalues 1, 1/2, 1/2, 1/4, 1/4, 1/4 with eigenvectors in span{1, x, y, x^2, xy, y^2}
-    A = loop_local_matrix(6, rings=2)
-    V, F, ring = extraordinary_patch(6, rings=3)
-    from geolab.meshes.loop_analysis import _local_order
-    x, y = V[_local_order(V, ring, 2), :2].T
+    A, X = loop_local_matrix(6, rings=2, return_points=True)
+    x, y = X.T
     basis = np.stack([np.ones_like(x), x, y, x * x, x * y, y * y], axis=1)
     values, vectors = np.linalg.eig(A)
     top = np.argsort(-values.real)[:6]

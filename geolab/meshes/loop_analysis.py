@@ -122,7 +122,7 @@ def _local_order(points, ring, k):
     return chosen[np.lexsort((angle, ring[chosen]))]
 
 
-def loop_local_matrix(n, rings=1, rule="warren"):
+def loop_local_matrix(n, rings=1, rule="warren", return_points=False):
     r"""The local subdivision matrix A of the k-ring around a vertex of valence n.
 
     Row r of A is the stencil of the r-th new vertex within ``rings`` edges of the centre, on
@@ -142,10 +142,15 @@ def loop_local_matrix(n, rings=1, rule="warren"):
         1 gives the one-ring (n + 1 vertices), 2 the two-ring (3n + 1 vertices).
     rule : {"warren", "loop"}
         The β of :func:`geolab.loop_beta`.
+    return_points : bool
+        Also return where the old k-ring's vertices sit in the flat patch (for reading an
+        eigenvector as a function of position).
 
     Returns
     -------
-    (m, m) float array
+    A : (m, m) float array
+    X : (m, 2) float array, only with ``return_points``
+        The patch positions of the old k-ring, in the order of A's columns.
 
     Examples
     --------
@@ -169,6 +174,8 @@ def loop_local_matrix(n, rings=1, rule="warren"):
     outside = np.abs(A).sum(axis=1) - np.abs(A[:, old]).sum(axis=1)
     if np.abs(outside).max() > 1e-12:  # a stencil reached beyond the k-ring: a bug, not input
         raise RuntimeError("the local stencils reach beyond the k-ring")
+    if return_points:
+        return A[:, old], V[old, :2]
     return A[:, old]
 
 

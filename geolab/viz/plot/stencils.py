@@ -100,7 +100,7 @@ def plot_loop_stencil(kind, n=6, rule="warren", ax=None, title=None):
         for p, q in ((a, b), (a, c), (b, c), (a, d), (b, d)):
             ax.plot(*np.stack([p, q]).T, **line)
         for xy, w, off, name in ((a, 3 / 8, (-22, 12), "a"), (b, 3 / 8, (22, 12), "b"),
-                                 (c, 1 / 8, (0, 16), "c"), (d, 1 / 8, (0, -16), "d")):
+                                 (c, 1 / 8, (0, 16), "o_1"), (d, 1 / 8, (0, -16), "o_2")):
             _dot(ax, xy, OLD_COLOR)
             _label(ax, xy, weight_text(w), off)
             ax.annotate(f"${name}$", xy, xytext=(-off[0] * 0.8, -off[1] * 0.9),

@@ -230,6 +230,7 @@ class SubdivisionSteps:
     rule : {"warren", "loop"}
     creases : (m, 2) int array, optional
     window_size : (int, int)
+        Of each rendering, in pixels; the image widget shows it at that size, no larger.
 
     Examples
     --------
@@ -241,7 +242,7 @@ class SubdivisionSteps:
     """
 
     def __init__(self, V, F, max_steps=4, rule="warren", creases=None,
-                 window_size=(560, 420), title="Loop subdivision"):
+                 window_size=(720, 540), title="Loop subdivision"):
         from ... import loop_matrix, loop_subdivided_creases
         from ...checks import check_mesh
 
@@ -305,7 +306,14 @@ class SubdivisionSteps:
         if self._slider is None:
             self._slider = widgets.IntSlider(value=0, min=0, max=len(self.matrices),
                                              description="steps", continuous_update=False)
-            self._image = widgets.Image(value=self.render(0), format="png")
+            width, height = self.window_size
+            # shown at its own size and never stretched: as wide as the rendering at most,
+            # narrower (keeping its proportions) only in a narrower cell
+            self._image = widgets.Image(value=self.render(0), format="png",
+                                        layout=widgets.Layout(width="100%",
+                                                              max_width=f"{width}px",
+                                                              height="auto",
+                                                              object_fit="contain"))
             self._slider.observe(self._on_slider, names="value")
         return widgets.VBox([self._slider, self._image])
 
