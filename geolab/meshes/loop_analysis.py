@@ -34,7 +34,6 @@ numpy and scipy only.
 from __future__ import annotations
 
 import numpy as np
-from scipy.sparse.csgraph import shortest_path
 
 from ..checks import as_choice, as_int, check_mesh
 from .connectivity import adjacency_matrix, boundary_edges, edges
@@ -160,6 +159,8 @@ def loop_local_matrix(n, rings=1, rule="warren", return_points=False):
     >>> A[1].tolist()                      # the new vertex on edge (0, 1)
     [0.375, 0.375, 0.125, 0.0, 0.125]
     """
+    from scipy.sparse.csgraph import shortest_path  # here: `import geolab` stays light
+
     n = _valence(n)
     k = as_int(rings, "rings", minimum=1)
     rule = as_choice(rule, "rule", _RULES)
