@@ -56,3 +56,29 @@ def test_bad_input():
         plot.plot_subdivision_step(P, P, closed=1)
     with pytest.raises(ValueError, match="^S must be a 2-D"):
         plot.plot_subdivision_matrix(np.zeros(3))
+
+
+def test_levels_legend_names_the_given_steps():
+    # a widget draws the polygon and one level: the legend must name that level, not "l = 1"
+    Q = geolab.subdivide_curve(P, "cubic", 4)
+    fig, ax = plot.plot_subdivision_levels([P, Q], steps=[0, 4])
+    assert [t.get_text() for t in ax.get_legend().get_texts()] == [
+        "$P_i$: 5 points", r"$\ell = 4$: 80 points"]
+    fig, ax = plot.plot_subdivision_levels([P, P], steps=[0, 0])   # zero steps: still named
+    assert [t.get_text() for t in ax.get_legend().get_texts()] == [
+        "$P_i$: 5 points", r"$\ell = 0$: 5 points"]
+    with pytest.raises(ValueError, match="^steps must give one level"):
+        plot.plot_subdivision_levels([P, Q], steps=[0])
+    with pytest.raises(ValueError, match="^steps must give one level"):
+        plot.plot_subdivision_levels([P, Q], steps=[0, -1])
+
+
+def test_step_labels_sit_away_from_the_neighbours():
+    # each P_i label is offset away from the midpoint of its two neighbours (clear of the cut)
+    fig, ax = plot.plot_subdivision_step(P, geolab.subdivide_curve(P, "chaikin"))
+    labels = [t for t in ax.texts if t.get_text().startswith("$P_")]
+    assert len(labels) == len(P)
+    for i, text in enumerate(labels):
+        offset = np.array(text.xyann)
+        away = P[i] - (P[i - 1] + P[(i + 1) % len(P)]) / 2
+        assert offset @ away > 0
