@@ -21,20 +21,21 @@ neither checks nor sorts again. Inside geolab a chain of calls passes it down: o
 :class:`LaplacianEditor` or one :func:`loop_subdivide` checks its mesh once.
 """
 
-from . import (connectivity, curvature, deformation, editing, laplacian, loop, primitives,
-               rotations, selection)
+from . import (connectivity, curvature, deformation, editing, laplacian, loop, loop_analysis,
+               primitives, rotations, selection)
 from .connectivity import *  # noqa: F403
 from .curvature import *  # noqa: F403
 from .deformation import *  # noqa: F403
 from .editing import *  # noqa: F403
 from .laplacian import *  # noqa: F403
 from .loop import *  # noqa: F403
+from .loop_analysis import *  # noqa: F403
 from .primitives import *  # noqa: F403
 from .rotations import *  # noqa: F403
 from .selection import *  # noqa: F403
 
 #: The modules in the order of the lessons.
-MODULES = (connectivity, primitives, loop, laplacian, curvature, selection, rotations, editing,
-           deformation)
+MODULES = (connectivity, primitives, loop, loop_analysis, laplacian, curvature, selection, rotations,
+           editing, deformation)
 
 __all__ = list(dict.fromkeys(name for module in MODULES for name in module.__all__))
