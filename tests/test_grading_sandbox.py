@@ -336,7 +336,13 @@ def test_geolab_in_the_kernel_leads_nowhere(tmp_path):
                 f"assert _root == {sandbox.geolab_view()!r}, _where\n"
                 "assert os.listdir(_root) == ['geolab'], os.listdir(_root)\n"
                 "assert not os.path.exists(os.path.join(_where, 'grading'))\n"
-                f"assert not os.path.exists({str(Path(grade.__file__).parents[2])!r})\n"
+                # the repository is there at most as the folder around the venv (its default
+                # place, .venv): nothing else of it, no solutions/, no submissions
+                f"_repo = {str(Path(grade.__file__).parents[2])!r}\n"
+                "_seen = os.listdir(_repo) if os.path.exists(_repo) else []\n"
+                "_venv = os.path.relpath(sys.prefix, _repo).split(os.sep)[0]\n"
+                "assert set(_seen) <= {_venv}, _seen\n"
+                "assert not os.path.exists(os.path.join(_repo, 'solutions'))\n"
                 "assert os.getuid() != 0 or not os.path.exists('/root/.bash_history')\n")
         assert k.run(code) == ("ok", ""), k.run(code)
     finally:
