@@ -7,6 +7,8 @@
     python3 course.py test --quick   # the quick tier: no browser, no nbval, no kernels (< 1 min)
     python3 course.py lint     # ruff (lint and format check) and mypy, as CI runs them
     python3 course.py freeze   # developers: rewrite constraints.txt from the .venv's versions
+    python3 course.py site     # build the course website into build/site (offline, no kernel)
+    python3 course.py links    # print the Binder and nbgitpuller links of the published course
 
 Everything is installed into ``.venv`` beside this file (or ``$GEOLAB_VENV``), at the exact
 versions of ``constraints.txt`` (those the committed notebook outputs were made with); the
@@ -347,8 +349,133 @@ def lint(args):
     say("lint, format and type checks passed")
 
 
+# -- the website and the public links --------------------------------------------------------
+SITE_DIR = ROOT / "site"
+SITE_OUT = ROOT / "build" / "site"
+#: Printed in place of the repository while neither a git remote nor the setting gives one.
+PLACEHOLDER = "https://github.com/OWNER/REPO"
+
+
+def setting(name, text=None):
+    """A string setting of ``[tool.geolab]`` in pyproject.toml, or None (no tomllib needed)."""
+    if text is None:
+        text = (ROOT / "pyproject.toml").read_text()
+    table = re.search(r"^\[tool\.geolab\]\s*$(.*?)(?=^\[|\Z)", text, re.M | re.S)
+    if not table:
+        return None
+    value = re.search(r'^{}\s*=\s*"([^"]*)"'.format(re.escape(name)), table.group(1), re.M)
+    return value.group(1) if value else None
+
+
+def git_remote(root=None):
+    """The URL of the ``origin`` remote of the repository, or None."""
+    try:
+        result = subprocess.run(["git", "-C", str(ROOT if root is None else root), "remote",
+                                 "get-url", "origin"], capture_output=True, text=True, timeout=30)
+    except (OSError, subprocess.TimeoutExpired):
+        return None
+    url = result.stdout.strip()
+    return url if result.returncode == 0 and url else None
+
+
+def parse_repository(url):
+    """(host, owner, name) of a GitHub-style https or ssh URL, or None."""
+    url = url.strip()
+    match = (re.match(r"^(?:https?|git|ssh)://(?:[^@/]+@)?([^/:]+)(?::\d+)?/([^/]+)/([^/]+?)"
+                      r"(?:\.git)?/?$", url)
+             or re.match(r"^[^@/]+@([^:/]+):([^/]+)/([^/]+?)(?:\.git)?/?$", url))
+    if not match:
+        return None
+    return match.group(1).lower(), match.group(2), match.group(3)
+
+
+def course_links(remote=None, configured=None, branch="main", hub="https://HUB"):
+    """The course's public links, from the git remote, else from ``[tool.geolab] repository``.
+
+    Returns a dict: ``repository`` (https), where it came from (``source``), ``binder``,
+    ``nbgitpuller`` (for a JupyterHub at ``hub``) and ``published`` (False while the
+    repository is the placeholder).
+    """
+    try:
+        from urllib.parse import quote
+    except ImportError:  # pragma: no cover - Python 2 reaches the version check first
+        quote = None
+    for source, url in (("git remote origin", remote), ("pyproject.toml [tool.geolab]", configured)):
+        parsed = parse_repository(url) if url else None
+        if parsed:
+            break
+    else:
+        source, parsed = "placeholder", parse_repository(PLACEHOLDER)
+    host, owner, name = parsed
+    repository = "https://{}/{}/{}".format(host, owner, name)
+    if host == "github.com":
+        binder = "https://mybinder.org/v2/gh/{}/{}/HEAD?urlpath=lab/tree/notebooks".format(
+            owner, name)
+    elif host.startswith("gitlab"):
+        binder = "https://mybinder.org/v2/gl/{}/HEAD?urlpath=lab/tree/notebooks".format(
+            quote(owner + "/" + name, safe=""))
+    else:
+        binder = "https://mybinder.org/v2/git/{}/HEAD?urlpath=lab/tree/notebooks".format(
+            quote(repository + ".git", safe=""))
+    puller = "{}/hub/user-redirect/git-pull?repo={}&branch={}&urlpath={}".format(
+        hub.rstrip("/"), quote(repository, safe=""), quote(branch, safe=""),
+        quote("lab/tree/{}/notebooks".format(name), safe=""))
+    return {"repository": repository, "source": source, "binder": binder,
+            "nbgitpuller": puller, "published": source != "placeholder" and
+            repository != PLACEHOLDER}
+
+
+def current_links(hub="https://HUB"):
+    return course_links(git_remote(), setting("repository"), setting("branch") or "main", hub)
+
+
+def links(args):
+    """Print the Binder and nbgitpuller links of the course (``--hub URL`` for the hub's)."""
+    hub = "https://HUB"
+    if "--hub" in args and args.index("--hub") + 1 < len(args):
+        hub = args[args.index("--hub") + 1]
+    found = current_links(hub)
+    print("repository:  {}   (from the {})".format(found["repository"], found["source"]))
+    print("Binder:      {}".format(found["binder"]))
+    print("nbgitpuller: {}".format(found["nbgitpuller"]))
+    if not found["published"]:
+        say("no git remote 'origin' and no repository in pyproject.toml's [tool.geolab]: set "
+            "'repository = \"https://github.com/you/geolab\"' there (or add the remote) once "
+            "the course is published")
+    if hub == "https://HUB":
+        say("HUB is your JupyterHub's address: python3 course.py links --hub https://hub.example.org")
+
+
+def site(args):
+    """Build the course website from the committed notebooks into build/site (or ARGS[0])."""
+    import json
+    import time
+
+    ensure_venv()
+    ensure_installed("site")
+    npm = shutil.which("npm")
+    if not npm:
+        raise SetupError("the website bundles MathJax from npm, and npm is missing: install "
+                         "Node.js with npm (Debian/Ubuntu: sudo apt-get install npm)")
+    start = time.time()
+    lock = SITE_DIR / "package-lock.json"
+    stamp = SITE_DIR / "node_modules" / ".geolab-lock.sha256"
+    digest = hashlib.sha256(lock.read_bytes()).hexdigest()
+    if not (stamp.exists() and stamp.read_text() == digest):
+        run([npm, "ci", "--no-audit", "--no-fund", "--loglevel=error"], cwd=SITE_DIR)
+        stamp.write_text(digest)
+    out = Path(args[0]).resolve() if args else SITE_OUT
+    found = current_links()
+    env = _headless_settings().headless_environ(override=True)
+    run([venv_python(), SITE_DIR / "build.py", out,
+         "--links-json", json.dumps(found if found["published"] else {})], cwd=ROOT, env=env)
+    say("site built in {:.0f} s (with npm); open {}".format(time.time() - start,
+                                                            out / "index.html"))
+
+
 def main(argv):
-    commands = {"lab": lab, "test": test, "lint": lint, "freeze": freeze}
+    commands = {"lab": lab, "test": test, "lint": lint, "freeze": freeze, "site": site,
+                "links": links}
     try:
         check_python()
         if not argv or argv[0] not in commands:
