@@ -36,6 +36,7 @@ else:
 #: --quick`: ``-m "not browser and not kernel and not slow"``, no nbval) leaves them out.
 FILE_MARKERS = (
     ("tests/test_browser", "browser"),
+    ("tests/test_site", "browser"),
     ("tests/test_grader", "kernel"),
     ("tests/test_grading_sandbox", "kernel"),
     ("tests/test_grading_fairness", "kernel"),

@@ -446,24 +446,29 @@ def links(args):
         say("HUB is your JupyterHub's address: python3 course.py links --hub https://hub.example.org")
 
 
-def site(args):
-    """Build the course website from the committed notebooks into build/site (or ARGS[0])."""
-    import json
-    import time
-
-    ensure_venv()
-    ensure_installed("site")
+def ensure_mathjax():
+    """``npm ci`` in site/ (MathJax, at the version of package-lock.json), unless done already."""
     npm = shutil.which("npm")
     if not npm:
         raise SetupError("the website bundles MathJax from npm, and npm is missing: install "
                          "Node.js with npm (Debian/Ubuntu: sudo apt-get install npm)")
-    start = time.time()
     lock = SITE_DIR / "package-lock.json"
     stamp = SITE_DIR / "node_modules" / ".geolab-lock.sha256"
     digest = hashlib.sha256(lock.read_bytes()).hexdigest()
     if not (stamp.exists() and stamp.read_text() == digest):
         run([npm, "ci", "--no-audit", "--no-fund", "--loglevel=error"], cwd=SITE_DIR)
         stamp.write_text(digest)
+
+
+def site(args):
+    """Build the course website from the committed notebooks into build/site (or ARGS[0])."""
+    import json
+    import time
+
+    start = time.time()
+    ensure_venv()
+    ensure_installed("site")
+    ensure_mathjax()
     out = Path(args[0]).resolve() if args else SITE_OUT
     found = current_links()
     env = _headless_settings().headless_environ(override=True)

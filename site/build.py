@@ -187,7 +187,8 @@ def notation_page(lessons):
 # -- the home page --------------------------------------------------------------------------
 def home_page(readme, links):
     """The README, with the course's links (or none while it is unpublished) and the tree."""
-    text = readme
+    # a picture from another host (a badge) would be loaded by every visitor: its words instead
+    text = re.sub(r"!\[([^\]]*)\]\((?:https?:)?//[^)]*\)", r"\1", readme)
     if links.get("binder"):
         badge = "[![Binder](_static/binder-badge.svg)]({})".format(links["binder"])
         text = text.replace("\n## What this is", "\nOpen the course on Binder: {}\n\n"
