@@ -7,6 +7,7 @@ install command and its stamp, and the writing of constraints.txt.
 """
 
 import importlib.util
+import shutil
 import subprocess
 import sys
 import venv
@@ -188,3 +189,58 @@ def test_lint_runs_ruff_and_mypy_and_reports_failures(course, monkeypatch):
     with pytest.raises(course.SetupError, match="ruff format"):
         course.lint([])
     assert ran == [["ruff", "check"], ["ruff", "format", "--check"], ["mypy"]]
+
+
+# -- course.py links: the public links from the git remote, else from pyproject.toml ----------
+def test_links_from_an_https_remote(course):
+    found = course.course_links("https://github.com/someone/geolab.git", None)
+    assert found["source"] == "git remote origin" and found["published"]
+    assert found["repository"] == "https://github.com/someone/geolab"
+    assert found["binder"] == ("https://mybinder.org/v2/gh/someone/geolab/HEAD"
+                               "?urlpath=lab/tree/notebooks")
+    assert found["nbgitpuller"] == (
+        "https://HUB/hub/user-redirect/git-pull?repo=https%3A%2F%2Fgithub.com%2Fsomeone%2Fgeolab"
+        "&branch=main&urlpath=lab%2Ftree%2Fgeolab%2Fnotebooks")
+
+
+@pytest.mark.parametrize("remote", ["git@github.com:someone/geolab.git",
+                                    "ssh://git@github.com/someone/geolab.git",
+                                    "https://github.com/someone/geolab/"])
+def test_links_from_ssh_remotes_are_the_same_https_links(course, remote):
+    found = course.course_links(remote, "https://github.com/other/ignored",
+                                hub="https://hub.example.org/")
+    assert found["repository"] == "https://github.com/someone/geolab"
+    assert found["binder"].startswith("https://mybinder.org/v2/gh/someone/geolab/HEAD?")
+    assert found["nbgitpuller"].startswith("https://hub.example.org/hub/user-redirect/git-pull?")
+
+
+def test_links_without_a_remote_come_from_the_setting_or_say_unpublished(course):
+    found = course.course_links(None, "https://gitlab.com/someone/geolab", branch="spring")
+    assert found["source"].startswith("pyproject.toml") and found["published"]
+    assert found["binder"] == ("https://mybinder.org/v2/gl/someone%2Fgeolab/HEAD"
+                               "?urlpath=lab/tree/notebooks")
+    assert "&branch=spring&" in found["nbgitpuller"]
+    for configured in (None, "", "not a url"):
+        unpublished = course.course_links(None, configured)
+        assert unpublished["source"] == "placeholder" and not unpublished["published"]
+
+
+def test_the_setting_is_read_from_its_own_table(course):
+    text = ('[project]\nrepository = "https://github.com/wrong/one"\n\n'
+            '[tool.geolab]\n# the one setting\nrepository = "https://github.com/someone/geolab"\n'
+            '\n[tool.other]\nbranch = "x"\n')
+    assert course.setting("repository", text) == "https://github.com/someone/geolab"
+    assert course.setting("branch", text) is None
+    assert course.setting("repository", "[project]\n") is None
+    # the committed pyproject.toml has the setting, empty until the course is published
+    assert course.setting("repository") is not None
+
+
+def test_git_remote_of_a_repository_without_origin_is_none(course, tmp_path):
+    if shutil.which("git") is None:
+        pytest.skip("no git")
+    subprocess.run(["git", "init", "-q", str(tmp_path)], check=True)
+    assert course.git_remote(tmp_path) is None
+    subprocess.run(["git", "-C", str(tmp_path), "remote", "add", "origin",
+                    "git@github.com:someone/geolab.git"], check=True)
+    assert course.git_remote(tmp_path) == "git@github.com:someone/geolab.git"
