@@ -400,12 +400,12 @@ def course_links(remote=None, configured=None, branch="main", hub="https://HUB")
         from urllib.parse import quote
     except ImportError:  # pragma: no cover - Python 2 reaches the version check first
         quote = None
-    for source, url in (("git remote origin", remote), ("pyproject.toml [tool.geolab]", configured)):
-        parsed = parse_repository(url) if url else None
-        if parsed:
+    source, parsed = "placeholder", parse_repository(PLACEHOLDER)
+    for where, url in (("git remote origin", remote), ("pyproject.toml [tool.geolab]", configured)):
+        found = parse_repository(url) if url else None
+        if found:
+            source, parsed = where, found
             break
-    else:
-        source, parsed = "placeholder", parse_repository(PLACEHOLDER)
     host, owner, name = parsed
     repository = "https://{}/{}/{}".format(host, owner, name)
     if host == "github.com":

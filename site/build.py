@@ -47,7 +47,7 @@ def widget_pictures(state, model_id, seen=None):
         refs = value if isinstance(value, list) else [value]
         for ref in refs:
             if isinstance(ref, str) and ref.startswith("IPY_MODEL_"):
-                found += widget_pictures(state, ref[len("IPY_MODEL_"):], seen)
+                found += widget_pictures(state, ref[len("IPY_MODEL_") :], seen)
     return found
 
 
@@ -56,7 +56,7 @@ def replace_widgets(nb):
     state = nb.get("metadata", {}).pop("widgets", {}).get(WIDGET_STATE, {}).get("state", {})
     replaced = 0
     for number, cell in enumerate(nb["cells"]):
-        cell.setdefault("id", "site-{}".format(number))
+        cell.setdefault("id", f"site-{number}")
         outputs = []
         for out in cell.get("outputs", []):
             view = out.get("data", {}).get(WIDGET_VIEW)
@@ -67,11 +67,21 @@ def replace_widgets(nb):
             for fmt, data in pictures:
                 base64.b64decode(data, validate=True)  # a saved picture, or a clear failure
                 mime = "image/jpeg" if fmt in ("jpg", "jpeg") else "image/" + fmt
-                outputs.append({"output_type": "display_data", "metadata": {},
-                                "data": {mime: data, "text/plain": out["data"]["text/plain"]}})
+                outputs.append(
+                    {
+                        "output_type": "display_data",
+                        "metadata": {},
+                        "data": {mime: data, "text/plain": out["data"]["text/plain"]},
+                    }
+                )
             if not pictures:
-                outputs.append({"output_type": "display_data", "metadata": {},
-                                "data": {"text/plain": out["data"].get("text/plain", "")}})
+                outputs.append(
+                    {
+                        "output_type": "display_data",
+                        "metadata": {},
+                        "data": {"text/plain": out["data"].get("text/plain", "")},
+                    }
+                )
             replaced += 1
         if "outputs" in cell:
             cell["outputs"] = outputs
@@ -111,14 +121,17 @@ def link_lesson_refs(text, index, prefix):
     def link(match):
         words, number, title = match.group(1), int(match.group(2)), match.group(3)
         headings = index.get(number, {})
-        key = title if title in headings else next(
-            (h for h in headings if h.lower().startswith(title.lower())), None)
+        key = (
+            title
+            if title in headings
+            else next((h for h in headings if h.lower().startswith(title.lower())), None)
+        )
         if key is None:
             missing.append(match.group(0))
             return match.group(0)
         name, anchor = headings[key]
         # a plain HTML link to the section's id (the test of the site follows every one)
-        return '<a href="{}{}.html#{}">{}, "{}"</a>'.format(prefix, name, anchor, words, title)
+        return f'<a href="{prefix}{name}.html#{anchor}">{words}, "{title}"</a>'
 
     return LESSON_REF.sub(link, text), missing
 
@@ -132,15 +145,24 @@ def read_hints(path):
 
 
 def hints_cell(hints, index):
-    lines = ["## Hints", "",
-             "What the grader tells you when a test fails, with the lesson section to reread.", ""]
+    lines = [
+        "## Hints",
+        "",
+        "What the grader tells you when a test fails, with the lesson section to reread.",
+        "",
+    ]
     missing = []
     for hint in hints:
         text, lost = link_lesson_refs(" ".join(hint["text"].split()), index, "../../notebooks/")
         missing += lost
         where = hint.get("question", "any question")
-        lines.append("- **{}**: {}".format(where, text))
-    return {"cell_type": "markdown", "id": "site-hints", "metadata": {}, "source": "\n".join(lines) + "\n"}, missing
+        lines.append(f"- **{where}**: {text}")
+    return {
+        "cell_type": "markdown",
+        "id": "site-hints",
+        "metadata": {},
+        "source": "\n".join(lines) + "\n",
+    }, missing
 
 
 LESSON_PATH = re.compile(r"`notebooks/(\d\d_\w+)\.ipynb`")
@@ -170,16 +192,24 @@ def notation_page(lessons):
     parts = [NOTATION_INTRO]
     for path in lessons:
         nb = json.loads(path.read_text())
-        title = next((HEADING.search("".join(c["source"])).group(2) for c in nb["cells"]
-                      if c["cell_type"] == "markdown" and HEADING.search("".join(c["source"]))),
-                     path.stem)
+        title = next(
+            (
+                HEADING.search("".join(c["source"])).group(2)
+                for c in nb["cells"]
+                if c["cell_type"] == "markdown" and HEADING.search("".join(c["source"]))
+            ),
+            path.stem,
+        )
         for cell in nb["cells"]:
             source = "".join(cell["source"])
             match = re.search(r"^(#+)\s+Notation\s*$", source, re.M)
             if cell["cell_type"] == "markdown" and match:
-                body = source[match.end():].strip()
-                parts.append("## [{}](notebooks/{}.ipynb#notation)\n\n{}\n".format(
-                    title.replace("[", "(").replace("]", ")"), path.stem, body))
+                body = source[match.end() :].strip()
+                parts.append(
+                    "## [{}](notebooks/{}.ipynb#notation)\n\n{}\n".format(
+                        title.replace("[", "(").replace("]", ")"), path.stem, body
+                    )
+                )
                 break
     return "\n".join(parts)
 
@@ -191,8 +221,9 @@ def home_page(readme, links):
     text = re.sub(r"!\[([^\]]*)\]\((?:https?:)?//[^)]*\)", r"\1", readme)
     if links.get("binder"):
         badge = "[![Binder](_static/binder-badge.svg)]({})".format(links["binder"])
-        text = text.replace("\n## What this is", "\nOpen the course on Binder: {}\n\n"
-                            "## What this is".format(badge), 1)
+        text = text.replace(
+            "\n## What this is", f"\nOpen the course on Binder: {badge}\n\n## What this is", 1
+        )
     tree = """
 
 ```{toctree}
@@ -265,22 +296,33 @@ def stage(src, links):
         out.write_text(json.dumps(nb))
     (src / "notation.md").write_text(notation_page(lessons))
     (src / "index.md").write_text(home_page((ROOT / "README.md").read_text(), links))
-    print("[site] staged {} lessons, {} exercises, {} widgets as their saved pictures".format(
-        len(lessons), len(exercises), widgets))
+    print(
+        f"[site] staged {len(lessons)} lessons, {len(exercises)} exercises, "
+        f"{widgets} widgets as their saved pictures"
+    )
     return missing
 
 
 #: What of MathJax's es5 bundle the pages load: the TeX-to-HTML component, and what it fetches
 #: on demand (fonts, TeX extensions such as \cancel, the accessibility and menu parts).
-MATHJAX_PARTS = ("tex-mml-chtml.js", "output/chtml", "input/tex/extensions", "a11y", "ui",
-                 "adaptors", "sre")
+MATHJAX_PARTS = (
+    "tex-mml-chtml.js",
+    "output/chtml",
+    "input/tex/extensions",
+    "a11y",
+    "ui",
+    "adaptors",
+    "sre",
+)
 
 
 def copy_mathjax(static):
     es5 = HERE / "node_modules" / "mathjax" / "es5"
     if not (es5 / "tex-mml-chtml.js").exists():
-        sys.exit("[site] error: {} is missing: run 'npm ci' in {} first (python3 course.py site "
-                 "does)".format(es5 / "tex-mml-chtml.js", HERE))
+        sys.exit(
+            "[site] error: {} is missing: run 'npm ci' in {} first (python3 course.py site "
+            "does)".format(es5 / "tex-mml-chtml.js", HERE)
+        )
     for part in MATHJAX_PARTS:
         source, target = es5 / part, static / "mathjax" / part
         if source.is_dir():
@@ -302,14 +344,19 @@ def build(out, links):
     copy_mathjax(src / "_static")
     if out.exists():
         shutil.rmtree(out)
-    code = build_main(["-b", "html", "-q", "-j", "1", "-d", str(src / "_doctrees"), str(src), str(out)])
+    code = build_main(
+        ["-b", "html", "-q", "-j", "1", "-d", str(src / "_doctrees"), str(src), str(out)]
+    )
     if code:
         sys.exit(code)
     (out / ".nojekyll").write_text("")  # GitHub Pages: serve _static/ and _images/ as they are
     size = sum(f.stat().st_size for f in out.rglob("*") if f.is_file())
     pages = len(list(out.rglob("*.html")))
-    print("[site] built {} ({} pages, {:.1f} MB) in {:.1f} s; open {}".format(
-        out, pages, size / 1e6, time.perf_counter() - start, out / "index.html"))
+    print(
+        "[site] built {} ({} pages, {:.1f} MB) in {:.1f} s; open {}".format(
+            out, pages, size / 1e6, time.perf_counter() - start, out / "index.html"
+        )
+    )
 
 
 def main(argv=None):

@@ -31,14 +31,21 @@ import threading
 from functools import partial
 from html.parser import HTMLParser
 from pathlib import Path
+from typing import ClassVar
 from urllib.parse import urldefrag, urljoin, urlparse
 from urllib.request import urlopen
 
 import pytest
 
 ROOT = Path(__file__).resolve().parents[1]
-CHROMIUM_ARGS = ["--no-sandbox", "--disable-gpu", "--disable-background-networking",
-                 "--disable-component-update", "--disable-sync", "--no-first-run"]
+CHROMIUM_ARGS = [
+    "--no-sandbox",
+    "--disable-gpu",
+    "--disable-background-networking",
+    "--disable-component-update",
+    "--disable-sync",
+    "--no-first-run",
+]
 
 
 def load(name, path):
@@ -57,8 +64,12 @@ def site_dir(tmp_path_factory):
     course = load("_geolab_course_for_site", ROOT / "course.py")
     course.ensure_mathjax()
     out = tmp_path_factory.mktemp("site") / "site"
-    result = subprocess.run([sys.executable, str(ROOT / "site" / "build.py"), str(out)],
-                            cwd=ROOT, capture_output=True, text=True)
+    result = subprocess.run(
+        [sys.executable, str(ROOT / "site" / "build.py"), str(out)],
+        cwd=ROOT,
+        capture_output=True,
+        text=True,
+    )
     assert result.returncode == 0, result.stdout + result.stderr
     assert "warning" not in (result.stdout + result.stderr).lower(), result.stdout + result.stderr
     return out
@@ -70,7 +81,7 @@ class Server:
     def __init__(self, folder):
         handler = partial(Quiet, directory=str(folder))
         self.httpd = http.server.ThreadingHTTPServer(("127.0.0.1", 0), handler)
-        self.url = "http://127.0.0.1:{}/".format(self.httpd.server_address[1])
+        self.url = f"http://127.0.0.1:{self.httpd.server_address[1]}/"
         self.thread = threading.Thread(target=self.httpd.serve_forever, daemon=True)
         self.thread.start()
 
@@ -111,8 +122,16 @@ def pages_of(folder):
 class Links(HTMLParser):
     """The ids, the links and the external resources of one HTML page."""
 
-    RESOURCE = {"script": "src", "img": "src", "iframe": "src", "source": "src",
-                "video": "src", "audio": "src", "embed": "src", "object": "data"}
+    RESOURCE: ClassVar[dict[str, str]] = {
+        "script": "src",
+        "img": "src",
+        "iframe": "src",
+        "source": "src",
+        "video": "src",
+        "audio": "src",
+        "embed": "src",
+        "object": "data",
+    }
 
     def __init__(self):
         super().__init__()
@@ -145,8 +164,10 @@ CSS_URL = re.compile(r"""url\(\s*['"]?([^'")]+)|@import\s+['"]([^'"]+)""")
 
 
 def is_external(url):
-    return bool(re.match(r"^(https?:)?//", url.strip())) and urlparse(
-        urljoin("http://127.0.0.1/", url)).hostname != "127.0.0.1"
+    return (
+        bool(re.match(r"^(https?:)?//", url.strip()))
+        and urlparse(urljoin("http://127.0.0.1/", url)).hostname != "127.0.0.1"
+    )
 
 
 def external_references(folder):
@@ -154,14 +175,13 @@ def external_references(folder):
     found = []
     for page in pages_of(folder):
         parsed = parse((Path(folder) / page).read_text(errors="replace"))
-        found += ["{}: {}".format(page, url) for url in parsed.resources if is_external(url)]
+        found += [f"{page}: {url}" for url in parsed.resources if is_external(url)]
         for style in parsed.styles:
-            found += ["{}: {}".format(page, a or b) for a, b in CSS_URL.findall(style)
-                      if is_external(a or b)]
+            found += [f"{page}: {a or b}" for a, b in CSS_URL.findall(style) if is_external(a or b)]
     for css in Path(folder).rglob("*.css"):
         for a, b in CSS_URL.findall(css.read_text(errors="replace")):
             if is_external(a or b):
-                found.append("{}: {}".format(css.relative_to(folder), a or b))
+                found.append(f"{css.relative_to(folder)}: {a or b}")
     return found
 
 
@@ -176,7 +196,7 @@ def crawl(base):
         try:
             html = urlopen(base + page).read().decode("utf-8", "replace")
         except OSError as exc:
-            broken.append("{} ({})".format(page, exc))
+            broken.append(f"{page} ({exc})")
             continue
         parsed = parse(html)
         ids[page] = parsed.ids
@@ -185,7 +205,7 @@ def crawl(base):
             if urlparse(target).hostname != "127.0.0.1" or not target.startswith(base):
                 continue  # a link to another site: not this site's to check
             url, fragment = urldefrag(target)
-            path = url[len(base):].split("?")[0] or "index.html"
+            path = url[len(base) :].split("?")[0] or "index.html"
             if path.endswith("/"):
                 path += "index.html"
             if path.endswith(".html"):
@@ -196,12 +216,12 @@ def crawl(base):
                 try:
                     urlopen(url).close()
                 except OSError as exc:
-                    broken.append("{} -> {} ({})".format(page, href, exc))
+                    broken.append(f"{page} -> {href} ({exc})")
     for page, href, path, fragment in wanted:
         if path in ids and fragment not in ids[path]:
-            broken.append("{} -> {} (no id {!r} in {})".format(page, href, fragment, path))
+            broken.append(f"{page} -> {href} (no id {fragment!r} in {path})")
         elif path not in ids:
-            broken.append("{} -> {} (no page)".format(page, href))
+            broken.append(f"{page} -> {href} (no page)")
     return seen, broken
 
 
@@ -236,8 +256,11 @@ MATH_DONE = """async () => {
 #: The pages whose mathematics is typeset in the test (MathJax and every file it fetches:
 #: fonts, TeX extensions). On the other pages MathJax's files are held back, since typesetting
 #: a lesson takes 10-15 s of a loaded shared machine's time; everything else is checked there.
-TYPESET = ("notation.html", "notebooks/01_basis_functions.html",
-           "exercises/lesson04/04_boehm_insertion.html")
+TYPESET = (
+    "notation.html",
+    "notebooks/01_basis_functions.html",
+    "exercises/lesson04/04_boehm_insertion.html",
+)
 
 
 def visit(context, url, typeset=True):
@@ -255,9 +278,15 @@ def visit(context, url, typeset=True):
 
     page = context.new_page()
     page.route("**/*", route)
-    page.on("response", lambda r: r.status >= 400 and failed.append("{} {}".format(r.status, r.url)))
-    page.on("requestfailed", lambda r: urlparse(r.url).hostname == "127.0.0.1"
-            and (typeset or "/_static/mathjax/" not in r.url) and failed.append("failed " + r.url))
+    page.on("response", lambda r: r.status >= 400 and failed.append(f"{r.status} {r.url}"))
+    page.on(
+        "requestfailed",
+        lambda r: (
+            urlparse(r.url).hostname == "127.0.0.1"
+            and (typeset or "/_static/mathjax/" not in r.url)
+            and failed.append("failed " + r.url)
+        ),
+    )
     page.goto(url, wait_until="load")
     math = page.evaluate(MATH_DONE)
     images = page.evaluate(IMAGES)
@@ -272,9 +301,13 @@ def blank_or_broken(images):
 # -- the tests ------------------------------------------------------------------------------
 def test_the_site_holds_every_lesson_exercise_and_the_notation(site_dir):
     pages = set(pages_of(site_dir))
-    lessons = {"notebooks/" + p.stem + ".html" for p in (ROOT / "notebooks").glob("[0-9][0-9]_*.ipynb")}
-    exercises = {p.relative_to(ROOT).with_suffix(".html").as_posix()
-                 for p in (ROOT / "exercises").glob("lesson*/*.ipynb")}
+    lessons = {
+        "notebooks/" + p.stem + ".html" for p in (ROOT / "notebooks").glob("[0-9][0-9]_*.ipynb")
+    }
+    exercises = {
+        p.relative_to(ROOT).with_suffix(".html").as_posix()
+        for p in (ROOT / "exercises").glob("lesson*/*.ipynb")
+    }
     assert len(lessons) == 10 and len(exercises) >= 10
     assert lessons <= pages and exercises <= pages
     assert {"index.html", "notation.html", "search.html"} <= pages
@@ -282,7 +315,7 @@ def test_the_site_holds_every_lesson_exercise_and_the_notation(site_dir):
     # one section per lesson, each with its table and a link back to the lesson's own table
     assert notation.count("<table") == 10
     for lesson in lessons:
-        assert '{}#notation"'.format(lesson) in notation
+        assert f'{lesson}#notation"' in notation
     # the home page is the README; the exercises carry their hints, linked to lesson sections
     assert "For teaching assistants" in (site_dir / "index.html").read_text()
     hinted = (site_dir / "exercises/lesson04/04_boehm_insertion.html").read_text()
@@ -309,17 +342,20 @@ def test_every_page_loads_from_the_site_alone_with_its_images_and_math(site_dir,
         images += len(seen["images"])
         typeset[page] = seen["math"]
         for kind in ("left", "failed"):
-            problems += ["{}: {} {}".format(page, kind, url) for url in seen[kind]]
-        problems += ["{}: blank or broken image {}".format(page, i) for i in
-                     blank_or_broken(seen["images"])]
+            problems += [f"{page}: {kind} {url}" for url in seen[kind]]
+        problems += [f"{page}: blank or broken image {i}" for i in blank_or_broken(seen["images"])]
         if seen["errors"]:
             problems.append("{}: {} MathJax errors".format(page, seen["errors"]))
     context.close()
     assert problems == []
     # the lessons' figures, the widgets' saved pictures and the 3D views' saved pictures
-    figures = sum(1 for p in (ROOT / "notebooks").glob("*.ipynb")
-                  for c in json.loads(p.read_text())["cells"] for o in c.get("outputs", [])
-                  if "image/png" in o.get("data", {}))
+    figures = sum(
+        1
+        for p in (ROOT / "notebooks").glob("*.ipynb")
+        for c in json.loads(p.read_text())["cells"]
+        for o in c.get("outputs", [])
+        if "image/png" in o.get("data", {})
+    )
     assert images >= figures + 10
     assert all(typeset[page] > 0 for page in TYPESET), typeset
 
@@ -372,20 +408,35 @@ def test_the_home_page_shows_the_binder_link_once_published():
     assert "mybinder" not in build.home_page(readme, {})
 
 
-def test_the_checks_catch_a_cdn_script_a_broken_link_and_a_blank_picture(site_dir, browser,
-                                                                          tmp_path):
+def test_the_checks_catch_a_cdn_script_a_broken_link_and_a_blank_picture(
+    site_dir, browser, tmp_path
+):
     from PIL import Image
 
     spoilt = tmp_path / "spoilt"
     shutil.copytree(site_dir, spoilt)
     Image.new("RGB", (40, 30), "white").save(spoilt / "_images" / "blank.png")
     index = spoilt / "index.html"
-    index.write_text(index.read_text().replace("</head>", (
-        '<script src="https://cdn.jsdelivr.net/npm/mathjax@3/es5/tex-mml-chtml.js"></script>'
-        "</head>"), 1).replace("</article>", (
-        '<a href="notebooks/no_such_lesson.html">gone</a>'
-        '<a href="notation.html#no-such-symbol">gone</a>'
-        '<img src="_images/blank.png" alt="blank"></article>'), 1))
+    index.write_text(
+        index.read_text()
+        .replace(
+            "</head>",
+            (
+                '<script src="https://cdn.jsdelivr.net/npm/mathjax@3/es5/tex-mml-chtml.js"></script>'
+                "</head>"
+            ),
+            1,
+        )
+        .replace(
+            "</article>",
+            (
+                '<a href="notebooks/no_such_lesson.html">gone</a>'
+                '<a href="notation.html#no-such-symbol">gone</a>'
+                '<img src="_images/blank.png" alt="blank"></article>'
+            ),
+            1,
+        )
+    )
     assert any("cdn.jsdelivr.net" in ref for ref in external_references(spoilt))
     server = Server(spoilt)
     try:
