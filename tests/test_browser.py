@@ -16,6 +16,12 @@ saved outputs, runs all cells, waits for the kernel, and checks: the cells ran o
 to bottom, in a fresh kernel; no error output and no traceback; every image loaded; the 3D
 views drew something (up to three a lesson, the first and the last among them, are waited for;
 the first is rotated by a drag). It measures the time from opening the notebook to its last output.
+The picture is the scene: every image in the outputs, every 3D view it waits for, and the
+picture of every widget that has a slider, before and after that slider is dragged (the drag's
+callback runs where ipykernel handles the comm message), must not be one colour, striped (each
+row or each column one colour) or banded (rows repeating with a short period), and a drag must
+change its widget's picture (``browser/pictures.py``); lesson 9's old slider, which redrew one
+plotter from the comm's thread, turned into vertical colour stripes and failed here.
 At two window widths (1024 and 1920 px) it takes screenshots and checks that no widget
 overflows its cell and no slider's value or label is cut off.
 In the NURBS lesson it drags a weight slider and checks that the figure changes. Then it

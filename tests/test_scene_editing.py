@@ -89,6 +89,6 @@ def test_handle_drag_control_axes_follow_the_deformed_mesh():
     drag = widgets_editing.HandleDragControl(editor, axis=[1.0, 0.0, 0.0],
                                              path=lambda angle: [0.5, 0.5, angle])
     drag.slider.value = 60.0
-    z_top = drag.plotter.renderer.cube_axes_actor.bounds[5]
+    z_top = drag.axes_bounds[5]
     drag.close()
     assert z_top >= drag.V[:, 2].max() - 1e-9, "the labelled axes must span the edited mesh"

@@ -6,8 +6,9 @@ draws.
 One module a concept, in the order of the lessons; this face gathers their ``__all__``.
 """
 
-from . import (connectivity, deformation, editing, laplacian, loop, primitives, rotations,
-               selection)
+from . import (arap, connectivity, deformation, editing, laplacian, loop, primitives,
+               rotations, selection)
+from .arap import *  # noqa: F403
 from .connectivity import *  # noqa: F403
 from .deformation import *  # noqa: F403
 from .editing import *  # noqa: F403
@@ -18,6 +19,7 @@ from .rotations import *  # noqa: F403
 from .selection import *  # noqa: F403
 
 #: The modules in the order of the lessons.
-MODULES = (connectivity, primitives, loop, laplacian, selection, rotations, editing, deformation)
+MODULES = (connectivity, primitives, loop, laplacian, selection, rotations, editing, arap,
+           deformation)
 
 __all__ = list(dict.fromkeys(name for module in MODULES for name in module.__all__))

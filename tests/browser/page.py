@@ -221,6 +221,10 @@ def check_3d_views(page, lesson, rotate=True, limit=VIEWS_CHECKED):
                 break
             time.sleep(0.3)
         assert image_spread(before) > 8, f"{lesson}: 3D view {k} stayed blank"
+        from .pictures import picture_faults
+
+        faults = picture_faults(before)
+        assert not faults, f"{lesson}: 3D view {k} does not show its scene: {faults}"
         src = (frame.get_attribute("src") or "(srcdoc)").split("?")[0]
         views.append({"view": k, "src": src, "spread": round(image_spread(before), 1),
                       "seconds_to_draw": round(time.monotonic() - began, 1)})
@@ -373,3 +377,94 @@ def drag_weight_slider(page):
     assert result["figure_changed"], "dragging the weight slider left the figure as it was"
     return result
 
+
+
+# -- the picture is the scene -----------------------------------------------------------------
+
+JS_IMAGE_DATA = """async () => {
+    // Every image in the lesson's outputs as PNG data (a data: URL), as the page decoded it.
+    const node = window.jupyterapp.shell.currentWidget.node;
+    const result = [];
+    for (const img of node.querySelectorAll('.jp-OutputArea-output img')) {
+        await img.decode().catch(() => null);
+        if (!img.naturalWidth) { result.push(null); continue; }
+        const canvas = document.createElement('canvas');
+        canvas.width = img.naturalWidth; canvas.height = img.naturalHeight;
+        canvas.getContext('2d').drawImage(img, 0, 0);
+        result.push(canvas.toDataURL('image/png'));
+    }
+    return result;
+}"""
+
+#: Seconds a widget's picture may take to change after its slider is dragged.
+WIDGET_DRAG_WAIT = 20.0
+
+
+def _png_from_data_url(url):
+    import base64
+
+    return base64.b64decode(url.split(",", 1)[1])
+
+
+def check_pictures(page, lesson):
+    """Every image in the lesson's outputs shows a scene: not one colour, striped or banded."""
+    from .pictures import picture_faults
+
+    faults = []
+    urls = page.evaluate(JS_IMAGE_DATA)
+    for k, url in enumerate(urls):
+        found = ["did not decode"] if url is None else picture_faults(_png_from_data_url(url))
+        if found:
+            faults.append((k, found))
+    assert not faults, f"{lesson}: images that do not show their scene (image, faults): {faults}"
+    return {"images_checked": len(urls)}
+
+
+def drag_widget_sliders(page, lesson, folder):
+    """Drag the first slider of every widget that shows a picture; the picture must change and
+    still show the scene (what the learner sees after a drag, drawn from the comm's thread)."""
+    from pathlib import Path
+
+    from .pictures import picture_faults, pictures_differ
+
+    outputs = (page.locator(".jp-NotebookPanel:not(.lm-mod-hidden) .jp-OutputArea-output")
+               .filter(has=page.locator(".widget-slider")).filter(has=page.locator("img")))
+    records = []
+    for k in range(outputs.count()):
+        out = outputs.nth(k)
+        img, slider = out.locator("img").first, out.locator(".widget-slider").first
+        handle = slider.locator(".noUi-handle").first
+        readout = slider.locator(".widget-readout").first
+        handle.scroll_into_view_if_needed()
+        src_before = img.get_attribute("src")
+        before = img.screenshot()
+        value_before = readout.inner_text() if readout.count() else None
+        box = handle.bounding_box()
+        track = slider.locator(".noUi-target").first.bounding_box() or box
+        x, y = box["x"] + box["width"] / 2, box["y"] + box["height"] / 2
+        # towards the middle of the track: a slider left at its end by the lesson's cells
+        step = 70 if x < track["x"] + track["width"] / 2 else -70
+        page.mouse.move(x, y)
+        page.mouse.down()
+        page.mouse.move(x + step, y, steps=10)
+        page.mouse.up()
+        deadline = time.monotonic() + WIDGET_DRAG_WAIT
+        while time.monotonic() < deadline and img.get_attribute("src") == src_before:
+            time.sleep(0.2)
+        time.sleep(0.5)  # the last of the drag's steps may still be drawing
+        img.evaluate("i => i.decode().catch(() => null)")
+        after = img.screenshot()
+        stem = Path(lesson).stem
+        (Path(folder) / f"{stem}-widget{k}-before.png").write_bytes(before)
+        (Path(folder) / f"{stem}-widget{k}-after.png").write_bytes(after)
+        record = {"widget": k, "slider": slider.locator(".widget-label").first.inner_text().strip(),
+                  "value_before": value_before,
+                  "value_after": readout.inner_text() if readout.count() else None,
+                  "faults_before": picture_faults(before), "faults_after": picture_faults(after),
+                  "changed": pictures_differ(before, after)}
+        records.append(record)
+        assert record["value_after"] != value_before, f"{lesson}: the slider did not move: {record}"
+        assert not record["faults_before"] and not record["faults_after"], (
+            f"{lesson}: widget {k}'s picture does not show its scene: {record}")
+        assert record["changed"], f"{lesson}: dragging widget {k}'s slider left its picture as it was"
+    return records

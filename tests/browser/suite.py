@@ -16,7 +16,8 @@ from pathlib import Path
 import pytest
 
 from .page import (
-    JS_FACES, JS_OPEN, JS_CLOSE, VIEWPORT, check_3d_views, check_fit, drag_weight_slider,
+    JS_FACES, JS_OPEN, JS_CLOSE, VIEWPORT, check_3d_views, check_fit, check_pictures,
+    drag_weight_slider, drag_widget_sliders,
     run_lesson, screenshot_notebook, wait_for_media,
 )
 from .server import ARTIFACTS, ROOT, Lab
@@ -82,6 +83,8 @@ def browser_tests(LESSONS, part):
         record["memory_mb_server_and_kernel"] = server.memory_mb()
         ran = time.monotonic()
         record["views_3d"] = check_3d_views(page, lesson)
+        # the picture is the scene: every image in the outputs (the 3D views were checked above)
+        record["pictures"] = check_pictures(page, lesson)
         record["over_budget"] = record["seconds_to_last_output"] > LESSON_BUDGET
         report["runs"].append(record)
         viewed = time.monotonic()
@@ -94,6 +97,11 @@ def browser_tests(LESSONS, part):
         if lesson == NURBS_LESSON:
             report["slider"] = drag_weight_slider(page)
             screenshot_notebook(page, ARTIFACTS / f"{Path(lesson).stem}-after-drag.png")
+        # every widget with a picture: drag its first slider; the picture changes and stays a
+        # picture of the scene (drawn where ipykernel runs the comm's callback)
+        dragged = time.monotonic()
+        record["widget_drags"] = drag_widget_sliders(page, lesson, ARTIFACTS)
+        record["seconds_of_checks"]["widget_drags"] = round(time.monotonic() - dragged, 1)
         # the lesson stays open, its kernel alive, for the dark-theme test
 
 

@@ -208,3 +208,47 @@ def png_bytes(plotter):
     buffer = io.BytesIO()
     Image.fromarray(image).save(buffer, format="png", compress_level=1)
     return buffer.getvalue()
+
+
+def show_and_release(plotter, backend=None):
+    """Show a plotter, and close it when what is shown is a picture (the static backend).
+
+    A static view is a PNG: once it is in the cell's output nothing uses the plotter again, and
+    closing it frees its render window and VTK objects (tens of MB per scene). An interactive
+    view (trame) keeps its plotter, which draws every rotation.
+    """
+    chosen = scene.choose_backend(backend)
+    result = scene.show(plotter, backend=backend)
+    if chosen not in scene.TRAME_BACKENDS:
+        release(plotter)
+    return result
+
+
+def release(plotter):
+    """Close a plotter, drop its VTK objects, and hand the freed heap back to the system.
+
+    VTK's and the OpenGL driver's buffers are freed into the C heap, which glibc keeps for the
+    process unless asked to return it (``malloc_trim``): without that a kernel that has drawn a
+    few dozen scenes holds some 100 MB more than it uses.
+    """
+    import gc
+
+    plotter.close()
+    plotter.deep_clean()
+    gc.collect()
+    _trim_heap()
+
+
+def _trim_heap():
+    """glibc's ``malloc_trim(0)``, where there is one (Linux); elsewhere nothing."""
+    import ctypes
+    import ctypes.util
+    import sys
+
+    if not sys.platform.startswith("linux"):
+        return
+    name = ctypes.util.find_library("c")
+    try:
+        ctypes.CDLL(name or "libc.so.6").malloc_trim(0)
+    except (OSError, AttributeError):  # pragma: no cover - not glibc (e.g. musl)
+        pass
