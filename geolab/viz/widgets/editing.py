@@ -85,6 +85,8 @@ class HandleDragControl:
         largest distance of a handle vertex from its target A x̄_c + t), ``largest_fold``
         (degrees), ``inverted`` (interior edges whose triangles fold by more than 90°)
     error : str or None, the message of the last refused value
+    renders : int, how many pictures were drawn
+    axes_bounds : the labelled axes' bounds in the last picture (they follow the edited mesh)
     """
 
     def __init__(self, editor, axis, path=None, max_angle=90.0, title="Laplacian edit",
