@@ -446,7 +446,7 @@ def drag_widget_sliders(page, lesson, folder):
         step = 70 if x < track["x"] + track["width"] / 2 else -70
         page.mouse.move(x, y)
         page.mouse.down()
-        page.mouse.move(x + step, y, steps=10)
+        page.mouse.move(x + step, y, steps=4)   # few steps: each is a redraw in the kernel
         page.mouse.up()
         deadline = time.monotonic() + WIDGET_DRAG_WAIT
         while time.monotonic() < deadline and img.get_attribute("src") == src_before:
