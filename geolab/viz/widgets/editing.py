@@ -135,9 +135,7 @@ class HandleDragControl:
                 if getattr(plotter.renderer, "cube_axes_actor", None) is not None else None
             return scene_editing.png_bytes(plotter)
         finally:
-            plotter.close()
-            plotter.deep_clean()
-            scene_editing._trim_heap()   # the render window's buffers go back to the system
+            scene_editing.release(plotter)   # closed, its VTK objects freed, the heap trimmed
 
     def update(self):
         """Deform for the slider's value and redraw; a refused value keeps the last picture."""
