@@ -21,7 +21,8 @@ from geolab.grading.exercises import grade_id, is_solution_cell, is_test_cell
 ROOT = Path(__file__).resolve().parent.parent
 SOLUTIONS = ROOT / "solutions"
 EXERCISES = ROOT / "exercises"
-TIMEOUT = 5  # seconds per cell: short, so that the hanging submissions finish quickly
+TIMEOUT = 10  # seconds per cell: short, so that the hanging submissions finish quickly, and
+#            long enough for a right answer on a loaded 2-core machine (4 kernels at once)
 GRACE = 2  # seconds an interrupted kernel has to come back
 
 COX = "01_cox_de_boor.ipynb"
@@ -325,14 +326,14 @@ CASES = {
         QUADS,
         lambda: submission(QUADS, answers=_solved(QUADS, answer_quads="pass"),
                            add_after={"setup": "from geolab import *"}),
-        {"test_triangles"},
+        {"test_triangles", "test_edges"},
         ["uses geolab.grid_quads"],
     ),
     "numpy_raises_for_the_student": (
         RATIONAL,
         lambda: submission(RATIONAL, answers=_solved(
             RATIONAL, answer_point=NURBS_POINT_WITHOUT_LENGTH_CHECK)),
-        {"test_basis", "test_point"},
+        {"test_basis", "test_point", "test_vanish"},
         ["should name the argument 'w'", "by accident"],
     ),
 }

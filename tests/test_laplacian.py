@@ -8,13 +8,13 @@ import doctest
 
 import numpy as np
 import pytest
-from hypothesis import given, strategies as st
+from _libs import igl
+from hypothesis import given
+from hypothesis import strategies as st
 
 import geolab
 import geolab.meshes.laplacian as gl
 from geolab.meshes.primitives import grid_patch, icosphere, octahedron, tetrahedron, torus
-
-igl = pytest.importorskip("igl")
 
 MESHES = {
     "tetrahedron": tetrahedron,
@@ -97,7 +97,7 @@ def test_D_under_translation_rotation_and_scaling(seed, shift, angle, s):
 
 
 @pytest.mark.parametrize("name", sorted(MESHES))
-def test_cotangent_laplacian_is_minus_libigl_cotmatrix(name):
+def test_cotangent_laplacian_is_minus_libigl_cotmatrix(name, igl):
     V, F = MESHES[name]()
     V = jittered(V, 2)
     L = gl.cotangent_laplacian(V, F)
@@ -118,7 +118,7 @@ def test_cotangent_laplacian_is_symmetric_psd_with_zero_row_sums():
 
 
 @pytest.mark.parametrize("name", sorted(MESHES))
-def test_normals_against_libigl(name):
+def test_normals_against_libigl(name, igl):
     V, F = MESHES[name]()
     V = jittered(V, 4)
     err = abs(gl.face_normals(V, F) - igl.per_face_normals(V, F, np.zeros(3))).max()

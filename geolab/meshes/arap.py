@@ -46,7 +46,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from ..checks import as_float_array, as_int, check_mesh
+from ..checks import as_float_array, as_int, checked_mesh
 from ._sparse import SPDFactor
 from .laplacian import cotangent_weights, uniform_laplacian
 from .rotations import best_rotations
@@ -88,17 +88,19 @@ class RigidEditResult:
     converged: bool
 
 
-def rigid_global_system(V, F, handles, roi, weight=1.0, laplacian_weight=1.0):
+def rigid_global_system(V, F, handles, roi, weight=1.0, laplacian_weight=1.0, *, topology=None):
     """The pieces of the global step, for a mesh, its region Ω and handles (uniform L).
 
     Returns a dict: ``Q`` (the sparse |Ω| × |Ω| matrix λ AᵀA + 2 L_c,ΩΩ + w² SᵀS), and a
     function ``rhs(R, T)`` giving the right-hand side for rotations R (one per vertex of
     ``rotated`` = Ω ∪ ∂Ω) and targets T; also ``roi``, ``ring``, ``rotated``, ``handles``, ``W``
     (cotangent weights), ``L`` (the uniform Laplacian) and ``d`` (the rest d_i of Ω).
+    ``topology`` (from :func:`geolab.check_mesh_topology`) skips checking the mesh again.
     """
     from scipy.sparse import csr_matrix, diags
 
-    V, F = check_mesh(V, F)
+    V, topology = checked_mesh(V, F, topology)   # one check, one sort of the edges
+    F = topology.F
     n = len(V)
     roi = as_index_set(roi, n, "roi")
     handles = np.asarray(handles, dtype=np.int64).reshape(-1)
@@ -113,10 +115,10 @@ def rigid_global_system(V, F, handles, roi, weight=1.0, laplacian_weight=1.0):
     pos[roi] = np.arange(roi.size)
     if np.any(pos[handles] < 0):
         raise ValueError("handles: every handle must belong to roi")
-    ring = region_boundary(F, roi, n)
+    ring = region_boundary(F, roi, n, topology=topology)
     rotated = np.union1d(roi, ring)
-    L = uniform_laplacian(F, n)
-    W = cotangent_weights(V, F)
+    L = uniform_laplacian(F, n, topology=topology)
+    W = cotangent_weights(V, F, topology=topology)
     Lc = csr_matrix(diags(np.asarray(W.sum(axis=1)).ravel()) - W)
     A = csr_matrix(L[roi][:, roi])
     S = csr_matrix((np.ones(handles.size), (np.arange(handles.size), pos[handles])),
@@ -194,13 +196,14 @@ def rigid_edit_until_converged(V, F, handles, targets, roi=None, weight=1.0,
     -------
     RigidEditResult
     """
-    V, F = check_mesh(V, F)
+    V, topology = checked_mesh(V, F)
     tolerance = _number(tolerance, "tolerance")
     if not tolerance > 0:
         raise ValueError(f"tolerance must be a positive number, got {tolerance!r}")
     max_iterations = as_int(max_iterations, "max_iterations", minimum=1)
     roi = np.arange(len(V)) if roi is None else roi
-    system = rigid_global_system(V, F, handles, roi, weight, laplacian_weight)
+    system = rigid_global_system(V, topology.F, handles, roi, weight, laplacian_weight,
+                                 topology=topology)
     T = as_float_array(targets, "targets")
     if T.shape != (system["handles"].size, 3):
         raise ValueError(f"targets must have shape ({system['handles'].size}, 3), got {T.shape}")

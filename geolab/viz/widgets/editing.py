@@ -20,6 +20,7 @@ import ipywidgets
 import numpy as np
 
 from ..scene import editing as scene_editing
+from ..scene import release_memory
 from ...meshes.rotations import rotation_about  # kept importable from here, where lesson 9 first found it
 from .base import float_slider
 
@@ -134,8 +135,10 @@ class HandleDragControl:
             self.axes_bounds = tuple(plotter.renderer.cube_axes_actor.bounds) \
                 if getattr(plotter.renderer, "cube_axes_actor", None) is not None else None
             return scene_editing.png_bytes(plotter)
-        finally:
-            scene_editing.release(plotter)   # closed, its VTK objects freed, the heap trimmed
+        finally:   # closed, its VTK objects freed, the heap handed back to the system
+            plotter.close()
+            plotter.deep_clean()
+            release_memory()
 
     def update(self):
         """Deform for the slider's value and redraw; a refused value keeps the last picture."""
