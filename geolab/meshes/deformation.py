@@ -506,7 +506,7 @@ def stretch_jacobian(V, amount, axis="z", center=None, preserve_volume=False):
     [[0.5, 0.0, 0.0], [0.0, 0.5, 0.0], [0.0, 0.0, 4.0]]
     """
     S, e, (a, b, c), J = _jacobian_frame(V, amount, axis, center)
-    sigma = 1.0 / np.sqrt(1.0 + e) if _as_bool(preserve_volume, "preserve_volume") else 1.0
+    sigma = 1.0 / np.sqrt(1.0 + e) if as_bool(preserve_volume, "preserve_volume") else 1.0
     if not e > -1.0:
         raise ValueError(f"amount must be greater than -1, got {e!r}")
     J[:, a, a] = 1.0 + e
