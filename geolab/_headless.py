@@ -6,15 +6,19 @@ and matplotlib's non-interactive Agg backend. Everything that needs these settin
 from here: ``conftest.py`` (and so every notebook kernel nbval starts), ``course.py test`` and
 the grading tools.
 
-This file uses nothing but ``os``, and nothing imports it from ``geolab/__init__.py``.
+This file uses nothing but ``os`` (and ``collections.abc`` for its annotations), and nothing
+imports it from ``geolab/__init__.py``.
 ``course.py`` runs before numpy is installed, so it loads this file by its path rather than
 through ``import geolab``.
 """
 
+from __future__ import annotations
+
 import os
+from collections.abc import Mapping, MutableMapping
 
 #: Environment variables for rendering without a display, name -> value.
-HEADLESS_3D = {
+HEADLESS_3D: dict[str, str] = {
     "PYVISTA_OFF_SCREEN": "true",
     "PYVISTA_JUPYTER_BACKEND": "static",
     "VTK_DEFAULT_OPENGL_WINDOW": "vtkEGLRenderWindow",
@@ -22,7 +26,8 @@ HEADLESS_3D = {
 }
 
 
-def headless_environ(base=None, override=True):
+def headless_environ(base: Mapping[str, str] | None = None,
+                     override: bool = True) -> dict[str, str]:
     """A copy of ``base`` (default ``os.environ``) with the settings of :data:`HEADLESS_3D`.
 
     With ``override=False`` a variable already set in ``base`` keeps its value.
@@ -40,7 +45,7 @@ def headless_environ(base=None, override=True):
     return env
 
 
-def apply_headless(environ=None):
+def apply_headless(environ: MutableMapping[str, str] | None = None) -> None:
     """Set in ``environ`` (default ``os.environ``) every headless variable not already set."""
     environ = os.environ if environ is None else environ
     for key, value in HEADLESS_3D.items():

@@ -6,10 +6,13 @@ calls :func:`require` before importing them, so a missing package fails with an 
 that says what to install instead of a bare ``No module named 'matplotlib'``.
 """
 
+from __future__ import annotations
+
 import importlib
+from types import ModuleType
 
 
-def require(module, extra, feature):
+def require(module: str, extra: str, feature: str) -> ModuleType:
     """Import and return ``module``; if it is missing, raise an ImportError naming ``extra``.
 
     Parameters

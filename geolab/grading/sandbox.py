@@ -22,7 +22,9 @@ grader discards), so grading still works where a limit is not supported.
 import argparse
 import os
 import sys
+from types import ModuleType
 
+resource: ModuleType | None  # the module, or None where the system has none
 try:
     import resource
 except ImportError:  # Windows: no resource limits (the grader needs a POSIX system anyway)

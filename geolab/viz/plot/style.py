@@ -26,7 +26,7 @@ STYLE = {
     "figsize": (7.0, 4.0),
     "dpi": 100,
     "grid_alpha": 0.3,
-    "colors": matplotlib.colormaps["tab10"].colors,
+    "colors": tuple(matplotlib.color_sequences["tab10"]),
     "curve_color": "#1f3b73",
     "polygon_color": "0.45",
     "domain_color": "#ffe08a",
