@@ -38,11 +38,17 @@ from collections import namedtuple
 from fractions import Fraction
 from functools import lru_cache
 import numbers
+from typing import TYPE_CHECKING, Any
 
 import numpy as np
 
 from ..checks import as_degree, as_int, as_knots, as_parameters, check_knots_for_degree
 from .knots import find_spans, nonempty_span_range
+
+if TYPE_CHECKING:
+    from collections.abc import Sequence
+
+    from numpy.typing import ArrayLike, NDArray
 
 __all__ = ["basis_function", "basis_functions", "basis_pieces", "Piece", "nonzero_basis",
            "span_basis", "basis_matrix", "dense_basis"]
@@ -55,7 +61,7 @@ def _check_basis_args(knots, p):
     return u, p
 
 
-def basis_function(knots, i, p, u):
+def basis_function(knots: ArrayLike, i: int, p: int, u: ArrayLike) -> NDArray[np.float64]:
     r"""N_{i,p}(u) by the plain Cox–de Boor recursion, with 0/0 taken as 0.
 
     This is the readable reference definition: every other evaluator in geolab must agree with
@@ -110,7 +116,8 @@ def basis_function(knots, i, p, u):
     return N(i, p)
 
 
-def nonzero_basis(knots, p, u, spans, derivative=0):
+def nonzero_basis(knots: NDArray[np.float64], p: int, u: NDArray[np.float64],
+                  spans: NDArray[np.intp], derivative: int = 0) -> NDArray[np.float64]:
     r"""The p+1 basis functions (or their derivatives) that are nonzero on each parameter's span.
 
     On a non-empty span ``u_j <= u < u_{j+1}`` only N_{j-p,p} ... N_{j,p} can be nonzero.
@@ -190,8 +197,8 @@ def nonzero_basis(knots, p, u, spans, derivative=0):
     # applied to the q functions i = j-q+1 .. j of degree q-1 (rows 0..q-1 of B).
     for q in range(q_top + 1, p + 1):
         prev = B[:q].copy()
-        r = np.arange(q + 1)[:, None]
-        i = spans[None, :] - q + r  # (q+1, N): the functions of degree q on the span
+        rows = np.arange(q + 1)[:, None]
+        i = spans[None, :] - q + rows  # (q+1, N): the functions of degree q on the span
         with np.errstate(divide="ignore", invalid="ignore"):
             d1 = knots[i + q] - knots[i]
             d2 = knots[i + q + 1] - knots[i + 1]
@@ -203,7 +210,8 @@ def nonzero_basis(knots, p, u, spans, derivative=0):
     return B
 
 
-def basis_functions(knots, p, u, derivative=0):
+def basis_functions(knots: ArrayLike, p: int, u: ArrayLike,
+                    derivative: int = 0) -> NDArray[np.float64]:
     r"""All basis functions N_{0,p} ... N_{k-p-1,p} (or a derivative of them) at many parameters.
 
     .. math:: N[a, i] = N^{(r)}_{i,p}(u_a), \qquad u_0 \le u_a \le u_k,
@@ -258,7 +266,8 @@ def basis_functions(knots, p, u, derivative=0):
     return out.reshape(x_in.shape + (t.size - p - 1,))
 
 
-def span_basis(knots, p, x, derivative=0, full=False):
+def span_basis(knots: NDArray[np.float64], p: int, x: NDArray[np.float64], derivative: int = 0,
+               full: bool = False) -> tuple[NDArray[np.intp], NDArray[np.float64]]:
     """Find each parameter's knot span, then the p+1 basis functions nonzero there: (spans, B).
 
     The one "spans, then nonzero basis" path of geolab: the curves, the surfaces and
@@ -280,7 +289,8 @@ def span_basis(knots, p, x, derivative=0, full=False):
     return spans, nonzero_basis(knots, p, x, spans, derivative)
 
 
-def basis_matrix(knots, p, x, derivative=0, full=False):
+def basis_matrix(knots: NDArray[np.float64], p: int, x: NDArray[np.float64], derivative: int = 0,
+                 full: bool = False) -> NDArray[np.float64]:
     """The dense matrix ``N[a, i] = N^(derivative)_{i,p}(x[a])``, shape (N, k-p).
 
     :func:`span_basis` scattered by :func:`dense_basis`; ``x`` as there (checked, 1-D).
@@ -289,7 +299,8 @@ def basis_matrix(knots, p, x, derivative=0, full=False):
     return dense_basis(B, spans, p, knots.size - p - 1)
 
 
-def dense_basis(B, spans, p, n_basis):
+def dense_basis(B: NDArray[np.float64], spans: NDArray[np.intp], p: int,
+                n_basis: int) -> NDArray[np.float64]:
     """Scatter the nonzero basis values of :func:`nonzero_basis` into a dense matrix.
 
     Parameters
@@ -356,7 +367,7 @@ def _pieces(knots, i, p):
     return {j: e for j, e in sorted(out.items()) if not e.is_zero}
 
 
-def basis_pieces(knots, i, p):
+def basis_pieces(knots: ArrayLike | Sequence[Any], i: int, p: int) -> list[Piece]:
     r"""The exact polynomial pieces of N_{i,p}, interval by interval.
 
     The recursion is carried out symbolically with rational arithmetic (sympy), exactly as the

@@ -7,9 +7,14 @@ and a curve built on it is defined on the trimmed domain ``[u_p, u_{k-p}]``.
 
 from __future__ import annotations
 
+from typing import TYPE_CHECKING
+
 import numpy as np
 
 from ..checks import as_degree, as_int, as_knots, check_domain, check_knots_for_degree
+
+if TYPE_CHECKING:
+    from numpy.typing import ArrayLike, NDArray
 
 __all__ = [
     "uniform_knots",
@@ -21,7 +26,7 @@ __all__ = [
 ]
 
 
-def uniform_knots(k):
+def uniform_knots(k: int) -> NDArray[np.float64]:
     """The notes' knots ``u_i = i`` for ``i = 0, 1, ..., k``: ``k`` unit intervals.
 
     With degree p they carry ``k - p`` basis functions, each a shifted copy of the same
@@ -45,7 +50,7 @@ def uniform_knots(k):
     return np.arange(k + 1, dtype=float)
 
 
-def clamped_knots(n_points, p):
+def clamped_knots(n_points: int, p: int) -> NDArray[np.float64]:
     r"""An open-uniform (clamped) knot vector on [0, 1] for ``n_points`` control points.
 
     The first and last knots are repeated ``p + 1`` times, so the curve starts at the first
@@ -84,7 +89,7 @@ def clamped_knots(n_points, p):
     return np.concatenate([np.zeros(p + 1), inner, np.ones(p + 1)])
 
 
-def valid_domain(knots, p):
+def valid_domain(knots: ArrayLike, p: int) -> tuple[float, float]:
     """The trimmed domain ``(u_p, u_{k-p})`` on which a degree-p B-spline is defined.
 
     On the ``p`` first and ``p`` last intervals fewer than ``p + 1`` basis functions overlap,
@@ -115,7 +120,7 @@ def valid_domain(knots, p):
     return check_domain(u, p)
 
 
-def overlap_counts(knots, p):
+def overlap_counts(knots: ArrayLike, p: int) -> NDArray[np.int64]:
     r"""For each interval ``[u_j, u_{j+1}]``, how many N_{i,p} are nonzero on it.
 
     N_{i,p} is nonzero exactly on ``(u_i, u_{i+p+1})``, so on interval j the functions
@@ -157,7 +162,8 @@ def overlap_counts(knots, p):
     return counts
 
 
-def find_spans(knots, u, lo, hi):
+def find_spans(knots: NDArray[np.float64], u: NDArray[np.float64], lo: int,
+               hi: int) -> NDArray[np.intp]:
     """The knot span index j of each parameter, with ``u_j <= u < u_{j+1}`` and ``u_j < u_{j+1}``.
 
     Spans are searched only among indices ``lo..hi`` (inclusive); a parameter equal to the right
@@ -182,7 +188,8 @@ def find_spans(knots, u, lo, hi):
     return spans
 
 
-def nonempty_span_range(knots, lo_knot, hi_knot):
+def nonempty_span_range(knots: NDArray[np.float64], lo_knot: int,
+                        hi_knot: int) -> tuple[int, int]:
     """The first and last non-empty span lying inside ``[knots[lo_knot], knots[hi_knot]]``."""
     steps = np.flatnonzero(np.diff(knots[lo_knot : hi_knot + 1]) > 0) + lo_knot
     return int(steps[0]), int(steps[-1])
@@ -226,7 +233,7 @@ class IntervalLocator:
     #: ... and at most this many cells in all (beyond the first 2 per interval).
     MAX_CELLS = 2**20
 
-    def __init__(self, breaks):
+    def __init__(self, breaks: ArrayLike) -> None:
         x = np.asarray(breaks, dtype=float)
         self.breaks = x
         self.n_intervals = m = x.size - 1
@@ -264,7 +271,8 @@ class IntervalLocator:
         np.minimum(cells, self._last_cell, out=cells)
         return cells
 
-    def locate(self, u, work=None):
+    def locate(self, u: NDArray[np.float64],
+               work: NDArray[np.float64] | None = None) -> NDArray[np.intp]:
         """Interval index of each parameter of the 1-D float array ``u`` (already checked to
         lie in ``[x_0, x_m]``); ``work``, if given, is a scratch float array like ``u``."""
         if not self._use_table:
@@ -273,6 +281,6 @@ class IntervalLocator:
             return np.clip(i, 0, self.n_intervals - 1, out=i)
         # mode="clip" skips numpy's bounds check (twice as fast); every index is in range here.
         i = self._below.take(self._cells(u, work), mode="clip")
-        for _ in range(self._steps):
+        for _ in range(int(self._steps)):
             i += u >= self._next.take(i, mode="clip")
         return i
