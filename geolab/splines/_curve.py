@@ -26,11 +26,19 @@ domain's width.
 from __future__ import annotations
 
 from collections import namedtuple
+from typing import TYPE_CHECKING
 
 import numpy as np
 
 from ..checks import as_index, as_int, as_parameters, degeneracy_tolerance
 from .basis import basis_matrix, span_basis
+
+if TYPE_CHECKING:
+    from collections.abc import Callable
+
+    from numpy.typing import ArrayLike, NDArray
+
+    from .bspline_curve import BSplineCurve
 
 __all__ = ["Curve", "Segment", "SAMPLES_PER_SEGMENT"]
 
@@ -51,45 +59,50 @@ class Curve:
     r-th derivative at a checked 1-D float array ``x``, shape (N, d).
     """
 
+    # what a subclass provides (declared for the type checker only)
+    _P: NDArray[np.float64]
+    _spline: BSplineCurve
+    _values: Callable[[NDArray[np.float64], int], NDArray[np.float64]]
+
     # -- read-only data -------------------------------------------------------------------
     @property
-    def P(self):
+    def P(self) -> NDArray[np.float64]:
         """(n+1, d) float array: the control points (read-only)."""
         return self._P
 
     @property
-    def p(self):
+    def p(self) -> int:
         """int: the degree (the notes' "order p")."""
         return self._spline._p
 
     @property
-    def knots(self):
+    def knots(self) -> NDArray[np.float64]:
         """(k+1,) float array: the knots (read-only)."""
         return self._spline._knots
 
     @property
-    def domain(self):
+    def domain(self) -> tuple[float, float]:
         """(float, float): the closed trimmed domain (u_p, u_{k-p})."""
         return self._spline._domain
 
     @property
-    def dimension(self):
+    def dimension(self) -> int:
         """int: the dimension d of the control points."""
         return self._P.shape[1]
 
     @property
-    def n_segments(self):
+    def n_segments(self) -> int:
         """int: the number of non-empty knot intervals in the domain (segments s_0, s_1, ...)."""
         return int(self._spline._knot_tables().spans.size)
 
-    def __repr__(self):
+    def __repr__(self) -> str:
         return (
             f"{type(self).__name__}(n_points={self._P.shape[0]}, p={self.p}, "
             f"domain={self.domain})"
         )
 
     # -- structure ------------------------------------------------------------------------
-    def segment(self, j):
+    def segment(self, j: int) -> Segment:
         """The parameter interval of segment s_j and the indices of the p+1 points shaping it.
 
         Segment s_0 is the first non-empty knot interval of the domain. With the notes' cubic
@@ -115,7 +128,7 @@ class Curve:
         interval = (float(tables.breaks[j]), float(tables.breaks[j + 1]))
         return Segment(interval, tables.windows[j].copy())
 
-    def support_interval(self, i):
+    def support_interval(self, i: int) -> tuple[float, float]:
         """Where moving P_i can change the curve: ``[u_i, u_{i+p+1}]`` clipped to the domain.
 
         N_{i,p} (and so the rational R_{i,p}) is zero outside ``[u_i, u_{i+p+1}]``, so C(u)
@@ -147,7 +160,7 @@ class Curve:
         x = as_parameters(u, self.domain)
         return x, np.ascontiguousarray(x.ravel())
 
-    def __call__(self, u, derivative=0):
+    def __call__(self, u: ArrayLike, derivative: int = 0) -> NDArray[np.float64]:
         r"""Evaluate C(u), or its ``derivative``-th derivative, on the trimmed domain.
 
         Parameters
@@ -178,7 +191,7 @@ class Curve:
         """[C, C', ..., C^(order)] at the checked 1-D parameters x, each of shape (N, d)."""
         return [self._values(x, r) for r in range(order + 1)]
 
-    def basis(self, u, derivative=0):
+    def basis(self, u: ArrayLike, derivative: int = 0) -> NDArray[np.float64]:
         """The polynomial B-spline basis at u: ``N[..., i] = N^(derivative)_{i,p}(u)``.
 
         Parameters
@@ -211,7 +224,7 @@ class Curve:
         :func:`geolab.splines.basis.span_basis`)."""
         return span_basis(self.knots, self.p, x, derivative)
 
-    def sample(self, n=None):
+    def sample(self, n: int | None = None) -> tuple[NDArray[np.float64], NDArray[np.float64]]:
         """``n`` parameters evenly spread over the domain, both ends included, and the points there.
 
         ``n`` counts sample points in all, as the drawing functions of :mod:`geolab.viz.plot` count
@@ -243,7 +256,7 @@ class Curve:
         a, b = self.domain
         return b - a
 
-    def tangent(self, u):
+    def tangent(self, u: ArrayLike) -> NDArray[np.float64]:
         """The unit tangent C'(u) / |C'(u)|, of shape ``u.shape + (d,)``.
 
         A ``ValueError`` where C'(u) vanishes (below :func:`geolab.checks.degeneracy_tolerance`):
@@ -261,7 +274,7 @@ class Curve:
         T = _unit(d1, tol, "C'(u) vanishes, so the tangent is undefined")
         return T.reshape(x.shape + (self.dimension,))
 
-    def normal(self, u):
+    def normal(self, u: ArrayLike) -> NDArray[np.float64]:
         """The unit normal of a plane curve (d = 2): the unit tangent turned by +90°, (−T_y, T_x).
 
         Defined wherever the tangent is; it points to the left of the direction of travel. A
@@ -285,7 +298,7 @@ class Curve:
         T = self.tangent(u)
         return np.stack([-T[..., 1], T[..., 0]], axis=-1)
 
-    def principal_normal(self, u):
+    def principal_normal(self, u: ArrayLike) -> NDArray[np.float64]:
         """The unit principal normal: the part of C''(u) orthogonal to C'(u), normalised.
 
         Defined in any dimension d >= 2 where the curve is not straight; a ``ValueError``

@@ -30,6 +30,8 @@ The caller's arrays are copied: a surface never keeps or freezes an array it was
 
 from __future__ import annotations
 
+from typing import TYPE_CHECKING
+
 import numpy as np
 
 from ..checks import as_float_array, as_int, as_parameters, as_spline_knots
@@ -37,6 +39,9 @@ from ..checks import degeneracy_tolerance
 from ._curve import _frozen
 from .basis import basis_matrix
 from .tessellation import grid_quads, quads_to_triangles, weld_vertices
+
+if TYPE_CHECKING:
+    from numpy.typing import ArrayLike, NDArray
 
 __all__ = ["Surface", "SURFACE_SAMPLES_PER_INTERVAL"]
 
@@ -101,56 +106,56 @@ class Surface:
 
     # -- read-only data -------------------------------------------------------------------
     @property
-    def P(self):
+    def P(self) -> NDArray[np.float64]:
         """(n+1, m+1, d) float array: the control net (read-only)."""
         return self._P
 
     @property
-    def p(self):
+    def p(self) -> int:
         """int: the degree in u."""
         return self._p
 
     @property
-    def q(self):
+    def q(self) -> int:
         """int: the degree in v."""
         return self._q
 
     @property
-    def knots_u(self):
+    def knots_u(self) -> NDArray[np.float64]:
         """(k+1,) float array: the knots in u (read-only)."""
         return self._knots_u
 
     @property
-    def knots_v(self):
+    def knots_v(self) -> NDArray[np.float64]:
         """(l+1,) float array: the knots in v (read-only)."""
         return self._knots_v
 
     @property
-    def domain_u(self):
+    def domain_u(self) -> tuple[float, float]:
         """(float, float): the closed trimmed domain in u."""
         return self._domain_u
 
     @property
-    def domain_v(self):
+    def domain_v(self) -> tuple[float, float]:
         """(float, float): the closed trimmed domain in v."""
         return self._domain_v
 
     @property
-    def domain(self):
+    def domain(self) -> tuple[tuple[float, float], tuple[float, float]]:
         """((float, float), (float, float)): the pair (domain_u, domain_v)."""
         return self._domain_u, self._domain_v
 
     @property
-    def dimension(self):
+    def dimension(self) -> int:
         """int: the dimension d of the control points."""
         return self._P.shape[2]
 
     @property
-    def n_intervals(self):
+    def n_intervals(self) -> tuple[int, int]:
         """(int, int): the numbers of non-empty knot intervals of the domain in u and in v."""
         return self._n_intervals
 
-    def __repr__(self):
+    def __repr__(self) -> str:
         n1, m1 = self._P.shape[:2]
         return (
             f"{type(self).__name__}(net={n1}x{m1}, p={self._p}, q={self._q}, "
@@ -164,7 +169,7 @@ class Surface:
         surface.__dict__.update(self.__dict__)
         return surface
 
-    def with_points(self, P):
+    def with_points(self, P: ArrayLike) -> Surface:
         """The same surface (degrees, knots and, if rational, weights) with another net.
 
         ``P`` must have this net's shape (n+1, m+1) in its first two axes, in any dimension d;
@@ -191,7 +196,8 @@ class Surface:
         """Reshape a (len(x), len(y), ...) grid to x.shape + y.shape + (...)."""
         return out.reshape(x.shape + y.shape + out.shape[2:])
 
-    def basis(self, u, v, derivative=(0, 0)):
+    def basis(self, u: ArrayLike, v: ArrayLike, derivative: tuple[int, int] = (0, 0)
+              ) -> tuple[NDArray[np.float64], NDArray[np.float64]]:
         """The basis matrices on the grid u × v: ``(Nu, Nv)``, dense.
 
         ``Nu[..., i] = N^(k)_{i,p}(u)`` of shape ``u.shape + (n+1,)`` and
@@ -233,7 +239,8 @@ class Surface:
         """S^(k,l) on the grid x × y, (len(x), len(y), d)."""
         return self._derivatives(x, y, k, l)[k, l]
 
-    def __call__(self, u, v, derivative=(0, 0)):
+    def __call__(self, u: ArrayLike, v: ArrayLike,
+                 derivative: tuple[int, int] = (0, 0)) -> NDArray[np.float64]:
         """S(u, v), or the partial derivative ∂^{k+l} S / ∂u^k ∂v^l, on the grid u × v.
 
         Parameters
@@ -291,7 +298,7 @@ class Surface:
                 )
         return n / length[..., None]
 
-    def normal(self, u, v):
+    def normal(self, u: ArrayLike, v: ArrayLike) -> NDArray[np.float64]:
         """Unit normals (S_u × S_v)/|S_u × S_v| on the grid u × v: ``u.shape + v.shape + (3,)``.
 
         Where the cross product vanishes (below :func:`geolab.checks.degeneracy_tolerance`,
@@ -315,7 +322,8 @@ class Surface:
         nv = SURFACE_SAMPLES_PER_INTERVAL * max(self._n_intervals[1], 1) + 1 if nv is None else nv
         return as_int(nu, "nu", minimum=2), as_int(nv, "nv", minimum=2)
 
-    def sample(self, nu=None, nv=None):
+    def sample(self, nu: int | None = None, nv: int | None = None
+               ) -> tuple[NDArray[np.float64], NDArray[np.float64], NDArray[np.float64]]:
         """An nu × nv grid of parameters over the domains, both ends included, and the points.
 
         By default :data:`SURFACE_SAMPLES_PER_INTERVAL` per non-empty knot interval, plus one,
@@ -340,7 +348,10 @@ class Surface:
         v = np.linspace(*self._domain_v, nv)
         return u, v, self(u, v)
 
-    def tessellate(self, nu=None, nv=None, normals=False, weld=False):
+    def tessellate(self, nu: int | None = None, nv: int | None = None, normals: bool = False,
+                   weld: bool = False) -> (tuple[NDArray[np.float64], NDArray[np.int64]]
+                                           | tuple[NDArray[np.float64], NDArray[np.int64],
+                                                   NDArray[np.float64]]):
         """A triangle mesh of the surface from an nu × nv grid on the trimmed domain.
 
         The grid points S(u_i, v_j) (those of :meth:`sample`, with its defaults) become
@@ -378,9 +389,9 @@ class Surface:
         N = self._unit_normals(u, v).reshape(-1, 3) if normals else None
         if weld:
             V, F, index = weld_vertices(V, F, return_index=True)
-            if normals:
+            if N is not None:  # normals asked for
                 keep = np.zeros(V.shape[0], dtype=np.int64)
                 keep[index[::-1]] = np.arange(index.size)[::-1]  # first old vertex of each
                 N = N[keep]
-        return (V, F, N) if normals else (V, F)
+        return (V, F, N) if N is not None else (V, F)
 

@@ -45,6 +45,7 @@ from __future__ import annotations
 
 from collections import namedtuple
 from math import factorial
+from typing import TYPE_CHECKING
 
 import numpy as np
 
@@ -52,6 +53,9 @@ from ..checks import as_degree, as_points, as_spline_knots
 from ._curve import Curve, Segment, _frozen
 from .basis import nonzero_basis
 from .knots import IntervalLocator, nonempty_span_range
+
+if TYPE_CHECKING:
+    from numpy.typing import ArrayLike
 
 __all__ = ["BSplineCurve", "Segment"]
 
@@ -215,7 +219,7 @@ class BSplineCurve(Curve):
     array([2.        , 1.91666667])
     """
 
-    def __init__(self, P, p, knots=None):
+    def __init__(self, P: ArrayLike, p: int, knots: ArrayLike | None = None) -> None:
         self._p = as_degree(p)
         pts = as_points(P)
         t, self._domain = as_spline_knots(knots, pts.shape[0], self._p)
@@ -225,9 +229,9 @@ class BSplineCurve(Curve):
         self._spans = nonempty_span_range(t, self._p, k - self._p)
         self._spline = self  # the curve owning the knots and tables (see Curve)
         self._tables = None  # _KnotTables, built on first evaluation
-        self._coefficients = {}  # derivative order -> power form of C
+        self._coefficients: dict[int, _PowerForm | None] = {}  # derivative order -> power form of C
 
-    def with_points(self, P):
+    def with_points(self, P: ArrayLike) -> BSplineCurve:
         """The same curve (degree, knots) with other control points of the same count.
 
         ``P`` has this curve's number of points, in any dimension d; it is checked and copied.

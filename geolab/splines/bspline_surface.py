@@ -12,9 +12,14 @@ nothing is divided.
 
 from __future__ import annotations
 
+from typing import TYPE_CHECKING
+
 from ..checks import as_degree
 from ._surface import Surface, _as_net
 from .basis import basis_matrix
+
+if TYPE_CHECKING:
+    from numpy.typing import ArrayLike
 
 __all__ = ["BSplineSurface"]
 
@@ -65,7 +70,8 @@ class BSplineSurface(Surface):
     ((9, 3), (8, 3))
     """
 
-    def __init__(self, P, p, q, knots_u=None, knots_v=None):
+    def __init__(self, P: ArrayLike, p: int, q: int, knots_u: ArrayLike | None = None,
+                 knots_v: ArrayLike | None = None) -> None:
         p, q = as_degree(p, "p"), as_degree(q, "q")
         net = _as_net(P)
         self._set_knots(net.shape, p, q, knots_u, knots_v)

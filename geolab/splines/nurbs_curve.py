@@ -20,6 +20,7 @@ come from the quotient rule on the homogeneous derivatives (The NURBS Book, algo
 from __future__ import annotations
 
 from math import comb
+from typing import TYPE_CHECKING
 
 import numpy as np
 
@@ -27,6 +28,9 @@ from ..checks import as_float_array, as_points, as_weights
 from ._curve import Curve, _frozen
 from .basis import dense_basis
 from .bspline_curve import BSplineCurve
+
+if TYPE_CHECKING:
+    from numpy.typing import ArrayLike, NDArray
 
 __all__ = ["NurbsCurve", "nurbs_circle", "circle_table"]
 
@@ -73,7 +77,7 @@ class NurbsCurve(Curve):
     True
     """
 
-    def __init__(self, P, w, p, knots=None):
+    def __init__(self, P: ArrayLike, w: ArrayLike, p: int, knots: ArrayLike | None = None) -> None:
         pts = as_points(P)
         weights = as_weights(w, "w")
         if weights.ndim != 1 or weights.size != pts.shape[0]:
@@ -86,7 +90,7 @@ class NurbsCurve(Curve):
         self._P, self._w = _frozen(pts), _frozen(weights)
 
     @classmethod
-    def from_homogeneous(cls, Pw, p, knots=None):
+    def from_homogeneous(cls, Pw: ArrayLike, p: int, knots: ArrayLike | None = None) -> NurbsCurve:
         """The curve whose homogeneous control points (w_i P_i, w_i) are the rows of ``Pw``.
 
         The inverse of :attr:`homogeneous_points`: ``Pw`` has shape (n+1, d+1).
@@ -99,12 +103,12 @@ class NurbsCurve(Curve):
 
     # -- read-only data (P, p, knots, domain, dimension, n_segments: see Curve) -----------
     @property
-    def w(self):
+    def w(self) -> NDArray[np.float64]:
         """(n+1,) float array: the weights (read-only)."""
         return self._w
 
     @property
-    def homogeneous_points(self):
+    def homogeneous_points(self) -> NDArray[np.float64]:
         """(n+1, d+1) float array: the weighted points (w_i P_i, w_i) (read-only)."""
         return self._spline.P
 
@@ -117,7 +121,7 @@ class NurbsCurve(Curve):
         curve._P, curve._w = _frozen(pts), _frozen(weights)
         return curve
 
-    def with_points(self, P):
+    def with_points(self, P: ArrayLike) -> NurbsCurve:
         """The same curve (weights, degree, knots) with other control points of the same count.
 
         As :meth:`BSplineCurve.with_points`: ``P`` (points, not homogeneous) is checked and
@@ -126,12 +130,12 @@ class NurbsCurve(Curve):
         """
         return self._replace(as_points(P, n_expected=self._P.shape[0]), self._w)
 
-    def with_weights(self, w):
+    def with_weights(self, w: ArrayLike) -> NurbsCurve:
         """The same control points, degree and knots with other weights (checked and copied;
         the knots and their tables shared, as in :meth:`with_points`)."""
         return self._replace(self._P, as_weights(w, "w", shape=self._w.shape))
 
-    def to_bspline(self):
+    def to_bspline(self) -> BSplineCurve:
         """The polynomial B-spline on the same points and knots (the weights forgotten)."""
         return BSplineCurve(self._P, self.p, self.knots)
 
@@ -154,7 +158,7 @@ class NurbsCurve(Curve):
     def _values(self, x, derivative):
         return self._derivatives(x, derivative)[derivative]
 
-    def weight(self, u):
+    def weight(self, u: ArrayLike) -> NDArray[np.float64]:
         """The denominator w(u) = Σ_k w_k N_{k,p}(u) at u, of the shape of u.
 
         Examples
@@ -165,7 +169,7 @@ class NurbsCurve(Curve):
         x, flat = self._check(u)
         return self._spline._values(flat, 0)[:, -1].reshape(x.shape)
 
-    def rational_basis(self, u):
+    def rational_basis(self, u: ArrayLike) -> NDArray[np.float64]:
         r"""All rational basis functions R_{i,p}(u) = w_i N_{i,p}(u) / Σ_k w_k N_{k,p}(u).
 
         Returns
@@ -187,7 +191,7 @@ class NurbsCurve(Curve):
         return R.reshape(x.shape + (self._w.size,))
 
 
-def nurbs_circle(radius=1.0, center=(0, 0)):
+def nurbs_circle(radius: float = 1.0, center: ArrayLike = (0, 0)) -> NurbsCurve:
     r"""The exact circle as a quadratic NURBS curve with 9 control points.
 
     Four 90° arcs, each a rational quadratic Bézier: the on-circle points (±r, 0), (0, ±r) with
@@ -227,7 +231,7 @@ def nurbs_circle(radius=1.0, center=(0, 0)):
     return NurbsCurve(P, w, 2, knots)
 
 
-def circle_table():
+def circle_table() -> tuple[NDArray[np.float64], NDArray[np.float64], NDArray[np.float64]]:
     """The unit circle's quadratic NURBS data: (square (9, 2), w (9,), knots (12,)).
 
     The corners and edge midpoints of the square [-1, 1]², anticlockwise from (1, 0) back to

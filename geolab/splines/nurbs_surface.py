@@ -30,6 +30,7 @@ the weights: ``w``, ``homogeneous_points`` (the array (w P, w)), ``from_homogene
 from __future__ import annotations
 
 from math import comb
+from typing import TYPE_CHECKING
 
 import numpy as np
 
@@ -37,6 +38,9 @@ from ..checks import as_degree, as_float_array, as_weights
 from ._curve import _frozen
 from ._surface import Surface, _as_net
 from .bspline_surface import BSplineSurface
+
+if TYPE_CHECKING:
+    from numpy.typing import ArrayLike, NDArray
 
 __all__ = ["NurbsSurface"]
 
@@ -78,7 +82,8 @@ class NurbsSurface(Surface):
     ((9, 3), (8, 3))
     """
 
-    def __init__(self, P, w, p, q, knots_u=None, knots_v=None):
+    def __init__(self, P: ArrayLike, w: ArrayLike, p: int, q: int,
+                 knots_u: ArrayLike | None = None, knots_v: ArrayLike | None = None) -> None:
         p, q = as_degree(p, "p"), as_degree(q, "q")
         net = _as_net(P)
         weights = as_weights(w, "w")
@@ -98,7 +103,8 @@ class NurbsSurface(Surface):
         self._combined = Pw
 
     @classmethod
-    def from_homogeneous(cls, Pw, p, q, knots_u=None, knots_v=None):
+    def from_homogeneous(cls, Pw: ArrayLike, p: int, q: int, knots_u: ArrayLike | None = None,
+                         knots_v: ArrayLike | None = None) -> NurbsSurface:
         """The surface whose weighted net (w P, w) is ``Pw``, shape (n+1, m+1, d+1)."""
         Pw = as_float_array(Pw, "Pw")
         if Pw.ndim != 3 or Pw.shape[2] < 2:
@@ -108,16 +114,16 @@ class NurbsSurface(Surface):
 
     # -- read-only data (P, p, q, knots, domains, dimension: see Surface) ----------------
     @property
-    def w(self):
+    def w(self) -> NDArray[np.float64]:
         """(n+1, m+1) float array: the weights (read-only)."""
         return self._w
 
     @property
-    def homogeneous_points(self):
+    def homogeneous_points(self) -> NDArray[np.float64]:
         """(n+1, m+1, d+1) float array: the weighted net (w P, w) (read-only)."""
         return self._combined
 
-    def with_weights(self, w):
+    def with_weights(self, w: ArrayLike) -> NurbsSurface:
         """The same net, degrees and knots with other weights of the same shape.
 
         The weights are checked (shape, positivity) and copied; the knots are shared, not
@@ -129,7 +135,7 @@ class NurbsSurface(Surface):
         surface._net_changed()
         return surface
 
-    def to_bspline(self):
+    def to_bspline(self) -> BSplineSurface:
         """The polynomial B-spline surface on the same net and knots (the weights forgotten)."""
         return BSplineSurface(self._P, self._p, self._q, self._knots_u, self._knots_v)
 

@@ -15,14 +15,19 @@ the triangles that collapse, which leaves a watertight mesh.
 
 from __future__ import annotations
 
+from typing import TYPE_CHECKING, Literal, overload
+
 import numpy as np
 
 from ..checks import WELD_RTOL, as_faces, as_float_array, as_int, as_vertices
 
+if TYPE_CHECKING:
+    from numpy.typing import ArrayLike, NDArray
+
 __all__ = ["grid_quads", "quads_to_triangles", "weld_vertices"]
 
 
-def grid_quads(nu, nv):
+def grid_quads(nu: int, nv: int) -> NDArray[np.int64]:
     """The quads of an nu × nv grid of vertices numbered ``i * nv + j``.
 
     Parameters
@@ -48,7 +53,7 @@ def grid_quads(nu, nv):
     return np.stack([corner, corner + nv, corner + nv + 1, corner + 1], axis=1)
 
 
-def quads_to_triangles(Q):
+def quads_to_triangles(Q: ArrayLike) -> NDArray[np.int64]:
     """Cut every quad (a, b, c, d) along its diagonal a–c into (a, b, c) and (a, c, d).
 
     Both triangles keep the quad's orientation, so a consistently oriented quad mesh gives a
@@ -83,7 +88,23 @@ def quads_to_triangles(Q):
     return F
 
 
-def weld_vertices(V, F, tol=None, return_index=False):
+@overload
+def weld_vertices(V: ArrayLike, F: ArrayLike, tol: float | None = None,
+                  return_index: Literal[False] = False
+                  ) -> tuple[NDArray[np.float64], NDArray[np.int64]]: ...
+@overload
+def weld_vertices(V: ArrayLike, F: ArrayLike, tol: float | None = None, *,
+                  return_index: Literal[True]
+                  ) -> tuple[NDArray[np.float64], NDArray[np.int64], NDArray[np.int64]]: ...
+@overload
+def weld_vertices(V: ArrayLike, F: ArrayLike, tol: float | None = None,
+                  return_index: bool = False
+                  ) -> (tuple[NDArray[np.float64], NDArray[np.int64]]
+                        | tuple[NDArray[np.float64], NDArray[np.int64], NDArray[np.int64]]): ...
+def weld_vertices(V: ArrayLike, F: ArrayLike, tol: float | None = None,
+                  return_index: bool = False
+                  ) -> (tuple[NDArray[np.float64], NDArray[np.int64]]
+                        | tuple[NDArray[np.float64], NDArray[np.int64], NDArray[np.int64]]):
     """Merge vertices closer than ``tol`` and drop the triangles that collapse.
 
     Coincident vertices (a seam where a closed surface meets itself, all the vertices of a pole
