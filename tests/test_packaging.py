@@ -82,7 +82,11 @@ def _mathematics_modules():
 
 
 def _imports(path, package=None):
-    """(imported module, line, inside a function?) for every import in a module's source."""
+    """(imported module, line, inside a function?) for every import in a module's source.
+
+    An import under ``if TYPE_CHECKING:`` (for annotations only, never run) counts as inside a
+    function: it loads nothing when the module is imported.
+    """
     tree = ast.parse(path.read_text(encoding="utf-8"), filename=str(path))
     if package is None:
         package = ".".join(("geolab",) + path.relative_to(PACKAGE).parent.parts)
@@ -92,6 +96,10 @@ def _imports(path, package=None):
         for child in ast.iter_child_nodes(node):
             nested = in_function or isinstance(child, (ast.FunctionDef, ast.AsyncFunctionDef,
                                                        ast.Lambda))
+            if _is_type_checking(child):  # its body is never run; its else branch is
+                visit(ast.Module(body=child.body, type_ignores=[]), True)
+                visit(ast.Module(body=child.orelse, type_ignores=[]), in_function)
+                continue
             if isinstance(child, ast.Import):
                 found.extend((alias.name, child.lineno, in_function) for alias in child.names)
             elif isinstance(child, ast.ImportFrom):
@@ -107,6 +115,15 @@ def _imports(path, package=None):
 
     visit(tree, False)
     return found
+
+
+def _is_type_checking(node):
+    """Is ``node`` an ``if TYPE_CHECKING:`` (or ``typing.TYPE_CHECKING``) block?"""
+    if not isinstance(node, ast.If):
+        return False
+    test = node.test
+    return (isinstance(test, ast.Name) and test.id == "TYPE_CHECKING") or (
+        isinstance(test, ast.Attribute) and test.attr == "TYPE_CHECKING")
 
 
 def test_the_mathematics_modules_are_found():
@@ -141,13 +158,15 @@ def test_the_layering_check_can_fail(tmp_path):
     # the scan above sees top-level and nested imports, relative ones resolved
     fake = tmp_path / "probe.py"
     fake.write_text("import numpy as np\nfrom scipy.spatial import cKDTree\nfrom .viz.plot import STYLE\n"
-                    "from scipy import sparse\ndef f():\n    import sympy\n    import matplotlib\n")
+                    "from scipy import sparse\ndef f():\n    import sympy\n    import matplotlib\n"
+                    "if TYPE_CHECKING:\n    import pyvista\nelse:\n    import vtk\n")
     found = {(name, inside) for name, _, inside in _imports(fake, package="geolab")}
     assert ("numpy", False) in found
     assert ("scipy.spatial", False) in found
     assert ("geolab.viz.plot", False) in found
     assert ("scipy.sparse", False) in found
     assert ("sympy", True) in found and ("matplotlib", True) in found
+    assert ("pyvista", True) in found and ("vtk", False) in found  # annotations only; run
 
 
 # -- pyproject.toml and constraints.txt -------------------------------------------------------
@@ -256,8 +275,10 @@ def test_headless_settings():
     target = {}
     _headless.apply_headless(target)
     assert target == _headless.HEADLESS_3D
-    # course.py reads this file before anything is installed: the standard library only
-    assert {name for name, _, _ in _imports(PACKAGE / "_headless.py")} == {"os"}
+    # course.py reads this file before anything is installed: the standard library only (os,
+    # and collections.abc for the annotations)
+    assert {name for name, _, _ in _imports(PACKAGE / "_headless.py")} == {
+        "__future__", "os", "collections.abc"}
 
 
 @pytest.mark.parametrize("module", [_headless, _optional], ids=lambda m: m.__name__)

@@ -23,6 +23,7 @@ on the notes' unclamped uniform knots 0, 1, …, k; any u in the closed trimmed 
 from __future__ import annotations
 
 from collections import namedtuple
+from typing import TYPE_CHECKING, Literal, TypeVar
 
 import numpy as np
 
@@ -43,6 +44,12 @@ from .bspline_surface import BSplineSurface
 from .knots import find_spans, nonempty_span_range
 from .nurbs_curve import NurbsCurve
 from .nurbs_surface import NurbsSurface
+
+if TYPE_CHECKING:
+    from numpy.typing import ArrayLike
+
+    #: What knot insertion takes and gives back: one of the four spline classes.
+    Shape = TypeVar("Shape", BSplineCurve, NurbsCurve, BSplineSurface, NurbsSurface)
 
 __all__ = ["insert_knot", "refine_knots", "insertion_coefficients", "InsertionStep"]
 
@@ -110,7 +117,7 @@ def _insert_array(knots, p, Pw, u, times, degree_name="p", name="u"):
     return knots, Pw
 
 
-def insertion_coefficients(knots, p, u):
+def insertion_coefficients(knots: ArrayLike, p: int, u: float) -> InsertionStep:
     r"""The span k and the coefficients α_i of one Boehm insertion of u.
 
     Parameters
@@ -200,7 +207,8 @@ def _apply(shape, direction, inserts):
     return BSplineSurface(Q, shape.p, shape.q, knots_u, knots_v)
 
 
-def insert_knot(shape, u, times=1, direction=None):
+def insert_knot(shape: Shape, u: float, times: int = 1,
+                direction: Literal["u", "v"] | None = None) -> Shape:
     """Insert the knot u ``times`` times (Boehm); the shape stays exactly the same.
 
     Parameters
@@ -234,7 +242,8 @@ def insert_knot(shape, u, times=1, direction=None):
     return _apply(shape, direction, lambda t, p, Pw, name: _insert_array(t, p, Pw, u, times, name))
 
 
-def refine_knots(shape, new_knots, direction=None):
+def refine_knots(shape: Shape, new_knots: ArrayLike,
+                 direction: Literal["u", "v"] | None = None) -> Shape:
     """Insert many knots at once (knot refinement), by repeated Boehm insertion.
 
     Parameters

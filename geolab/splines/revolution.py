@@ -21,6 +21,8 @@ where the profile runs in the −axis direction: :func:`nurbs_sphere`, :func:`nu
 
 from __future__ import annotations
 
+from typing import Literal
+
 import numpy as np
 
 from ..checks import DOMAIN_RTOL, as_choice, as_float_array
@@ -54,7 +56,8 @@ def _positive(value, name):
     return x
 
 
-def revolve(profile, axis="z", angle=2 * np.pi):
+def revolve(profile: NurbsCurve | BSplineCurve, axis: Literal["x", "y", "z"] = "z",
+            angle: float = 2 * np.pi) -> NurbsSurface:
     """Revolve a profile curve about a coordinate axis into an exact NURBS surface.
 
     Parameters
@@ -119,7 +122,7 @@ def revolve(profile, axis="z", angle=2 * np.pi):
     return NurbsSurface(net, w, profile.p, 2, profile.knots, knots_v)
 
 
-def nurbs_cylinder(radius=1.0, height=1.0):
+def nurbs_cylinder(radius: float = 1.0, height: float = 1.0) -> NurbsSurface:
     """The exact (open) cylinder x² + y² = radius², 0 <= z <= height, normals outwards.
 
     The profile is the segment from (radius, 0, height) down to (radius, 0, 0), degree 1, so
@@ -137,7 +140,7 @@ def nurbs_cylinder(radius=1.0, height=1.0):
     return revolve(line, "z")
 
 
-def nurbs_sphere(radius=1.0):
+def nurbs_sphere(radius: float = 1.0) -> NurbsSurface:
     """The exact sphere of ``radius`` about the origin, normals outwards.
 
     The profile is the half circle from the north pole (0, 0, r) through (r, 0, 0) to the
@@ -161,7 +164,7 @@ def nurbs_sphere(radius=1.0):
     return revolve(half, "z")
 
 
-def nurbs_torus(R=2.0, r=0.5):
+def nurbs_torus(R: float = 2.0, r: float = 0.5) -> NurbsSurface:
     """The exact ring torus (√(x²+y²) − R)² + z² = r², normals outwards.
 
     The profile is the 9-point circle of radius r about (R, 0, 0) in the x–z plane, traversed

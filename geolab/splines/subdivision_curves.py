@@ -70,6 +70,8 @@ A 4-point interpolatory subdivision scheme for curve design, CAGD 4 (1987) 257â€
 
 from __future__ import annotations
 
+from typing import TYPE_CHECKING, Literal
+
 import numpy as np
 
 from ..checks import (
@@ -80,6 +82,13 @@ from ..checks import (
     check_enough_polygon_points,
 )
 from .bspline_curve import BSplineCurve
+
+if TYPE_CHECKING:
+    from numpy.typing import ArrayLike, NDArray
+    from scipy.sparse import csr_matrix
+
+    #: The names of :data:`CURVE_SCHEMES`.
+    CurveScheme = Literal["chaikin", "cubic", "four_point"]
 
 __all__ = [
     "CURVE_SCHEMES",
@@ -125,7 +134,8 @@ def _check_scheme(scheme, n_points, closed, name):
     return scheme, closed
 
 
-def subdivided_point_count(n_points, scheme, steps=1, closed=True):
+def subdivided_point_count(n_points: int, scheme: CurveScheme, steps: int = 1,
+                           closed: bool = True) -> int:
     """How many points ``steps`` steps of ``scheme`` make from ``n_points`` points.
 
     Closed: ``n_points * 2**steps``. Open, with n = n_points âˆ’ 1 edges: ``"chaikin"`` gives
@@ -159,7 +169,8 @@ def _stencil(rows, base, stencil):
     return r, c, v
 
 
-def curve_subdivision_matrix(n_points, scheme, closed=True):
+def curve_subdivision_matrix(n_points: int, scheme: CurveScheme,
+                             closed: bool = True) -> csr_matrix:
     """The sparse matrix S of one subdivision step: ``P1 = S @ P``.
 
     Parameters
@@ -235,7 +246,8 @@ def curve_subdivision_matrix(n_points, scheme, closed=True):
     return S
 
 
-def subdivide_curve(P, scheme, steps=1, closed=True):
+def subdivide_curve(P: ArrayLike, scheme: CurveScheme, steps: int = 1,
+                    closed: bool = True) -> NDArray[np.float64]:
     """Subdivide the polygon P ``steps`` times by ``scheme``.
 
     Parameters
@@ -292,7 +304,8 @@ def _bspline_scheme(scheme):
     return scheme
 
 
-def subdivision_limit_curve(P, scheme, closed=True):
+def subdivision_limit_curve(P: ArrayLike, scheme: CurveScheme,
+                            closed: bool = True) -> BSplineCurve:
     """The B-spline that ``scheme``'s polygons converge to, as a :class:`BSplineCurve`.
 
     Closed: the uniform B-spline of degree 2 (``"chaikin"``) or 3 (``"cubic"``) of the points
@@ -325,7 +338,8 @@ def subdivision_limit_curve(P, scheme, closed=True):
     return BSplineCurve(extended, 3)
 
 
-def subdivision_parameters(n_points, scheme, steps=1, closed=True):
+def subdivision_parameters(n_points: int, scheme: CurveScheme, steps: int = 1,
+                           closed: bool = True) -> NDArray[np.float64]:
     """Where the points after ``steps`` steps sit on :func:`subdivision_limit_curve`.
 
     The points after k steps are the control points of the same B-spline on knots refined k
