@@ -8,11 +8,16 @@ are not numbers, text is not a number, 2.7 is not an index.
 from __future__ import annotations
 
 import numbers
+from collections.abc import Collection
+from typing import TYPE_CHECKING
 
 import numpy as np
 
+if TYPE_CHECKING:
+    from numpy.typing import ArrayLike, NDArray
 
-def show(value):
+
+def show(value: object) -> str:
     """repr() of a value for an error message, numpy scalars shown as plain Python numbers."""
     if isinstance(value, np.generic):
         value = value.item()
@@ -21,7 +26,7 @@ def show(value):
 
 _show = show
 
-def _element_kind(value, arr):
+def _element_kind(value: object, arr: np.ndarray) -> str:
     """'booleans' or 'complex numbers' if ``value`` holds any (numpy would silently convert
     True to 1.0 and drop an imaginary part), else ''."""
     if arr.dtype.kind == "b":
@@ -42,13 +47,14 @@ def _element_kind(value, arr):
     return ""
 
 
-def as_int(value, name, minimum=None):
+def as_int(value: object, name: str, minimum: int | None = None) -> int:
     """Return ``value`` as a Python int, or raise ``ValueError`` naming ``name``."""
     if isinstance(value, (bool, np.bool_)):
         raise ValueError(f"{name} must be an integer, got the boolean {show(value)}")
     if not isinstance(value, numbers.Integral):
         if isinstance(value, numbers.Real) and float(value).is_integer():
-            value = int(value)
+            # numbers.Real declares no __int__, but the reals met here (numpy's, Fraction) have one
+            value = int(value)  # type: ignore[call-overload]
         else:
             raise ValueError(f"{name} must be an integer, got {show(value)}")
     value = int(value)
@@ -57,7 +63,8 @@ def as_int(value, name, minimum=None):
     return value
 
 
-def as_float_array(value, name, ndim=None, finite=True):
+def as_float_array(value: ArrayLike, name: str, ndim: int | None = None,
+                   finite: bool = True) -> NDArray[np.float64]:
     """Convert to a float array, checking dimension and finiteness."""
     try:
         arr = np.asarray(value)
@@ -80,7 +87,7 @@ def as_float_array(value, name, ndim=None, finite=True):
     return arr
 
 
-def as_index(i, name, n):
+def as_index(i: object, name: str, n: int) -> int:
     """An index in range(n)."""
     i = as_int(i, name)
     if not 0 <= i < n:
@@ -88,7 +95,7 @@ def as_index(i, name, n):
     return i
 
 
-def as_choice(value, name, choices):
+def as_choice(value: object, name: str, choices: Collection[str]) -> str:
     """One of a fixed set of strings, e.g. a direction ``"u"`` or ``"v"``."""
     if not isinstance(value, str) or value not in choices:
         options = ", ".join(repr(c) for c in choices)
@@ -96,7 +103,7 @@ def as_choice(value, name, choices):
     return value
 
 
-def as_bool(value, name):
+def as_bool(value: object, name: str) -> bool:
     """A flag given as a real boolean (``True``/``False``, numpy's too), nothing else."""
     if not isinstance(value, (bool, np.bool_)):
         raise ValueError(f"{name} must be True or False, got {show(value)}")
@@ -105,7 +112,8 @@ def as_bool(value, name):
 
 
 
-def as_integer_array(value, name, what="integer vertex indices"):
+def as_integer_array(value: ArrayLike, name: str,
+                     what: str = "integer vertex indices") -> NDArray[np.int64]:
     """An int64 array of integers; an integral float array (``2.0``) becomes int64, ``2.7`` is
     refused, as are booleans, text and non-finite numbers. The one place where an index array
     may arrive as floats.
@@ -133,7 +141,7 @@ def as_integer_array(value, name, what="integer vertex indices"):
     return arr.astype(np.int64)
 
 
-def as_positive(value, name):
+def as_positive(value: float, name: str) -> float:
     """A single finite number > 0, as a Python float (a size, a radius, a weight)."""
     if isinstance(value, (bool, np.bool_)):
         raise ValueError(f"{name} must be a positive number, got the boolean {show(value)}")

@@ -29,15 +29,20 @@ ValueError: F is inconsistently oriented: faces [0, 1] both run the edge 0 -> 1 
 
 from __future__ import annotations
 
+from typing import TYPE_CHECKING
+
 import numpy as np
 
 from .arrays import as_float_array, as_int, as_integer_array
 from .topology import MeshTopology, sort_edges
 
+if TYPE_CHECKING:
+    from numpy.typing import ArrayLike, NDArray
+
 __all__ = ["check_mesh", "check_mesh_topology"]
 
 
-def as_vertices(V, name="V"):
+def as_vertices(V: ArrayLike, name: str = "V") -> NDArray[np.float64]:
     """Mesh vertices as rows: a finite float array of shape (#V, 3) with at least one vertex."""
     verts = as_float_array(V, name)
     if verts.ndim != 2 or verts.shape[1] != 3 or verts.shape[0] < 1:
@@ -46,7 +51,7 @@ def as_vertices(V, name="V"):
     return verts
 
 
-def as_faces(F, n_vertices, name="F"):
+def as_faces(F: ArrayLike, n_vertices: int, name: str = "F") -> NDArray[np.int64]:
     """Triangles as rows of vertex indices: an int array of shape (#F, 3).
 
     Every index must refer to one of the ``n_vertices`` vertices, and no triangle may repeat a
@@ -70,7 +75,8 @@ def as_faces(F, n_vertices, name="F"):
     return arr
 
 
-def check_mesh(V, F, name_V="V", name_F="F"):
+def check_mesh(V: ArrayLike, F: ArrayLike, name_V: str = "V",
+               name_F: str = "F") -> tuple[NDArray[np.float64], NDArray[np.int64]]:
     """A valid triangle mesh: returns ``(V, F)`` as float64 (#V, 3) and int64 (#F, 3).
 
     Refused, each with a ``ValueError`` naming the argument and the offending face or edge:
@@ -128,7 +134,8 @@ def _refuse_bowties(tails, nxt, used, n, name_F):
                          f"fans of faces meet there; every vertex needs one fan")
 
 
-def check_mesh_topology(F, n_vertices, name_V="V", name_F="F"):
+def check_mesh_topology(F: NDArray[np.int64], n_vertices: int, name_V: str | None = "V",
+                        name_F: str = "F") -> MeshTopology:
     """The combinatorial half of :func:`check_mesh`, on faces already checked by :func:`as_faces`.
 
     Returns the mesh's :class:`~geolab.checks.topology.MeshTopology` (computed once, by one
@@ -214,7 +221,8 @@ def check_mesh_topology(F, n_vertices, name_V="V", name_F="F"):
     return topology
 
 
-def as_n_vertices(n_vertices, F=None, name="n_vertices"):
+def as_n_vertices(n_vertices: int | None, F: ArrayLike | None = None,
+                  name: str = "n_vertices") -> int:
     """The number of vertices #V: an integer >= 1; ``None`` stands for ``F.max() + 1``."""
     if n_vertices is None:
         arr = np.asarray(F)
@@ -243,7 +251,9 @@ def _given_topology(topology, F, n, name_F):
     return topology
 
 
-def checked_faces(F, n_vertices=None, topology=None, name_F="F", name_n="n_vertices"):
+def checked_faces(F: ArrayLike, n_vertices: int | None = None,
+                  topology: MeshTopology | None = None, name_F: str = "F",
+                  name_n: str = "n_vertices") -> MeshTopology:
     """F checked at :func:`check_mesh`'s level over ``n_vertices`` vertices: its MeshTopology.
 
     With ``topology`` (a :class:`MeshTopology` from an earlier check of the same faces),
@@ -256,7 +266,9 @@ def checked_faces(F, n_vertices=None, topology=None, name_F="F", name_n="n_verti
     return check_mesh_topology(faces, n, None, name_F)
 
 
-def checked_mesh(V, F, topology=None, name_V="V", name_F="F"):
+def checked_mesh(V: ArrayLike, F: ArrayLike, topology: MeshTopology | None = None,
+                 name_V: str = "V", name_F: str = "F"
+                 ) -> tuple[NDArray[np.float64], MeshTopology]:
     """(V, its MeshTopology): :func:`check_mesh` once, or V alone checked against ``topology``."""
     V = as_vertices(V, name_V)
     if topology is not None:

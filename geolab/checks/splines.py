@@ -6,19 +6,25 @@ module; their signatures are part of the spline code's contract).
 
 from __future__ import annotations
 
+from collections.abc import Sequence
+from typing import TYPE_CHECKING
+
 import numpy as np
 
 from .arrays import as_float_array, as_int
 from .arrays import show as _show
 from .tolerances import DOMAIN_RTOL, DOMAIN_ULPS
 
+if TYPE_CHECKING:
+    from numpy.typing import ArrayLike, NDArray
 
-def as_degree(p, name="p"):
+
+def as_degree(p: object, name: str = "p") -> int:
     """The degree of a B-spline: an integer >= 0 (the notes call it the order p)."""
     return as_int(p, name, minimum=0)
 
 
-def as_knots(knots, name="knots"):
+def as_knots(knots: ArrayLike, name: str = "knots") -> NDArray[np.float64]:
     """A knot vector: a 1-D, finite, non-decreasing float array with at least two knots.
 
     Knots are never sorted or normalised behind the caller's back: decreasing knots are an
@@ -50,7 +56,8 @@ def as_knots(knots, name="knots"):
     return u
 
 
-def check_knots_for_degree(knots, p, name="knots", degree_name="p"):
+def check_knots_for_degree(knots: NDArray[np.float64], p: int, name: str = "knots",
+                           degree_name: str = "p") -> None:
     """Check that a knot vector has enough knots for at least one basis function of degree p."""
     if knots.size < p + 2:
         raise ValueError(
@@ -59,7 +66,8 @@ def check_knots_for_degree(knots, p, name="knots", degree_name="p"):
         )
 
 
-def check_multiplicity(knots, p, name="knots", degree_name="p"):
+def check_multiplicity(knots: NDArray[np.float64], p: int, name: str = "knots",
+                       degree_name: str = "p") -> None:
     """No knot of a spline may repeat more than p+1 times.
 
     A run of p+2 equal knots makes a basis function vanish identically, so its control point
@@ -78,7 +86,8 @@ def check_multiplicity(knots, p, name="knots", degree_name="p"):
             )
 
 
-def check_domain(knots, p, name="knots", degree_name="p"):
+def check_domain(knots: NDArray[np.float64], p: int, name: str = "knots",
+                 degree_name: str = "p") -> tuple[float, float]:
     """Return the trimmed domain (u_p, u_{k-p}) of a knot vector, checking that it is not empty."""
     k = knots.size - 1
     if k - p <= p or not knots[k - p] > knots[p]:
@@ -90,7 +99,7 @@ def check_domain(knots, p, name="knots", degree_name="p"):
     return float(knots[p]), float(knots[k - p])
 
 
-def as_points(P, name="P", n_expected=None):
+def as_points(P: ArrayLike, name: str = "P", n_expected: int | None = None) -> NDArray[np.float64]:
     """Control points as rows: a finite float array of shape (n+1, d) with d >= 1."""
     pts = as_float_array(P, name)
     if pts.ndim != 2:
@@ -104,7 +113,8 @@ def as_points(P, name="P", n_expected=None):
     return pts
 
 
-def check_point_count(n_points, knots, p, name="P", knots_name="knots", degree_name="p"):
+def check_point_count(n_points: int, knots: NDArray[np.float64], p: int, name: str = "P",
+                      knots_name: str = "knots", degree_name: str = "p") -> None:
     """The number of control points must equal the number of basis functions, len(knots)-p-1."""
     expected = knots.size - p - 1
     if n_points != expected:
@@ -116,7 +126,7 @@ def check_point_count(n_points, knots, p, name="P", knots_name="knots", degree_n
         )
 
 
-def check_enough_points(n_points, p, name="P", degree_name="p"):
+def check_enough_points(n_points: int, p: int, name: str = "P", degree_name: str = "p") -> None:
     """A spline of degree p needs at least p+1 control points (else its domain is empty)."""
     if n_points < p + 1:
         d = degree_name
@@ -127,7 +137,9 @@ def check_enough_points(n_points, p, name="P", degree_name="p"):
         )
 
 
-def as_spline_knots(knots, n_points, p, name="knots", degree_name="p", points_name="P"):
+def as_spline_knots(knots: ArrayLike | None, n_points: int, p: int, name: str = "knots",
+                    degree_name: str = "p", points_name: str = "P"
+                    ) -> tuple[NDArray[np.float64], tuple[float, float]]:
     """Check the knots of a spline with ``n_points`` control points of degree p: (knots, domain).
 
     The one check shared by curves and by each direction of a surface: enough control points
@@ -146,7 +158,8 @@ def as_spline_knots(knots, n_points, p, name="knots", degree_name="p", points_na
     return t, check_domain(t, p, name, degree_name)
 
 
-def as_parameters(u, interval, name="u"):
+def as_parameters(u: ArrayLike, interval: tuple[float, float],
+                  name: str = "u") -> NDArray[np.float64]:
     """Parameters as a float array inside the closed ``interval`` (a, b).
 
     Values within ``DOMAIN_RTOL * (b - a)`` (at least ``DOMAIN_ULPS`` units in the last place of
@@ -172,7 +185,8 @@ def as_parameters(u, interval, name="u"):
     return arr
 
 
-def as_weights(w, name="w", shape=None):
+def as_weights(w: ArrayLike, name: str = "w",
+               shape: Sequence[int] | None = None) -> NDArray[np.float64]:
     """Weights of a rational curve or surface: finite and strictly positive, of ``shape``.
 
     A zero weight would remove its control point's influence and make the denominator of the
@@ -191,7 +205,7 @@ def as_weights(w, name="w", shape=None):
     return arr
 
 
-def check_enough_polygon_points(n_points, needed, what, name="P"):
+def check_enough_polygon_points(n_points: int, needed: int, what: str, name: str = "P") -> None:
     """A subdivision rule needs at least ``needed`` points; ``what`` says which rule and why."""
     if n_points < needed:
         raise ValueError(f"{name} has {n_points} points, but {what} needs at least {needed}")

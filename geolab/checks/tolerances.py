@@ -7,7 +7,14 @@ diagonal), so that a shape and its scaled copy get the same answers.
 
 from __future__ import annotations
 
+from typing import TYPE_CHECKING
+
 import numpy as np
+
+if TYPE_CHECKING:
+    from collections.abc import Iterable
+
+    from numpy.typing import ArrayLike
 
 __all__ = ["DOMAIN_RTOL", "DOMAIN_ULPS", "DEGENERATE_RTOL", "KNOT_RTOL", "WELD_RTOL",
            "MESH_RTOL", "degeneracy_tolerance", "mesh_scale"]
@@ -30,7 +37,7 @@ DOMAIN_ULPS = 4
 DEGENERATE_RTOL = 1e-10
 
 
-def degeneracy_tolerance(points, widths):
+def degeneracy_tolerance(points: ArrayLike, widths: Iterable[float]) -> float:
     """The length below which a product of derivatives counts as zero (``DEGENERATE_RTOL``).
 
     Parameters
@@ -76,7 +83,7 @@ KNOT_RTOL = 1e-12
 MESH_RTOL = 1e-12
 
 
-def mesh_scale(V):
+def mesh_scale(V: ArrayLike) -> float:
     """The length of the bounding-box diagonal of V, the scale that mesh tolerances are relative to."""
     V = np.asarray(V, dtype=float)
     if V.size == 0:

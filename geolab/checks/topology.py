@@ -25,8 +25,12 @@ False
 from __future__ import annotations
 
 from dataclasses import dataclass
+from typing import TYPE_CHECKING
 
 import numpy as np
+
+if TYPE_CHECKING:
+    from numpy.typing import NDArray
 
 __all__ = ["MeshTopology"]
 
@@ -68,28 +72,29 @@ class MeshTopology:
     edge_counts: np.ndarray
     edge_half_edges: np.ndarray
 
-    def __post_init__(self):
+    def __post_init__(self) -> None:
         for value in vars(self).values():
             if isinstance(value, np.ndarray):
                 value.setflags(write=False)
 
     @property
-    def n_faces(self):
+    def n_faces(self) -> int:
         """#F."""
         return int(self.F.shape[0])
 
     @property
-    def boundary(self):
+    def boundary(self) -> NDArray[np.bool_]:
         """(#E,) bool: True on the edges of one face."""
         return self.edge_half_edges[:, 1] < 0
 
-    def arrays(self):
+    def arrays(self) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray, np.ndarray,
+                              np.ndarray]:
         """The six arrays of :func:`geolab.half_edge_topology`, in its order."""
         return (self.E, self.face_edges, self.edge_faces, self.twin, self.edge_counts,
                 self.edge_half_edges)
 
 
-def sort_edges(F, n_vertices):
+def sort_edges(F: NDArray[np.int64], n_vertices: int) -> MeshTopology:
     """Sort the 3·#F half-edges of F by their undirected edge: the :class:`MeshTopology`.
 
     The one sort of integer keys ``min(a, b) · #V + max(a, b)`` that every edge quantity of

@@ -84,6 +84,11 @@ class Surface:
     derives from the net.
     """
 
+    # what _set_knots and _set_net keep (declared for the type checker only)
+    _P: NDArray[np.float64]
+    _domain_u: tuple[float, float]
+    _domain_v: tuple[float, float]
+
     # -- construction (for the subclasses) -----------------------------------------------
     def _set_knots(self, shape, p, q, knots_u, knots_v):
         """Check both knot vectors against the net's (n+1, m+1) ``shape``; keep copies."""

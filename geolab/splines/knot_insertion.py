@@ -238,8 +238,8 @@ def insert_knot(shape: Shape, u: float, times: int = 1,
     """
     direction = _direction_of(shape, direction)
     times = as_int(times, "times", minimum=1)
-    u = as_float_array(u, "u", ndim=0, finite=False)
-    return _apply(shape, direction, lambda t, p, Pw, name: _insert_array(t, p, Pw, u, times, name))
+    x = as_float_array(u, "u", ndim=0, finite=False)
+    return _apply(shape, direction, lambda t, p, Pw, name: _insert_array(t, p, Pw, x, times, name))
 
 
 def refine_knots(shape: Shape, new_knots: ArrayLike,
