@@ -39,9 +39,17 @@ Examples
 
 from __future__ import annotations
 
+from typing import TYPE_CHECKING
+
 import numpy as np
 
 from ..checks import checked_faces
+
+if TYPE_CHECKING:
+    from numpy.typing import ArrayLike, NDArray
+    from scipy.sparse import csr_matrix
+
+    from ..checks import MeshTopology
 
 __all__ = [
     "edges",
@@ -69,7 +77,8 @@ def _split_faces(F, face_edges, n):
                            np.stack([mca, mbc, c], axis=1), np.stack([mab, mbc, mca], axis=1)])
 
 
-def edge_topology(F, *, topology=None):
+def edge_topology(F: ArrayLike, *, topology: MeshTopology | None = None
+                 ) -> tuple[NDArray[np.int64], NDArray[np.int64], NDArray[np.int64]]:
     """The unique edges of F, the edge of every face edge, and the faces of every edge.
 
     Parameters
@@ -101,7 +110,7 @@ def edge_topology(F, *, topology=None):
     return t.E.copy(), t.face_edges.copy(), t.edge_faces.copy()   # the caller's to change
 
 
-def edges(F, *, topology=None):
+def edges(F: ArrayLike, *, topology: MeshTopology | None = None) -> NDArray[np.int64]:
     """The unique undirected edges of F, shape (#E, 2), each ``(a, b)`` with ``a < b``.
 
     Examples
@@ -122,7 +131,7 @@ def _boundary_edges(t):
     return B[np.lexsort((B[:, 1], B[:, 0]))]
 
 
-def boundary_edges(F, *, topology=None):
+def boundary_edges(F: ArrayLike, *, topology: MeshTopology | None = None) -> NDArray[np.int64]:
     """The edges that belong to one face only, oriented as that face runs, shape (#B, 2).
 
     Following the faces' counter-clockwise order, a boundary edge ``(a, b)`` has the mesh on its
@@ -137,7 +146,8 @@ def boundary_edges(F, *, topology=None):
     return _boundary_edges(checked_faces(F, topology=topology))
 
 
-def boundary_vertices(F, n_vertices, *, topology=None):
+def boundary_vertices(F: ArrayLike, n_vertices: int, *, topology: MeshTopology | None = None
+                     ) -> NDArray[np.bool_]:
     """A boolean mask of shape (n_vertices,): True on the vertices of boundary edges."""
     t = checked_faces(F, n_vertices, topology=topology)
     mask = np.zeros(t.n_vertices, dtype=bool)
@@ -145,7 +155,8 @@ def boundary_vertices(F, n_vertices, *, topology=None):
     return mask
 
 
-def boundary_loops(F, *, topology=None):
+def boundary_loops(F: ArrayLike, *, topology: MeshTopology | None = None
+                  ) -> list[NDArray[np.int64]]:
     """The closed boundary curves of F, each an int64 array of vertices in the faces' order.
 
     Each loop starts at its smallest vertex index and runs with the mesh on its left. Loops are
@@ -205,7 +216,8 @@ def _adjacency(t):
     return A
 
 
-def adjacency_matrix(F, n_vertices, *, topology=None):
+def adjacency_matrix(F: ArrayLike, n_vertices: int, *, topology: MeshTopology | None = None
+                    ) -> csr_matrix:
     """The vertex adjacency of F as a symmetric CSR matrix of shape (n_vertices, n_vertices).
 
     Entry (i, j) is 1.0 where ``i`` and ``j`` share an edge, 0 elsewhere (and on the diagonal).
@@ -219,13 +231,15 @@ def adjacency_matrix(F, n_vertices, *, topology=None):
     return _adjacency(checked_faces(F, n_vertices, topology=topology))
 
 
-def valence(F, n_vertices, *, topology=None):
+def valence(F: ArrayLike, n_vertices: int, *, topology: MeshTopology | None = None
+           ) -> NDArray[np.int64]:
     """The number of neighbours n_i of each vertex (its number of edges), shape (n_vertices,)."""
     t = checked_faces(F, n_vertices, topology=topology)
     return np.bincount(t.E.reshape(-1), minlength=t.n_vertices).astype(np.int64)
 
 
-def one_rings(F, n_vertices, *, topology=None):
+def one_rings(F: ArrayLike, n_vertices: int, *, topology: MeshTopology | None = None
+             ) -> tuple[NDArray[np.int64], NDArray[np.int64]]:
     """The one-ring N_i of every vertex, in compressed form.
 
     Returns
@@ -246,19 +260,22 @@ def one_rings(F, n_vertices, *, topology=None):
     return A.indptr.astype(np.int64), A.indices.astype(np.int64)
 
 
-def vertex_face_counts(F, n_vertices, *, topology=None):
+def vertex_face_counts(F: ArrayLike, n_vertices: int, *, topology: MeshTopology | None = None
+                      ) -> NDArray[np.int64]:
     """How many faces meet at each vertex, shape (n_vertices,)."""
     t = checked_faces(F, n_vertices, topology=topology)
     return np.bincount(t.F.reshape(-1), minlength=t.n_vertices).astype(np.int64)
 
 
-def euler_characteristic(F, n_vertices, *, topology=None):
+def euler_characteristic(F: ArrayLike, n_vertices: int, *, topology: MeshTopology | None = None
+                        ) -> int:
     """χ = #V − #E + #F (2 for a closed surface of genus 0, 0 for a torus, 1 for a disc)."""
     t = checked_faces(F, n_vertices, topology=topology)
     return t.n_vertices - t.E.shape[0] + t.n_faces
 
 
-def half_edge_topology(F, n_vertices=None, *, topology=None):
+def half_edge_topology(F: ArrayLike, n_vertices: int | None = None, *,
+                       topology: MeshTopology | None = None) -> tuple[NDArray[np.int64], ...]:
     """Everything :func:`edge_topology` gives, plus the twin of every face edge, from one sort.
 
     Face edge ``(f, c)`` is numbered ``h = 3 f + c`` (a *half-edge*, running from ``F[f, c]``

@@ -38,10 +38,18 @@ Examples
 
 from __future__ import annotations
 
+from typing import TYPE_CHECKING
+
 import numpy as np
 
 from ..checks import MESH_RTOL, checked_faces, checked_mesh, mesh_scale
 from .connectivity import _adjacency
+
+if TYPE_CHECKING:
+    from numpy.typing import ArrayLike, NDArray
+    from scipy.sparse import csr_matrix
+
+    from ..checks import MeshTopology
 
 __all__ = [
     "uniform_laplacian",
@@ -53,7 +61,8 @@ __all__ = [
 ]
 
 
-def uniform_laplacian(F, n_vertices, *, topology=None):
+def uniform_laplacian(F: ArrayLike, n_vertices: int, *, topology: MeshTopology | None = None
+                     ) -> csr_matrix:
     """The uniform Laplacian M of shape (n_vertices, n_vertices), CSR, with D = M X.
 
     Row i holds 1 on the diagonal and −1/n_i in the columns of the n_i neighbours of vertex i:
@@ -102,7 +111,8 @@ def uniform_laplacian(F, n_vertices, *, topology=None):
     return M
 
 
-def differential_coordinates(V, F, *, topology=None):
+def differential_coordinates(V: ArrayLike, F: ArrayLike, *, topology: MeshTopology | None = None
+                            ) -> NDArray[np.float64]:
     """The differential coordinates D = M V, shape (#V, 3): d_i = x_i − (1/n_i) Σ_{j∈N_i} x_j.
 
     The direction of d_i roughly follows the surface normal at x_i and its length grows with the
@@ -148,7 +158,8 @@ def _corner_cotangents(V, F, name_F="F"):
     return cots
 
 
-def cotangent_weights(V, F, *, topology=None):
+def cotangent_weights(V: ArrayLike, F: ArrayLike, *, topology: MeshTopology | None = None
+                     ) -> csr_matrix:
     """The symmetric edge weights w_ij = ½ (cot α_ij + cot β_ij), as CSR (#V, #V), zero diagonal.
 
     α_ij and β_ij are the angles opposite the edge (i, j) in its two triangles (a boundary edge
@@ -181,7 +192,8 @@ def cotangent_weights(V, F, *, topology=None):
     return W
 
 
-def cotangent_laplacian(V, F, *, topology=None):
+def cotangent_laplacian(V: ArrayLike, F: ArrayLike, *, topology: MeshTopology | None = None
+                       ) -> csr_matrix:
     """The cotangent Laplacian L_c, CSR of shape (#V, #V), symmetric positive semi-definite.
 
         (L_c)_ij = −½ (cot α_ij + cot β_ij)   for an edge (i, j),
@@ -212,7 +224,7 @@ def cotangent_laplacian(V, F, *, topology=None):
     return laplacian_of_weights(cotangent_weights(V, F, topology=topology))
 
 
-def laplacian_of_weights(W):
+def laplacian_of_weights(W: csr_matrix) -> csr_matrix:
     """diag(Σ_j w_ij) − W: the Laplacian of symmetric edge weights (CSR, sorted indices)."""
     from scipy.sparse import csr_matrix, diags
 
@@ -221,7 +233,8 @@ def laplacian_of_weights(W):
     return L
 
 
-def face_normals(V, F, *, topology=None):
+def face_normals(V: ArrayLike, F: ArrayLike, *, topology: MeshTopology | None = None
+                ) -> NDArray[np.float64]:
     """Unit normals of the triangles, shape (#F, 3), pointing to the side the faces run
     counter-clockwise around (outwards for a closed, consistently oriented mesh).
 
@@ -247,7 +260,8 @@ def face_normals(V, F, *, topology=None):
     return N / length[:, None]
 
 
-def vertex_normals(V, F, *, topology=None):
+def vertex_normals(V: ArrayLike, F: ArrayLike, *, topology: MeshTopology | None = None
+                  ) -> NDArray[np.float64]:
     """Area-weighted unit vertex normals, shape (#V, 3).
 
     n_i = Σ_{f ∋ i} A_f n_f / |Σ_{f ∋ i} A_f n_f|, with A_f n_f = ½ (x_1 − x_0) × (x_2 − x_0) the
@@ -282,4 +296,4 @@ def vertex_normals(V, F, *, topology=None):
     ok = length > MESH_RTOL * scale * scale
     out = np.zeros_like(N)
     out[ok] = N[ok] / length[ok, None]
-    return out
+    return out  # type: ignore[return-value]  # numpy's stub: bincount with float weights is int

@@ -37,11 +37,17 @@ Examples
 
 from __future__ import annotations
 
+from typing import TYPE_CHECKING, Literal
+
 import numpy as np
 
 from ..checks import as_choice, as_int, as_integer_array, checked_faces, checked_mesh
 from ..checks.topology import sort_edges
 from .connectivity import _split_faces
+
+if TYPE_CHECKING:
+    from numpy.typing import ArrayLike, NDArray
+    from scipy.sparse import csr_matrix
 
 __all__ = ["loop_beta", "loop_matrix", "loop_subdivide", "loop_limit_positions",
            "loop_subdivided_creases"]
@@ -67,7 +73,8 @@ def _beta_and_centre(n, rule):
     return beta, centre
 
 
-def loop_beta(n, rule="warren"):
+def loop_beta(n: ArrayLike, rule: Literal["warren", "loop"] = "warren"
+             ) -> float | NDArray[np.float64]:
     r"""The weight β_n that an old interior vertex of valence n gives each of its neighbours.
 
     The vertex keeps the weight 1 − nβ_n itself (the notes leave this implicit).
@@ -192,7 +199,8 @@ def _checked_faces(F, n_vertices):
     return topology.F, topology.n_vertices, topology
 
 
-def loop_matrix(F, n_vertices, rule="warren", creases=None):
+def loop_matrix(F: ArrayLike, n_vertices: int, rule: Literal["warren", "loop"] = "warren",
+                creases: ArrayLike | None = None) -> tuple[csr_matrix, NDArray[np.int64]]:
     r"""The sparse subdivision matrix of one Loop step, and the new faces.
 
     Parameters
@@ -287,7 +295,9 @@ def _step(V, F, n, topology, rule, crease_ids):
     return np.concatenate([old, new]), _split_faces(F, topology.face_edges, n)
 
 
-def loop_subdivide(V, F, steps=1, rule="warren", creases=None):
+def loop_subdivide(V: ArrayLike, F: ArrayLike, steps: int = 1,
+                   rule: Literal["warren", "loop"] = "warren", creases: ArrayLike | None = None
+                  ) -> tuple[NDArray[np.float64], NDArray[np.int64]]:
     r"""Loop subdivision, ``steps`` times: each step splits every triangle into four.
 
     After each step the mesh has #V + #E vertices, 4·#F faces and 2#E + 3#F edges; the Euler
@@ -330,6 +340,7 @@ def loop_subdivide(V, F, steps=1, rule="warren", creases=None):
     rule = _check_rule(rule)
     V1, F1, n, topology = _checked_mesh(V, F)
     crease_ids = _as_creases(creases, topology.E, n)
+    crease_pairs: NDArray[np.int64]  # set by step 0, read from step 1 on
     for step in range(steps):  # a handful of levels, each one vectorised
         if step:  # the split of a valid mesh is valid: its topology needs no new checks
             topology = sort_edges(F1, n)
@@ -346,7 +357,7 @@ def _checked_mesh(V, F):
     return V.copy(), topology.F, V.shape[0], topology
 
 
-def loop_subdivided_creases(creases, F, n_vertices):
+def loop_subdivided_creases(creases: ArrayLike, F: ArrayLike, n_vertices: int) -> NDArray[np.int64]:
     """The crease edges of the next level: each crease (a, b) becomes (a, m) and (m, b).
 
     Here m = n_vertices + e is the new vertex on the crease's edge e (:func:`geolab.meshes.connectivity.edges`
@@ -380,7 +391,8 @@ def loop_subdivided_creases(creases, F, n_vertices):
     return _next_creases(pairs, crease_ids, n)
 
 
-def loop_limit_positions(V, F, rule="warren"):
+def loop_limit_positions(V: ArrayLike, F: ArrayLike, rule: Literal["warren", "loop"] = "warren"
+                        ) -> NDArray[np.float64]:
     r"""Every vertex of the control mesh pushed to the limit surface of Loop subdivision.
 
     An interior vertex of valence n goes to

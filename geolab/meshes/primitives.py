@@ -14,15 +14,20 @@ Examples
 
 from __future__ import annotations
 
+from typing import TYPE_CHECKING
+
 import numpy as np
 
 from ..checks import as_float_array, as_int
 from ..checks import as_positive as _positive
 
+if TYPE_CHECKING:
+    from numpy.typing import NDArray
+
 __all__ = ["tetrahedron", "octahedron", "icosahedron", "icosphere", "grid_patch", "torus"]
 
 
-def tetrahedron():
+def tetrahedron() -> tuple[NDArray[np.float64], NDArray[np.int64]]:
     """The regular tetrahedron inscribed in the unit sphere: 4 vertices, 4 faces, valence 3.
 
     Examples
@@ -36,7 +41,7 @@ def tetrahedron():
     return V, F
 
 
-def octahedron():
+def octahedron() -> tuple[NDArray[np.float64], NDArray[np.int64]]:
     """The regular octahedron with vertices ±e_x, ±e_y, ±e_z: 6 vertices, 8 faces, valence 4."""
     V = np.array([[1, 0, 0], [-1, 0, 0], [0, 1, 0], [0, -1, 0], [0, 0, 1], [0, 0, -1]],
                  dtype=float)
@@ -45,7 +50,7 @@ def octahedron():
     return V, F
 
 
-def icosahedron():
+def icosahedron() -> tuple[NDArray[np.float64], NDArray[np.int64]]:
     """The regular icosahedron inscribed in the unit sphere: 12 vertices, 20 faces, valence 5.
 
     Its vertices are the cyclic permutations of (0, ±1, ±φ), φ = (1 + √5)/2, scaled to unit
@@ -73,7 +78,7 @@ def _midpoint_split(V, F):
     return V1, _split_faces(F, t.face_edges, V.shape[0])
 
 
-def icosphere(n=2, radius=1.0):
+def icosphere(n: int = 2, radius: float = 1.0) -> tuple[NDArray[np.float64], NDArray[np.int64]]:
     """The icosahedron split ``n`` times 1-to-4, every vertex pushed onto the sphere.
 
     It has 20·4^n faces, 10·4^n + 2 vertices and 30·4^n edges; its 12 original vertices keep
@@ -100,7 +105,8 @@ def icosphere(n=2, radius=1.0):
     return radius * V, F
 
 
-def grid_patch(nx=8, ny=8, size=(1.0, 1.0)):
+def grid_patch(nx: int = 8, ny: int = 8, size: tuple[float, float] = (1.0, 1.0)
+              ) -> tuple[NDArray[np.float64], NDArray[np.int64]]:
     """A flat rectangular patch in the plane z = 0, split into 2·nx·ny triangles.
 
     Vertex ``r * (nx + 1) + s`` sits at ``(s / nx · size[0], r / ny · size[1], 0)``; every square
@@ -128,7 +134,8 @@ def grid_patch(nx=8, ny=8, size=(1.0, 1.0)):
     return V, F.astype(np.int64)
 
 
-def torus(R=1.0, r=0.35, nu=32, nv=16):
+def torus(R: float = 1.0, r: float = 0.35, nu: int = 32, nv: int = 16
+         ) -> tuple[NDArray[np.float64], NDArray[np.int64]]:
     """A torus about the z axis, tube radius ``r`` around a circle of radius ``R``.
 
     Vertex ``a * nv + b`` sits at angle 2πa/nu around the axis and 2πb/nv around the tube:
@@ -158,7 +165,8 @@ def torus(R=1.0, r=0.35, nu=32, nv=16):
 __all__ += ["bar"]
 
 
-def bar(size=(1.0, 1.0, 4.0), n=(2, 2, 8)):
+def bar(size: tuple[float, float, float] = (1.0, 1.0, 4.0), n: tuple[int, int, int] = (2, 2, 8)
+       ) -> tuple[NDArray[np.float64], NDArray[np.int64]]:
     """A closed box centred at the origin, its six sides split into grids of triangles.
 
     The box spans ``[-size[i]/2, size[i]/2]`` along axis i and is cut into ``n[i]`` equal steps

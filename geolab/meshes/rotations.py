@@ -8,14 +8,19 @@ per local step, on one matrix per vertex.
 
 from __future__ import annotations
 
+from typing import TYPE_CHECKING
+
 import numpy as np
 
 from ..checks import as_float_array
 
+if TYPE_CHECKING:
+    from numpy.typing import ArrayLike, NDArray
+
 __all__ = ["best_rotations", "rotation_about"]
 
 
-def rotation_about(axis, angle):
+def rotation_about(axis: ArrayLike, angle: float) -> NDArray[np.float64]:
     """The rotation matrix (3, 3) by ``angle`` radians about ``axis`` (Rodrigues' formula).
 
     With a = axis / ‖axis‖ and K the cross-product matrix of a (K x = a × x),
@@ -109,7 +114,7 @@ def _polar_block(C, tol, max_iter):
     return X.T.reshape(-1, 3, 3), ok & converged
 
 
-def best_rotations(C):
+def best_rotations(C: ArrayLike) -> NDArray[np.float64]:
     """The rotations R_i maximising tr(R_iᵀ C_i), for a stack C of shape (k, 3, 3).
 
     With the SVD C_i = U_i Σ_i V_iᵀ the maximiser is R_i = U_i V_iᵀ, unless that has determinant

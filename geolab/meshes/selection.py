@@ -26,6 +26,8 @@ Examples
 
 from __future__ import annotations
 
+from typing import TYPE_CHECKING
+
 import numpy as np
 
 from ..checks import (
@@ -38,10 +40,15 @@ from ..checks import (
 )
 from .connectivity import _adjacency
 
+if TYPE_CHECKING:
+    from numpy.typing import ArrayLike, NDArray
+
+    from ..checks import MeshTopology
+
 __all__ = ["select_sphere", "select_rings", "region_boundary"]
 
 
-def as_index_set(indices, n_vertices, name):
+def as_index_set(indices: ArrayLike, n_vertices: int, name: str) -> NDArray[np.int64]:
     """Vertex indices as a sorted, duplicate-free int64 array, each in 0..n_vertices−1.
 
     Accepts a sequence of integers or a boolean mask of length ``n_vertices``. An empty set is
@@ -68,7 +75,7 @@ def as_index_set(indices, n_vertices, name):
     return np.unique(arr)
 
 
-def select_sphere(V, center, radius):
+def select_sphere(V: ArrayLike, center: ArrayLike, radius: float) -> NDArray[np.int64]:
     """The vertices within ``radius`` of ``center`` (the sphere's surface included), sorted.
 
     Returns the indices i with |x_i − center| ≤ radius, to a round-off tolerance of
@@ -113,7 +120,8 @@ def select_sphere(V, center, radius):
     return inside.astype(np.int64)
 
 
-def select_rings(F, seeds, rings, n_vertices=None, *, topology=None):
+def select_rings(F: ArrayLike, seeds: ArrayLike, rings: int, n_vertices: int | None = None, *,
+                 topology: MeshTopology | None = None) -> NDArray[np.int64]:
     """The vertices within ``rings`` edges of the ``seeds`` (graph distance ≤ rings), sorted.
 
     ``rings = 0`` gives the seeds themselves, ``rings = 1`` adds their one-rings N_i, and so on.
@@ -155,7 +163,8 @@ def select_rings(F, seeds, rings, n_vertices=None, *, topology=None):
     return np.flatnonzero(inside).astype(np.int64)
 
 
-def region_boundary(F, roi, n_vertices=None, *, topology=None):
+def region_boundary(F: ArrayLike, roi: ArrayLike, n_vertices: int | None = None, *,
+                    topology: MeshTopology | None = None) -> NDArray[np.int64]:
     """The fixed ring of a region: the vertices outside ``roi`` with a neighbour inside, sorted.
 
     In Laplacian editing these are the vertices that stay put and anchor the region (the notes'
