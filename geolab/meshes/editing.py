@@ -67,6 +67,8 @@ True
 
 from __future__ import annotations
 
+from typing import TYPE_CHECKING, Any, Literal
+
 import numpy as np
 
 from ..checks import as_bool, as_choice, as_float_array, as_int, as_positive, checked_mesh
@@ -75,6 +77,10 @@ from .connectivity import _adjacency
 from .laplacian import cotangent_weights, laplacian_of_weights, uniform_laplacian
 from .rotations import best_rotations
 from .selection import _ring_of, as_index_set
+
+if TYPE_CHECKING:
+    from numpy.typing import ArrayLike, NDArray
+    from scipy.sparse import csr_matrix
 
 __all__ = ["LaplacianEditor", "best_rotations"]
 
@@ -161,8 +167,32 @@ class LaplacianEditor:
                  "_laplacian", "_lam", "_factor", "_L_rows", "_d", "_b0", "_hl", "_Y0", "_Z",
                  "_rig", "_last")
 
-    def __init__(self, V, F, handles, roi=None, weight=1.0, rigid=False, iterations=10,
-                 laplacian="uniform", laplacian_weight=1.0):
+    # the slots' types, for the type checker (each is set once, in __init__; _Y0 and _Z are
+    # None on a rigid editor and _rig on a linear one, which never read them)
+    _V: NDArray[np.float64]
+    _F: NDArray[np.int64]
+    _handles: NDArray[np.int64]
+    _roi: NDArray[np.int64]
+    _ring: NDArray[np.int64]
+    _weight: float
+    _rigid: bool
+    _iterations: int
+    _laplacian: Literal["uniform", "cotangent"]
+    _lam: float
+    _factor: SPDFactor
+    _L_rows: csr_matrix
+    _d: NDArray[np.float64]
+    _b0: NDArray[np.float64]
+    _hl: NDArray[np.int64]
+    _Y0: NDArray[np.float64]
+    _Z: NDArray[np.float64]
+    _rig: dict[str, Any]
+    _last: dict[str, Any]
+
+    def __init__(self, V: ArrayLike, F: ArrayLike, handles: ArrayLike, roi: ArrayLike | None = None,
+                 weight: float = 1.0, rigid: bool = False, iterations: int = 10,
+                 laplacian: Literal["uniform", "cotangent"] = "uniform",
+                 laplacian_weight: float = 1.0) -> None:
         from scipy.sparse import csr_matrix, diags
 
         V, topology = checked_mesh(V, F)   # the one check and the one sort of the edges
@@ -201,6 +231,7 @@ class LaplacianEditor:
             W = cotangent_weights(V, F, topology=topology)
             Lc = laplacian_of_weights(W)
         L = uniform_laplacian(F, n, topology=topology) if laplacian == "uniform" else Lc
+        assert L is not None  # Lc is built whenever the Laplacian is the cotangent one
         L_rows = csr_matrix(L[roi])
         A = csr_matrix(L_rows[:, roi])
         s = np.zeros(roi.size)
@@ -314,19 +345,58 @@ class LaplacianEditor:
 
     # -- read-only attributes -----------------------------------------------------------------
 
-    V = property(lambda self: self._V, doc="The rest mesh x̄, shape (#V, 3) (read-only).")
-    F = property(lambda self: self._F, doc="The faces, shape (#F, 3) (read-only).")
-    handles = property(lambda self: self._handles, doc="The handle vertices, in targets' order.")
-    roi = property(lambda self: self._roi, doc="The region of influence Ω, sorted.")
-    ring = property(lambda self: self._ring, doc="The fixed ring around Ω, sorted.")
-    weight = property(lambda self: self._weight, doc="The handles' weight w.")
-    rigid = property(lambda self: self._rigid, doc="Whether the rigidity term is used.")
-    iterations = property(lambda self: self._iterations, doc="Local/global iterations.")
-    laplacian = property(lambda self: self._laplacian, doc='"uniform" or "cotangent".')
-    laplacian_weight = property(lambda self: self._lam, doc="The Laplacian term's factor λ.")
+    @property
+    def V(self) -> NDArray[np.float64]:
+        """The rest mesh x̄, shape (#V, 3) (read-only)."""
+        return self._V
 
     @property
-    def energy(self):
+    def F(self) -> NDArray[np.int64]:
+        """The faces, shape (#F, 3) (read-only)."""
+        return self._F
+
+    @property
+    def handles(self) -> NDArray[np.int64]:
+        """The handle vertices, in targets' order."""
+        return self._handles
+
+    @property
+    def roi(self) -> NDArray[np.int64]:
+        """The region of influence Ω, sorted."""
+        return self._roi
+
+    @property
+    def ring(self) -> NDArray[np.int64]:
+        """The fixed ring around Ω, sorted."""
+        return self._ring
+
+    @property
+    def weight(self) -> float:
+        """The handles' weight w."""
+        return self._weight
+
+    @property
+    def rigid(self) -> bool:
+        """Whether the rigidity term is used."""
+        return self._rigid
+
+    @property
+    def iterations(self) -> int:
+        """Local/global iterations."""
+        return self._iterations
+
+    @property
+    def laplacian(self) -> Literal["uniform", "cotangent"]:
+        """``"uniform"`` or ``"cotangent"``: the Laplacian of the Laplacian term."""
+        return self._laplacian
+
+    @property
+    def laplacian_weight(self) -> float:
+        """The Laplacian term's factor λ."""
+        return self._lam
+
+    @property
+    def energy(self) -> dict[str, float]:
         """The terms of E(X) for the last result (a new dict each time)."""
         last = self._last
         if last["energy"] is None:
@@ -335,7 +405,7 @@ class LaplacianEditor:
         return dict(last["energy"])
 
     @property
-    def energies(self):
+    def energies(self) -> list[float]:
         """Total E of the starting guess and after each iteration of the last rigid edit."""
         return list(self._last["energies"])
 
@@ -356,7 +426,7 @@ class LaplacianEditor:
         X[self._roi] = X_roi
         return X
 
-    def deform(self, targets):
+    def deform(self, targets: ArrayLike) -> NDArray[np.float64]:
         """The edited mesh for handle targets t_c, shape (#V, 3).
 
         Parameters
@@ -388,7 +458,7 @@ class LaplacianEditor:
         self._record(X=X, T=T, energy=terms, energies=energies)
         return X.copy()
 
-    def deform_affine(self, A, t=None):
+    def deform_affine(self, A: ArrayLike, t: ArrayLike | None = None) -> NDArray[np.float64]:
         """The edited mesh when every handle vertex moves by x ↦ A x + t, shape (#V, 3).
 
         For the linear editor no system is solved: the responses to the 12 parameters of (A, t)
@@ -467,7 +537,7 @@ class LaplacianEditor:
         return {"laplacian": lap, "handles": handles, "rigid": rigid,
                 "total": lap + handles + rigid}
 
-    def energy_of(self, X, targets):
+    def energy_of(self, X: ArrayLike, targets: ArrayLike) -> dict[str, float]:
         """The terms of E for positions X (#V, 3) and handle targets (#handles, 3).
 
         For a rigid editor the rotations are the best ones for X (a local step), so this is
