@@ -27,9 +27,14 @@ A. H. Barr, "Global and local deformations of solid primitives", Computer Graphi
 
 from __future__ import annotations
 
+from typing import TYPE_CHECKING, Literal
+
 import numpy as np
 
 from ..checks import as_bool, as_choice, as_float_array, as_vertices, checked_mesh
+
+if TYPE_CHECKING:
+    from numpy.typing import ArrayLike, NDArray
 
 __all__ = ["twist", "bend", "taper", "stretch", "signed_volume", "AXES"]
 
@@ -71,7 +76,8 @@ def _setup(V, amount, axis, center):
     return V, amount, abc, _center(V, center)
 
 
-def twist(V, amount, axis="z", center=None):
+def twist(V: ArrayLike, amount: float, axis: Literal["x", "y", "z"] = "z",
+          center: ArrayLike | None = None) -> NDArray[np.float64]:
     r"""Twist V about an axis: each cross-section turns by an angle proportional to its height.
 
     With t the coordinate along the axis and (s_b, s_c) across it, both measured from
@@ -124,7 +130,8 @@ def twist(V, amount, axis="z", center=None):
     return out + center
 
 
-def stretch(V, amount, axis="z", center=None, preserve_volume=False):
+def stretch(V: ArrayLike, amount: float, axis: Literal["x", "y", "z"] = "z",
+            center: ArrayLike | None = None, preserve_volume: bool = False) -> NDArray[np.float64]:
     r"""Stretch V along an axis by the relative change in length ``amount``.
 
     With t along the axis and (s_b, s_c) across it, measured from ``center``,
@@ -182,7 +189,8 @@ def stretch(V, amount, axis="z", center=None, preserve_volume=False):
     return S + center
 
 
-def taper(V, amount, axis="z", center=None):
+def taper(V: ArrayLike, amount: float, axis: Literal["x", "y", "z"] = "z",
+          center: ArrayLike | None = None) -> NDArray[np.float64]:
     r"""Taper V: scale each cross-section by a factor that changes linearly along the axis.
 
     With t along the axis and (s_b, s_c) across it, measured from ``center``,
@@ -245,7 +253,9 @@ def _region(region, V, a, name="region"):
     return lo, hi
 
 
-def bend(V, amount, axis="z", center=None, direction=None, region=None):
+def bend(V: ArrayLike, amount: float, axis: Literal["x", "y", "z"] = "z",
+         center: ArrayLike | None = None, direction: Literal["x", "y", "z"] | None = None,
+         region: tuple[float, float] | None = None) -> NDArray[np.float64]:
     r"""Bend V: the part of it in a region along the axis is bent around a circle (Barr 1984).
 
     Coordinates are measured from ``center``: t along ``axis``, u along ``direction`` (the way
@@ -325,7 +335,7 @@ def bend(V, amount, axis="z", center=None, direction=None, region=None):
     return out + center
 
 
-def signed_volume(V, F):
+def signed_volume(V: ArrayLike, F: ArrayLike) -> float:
     r"""The signed volume enclosed by a closed, consistently oriented triangle mesh.
 
     By the divergence theorem it is a sum over the faces of the tetrahedra they span with the
