@@ -41,6 +41,8 @@ from .basis import basis_matrix
 from .tessellation import grid_quads, quads_to_triangles, weld_vertices
 
 if TYPE_CHECKING:
+    from collections.abc import Callable
+
     from numpy.typing import ArrayLike, NDArray
 
 __all__ = ["Surface", "SURFACE_SAMPLES_PER_INTERVAL"]
@@ -88,6 +90,8 @@ class Surface:
     _P: NDArray[np.float64]
     _domain_u: tuple[float, float]
     _domain_v: tuple[float, float]
+    _derivatives: Callable[[NDArray[np.float64], NDArray[np.float64], int, int],
+                           dict[tuple[int, int], NDArray[np.float64]]]
 
     # -- construction (for the subclasses) -----------------------------------------------
     def _set_knots(self, shape, p, q, knots_u, knots_v):

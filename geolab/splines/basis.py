@@ -353,7 +353,7 @@ def _pieces(knots, i, p):
     u = sympy.Symbol("u")
     if p == 0:
         return {i: sympy.Poly(1, u, domain="QQ")} if knots[i] < knots[i + 1] else {}
-    out = {}
+    out: dict[int, Any] = {}  # interval index -> sympy Poly
     d1 = knots[i + p] - knots[i]
     d2 = knots[i + p + 1] - knots[i + 1]
     if d1 != 0:  # (u - u_i) / (u_{i+p} - u_i) N_{i,p-1}

@@ -228,7 +228,7 @@ class BSplineCurve(Curve):
         k = t.size - 1
         self._spans = nonempty_span_range(t, self._p, k - self._p)
         self._spline = self  # the curve owning the knots and tables (see Curve)
-        self._tables = None  # _KnotTables, built on first evaluation
+        self._tables: _KnotTables | None = None  # built on first evaluation
         self._coefficients: dict[int, _PowerForm | None] = {}  # derivative order -> power form of C
 
     def with_points(self, P: ArrayLike) -> BSplineCurve:
@@ -329,7 +329,7 @@ class BSplineCurve(Curve):
             # (mode="raise") is skipped: mode="clip" gathers about twice as fast.
             left.take(intervals, out=sb, mode="clip")
             np.subtract(ub, sb, out=sb)
-            if inverse_widths is not None:
+            if inverse_widths is not None and scratch is not None:  # both or neither
                 sb *= inverse_widths.take(intervals, out=scratch[:n], mode="clip")
             for row, dest in zip(rows, tb.reshape(n_terms * dimension, n)):
                 row.take(intervals, out=dest, mode="clip")

@@ -147,7 +147,7 @@ class NurbsCurve(Curve):
         """
         A = [self._spline._values(x, k) for k in range(order + 1)]
         W = [a[:, -1:] for a in A]
-        C = []
+        C: list[NDArray[np.float64]] = []
         for k in range(order + 1):
             num = A[k][:, :-1]
             for i in range(1, k + 1):

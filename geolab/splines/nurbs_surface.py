@@ -149,7 +149,7 @@ class NurbsSurface(Surface):
         A = self._tensor(x, y, du, dv)
         d = self.dimension
         W = {key: a[..., d:] for key, a in A.items()}
-        S = {}
+        S: dict[tuple[int, int], NDArray[np.float64]] = {}
         for k in range(du + 1):
             for l in range(dv + 1):
                 num = A[k, l][..., :d].copy()
