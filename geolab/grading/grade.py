@@ -2,7 +2,7 @@
 
     geolab-grade SUBMISSION.ipynb [FOLDER ...] [--timeout SECONDS] [--grace SECONDS]
                  [--jobs N] [--json FILE] [--csv FILE] [--feedback DIR] [--memory MB]
-                 [--solutions DIR]
+                 [--solutions DIR] [--require-sandbox]
 
 (also ``python -m geolab.grading``). A folder stands for every notebook under it, so
 ``geolab-grade submitted/`` grades a whole class collected by nbgrader.
@@ -19,22 +19,27 @@ How a submission is graded
 3. The forbidden-names rule (:mod:`.scan`): a question whose answer uses one of the exercise's
    ``answers_must_not_use`` gets 0, "uses geolab.insert_knot, which this exercise asks you to
    write".
-4. The student's cells run in a kernel of their own, sandboxed (:mod:`.kernel`): an empty
-   temporary folder as working directory and home, limits on CPU time, memory, file size and
-   processes. A cell past ``--timeout`` is interrupted and keeps what it had defined; a
-   kernel that does not come back within ``--grace`` is restarted and the cells before are
-   replayed. The reason column says which.
+4. The student's cells run in a kernel of their own, sandboxed (:mod:`.kernel`,
+   :mod:`.sandbox`): on Linux in bubblewrap, with no network, a read-only view of Python and
+   a copy of geolab (not the repository), empty home and /tmp, an allow-listed environment,
+   a cgroup and (as root) a user id of its own, so that memory and processes are limited for
+   the kernel and its children together and nothing it starts outlives it. A cell past
+   ``--timeout`` is interrupted and keeps what it had defined; a kernel that does not come
+   back within ``--grace`` is restarted and the cells before are replayed. The reason column
+   says which. Where the sandbox cannot be made, the grader says what does not hold (or,
+   with ``--require-sandbox``, refuses).
 5. Each test cell runs in the grader's own process (:mod:`.runner`), with trusted numpy and
    geolab; each call of a student function goes to the kernel and comes back as plain data.
    A test that runs without error earns its points, otherwise 0 with the reason: the
    assertion's message (expected, got, input), the last call of the student's code and the
-   exercise's hint for that failure (:mod:`.feedback`).
+   exercise's hint for that failure (:mod:`.feedback`). A failure inside the hidden tests
+   shows only the exception's name: never their message, inputs or values.
 
 A notebook that cannot be read gets 0 on every question of its source, with the reason;
 nothing that one submission does affects another. The marks are printed as a table and
 written, if asked, as JSON (a list of ``{notebook, question, score, max_score, reason}``) and
 CSV, and one Markdown feedback file per notebook in ``--feedback`` (default: ``feedback/``
-beside the marks file). Only this process writes them.
+beside the marks file). Only this process writes them, after every kernel has ended.
 
 This package knows notebooks, not geometry; ``import geolab`` does not load it.
 """
@@ -59,7 +64,7 @@ from .exercises import (
     solution_notebooks,
 )
 from .feedback import load_hints, write_feedback
-from .kernel import Limits
+from .kernel import Limits, kernel_pool, sandbox_problems, sandboxed
 from .runner import Outcome, run_plan, short
 from .guard import spec_of
 from .scan import parse_rule, question_uses, tampering
@@ -334,12 +339,17 @@ def _expand(paths):
 
 
 def grade_paths(paths, solutions=None, timeout=DEFAULT_TIMEOUT, jobs=1, grace=DEFAULT_GRACE,
-                limits=None, feedback=None):
+                limits=None, feedback=None, require_sandbox=False, warn=None):
     """Grade notebooks (folders stand for the notebooks under them); return all marks.
 
-    ``jobs`` submissions are graded at the same time, each in its own kernel process; the
-    marks come back in the order of the paths. With ``feedback`` (a folder), one Markdown
-    file per notebook is written there, at the notebook's path relative to its folder.
+    ``jobs`` submissions are graded at the same time, each in its own sandboxed kernel
+    (started ahead by a pool of ``jobs`` kernels); the marks come back in the order of the
+    paths. With ``feedback`` (a folder), one Markdown file per notebook is written there, at
+    the notebook's path relative to its folder, once every kernel has been ended.
+
+    Where the sandbox does not fully hold (no bubblewrap, no cgroup), ``warn`` (default: print
+    to stderr) receives what does not; with ``require_sandbox`` grading is refused there
+    (RuntimeError) instead.
     """
     solutions = Path(solutions) if solutions else course_root() / SOLUTIONS
     sources = load_sources(solutions)  # fail early on a broken solutions/ folder
@@ -347,24 +357,37 @@ def grade_paths(paths, solutions=None, timeout=DEFAULT_TIMEOUT, jobs=1, grace=DE
         source.hints  # noqa: B018  (read and check every hints file before grading)
     limits = limits or Limits(memory=DEFAULT_MEMORY)
     tasks = _expand(paths)
+    problems = sandbox_problems() if tasks else []
+    if problems:
+        if require_sandbox and not sandboxed():
+            raise RuntimeError("no sandbox here: " + " ".join(problems))
+        say = warn or (lambda text: print(text, file=sys.stderr))
+        say("geolab-grade: WARNING: " + " ".join(problems))
 
     def one(task):
         details = {}
         marks = grade_notebook(task[0], sources, timeout, grace, limits, details)
-        if feedback is not None:
+        return marks, details
+
+    # The pooled kernels' CPU limit: every cell of the longest notebook at its timeout.
+    cells = max([len(s.nb.cells) for s in sources.values()] or [0])
+    pool_limits = Limits(limits.cpu or timeout * (2 * cells + 52) + 30, limits.memory,
+                         limits.files, limits.processes)
+    with kernel_pool(pool_limits, min(max(1, jobs), max(1, len(tasks)))):
+        if jobs <= 1 or len(tasks) <= 1:
+            results = list(map(one, tasks))
+        else:
+            # Threads suffice: the student's code runs in the kernels, one per thread; the
+            # tests run here, briefly, between the kernels' answers.
+            from concurrent.futures import ThreadPoolExecutor
+
+            with ThreadPoolExecutor(max_workers=jobs) as pool:
+                results = list(pool.map(one, tasks))
+    # Every kernel, and every process a kernel started, has been ended: now write.
+    if feedback is not None:
+        for task, (marks, details) in zip(tasks, results):
             write_feedback(feedback, task[1], task[0], marks, details)
-        return marks
-
-    if jobs <= 1 or len(tasks) <= 1:
-        results = map(one, tasks)
-    else:
-        # Threads suffice: the student's code runs in the kernels, one per thread; the tests
-        # run here, briefly, between the kernels' answers.
-        from concurrent.futures import ThreadPoolExecutor
-
-        with ThreadPoolExecutor(max_workers=jobs) as pool:
-            results = list(pool.map(one, tasks))
-    return [mark for marks in results for mark in marks]
+    return [mark for marks, _ in results for mark in marks]
 
 
 def format_table(marks):
@@ -409,6 +432,9 @@ def main(argv=None):
     parser.add_argument("--memory", type=float, default=DEFAULT_MEMORY,
                         help=f"memory limit of each kernel in MB (default {DEFAULT_MEMORY}; "
                         "0: none)")
+    parser.add_argument("--require-sandbox", action="store_true",
+                        help="refuse to grade where the kernels cannot be sandboxed with "
+                        "bubblewrap (default: grade, with a warning naming what does not hold)")
     parser.add_argument("--solutions", metavar="DIR",
                         help=f"the solution notebooks (default: the course's {SOLUTIONS}/)")
     args = parser.parse_args(argv)
@@ -423,8 +449,14 @@ def main(argv=None):
         feedback = Path(args.json or args.csv).resolve().parent / "feedback"
 
     limits = Limits(cpu=0, memory=args.memory)  # cpu 0: set per notebook (see grade_notebook)
-    marks = grade_paths(args.submissions, args.solutions, args.timeout, args.jobs, args.grace,
-                        limits, feedback)
+    try:
+        marks = grade_paths(args.submissions, args.solutions, args.timeout, args.jobs,
+                            args.grace, limits, feedback, args.require_sandbox)
+    except RuntimeError as error:
+        if str(error).startswith("no sandbox here"):
+            print(f"geolab-grade: {error}", file=sys.stderr)
+            return 2
+        raise
     if not marks:
         parser.error("no notebooks found in " + " ".join(args.submissions))
     print(format_table(marks))

@@ -21,6 +21,7 @@ from __future__ import annotations
 
 import contextlib
 import ctypes.util
+import functools
 import importlib
 import os
 import sys
@@ -46,7 +47,32 @@ import numpy as np  # noqa: E402
 from ...checks import as_faces, as_float_array, as_vertices  # noqa: E402
 from ..._optional import require as _require  # noqa: E402
 
-pv = _require("pyvista", "plot", "geolab.viz.scene")
+
+
+@contextlib.contextmanager
+def _without_mypy_plugin():
+    """Import pyvista without its mypy plugin, which is of no use at run time.
+
+    pyvista loads mypy (tens of MB in every kernel) whenever mypy is installed, only to define
+    a plugin for static type checking. While pyvista is imported, ``mypy`` is hidden (an entry
+    of None in ``sys.modules``, which makes ``importlib.util.find_spec`` answer None); then it is
+    visible again, so a user's own ``import mypy`` works. Nothing changes when mypy was
+    imported before, or is not installed.
+    """
+    if "mypy" in sys.modules:
+        yield
+        return
+    sys.modules["mypy"] = None
+    try:
+        yield
+    finally:
+        if sys.modules.get("mypy", _MISSING) is None:
+            del sys.modules["mypy"]
+
+
+_MISSING = object()
+with _without_mypy_plugin():
+    pv = _require("pyvista", "plot", "geolab.viz.scene")
 
 #: The backend for a person in a live Jupyter session: trame with client-side (vtk.js)
 #: rendering, which rotates and zooms in the browser without a round trip per frame.
@@ -299,9 +325,90 @@ def show(plotter, backend=None, **kwargs):
     return plotter.show(jupyter_backend=chosen, **kwargs)
 
 
+def show_once(plotter, backend=None, **kwargs):
+    """Show a plotter like :func:`show`, then, for a picture (the static backend, or a script
+    off screen), close it and give its memory back.
+
+    A static picture needs nothing of the plotter once it is shown, while an open plotter
+    keeps its render window, its VTK objects and their buffers (tens of MB each): a lesson
+    that shows many views with :func:`show` grows by that much per view. After closing,
+    :func:`release_memory` returns the freed heap to the system. A live (trame) view needs
+    its plotter, so with a trame backend the plotter stays open.
+
+    Returns what :func:`show` returns.
+    """
+    chosen = choose_backend(backend)
+    result = show(plotter, backend=backend, **kwargs)
+    if chosen not in TRAME_BACKENDS:
+        plotter.close()
+        if hasattr(plotter, "deep_clean"):
+            plotter.deep_clean()
+        release_memory()
+        _trim_after_each_cell()
+    return result
+
+
+def _trim_after_each_cell():
+    """In an IPython kernel, hand freed heap back to the system after every cell from now on.
+
+    Once a 3D view has been drawn, the kernel holds the renderer's libraries, and the heap
+    that later cells free would otherwise stay with the process. ``malloc_trim`` after a cell
+    takes a millisecond or so. Registered once per kernel.
+    """
+    ipython = sys.modules.get("IPython")
+    shell = ipython.get_ipython() if ipython is not None else None
+    if shell is None or getattr(shell, "_geolab_trims", False):
+        return
+    shell.events.register("post_run_cell", lambda result=None: _malloc_trim())
+    shell._geolab_trims = True
+
+
+def _malloc_trim():
+    libc = _glibc()
+    if libc is not None:
+        libc.malloc_trim(0)
+
+
+@functools.lru_cache(maxsize=1)
+def _glibc():
+    """The C library when it is glibc (it has ``malloc_trim`` and ``mallopt``), else None."""
+    if not sys.platform.startswith("linux"):
+        return None
+    name = ctypes.util.find_library("c")
+    try:
+        libc = ctypes.CDLL(name) if name else None
+        return libc if libc is not None and hasattr(libc, "malloc_trim") else None
+    except (OSError, AttributeError):
+        return None
+
+
+def release_memory():
+    """Collect garbage, then ask glibc to return freed heap pages to the system.
+
+    VTK frees its buffers into the C heap, where glibc keeps them for later use; the
+    process's resident memory falls only once they are handed back (``malloc_trim``). glibc
+    also raises its threshold for giving large blocks their own pages after the first such
+    block is freed, and then keeps freed arrays of up to 32 MB in its heap; the threshold is
+    fixed at 1 MB (``mallopt(M_MMAP_THRESHOLD)``), so that a large array freed later goes back
+    to the system at once, and more than 4 MB free at the top of the heap is handed back
+    without waiting for the next call (``M_TRIM_THRESHOLD``). On a C library without these (macOS, musl) only the garbage
+    collection runs.
+    """
+    import gc
+
+    gc.collect()
+    libc = _glibc()
+    if libc is not None:
+        libc.mallopt(_M_MMAP_THRESHOLD, 1 << 20)
+        libc.mallopt(_M_TRIM_THRESHOLD, 4 << 20)
+        libc.malloc_trim(0)
+
+
+_M_TRIM_THRESHOLD, _M_MMAP_THRESHOLD = -1, -3  # glibc's malloc.h
+
+
 #: pyvista's backends that draw through a trame server in the kernel.
 TRAME_BACKENDS = ("client", "server", "trame", "html")
-_MISSING = object()
 
 
 @contextlib.contextmanager
