@@ -9,12 +9,15 @@ from __future__ import annotations
 
 import numbers
 from collections.abc import Collection
-from typing import TYPE_CHECKING
+from typing import TYPE_CHECKING, TypeVar, cast
 
 import numpy as np
 
 if TYPE_CHECKING:
     from numpy.typing import ArrayLike, NDArray
+
+#: The type of a choice, ``str`` or a ``Literal`` of the allowed strings.
+_Choice = TypeVar("_Choice", bound=str)
 
 
 def show(value: object) -> str:
@@ -95,12 +98,12 @@ def as_index(i: object, name: str, n: int) -> int:
     return i
 
 
-def as_choice(value: object, name: str, choices: Collection[str]) -> str:
+def as_choice(value: object, name: str, choices: Collection[_Choice]) -> _Choice:
     """One of a fixed set of strings, e.g. a direction ``"u"`` or ``"v"``."""
     if not isinstance(value, str) or value not in choices:
         options = ", ".join(repr(c) for c in choices)
         raise ValueError(f"{name} must be one of {options}, got {show(value)}")
-    return value
+    return cast("_Choice", value)  # it is one of choices
 
 
 def as_bool(value: object, name: str) -> bool:

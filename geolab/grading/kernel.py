@@ -43,6 +43,7 @@ import threading
 import time
 from contextlib import contextmanager
 from pathlib import Path
+from typing import Any
 
 from . import sandbox as _sandbox
 from .exercises import HEADLESS
@@ -96,7 +97,7 @@ class Limits:
         return (float(self.memory), float(self.files), int(self.processes))
 
 
-_ZMQ = {}
+_ZMQ: dict[str, Any] = {}
 
 
 def _context():
@@ -311,7 +312,7 @@ class _Zygote:
             self.proc.wait()
 
 
-_ZYGOTE = {}
+_ZYGOTE: dict[str, _Zygote] = {}
 _ZYGOTE_LOCK = threading.Lock()
 
 
@@ -576,7 +577,7 @@ class Pool:
             instance.close()
 
 
-_POOLS = {}
+_POOLS: dict[Any, Pool] = {}
 
 
 @contextmanager

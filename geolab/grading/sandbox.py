@@ -79,7 +79,7 @@ ETC_FILES = ("/etc/ld.so.cache", "/etc/ld.so.conf", "/etc/ld.so.conf.d", "/etc/a
 #: Unprivileged user ids for the kernels of a grader that runs as root (one per kernel).
 UID_RANGE = (1_500_000_000, 1_900_000_000)
 #: The user ids given to the kernels of this process so far.
-USED_UIDS = set()
+USED_UIDS: set[int] = set()
 
 
 # == the launcher (the script's side) ========================================================
@@ -425,7 +425,7 @@ def _v2_parent():
     return None
 
 
-_CGROUP_KIND = []
+_CGROUP_KIND: list[str | None] = []
 
 
 def cgroup_kind():
@@ -465,7 +465,7 @@ def make_cgroup(memory_mb, processes):
     return None
 
 
-_VIEW = {}
+_VIEW: dict[str, str] = {}
 
 
 def geolab_view():
@@ -684,7 +684,7 @@ def _tmp_root():
     return "/tmp" if os.path.isdir("/tmp") and os.access("/tmp", os.W_OK) else None
 
 
-_PROBE = {}
+_PROBE: dict[str, str | None] = {}
 
 
 def probe(headless=()):

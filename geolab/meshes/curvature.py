@@ -23,17 +23,22 @@ holds the boundary's pull; mask them with :func:`geolab.boundary_vertices`.
 
 from __future__ import annotations
 
+from typing import TYPE_CHECKING
+
 import numpy as np
 
 from ..checks import check_mesh
 from .connectivity import boundary_vertices
 from .laplacian import cotangent_laplacian, vertex_normals
 
+if TYPE_CHECKING:
+    from numpy.typing import ArrayLike, NDArray
+
 __all__ = ["corner_angles", "mixed_areas", "mean_curvature_normals", "mean_curvature",
            "gaussian_curvature"]
 
 
-def corner_angles(V, F):
+def corner_angles(V: ArrayLike, F: ArrayLike) -> NDArray[np.float64]:
     r"""The angle at each corner of each triangle, shape (#F, 3), in radians.
 
     ``corner_angles(V, F)[f, c]`` is the angle of triangle f at its vertex ``F[f, c]``,
@@ -60,7 +65,7 @@ def _angles(V, F):
     return angles
 
 
-def mixed_areas(V, F):
+def mixed_areas(V: ArrayLike, F: ArrayLike) -> NDArray[np.float64]:
     r"""Meyer et al.'s mixed area A_i of every vertex, shape (#V,); they sum to the mesh's area.
 
     In a triangle with no obtuse angle a vertex P gets its Voronoi part,
@@ -97,7 +102,7 @@ def _mixed_areas(V, F, angles):
     return np.bincount(F.ravel(), part.ravel(), minlength=len(V))
 
 
-def mean_curvature_normals(V, F):
+def mean_curvature_normals(V: ArrayLike, F: ArrayLike) -> NDArray[np.float64]:
     r"""The discrete mean-curvature normal H_i ν_i = (L_c X)_i / (2 A_i), shape (#V, 3).
 
     (L_c X)_i is the gradient of the mesh's total area with respect to x_i (Pinkall and
@@ -120,7 +125,7 @@ def mean_curvature_normals(V, F):
     return (cotangent_laplacian(V, F) @ V) / (2.0 * A[:, None])
 
 
-def mean_curvature(V, F):
+def mean_curvature(V: ArrayLike, F: ArrayLike) -> NDArray[np.float64]:
     r"""The discrete mean curvature H_i = ±|H_i ν_i|, shape (#V,), signed by the vertex normal.
 
     Positive where (L_c X)_i points along the outward (area-weighted) vertex normal, as on a
@@ -140,7 +145,7 @@ def mean_curvature(V, F):
     return sign * np.linalg.norm(Hn, axis=1)
 
 
-def gaussian_curvature(V, F):
+def gaussian_curvature(V: ArrayLike, F: ArrayLike) -> NDArray[np.float64]:
     r"""The discrete Gaussian curvature K_i = (2π − Σ θ) / A_i, shape (#V,) (the angle defect).
 
     Σ θ is the sum of the angles at vertex i of its triangles and A_i its mixed area. At a

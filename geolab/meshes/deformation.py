@@ -396,7 +396,8 @@ def _open_interval(values):
     return float(lo), float(hi)
 
 
-def taper_limits(V, axis="z", center=None):
+def taper_limits(V: ArrayLike, axis: Literal["x", "y", "z"] = "z", center: ArrayLike | None = None
+                ) -> tuple[float, float]:
     r"""The open interval (lo, hi) of taper rates α that :func:`taper` accepts on V.
 
     The cross-section at height t is scaled by 1 + α t, which must be positive at every vertex:
@@ -427,7 +428,9 @@ def _bend_frame(V, amount, axis, center, direction, region):
     return V, kappa, a, d, S, t_hat
 
 
-def bend_limits(V, axis="z", center=None, direction=None, region=None):
+def bend_limits(V: ArrayLike, axis: Literal["x", "y", "z"] = "z", center: ArrayLike | None = None,
+                direction: Literal["x", "y", "z"] | None = None,
+                region: tuple[float, float] | None = None) -> tuple[float, float]:
     r"""The open interval (lo, hi) of bending rates κ that :func:`bend` accepts on V.
 
     Inside the region the Jacobian determinant of the bend is 1 - κu (u measured from
@@ -454,7 +457,8 @@ def _jacobian_frame(V, amount, axis, center):
     return V - center, amount, (a, b, c), J
 
 
-def twist_jacobian(V, amount, axis="z", center=None):
+def twist_jacobian(V: ArrayLike, amount: float, axis: Literal["x", "y", "z"] = "z",
+                   center: ArrayLike | None = None) -> NDArray[np.float64]:
     r"""The Jacobian J = ∂v'/∂v of :func:`twist` at each point, shape (#V, 3, 3).
 
     With θ = τt and (s_b', s_c') the turned point, the rows of (s_b', s_c', t') are
@@ -484,7 +488,8 @@ def twist_jacobian(V, amount, axis="z", center=None):
     return J
 
 
-def taper_jacobian(V, amount, axis="z", center=None):
+def taper_jacobian(V: ArrayLike, amount: float, axis: Literal["x", "y", "z"] = "z",
+                   center: ArrayLike | None = None) -> NDArray[np.float64]:
     r"""The Jacobian of :func:`taper`, shape (#V, 3, 3): with ρ = 1 + αt,
 
     .. math::
@@ -505,7 +510,9 @@ def taper_jacobian(V, amount, axis="z", center=None):
     return J
 
 
-def stretch_jacobian(V, amount, axis="z", center=None, preserve_volume=False):
+def stretch_jacobian(V: ArrayLike, amount: float, axis: Literal["x", "y", "z"] = "z",
+                     center: ArrayLike | None = None, preserve_volume: bool = False
+                    ) -> NDArray[np.float64]:
     r"""The Jacobian of :func:`stretch`, shape (#V, 3, 3): the constant diag(σ, σ, 1 + e) in
     (b, c, a), with det J = (1 + e)σ² (1 with ``preserve_volume=True``).
 
@@ -516,7 +523,7 @@ def stretch_jacobian(V, amount, axis="z", center=None, preserve_volume=False):
     [[0.5, 0.0, 0.0], [0.0, 0.5, 0.0], [0.0, 0.0, 4.0]]
     """
     S, e, (a, b, c), J = _jacobian_frame(V, amount, axis, center)
-    sigma = 1.0 / np.sqrt(1.0 + e) if _as_bool(preserve_volume, "preserve_volume") else 1.0
+    sigma = 1.0 / np.sqrt(1.0 + e) if as_bool(preserve_volume, "preserve_volume") else 1.0
     if not e > -1.0:
         raise ValueError(f"amount must be greater than -1, got {e!r}")
     J[:, a, a] = 1.0 + e
@@ -524,7 +531,9 @@ def stretch_jacobian(V, amount, axis="z", center=None, preserve_volume=False):
     return J
 
 
-def bend_jacobian(V, amount, axis="z", center=None, direction=None, region=None):
+def bend_jacobian(V: ArrayLike, amount: float, axis: Literal["x", "y", "z"] = "z",
+                  center: ArrayLike | None = None, direction: Literal["x", "y", "z"] | None = None,
+                  region: tuple[float, float] | None = None) -> NDArray[np.float64]:
     r"""The Jacobian of :func:`bend`, shape (#V, 3, 3), arguments as for :func:`bend`.
 
     Inside the region (θ = κt), in the coordinates (u, t) of the bend's plane (w is kept):
@@ -558,7 +567,7 @@ def bend_jacobian(V, amount, axis="z", center=None, direction=None, region=None)
     return J
 
 
-def transform_normals(J, N):
+def transform_normals(J: ArrayLike, N: ArrayLike) -> NDArray[np.float64]:
     r"""Barr's transformation of normals: n' ∝ det(J) J^{-T} n, the cofactor matrix applied.
 
     A tangent vector t goes to J t; a normal must stay perpendicular to every J t, and

@@ -53,7 +53,7 @@ __all__ = ["loop_beta", "loop_matrix", "loop_subdivide", "loop_limit_positions",
            "loop_subdivided_creases"]
 
 #: The two choices of β: the notes' (Warren's) and Loop's original.
-LOOP_RULES = ("warren", "loop")
+LOOP_RULES: tuple[Literal["warren", "loop"], ...] = ("warren", "loop")
 
 
 def _check_rule(rule):

@@ -33,16 +33,21 @@ numpy and scipy only.
 
 from __future__ import annotations
 
+from typing import TYPE_CHECKING, Literal, overload
+
 import numpy as np
 
 from ..checks import as_choice, as_int, check_mesh
 from .connectivity import adjacency_matrix, boundary_edges, edges
 from .loop import loop_matrix
 
+if TYPE_CHECKING:
+    from numpy.typing import ArrayLike, NDArray
+
 __all__ = ["extraordinary_patch", "loop_local_matrix", "loop_eigenvalues", "loop_limit_mask",
            "loop_tangent_masks", "loop_limit_tangents", "loop_limit_normals"]
 
-_RULES = ("warren", "loop")
+_RULES: tuple[Literal["warren", "loop"], ...] = ("warren", "loop")
 
 
 def _valence(n):
@@ -50,7 +55,8 @@ def _valence(n):
     return n
 
 
-def extraordinary_patch(n, rings=3):
+def extraordinary_patch(n: int, rings: int = 3
+                       ) -> tuple[NDArray[np.float64], NDArray[np.int64], NDArray[np.int64]]:
     """A flat triangle patch: vertex 0 of valence n at the origin, regular (n = 6) elsewhere.
 
     The patch is n sectors of the triangular lattice, each a 60° wedge opened to 2π/n, glued
@@ -121,7 +127,20 @@ def _local_order(points, ring, k):
     return chosen[np.lexsort((angle, ring[chosen]))]
 
 
-def loop_local_matrix(n, rings=1, rule="warren", return_points=False):
+@overload
+def loop_local_matrix(n: int, rings: int = 1, rule: Literal["warren", "loop"] = "warren",
+                      return_points: Literal[False] = False) -> NDArray[np.float64]: ...
+@overload
+def loop_local_matrix(n: int, rings: int = 1, rule: Literal["warren", "loop"] = "warren", *,
+                      return_points: Literal[True]
+                      ) -> tuple[NDArray[np.float64], NDArray[np.float64]]: ...
+@overload
+def loop_local_matrix(n: int, rings: int = 1, rule: Literal["warren", "loop"] = "warren",
+                      return_points: bool = False
+                      ) -> NDArray[np.float64] | tuple[NDArray[np.float64], NDArray[np.float64]]: ...
+def loop_local_matrix(n: int, rings: int = 1, rule: Literal["warren", "loop"] = "warren",
+                      return_points: bool = False
+                     ) -> NDArray[np.float64] | tuple[NDArray[np.float64], NDArray[np.float64]]:
     r"""The local subdivision matrix A of the k-ring around a vertex of valence n.
 
     Row r of A is the stencil of the r-th new vertex within ``rings`` edges of the centre, on
@@ -180,7 +199,8 @@ def loop_local_matrix(n, rings=1, rule="warren", return_points=False):
     return A[:, old]
 
 
-def loop_eigenvalues(n, rings=1, rule="warren"):
+def loop_eigenvalues(n: int, rings: int = 1, rule: Literal["warren", "loop"] = "warren"
+                    ) -> NDArray[np.float64]:
     """The eigenvalues of :func:`loop_local_matrix`, real, largest first.
 
     Examples
@@ -195,7 +215,7 @@ def loop_eigenvalues(n, rings=1, rule="warren"):
     return np.sort(values.real)[::-1]
 
 
-def loop_limit_mask(n, rule="warren"):
+def loop_limit_mask(n: int, rule: Literal["warren", "loop"] = "warren") -> NDArray[np.float64]:
     r"""The limit mask: the left eigenvector of eigenvalue 1 of the one-ring matrix, summing to 1.
 
     Returns (1 − nγ_n, γ_n, …, γ_n), shape (n + 1,), with γ_n = 1 / (n + 3/(8β_n)): the
@@ -214,7 +234,7 @@ def loop_limit_mask(n, rule="warren"):
     return mask / mask.sum()
 
 
-def loop_tangent_masks(n):
+def loop_tangent_masks(n: int) -> NDArray[np.float64]:
     r"""The two tangent masks of a vertex of valence n, shape (2, n + 1).
 
     Row 0 puts cos(2πj/n), row 1 sin(2πj/n), on the j-th neighbour (anticlockwise), and 0 on
@@ -259,7 +279,8 @@ def _ordered_rings(F, n_vertices):
     return centre, frm, place, valence
 
 
-def loop_limit_tangents(V, F):
+def loop_limit_tangents(V: ArrayLike, F: ArrayLike
+                       ) -> tuple[NDArray[np.float64], NDArray[np.float64]]:
     r"""The tangent masks applied at every vertex of a closed mesh: t₁, t₂, each (#V, 3).
 
     t₁ = Σ_j cos(2πj/n_i) v_j and t₂ = Σ_j sin(2πj/n_i) v_j over the one-ring, anticlockwise
@@ -293,7 +314,7 @@ def loop_limit_tangents(V, F):
     return T[0], T[1]
 
 
-def loop_limit_normals(V, F):
+def loop_limit_normals(V: ArrayLike, F: ArrayLike) -> NDArray[np.float64]:
     r"""The unit normals of the Loop limit surface at the limit points of a closed mesh's vertices.
 
     n_i = t₁ × t₂ / ‖t₁ × t₂‖ from :func:`loop_limit_tangents`; outward when F is anticlockwise
