@@ -340,7 +340,7 @@ def loop_subdivide(V: ArrayLike, F: ArrayLike, steps: int = 1,
     rule = _check_rule(rule)
     V1, F1, n, topology = _checked_mesh(V, F)
     crease_ids = _as_creases(creases, topology.E, n)
-    crease_pairs: NDArray[np.int64]  # set by step 0, read from step 1 on
+    crease_pairs: NDArray[np.int64] | None = None  # set by step 0, read from step 1 on
     for step in range(steps):  # a handful of levels, each one vectorised
         if step:  # the split of a valid mesh is valid: its topology needs no new checks
             topology = sort_edges(F1, n)

@@ -131,13 +131,13 @@ def _local_order(points, ring, k):
 def loop_local_matrix(n: int, rings: int = 1, rule: Literal["warren", "loop"] = "warren",
                       return_points: Literal[False] = False) -> NDArray[np.float64]: ...
 @overload
-def loop_local_matrix(n: int, rings: int = 1, rule: Literal["warren", "loop"] = "warren", *,
-                      return_points: Literal[True]
+def loop_local_matrix(n: int, rings: int = 1, rule: Literal["warren", "loop"] = "warren",
+                      *, return_points: Literal[True]
                       ) -> tuple[NDArray[np.float64], NDArray[np.float64]]: ...
 @overload
 def loop_local_matrix(n: int, rings: int = 1, rule: Literal["warren", "loop"] = "warren",
                       return_points: bool = False
-                      ) -> NDArray[np.float64] | tuple[NDArray[np.float64], NDArray[np.float64]]: ...
+                     ) -> NDArray[np.float64] | tuple[NDArray[np.float64], NDArray[np.float64]]: ...
 def loop_local_matrix(n: int, rings: int = 1, rule: Literal["warren", "loop"] = "warren",
                       return_points: bool = False
                      ) -> NDArray[np.float64] | tuple[NDArray[np.float64], NDArray[np.float64]]:
