@@ -10,6 +10,8 @@ Q_i after inserting a knot (the curve itself does not change).
 
 from __future__ import annotations
 
+from typing import TYPE_CHECKING, Any
+
 import numpy as np
 import matplotlib
 
@@ -17,13 +19,22 @@ from ...checks import as_index
 from .style import STYLE, _figure_for, _legend, color, ring, sample_count, style_axes
 from .curves import plot_control_polygon, plot_curve
 
+if TYPE_CHECKING:
+    from collections.abc import Sequence
 
-def weight_label(i, j=None):
+    from matplotlib.axes import Axes
+    from matplotlib.figure import Figure
+
+    from ...splines._curve import Curve
+    from ...splines.nurbs_curve import NurbsCurve
+
+
+def weight_label(i: int, j: int | None = None) -> str:
     r"""The notes' name of a weight in mathtext: ``'$w_{3}$'``, or ``'$w_{1,2}$'`` for a surface."""
     return rf"$w_{{{i}}}$" if j is None else rf"$w_{{{i},{j}}}$"
 
 
-def rational_label(i, p):
+def rational_label(i: int, p: int) -> str:
     r"""The name of a rational basis function, ``'$R_{2,3}(u)$'`` (R_{i,p} = w_i N_{i,p} / Σ_k
     w_l N_{l,p})."""
     return rf"$R_{{{i},{p}}}(u)$"
@@ -42,8 +53,9 @@ def _annotate_weights(ax, P, w, skip=()):
                     color=STYLE["polygon_color"], fontsize=9)
 
 
-def plot_nurbs_curve(curve, ax=None, control_polygon=True, weights=True, n=None, label=None,
-                     **kwargs):
+def plot_nurbs_curve(curve: NurbsCurve, ax: Axes | None = None, control_polygon: bool = True,
+                     weights: bool = True, n: int | None = None, label: str | None = None,
+                     **kwargs: Any) -> tuple[Figure, Axes]:
     r"""Draw a planar NURBS curve with its control polygon and the weight w_i of each P_i.
 
     Parameters
@@ -84,7 +96,8 @@ def plot_nurbs_curve(curve, ax=None, control_polygon=True, weights=True, n=None,
     return fig, ax
 
 
-def plot_rational_basis(curve, ax=None, n=None, legend=True, highlight=None):
+def plot_rational_basis(curve: NurbsCurve, ax: Axes | None = None, n: int | None = None,
+                        legend: bool = True, highlight: int | None = None) -> tuple[Figure, Axes]:
     r"""Draw the rational basis functions R_{i,p}(u) = w_i N_{i,p}(u) / Σ_l w_l N_{l,p}(u).
 
     They are drawn on the curve's trimmed domain, where they sum to one.
@@ -122,7 +135,9 @@ def plot_rational_basis(curve, ax=None, n=None, legend=True, highlight=None):
     return fig, ax
 
 
-def plot_weight_family(curve, i, weights, ax=None, n=None, cmap="viridis"):
+def plot_weight_family(curve: NurbsCurve, i: int, weights: Sequence[float],
+                       ax: Axes | None = None, n: int | None = None,
+                       cmap: str = "viridis") -> tuple[Figure, Axes]:
     r"""The same curve drawn for several values of one weight w_i, with P_i marked.
 
     Parameters
@@ -160,8 +175,10 @@ def plot_weight_family(curve, i, weights, ax=None, n=None, cmap="viridis"):
     return fig, ax
 
 
-def plot_knot_insertion(before, after, u_new=None, ax=None, moved=None, reference=None,
-                        title=None):
+def plot_knot_insertion(before: Curve, after: Curve, u_new: float | None = None,
+                        ax: Axes | None = None, moved: int | None = None,
+                        reference: Curve | None = None, title: str | None = None
+                       ) -> tuple[Figure, Axes]:
     r"""A curve before and after knot insertion: both control polygons, the curve, the new knot.
 
     The old points are labelled ``$P_i$`` (grey), the new ones ``$Q_i$``, a point in both

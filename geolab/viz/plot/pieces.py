@@ -12,6 +12,8 @@ r"""Figures that take basis functions and curves apart: lessons 1 and 2.
 
 from __future__ import annotations
 
+from typing import TYPE_CHECKING, Any
+
 import numpy as np
 
 from ...splines.basis import basis_functions, basis_pieces
@@ -20,13 +22,19 @@ from ...checks import as_degree, as_int, as_knots, check_knots_for_degree
 from .style import (SAMPLES_PER_INTERVAL, STYLE, _figure_for, _legend, basis_label, color,
                     sample_count, style_axes)
 
+if TYPE_CHECKING:
+    from matplotlib.axes import Axes
+    from matplotlib.figure import Figure
+    from numpy.typing import ArrayLike, NDArray
+
 
 def _last_nonempty(t):
     """Index j of the last non-empty knot interval [u_j, u_{j+1}]."""
     return int(np.nonzero(np.diff(t) > 0)[0][-1])
 
 
-def plot_indicator_basis(knots, ax=None, legend=True):
+def plot_indicator_basis(knots: ArrayLike, ax: Axes | None = None, legend: bool = True
+                        ) -> tuple[Figure, Axes]:
     r"""The degree-0 functions N_{i,0}: each is 1 on ``[u_i, u_{i+1})`` and 0 elsewhere.
 
     Each non-empty N_{i,0} gets its own row (stacked, so that no marker hides another), drawn
@@ -91,7 +99,8 @@ def plot_indicator_basis(knots, ax=None, legend=True):
     return fig, ax
 
 
-def plot_basis_pieces(knots, i, p, ax=None, n=None):
+def plot_basis_pieces(knots: ArrayLike, i: int, p: int, ax: Axes | None = None, n: int | None = None
+                     ) -> tuple[Figure, Axes]:
     r"""One basis function N_{i,p}, coloured by its polynomial pieces.
 
     Each piece (from :func:`geolab.basis_pieces`, exact) is drawn solid on its own knot
@@ -144,7 +153,7 @@ def plot_basis_pieces(knots, i, p, ax=None, n=None):
     return fig, ax
 
 
-def plot_counting(k, p, ax=None):
+def plot_counting(k: int, p: int, ax: Axes | None = None) -> tuple[Figure, Axes]:
     r"""The notes' counting figure: on k uniform intervals there are k − p functions N_{i,p}.
 
     Every N_{i,p} is drawn, and under the axis its support ``[u_i, u_{i+p+1}]`` (p + 1
@@ -199,7 +208,7 @@ def plot_counting(k, p, ax=None):
     return fig, ax
 
 
-def untrimmed_points(P, p, knots, u):
+def untrimmed_points(P: ArrayLike, p: int, knots: ArrayLike, u: ArrayLike) -> NDArray[np.float64]:
     r"""Σ_i N_{i,p}(u) P_i at parameters anywhere on the knot range (no trimming).
 
     This is what a curve would be without domain trimming; outside ``[u_p, u_{k−p}]`` the
@@ -214,8 +223,9 @@ def untrimmed_points(P, p, knots, u):
     return basis_functions(knots, p, u) @ P
 
 
-def plot_untrimmed_curve(P, p, knots, ax=None, n=None, label=r"$\sum_i N_{i,p}(u)\,P_i$",
-                         polygon=True, **kwargs):
+def plot_untrimmed_curve(P: ArrayLike, p: int, knots: ArrayLike, ax: Axes | None = None,
+                         n: int | None = None, label: str | None = r"$\sum_i N_{i,p}(u)\,P_i$",
+                         polygon: bool = True, **kwargs: Any) -> tuple[Figure, Axes]:
     r"""Σ_i N_{i,p}(u) P_i over the whole knot range: solid on the trimmed domain, dashed off it.
 
     Parameters

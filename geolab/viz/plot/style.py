@@ -12,6 +12,8 @@ or sizes themselves.
 
 from __future__ import annotations
 
+from typing import Any
+
 import numpy as np
 import matplotlib
 
@@ -20,7 +22,7 @@ from ...checks import as_int
 
 #: The shared look of every geolab figure. Later modules read (and may extend) this dict
 #: rather than hard-coding colours.
-STYLE = {
+STYLE: dict[str, Any] = {
     "facecolor": "white",
     "textcolor": "black",
     "figsize": (7.0, 4.0),
