@@ -11,6 +11,8 @@ cheap updates, for the control-point widget.
 
 from __future__ import annotations
 
+from typing import TYPE_CHECKING, Any
+
 import numpy as np
 
 from ...splines.basis import basis_functions
@@ -18,6 +20,15 @@ from ...splines.knots import valid_domain
 from ...checks import as_degree, as_index, as_knots, check_knots_for_degree
 from .style import (STYLE, sample_count, _figure_for, _legend, basis_label, color,
                     new_figure, point_label, ring, shade_interval, style_axes)
+
+if TYPE_CHECKING:
+    from collections.abc import Iterable, Sequence
+
+    from matplotlib.axes import Axes
+    from matplotlib.figure import Figure, SubFigure
+    from numpy.typing import ArrayLike
+
+    from ...splines._curve import Curve
 
 
 #: Plots draw each knot interval on its interior, pulled in by this fraction of its length at
@@ -40,7 +51,9 @@ def _interval_samples(knots, n):
     return u, np.isfinite(u)
 
 
-def plot_basis(knots, p, ax=None, domain=True, indices=None, legend=True, n=None):
+def plot_basis(knots: ArrayLike, p: int, ax: Axes | None = None, domain: bool = True,
+               indices: Iterable[int] | None = None, legend: bool = True, n: int | None = None
+              ) -> tuple[Figure, Axes]:
     r"""Draw the basis functions N_{i,p} over the whole knot range, each on its support.
 
     Parameters
@@ -119,7 +132,8 @@ def _planar(P, what):
                          f"dimension {P.shape[1]}")
 
 
-def plot_control_polygon(P, ax=None, labels=True, color=None, **kwargs):
+def plot_control_polygon(P: ArrayLike, ax: Axes | None = None, labels: bool = True,
+                         color: str | None = None, **kwargs: Any) -> tuple[Figure, Axes]:
     """Draw the control polygon P_0 P_1 ... P_n, each vertex labelled ``$P_i$``.
 
     Parameters
@@ -154,8 +168,9 @@ def plot_control_polygon(P, ax=None, labels=True, color=None, **kwargs):
     return fig, ax
 
 
-def plot_curve(curve, ax=None, control_polygon=True, segments=False, n=None, label=None,
-               **kwargs):
+def plot_curve(curve: Curve, ax: Axes | None = None, control_polygon: bool = True,
+               segments: bool = False, n: int | None = None, label: str | None = None, **kwargs: Any
+              ) -> tuple[Figure, Axes]:
     r"""Draw a planar curve C(u) on its domain, optionally its control polygon and segments.
 
     Parameters
@@ -219,7 +234,8 @@ def plot_curve(curve, ax=None, control_polygon=True, segments=False, n=None, lab
     return fig, ax
 
 
-def highlight_parameter_interval(curve, a, b, ax=None, label=None, n=200):
+def highlight_parameter_interval(curve: Curve, a: float, b: float, ax: Axes | None = None,
+                                 label: str | None = None, n: int = 200) -> tuple[Figure, Axes]:
     """Draw the part of a planar curve with ``a <= u <= b`` as a wide translucent band."""
     fig, ax = _figure_for(ax)
     C = curve(np.linspace(a, b, n))
@@ -228,7 +244,8 @@ def highlight_parameter_interval(curve, a, b, ax=None, label=None, n=200):
     return fig, ax
 
 
-def plot_local_control(before, after, i, axes=None, fig=None):
+def plot_local_control(before: Curve, after: Curve, i: int, axes: Sequence[Axes] | None = None,
+                       fig: Figure | None = None) -> tuple[Figure | SubFigure, tuple[Axes, Axes]]:
     r"""Local control: the curve before and after moving P_i, and the support of N_{i,p}.
 
     Left: both curves, with the part of the new curve on ``u in [u_i, u_{i+p+1}]`` highlighted
@@ -265,7 +282,9 @@ def plot_local_control(before, after, i, axes=None, fig=None):
     return fig, axes
 
 
-def draw_local_control(before, after, i, axes=None, fig=None):
+def draw_local_control(before: Curve, after: Curve, i: int, axes: Sequence[Axes] | None = None,
+                       fig: Figure | None = None
+                      ) -> tuple[Figure | SubFigure, tuple[Axes, Axes], dict[str, Any]]:
     """:func:`plot_local_control`, also returning the artists that depend on ``after.P``.
 
     Returns
@@ -296,7 +315,7 @@ def draw_local_control(before, after, i, axes=None, fig=None):
         after, a, b, ax=ax_c,
         label=rf"$u\in[u_{{{i}}},u_{{{i + p + 1}}}]\cap$domain = [{a:g}, {b:g}]",
     )
-    artists = {"highlight": ax_c.lines[-1]}
+    artists: dict[str, Any] = {"highlight": ax_c.lines[-1]}
     C1 = after(u)
     (artists["curve"],) = ax_c.plot(C1[:, 0], C1[:, 1], color=STYLE["curve_color"],
                                     lw=STYLE["linewidth"], label="after")
@@ -325,7 +344,7 @@ def draw_local_control(before, after, i, axes=None, fig=None):
     return fig, (ax_c, ax_b), artists
 
 
-def update_local_control(artists, after, i):
+def update_local_control(artists: dict[str, Any], after: Curve, i: int) -> dict[str, Any]:
     """Move the artists of :func:`draw_local_control` to a new curve ``after`` (same knots,
     degree and moved index ``i``) without drawing anything else again."""
     u = _local_samples(after)

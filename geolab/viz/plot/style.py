@@ -12,12 +12,17 @@ or sizes themselves.
 
 from __future__ import annotations
 
-from typing import Any
+from typing import TYPE_CHECKING, Any
 
 import numpy as np
 import matplotlib
 
 from ...checks import as_int
+
+if TYPE_CHECKING:
+    from matplotlib.axes import Axes
+    from matplotlib.figure import Figure
+    from matplotlib.legend import Legend
 
 
 #: The shared look of every geolab figure. Later modules read (and may extend) this dict
@@ -54,7 +59,7 @@ STYLE: dict[str, Any] = {
 SAMPLES_PER_INTERVAL = 60
 
 
-def sample_count(n, intervals):
+def sample_count(n: int | None, intervals: int) -> int:
     """The number of sample points a figure uses: ``n`` (at least 2), or by default
     :data:`SAMPLES_PER_INTERVAL` per interval, for ``intervals`` intervals."""
     if n is None:
@@ -62,31 +67,32 @@ def sample_count(n, intervals):
     return as_int(n, "n", minimum=2)
 
 
-def ring(color=None):
+def ring(color: str | None = None) -> dict[str, Any]:
     """Keyword arguments for ``ax.plot`` that draw :data:`STYLE`'s ring around a point."""
     style = dict(STYLE["ring"], ls="none")
     style["mec"] = STYLE["highlight_color"] if color is None else color
     return style
 
 
-def color(i):
+def color(i: int) -> Any:
     """The i-th colour of the shared cycle (wraps around)."""
     colors = STYLE["colors"]
     return colors[int(i) % len(colors)]
 
 
-def basis_label(i, p):
+def basis_label(i: int, p: int) -> str:
     r"""The notes' name of a basis function in mathtext, e.g. ``basis_label(0, 2)`` gives
     ``'$N_{0,2}(u)$'``."""
     return rf"$N_{{{i},{p}}}(u)$"
 
 
-def point_label(i):
+def point_label(i: int) -> str:
     r"""The notes' name of a control point in mathtext: ``'$P_{3}$'``."""
     return rf"$P_{{{i}}}$"
 
 
-def style_axes(ax, xlabel=None, ylabel=None, title=None, grid=True):
+def style_axes(ax: Axes, xlabel: str | None = None, ylabel: str | None = None,
+               title: str | None = None, grid: bool = True) -> Axes:
     """Apply the shared style to ``ax``: white face, black text, labels, title, light grid."""
     ax.set_facecolor(STYLE["facecolor"])
     tc = STYLE["textcolor"]
@@ -104,7 +110,8 @@ def style_axes(ax, xlabel=None, ylabel=None, title=None, grid=True):
     return ax
 
 
-def new_figure(nrows=1, ncols=1, figsize=None, managed=True, **subplot_kw):
+def new_figure(nrows: int = 1, ncols: int = 1, figsize: tuple[float, float] | None = None,
+               managed: bool = True, **subplot_kw: Any) -> tuple[Figure, Any]:
     """A figure in the shared style and its axes, like ``plt.subplots``.
 
     Parameters
@@ -164,7 +171,8 @@ def _figure_for(ax, **kwargs):
     return ax.figure, ax
 
 
-def shade_interval(ax, a, b, label=None, color=None, alpha=None, **kwargs):
+def shade_interval(ax: Axes, a: float, b: float, label: str | None = None, color: str | None = None,
+                   alpha: float | None = None, **kwargs: Any) -> Any:
     """Shade the parameter interval ``a <= u <= b`` of ``ax`` (a vertical band)."""
     return ax.axvspan(
         a,
@@ -177,7 +185,7 @@ def shade_interval(ax, a, b, label=None, color=None, alpha=None, **kwargs):
     )
 
 
-def legend_outside(ax):
+def legend_outside(ax: Axes) -> Legend:
     """A legend outside the axes on the right, in columns when there are many entries."""
     handles, labels = ax.get_legend_handles_labels()
     ncol = 1 + (len(labels) - 1) // 12 if labels else 1
