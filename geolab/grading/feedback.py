@@ -19,6 +19,13 @@ from __future__ import annotations
 import re
 from dataclasses import dataclass, field
 from pathlib import Path
+from typing import TYPE_CHECKING
+
+if TYPE_CHECKING:
+    import os
+    from collections.abc import Mapping, Sequence
+
+    from .grade import Mark
 
 try:
     import tomllib
@@ -35,7 +42,7 @@ class Hints:
     hints: list = field(default_factory=list)
     mistakes: list = field(default_factory=list)
 
-    def for_failure(self, question, reason):
+    def for_failure(self, question: str | None, reason: str | None) -> str:
         """The text of the first hint of `question` whose `when` matches `reason`, or "".
 
         A question that timed out or lost its kernel gets only a hint whose `when` names that
@@ -53,12 +60,12 @@ class Hints:
         return ""
 
 
-def hints_path(notebook):
+def hints_path(notebook: str | os.PathLike[str]) -> Path:
     notebook = Path(notebook)
     return notebook.with_name(notebook.stem + ".hints.toml")
 
 
-def load_hints(notebook):
+def load_hints(notebook: str | os.PathLike[str]) -> Hints:
     """The :class:`Hints` beside a solution notebook (empty if it has no hints file)."""
     path = hints_path(notebook)
     if not path.is_file():
@@ -74,7 +81,8 @@ def load_hints(notebook):
     return Hints(hints, list(data.get("mistake", [])))
 
 
-def feedback_markdown(notebook, marks, details):
+def feedback_markdown(notebook: str | os.PathLike[str], marks: Sequence[Mark],
+                      details: Mapping[str | None, tuple[str, str, str]]) -> str:
     """The feedback of one submission as Markdown.
 
     ``marks``: its :class:`~.grade.Mark` list; ``details``: {question: (what went wrong,
@@ -99,7 +107,9 @@ def feedback_markdown(notebook, marks, details):
     return "\n".join(lines).rstrip() + "\n"
 
 
-def write_feedback(folder, relative, notebook, marks, details):
+def write_feedback(folder: str | os.PathLike[str], relative: str | os.PathLike[str],
+                   notebook: str | os.PathLike[str], marks: Sequence[Mark],
+                   details: Mapping[str | None, tuple[str, str, str]]) -> Path:
     """Write ``folder/relative`` (``.md``) for one submission; return its path."""
     path = Path(folder) / Path(relative).with_suffix(".md")
     path.parent.mkdir(parents=True, exist_ok=True)
