@@ -44,6 +44,8 @@ class adds its weights to its polynomial twin (all weights equal give the twin e
   ``DOMAIN_ULPS`` units in the last place) and are otherwise refused, never extrapolated.
 """
 
+from typing import TYPE_CHECKING
+
 from . import checks, meshes, splines
 from .checks import *  # noqa: F403
 from .meshes import *  # noqa: F403
@@ -51,4 +53,5 @@ from .splines import *  # noqa: F403
 
 __version__ = "0.1.0"
 
-__all__ = list(dict.fromkeys([*checks.__all__, *splines.__all__, *meshes.__all__]))
+if not TYPE_CHECKING:  # computed: a type checker reads every public name of this module
+    __all__ = list(dict.fromkeys([*checks.__all__, *splines.__all__, *meshes.__all__]))

@@ -12,6 +12,7 @@ import importlib
 import inspect
 import pkgutil
 import types
+from pathlib import Path
 
 import pytest
 
@@ -153,3 +154,27 @@ def test_inherited_methods_are_checked_on_the_base():
     # own annotations are seen: both are clean today
     assert missing_annotations(geolab.splines._curve) == []
     assert _missing_in_class(geolab.BSplineCurve, "BSplineCurve") == []
+
+
+@pytest.mark.slow
+def test_a_type_checker_sees_the_flat_names_and_their_annotations(tmp_path, monkeypatch):
+    # The faces compute their __all__ from the modules' (hidden from type checkers by
+    # ``if not TYPE_CHECKING``, so that mypy takes every public name instead of none): code
+    # that uses ``geolab.X`` is checked against the annotations above.
+    api = pytest.importorskip("mypy.api")
+    root = Path(__file__).resolve().parents[1]
+    probe = tmp_path / "probe.py"
+    probe.write_text("import geolab\n"
+                     "reveal_type(geolab.BSplineCurve)\n"
+                     "reveal_type(geolab.loop_matrix)\n"
+                     "reveal_type(geolab.check_mesh)\n"
+                     "geolab.BSplineCurve([[0.0, 0.0], [1.0, 1.0]], 'one')\n", encoding="utf-8")
+    monkeypatch.chdir(root)  # mypy finds geolab in the working directory
+    out, err, _ = api.run([str(probe), "--config-file", str(root / "pyproject.toml"),
+                           "--cache-dir", str(tmp_path / "cache"), "--no-error-summary"])
+    lines = out.splitlines()
+    revealed = [line for line in lines if "Revealed type" in line]
+    assert len(revealed) == 3, out + err
+    assert all('Revealed type is "def (' in line for line in revealed), out
+    assert any('Argument 2 to "BSplineCurve" has incompatible type "str"; expected "int"' in line
+               for line in lines), out

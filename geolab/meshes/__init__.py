@@ -33,9 +33,11 @@ from .loop_analysis import *  # noqa: F403
 from .primitives import *  # noqa: F403
 from .rotations import *  # noqa: F403
 from .selection import *  # noqa: F403
+from typing import TYPE_CHECKING
 
 #: The modules in the order of the lessons.
 MODULES = (connectivity, primitives, loop, loop_analysis, laplacian, curvature, selection, rotations,
            editing, deformation)
 
-__all__ = list(dict.fromkeys(name for module in MODULES for name in module.__all__))
+if not TYPE_CHECKING:  # computed: a type checker reads every public name of this module
+    __all__ = list(dict.fromkeys(name for module in MODULES for name in module.__all__))

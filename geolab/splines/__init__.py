@@ -5,6 +5,8 @@ curves. numpy and scipy only; nothing here draws.
 One module a concept, in the order of the lessons; this face gathers their ``__all__``.
 """
 
+from typing import TYPE_CHECKING
+
 from . import (basis, bspline_curve, bspline_surface, knot_insertion, knots, nurbs_curve,
                nurbs_surface, revolution, subdivision_curves, tessellation)
 from .basis import *  # noqa: F403
@@ -22,4 +24,5 @@ from .tessellation import *  # noqa: F403
 MODULES = (knots, basis, bspline_curve, nurbs_curve, knot_insertion, bspline_surface, nurbs_surface,
            tessellation, revolution, subdivision_curves)
 
-__all__ = [name for module in MODULES for name in module.__all__]
+if not TYPE_CHECKING:  # computed: a type checker reads every public name of this module
+    __all__ = [name for module in MODULES for name in module.__all__]
