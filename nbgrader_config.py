@@ -21,8 +21,14 @@ c.CourseDirectory.source_directory = "solutions"
 c.CourseDirectory.release_directory = "exercises"
 # The authoring guide, caches and the hints of the exercises (`NN_name.hints.toml`, feedback
 # for the grader that students must not see) in solutions/ are not part of any assignment.
-c.CourseDirectory.ignore = [".ipynb_checkpoints", "*.pyc", "__pycache__", "feedback", "README.md",
-                            "*.hints.toml"]
+c.CourseDirectory.ignore = [
+    ".ipynb_checkpoints",
+    "*.pyc",
+    "__pycache__",
+    "feedback",
+    "README.md",
+    "*.hints.toml",
+]
 
 # What the student sees where code is missing (nbgrader's default, spelled out).
 c.ClearSolutions.code_stub = {"python": "# YOUR CODE HERE\nraise NotImplementedError()"}

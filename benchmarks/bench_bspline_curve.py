@@ -20,15 +20,13 @@ Run with ``python benchmarks/bench_bspline_curve.py``.
 """
 
 from fractions import Fraction
-
 from functools import partial
 
 import numpy as np
+from _timing import best_times as _best_times
 from scipy.interpolate import BSpline
 
 from geolab import BSplineCurve, clamped_knots
-
-from _timing import best_times as _best_times
 
 N_POINTS = 100
 N_PARAMS = 100_000
@@ -37,7 +35,6 @@ REPEATS = 25
 
 #: each timing is the best of REPEATS interleaved rounds
 best_times = partial(_best_times, repeats=REPEATS)
-
 
 
 def bspline_form(curve, u, block=8192):
@@ -73,11 +70,14 @@ def hard_cases():
     rng = np.random.default_rng(1)
     P4 = rng.standard_normal((4, 2))
     cases = [
-        ("p=9, knots 0 (x10), 0.01, 1 (x10), u=0.999",
-         np.array([[(-1.0) ** i] for i in range(11)]), 9,
-         np.r_[np.zeros(10), [0.01], np.ones(10)], np.array([0.999])),
-        ("p=3, knots 1e-110 * 0..7", P4, 3, 1e-110 * np.arange(8.0),
-         1e-110 * np.linspace(3, 4, 9)),
+        (
+            "p=9, knots 0 (x10), 0.01, 1 (x10), u=0.999",
+            np.array([[(-1.0) ** i] for i in range(11)]),
+            9,
+            np.r_[np.zeros(10), [0.01], np.ones(10)],
+            np.array([0.999]),
+        ),
+        ("p=3, knots 1e-110 * 0..7", P4, 3, 1e-110 * np.arange(8.0), 1e-110 * np.linspace(3, 4, 9)),
         ("p=3, knots 1e110 * 0..7", P4, 3, 1e110 * np.arange(8.0), 1e110 * np.linspace(3, 4, 9)),
         ("p=3, knots 1.7e9 + 0..7", P4, 3, 1.7e9 + np.arange(8.0), 1.7e9 + np.linspace(3, 4, 9)),
     ]
@@ -87,11 +87,17 @@ def hard_cases():
         exact = [exact_value(knots, P, p, x) for x in u]
         size = Fraction(float(np.abs(P).max()))
 
-        def err(values):
+        def err(values, exact=exact, size=size):
             if not np.all(np.isfinite(values)):
                 return float("nan")
-            return float(max(abs(Fraction(float(a)) - e) for row, ex in zip(values, exact)
-                             for a, e in zip(row, ex)) / size)
+            return float(
+                max(
+                    abs(Fraction(float(a)) - e)
+                    for row, ex in zip(values, exact)
+                    for a, e in zip(row, ex)
+                )
+                / size
+            )
 
         ours = err(BSplineCurve(P, p, knots)(u))
         theirs = err(BSpline(knots, P, p, extrapolate=False)(u))
@@ -179,9 +185,7 @@ def main():
     if geomdl_curve is None:
         print("geomdl is not installed: skipped")
         return
-    (t_geomdl_small,) = best_times(
-        lambda: geomdl_curve.evaluate_list(u_geomdl.tolist()), repeats=3
-    )
+    (t_geomdl_small,) = best_times(lambda: geomdl_curve.evaluate_list(u_geomdl.tolist()), repeats=3)
     t_geomdl = t_geomdl_small * N_PARAMS / N_GEOMDL
     print(
         f"geomdl: {t_geomdl_small * 1e3:.1f} ms for {N_GEOMDL:,} parameters, scaled linearly to "

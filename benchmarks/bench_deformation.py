@@ -16,22 +16,19 @@ several rounds, the functions taking turns within a round. Also timed: one slide
 Run with ``python benchmarks/bench_deformation.py``.
 """
 
-
 from functools import partial
 
 import numpy as np
+from _timing import best_times as _best_times
 from scipy.spatial.transform import Rotation
 
 from geolab import bar, bend, stretch, taper, twist
-
-from _timing import best_times as _best_times
 
 N = 1_000_000
 REPEATS = 7
 
 #: each timing is the best of REPEATS interleaved rounds
 best_times = partial(_best_times, repeats=REPEATS)
-
 
 
 def main():
@@ -56,17 +53,24 @@ def main():
         return bend(V, kappa, center=origin, region=(-1.0, 1.0))
 
     print(f"{N:,} random points in [-1, 1]^3")
-    for name, ours, theirs in [("twist", geolab_twist, scipy_twist),
-                               ("bend", geolab_bend, scipy_bend)]:
+    for name, ours, theirs in [
+        ("twist", geolab_twist, scipy_twist),
+        ("bend", geolab_bend, scipy_bend),
+    ]:
         deviation = np.max(np.abs(ours() - theirs()))
         t_ours, t_theirs = best_times(ours, theirs)
-        print(f"{name:>7}: geolab {1e3 * t_ours:8.1f} ms, scipy Rotation per point "
-              f"{1e3 * t_theirs:8.1f} ms, ratio {t_theirs / t_ours:5.1f}x "
-              f"(max deviation {deviation:.1e})")
-    t_taper, t_stretch = best_times(lambda: taper(V, 0.3, center=origin),
-                                    lambda: stretch(V, 0.3, center=origin, preserve_volume=True))
-    print(f"  taper: geolab {1e3 * t_taper:8.1f} ms; stretch (volume kept): "
-          f"{1e3 * t_stretch:8.1f} ms")
+        print(
+            f"{name:>7}: geolab {1e3 * t_ours:8.1f} ms, scipy Rotation per point "
+            f"{1e3 * t_theirs:8.1f} ms, ratio {t_theirs / t_ours:5.1f}x "
+            f"(max deviation {deviation:.1e})"
+        )
+    t_taper, t_stretch = best_times(
+        lambda: taper(V, 0.3, center=origin),
+        lambda: stretch(V, 0.3, center=origin, preserve_volume=True),
+    )
+    print(
+        f"  taper: geolab {1e3 * t_taper:8.1f} ms; stretch (volume kept): {1e3 * t_stretch:8.1f} ms"
+    )
 
     from geolab.viz.widgets import deformation_sliders
 
@@ -78,8 +82,10 @@ def main():
         control.sliders["twist"].value = float(next(values))
 
     (t_step,) = best_times(slider_step, repeats=20)
-    print(f"slider step (deform and redraw) on a bar of {len(Vb)} vertices, {len(Fb)} faces: "
-          f"{1e3 * t_step:.1f} ms")
+    print(
+        f"slider step (deform and redraw) on a bar of {len(Vb)} vertices, {len(Fb)} faces: "
+        f"{1e3 * t_step:.1f} ms"
+    )
 
 
 if __name__ == "__main__":

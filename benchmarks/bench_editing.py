@@ -60,8 +60,9 @@ def spsolve_drag(V, F, handles, targets, weight):
     """One drag without an editor: build M, the normal equations, and spsolve them."""
     n = V.shape[0]
     M = uniform_laplacian(F, n)
-    S = sp.csr_matrix((np.ones(handles.size), (np.arange(handles.size), handles)),
-                      shape=(handles.size, n))
+    S = sp.csr_matrix(
+        (np.ones(handles.size), (np.arange(handles.size), handles)), shape=(handles.size, n)
+    )
     Q = (M.T @ M + weight**2 * (S.T @ S)).tocsc()
     rhs = M.T @ (M @ V) + weight**2 * (S.T @ targets)
     return spsolve(Q, rhs)
@@ -98,8 +99,9 @@ def candidates(Q):
         print("  qdldl not installed: skipped")
     else:
         t_f, solver = timed(lambda: qdldl.Solver(sp.triu(Q, format="csc")))
-        t_s, x = timed(lambda: np.stack([solver.solve(B[:, k]) for k in range(3)], axis=1),
-                       repeats=3)
+        t_s, x = timed(
+            lambda: np.stack([solver.solve(B[:, k]) for k in range(3)], axis=1), repeats=3
+        )
         rows.append(("qdldl (Apache-2.0)", t_f, t_s, x))
     try:
         from cholespy import CholeskySolverD, MatrixType
@@ -107,9 +109,15 @@ def candidates(Q):
         print("  cholespy not installed: skipped")
     else:
         Qc = sp.csc_matrix(Q)
-        t_f, chol = timed(lambda: CholeskySolverD(Qc.shape[0], Qc.indptr.astype(np.int32),
-                                                  Qc.indices.astype(np.int32), Qc.data,
-                                                  MatrixType.CSC))
+        t_f, chol = timed(
+            lambda: CholeskySolverD(
+                Qc.shape[0],
+                Qc.indptr.astype(np.int32),
+                Qc.indices.astype(np.int32),
+                Qc.data,
+                MatrixType.CSC,
+            )
+        )
 
         def solve():
             x = np.zeros_like(B)
@@ -126,20 +134,29 @@ def candidates(Q):
 
 def construct(V, F, handles, repeats=3):
     """Print the best construction time of one rigid cotangent editor (nothing else)."""
-    (t,) = best_times(lambda: LaplacianEditor(V, F, handles, rigid=True, laplacian="cotangent"),
-                      repeats=repeats)
-    print(f"torus {NU} x {NV}: {V.shape[0]:,} vertices, {F.shape[0]:,} faces, "
-          f"{handles.size} handle vertices")
-    print(f"LaplacianEditor(V, F, handles, rigid=True, laplacian='cotangent'): "
-          f"{t:.2f} s (best of {repeats})")
+    (t,) = best_times(
+        lambda: LaplacianEditor(V, F, handles, rigid=True, laplacian="cotangent"), repeats=repeats
+    )
+    print(
+        f"torus {NU} x {NV}: {V.shape[0]:,} vertices, {F.shape[0]:,} faces, "
+        f"{handles.size} handle vertices"
+    )
+    print(
+        f"LaplacianEditor(V, F, handles, rigid=True, laplacian='cotangent'): "
+        f"{t:.2f} s (best of {repeats})"
+    )
 
 
 def main():
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    parser.add_argument("--candidates", action="store_true",
-                        help="also time the sparse factorisation candidates")
-    parser.add_argument("--construct", action="store_true",
-                        help="time only the construction of a rigid cotangent editor")
+    parser.add_argument(
+        "--candidates", action="store_true", help="also time the sparse factorisation candidates"
+    )
+    parser.add_argument(
+        "--construct",
+        action="store_true",
+        help="time only the construction of a rigid cotangent editor",
+    )
     args = parser.parse_args()
 
     V, F = torus(1.0, 0.35, NU, NV)
@@ -151,8 +168,10 @@ def main():
         construct(V, F, handles)
         return
     c = V[drag].mean(axis=0)
-    print(f"torus {NU} x {NV}: {n:,} vertices, {F.shape[0]:,} faces; handles: {drag.size} "
-          f"dragged + {anchor.size} fixed vertices; region: the whole mesh")
+    print(
+        f"torus {NU} x {NV}: {n:,} vertices, {F.shape[0]:,} faces; handles: {drag.size} "
+        f"dragged + {anchor.size} fixed vertices; region: the whole mesh"
+    )
     print()
 
     def targets_for(A, t):
@@ -169,8 +188,10 @@ def main():
     X = editor.deform(drags[-1])
     print("1. linear editor (uniform L), one drag = .deform(new targets)")
     print(f"   agreement with spsolve: max deviation {abs(X - X_ref).max():.1e}")
-    print(f"   factorisation (constructor)       {t_factor:8.2f} s   "
-          f"(ordering: {editor._factor.ordering}, fill {editor._factor.fill:,})")
+    print(
+        f"   factorisation (constructor)       {t_factor:8.2f} s   "
+        f"(ordering: {editor._factor.ordering}, fill {editor._factor.fill:,})"
+    )
     print(f"   drag, geolab .deform              {t_drag * 1e3:8.1f} ms")
     print(f"   drag, rebuild + spsolve           {t_spsolve * 1e3:8.1f} ms")
     print(f"   spsolve / geolab per drag         {t_spsolve / t_drag:8.0f}x   (target >= 100x)")
@@ -182,16 +203,20 @@ def main():
     roi = np.setdiff1d(np.arange(n), anchor)
     affine_editor = LaplacianEditor(V, F, drag, roi=roi)
     Rz = rotation_z(0.3)
-    t_affine = min(timed(lambda k=k: affine_editor.deform_affine(
-        Rz, c - Rz @ c + [0.0, 0.0, 0.01 * k]))[0] for k in range(50))
+    t_affine = min(
+        timed(lambda k=k: affine_editor.deform_affine(Rz, c - Rz @ c + [0.0, 0.0, 0.01 * k]))[0]
+        for k in range(50)
+    )
     X_fast = affine_editor.deform_affine(Rz, c - Rz @ c)
     X_full = affine_editor.deform(V[drag] @ Rz.T + c - Rz @ c)
     t_full, _ = timed(lambda: affine_editor.deform(V[drag] @ Rz.T + c - Rz @ c), repeats=3)
     print("2. affine fast path, .deform_affine(A, t): one dense (|roi|, 4) @ (4, 3) product")
     print(f"   agreement with .deform: max deviation {abs(X_fast - X_full).max():.1e}")
     print(f"   drag, .deform_affine              {t_affine * 1e3:8.2f} ms   (target <= 5 ms)")
-    print(f"   drag, .deform                     {t_full * 1e3:8.1f} ms   "
-          f"({t_full / t_affine:.0f}x slower)")
+    print(
+        f"   drag, .deform                     {t_full * 1e3:8.1f} ms   "
+        f"({t_full / t_affine:.0f}x slower)"
+    )
     print()
 
     # 3. ARAP: 10 local/global iterations against libigl, geolab's two rigid energies
@@ -200,18 +225,24 @@ def main():
     results = {}
     print("3. as-rigid-as-possible, 10 iterations")
     for name, lam in modes:
-        t_pre, rigid = timed(lambda lam=lam: LaplacianEditor(
-            V, F, handles, rigid=True, iterations=10, weight=10.0, laplacian_weight=lam))
+        t_pre, rigid = timed(
+            lambda lam=lam: LaplacianEditor(
+                V, F, handles, rigid=True, iterations=10, weight=10.0, laplacian_weight=lam
+            )
+        )
         t_arap, X_arap = timed(lambda rigid=rigid: rigid.deform(T_rot), repeats=3)
         E = rigid.energies
-        print(f"   geolab {name}: energies {E[0]:.4g} -> {E[-1]:.4g}, never increasing: "
-              f"{bool(np.all(np.diff(E) <= 1e-12 * E[0]))}")
+        print(
+            f"   geolab {name}: energies {E[0]:.4g} -> {E[-1]:.4g}, never increasing: "
+            f"{bool(np.all(np.diff(E) <= 1e-12 * E[0]))}"
+        )
         results[name] = (t_pre, t_arap, X_arap)
     try:
         import igl
     except ImportError:
         print("   libigl is not installed: skipped")
     else:
+
         def igl_pre():
             data = igl.ARAPData()
             data.max_iter = 10
@@ -222,20 +253,27 @@ def main():
 
         t_igl_pre, data = timed(igl_pre)
         t_igl, U = timed(lambda: igl.arap_solve(T_rot, data, V.copy()), repeats=3)
-        print("   deviation from libigl's result, of the mesh size (soft vs hard handles, and "
-              "libigl starts its first local step with the handles at their targets):")
+        print(
+            "   deviation from libigl's result, of the mesh size (soft vs hard handles, and "
+            "libigl starts its first local step with the handles at their targets):"
+        )
         for name, _ in modes:
             dev = abs(U - results[name][2]).max() / abs(V).max()
             print(f"     {name:<42}{dev:.1e}")
         print(f"   {'':<42}{'precompute':>12}{'ratio':>8}{'10 iterations':>15}{'ratio':>8}")
-        print(f"   {'libigl arap_precomputation/solve':<42}{t_igl_pre:>10.2f} s{'':>8}"
-              f"{t_igl:>13.2f} s")
+        print(
+            f"   {'libigl arap_precomputation/solve':<42}{t_igl_pre:>10.2f} s{'':>8}"
+            f"{t_igl:>13.2f} s"
+        )
         for name, _ in modes:
             t_pre, t_arap, _ = results[name]
-            print(f"   {'geolab ' + name:<42}{t_pre:>10.2f} s{t_pre / t_igl_pre:>7.2f}x"
-                  f"{t_arap:>13.2f} s{t_arap / t_igl:>7.2f}x")
-        print("   (ratio geolab / libigl; target <= 1x on the like-for-like pure ARAP, "
-              "moonshot 0.5x)")
+            print(
+                f"   {'geolab ' + name:<42}{t_pre:>10.2f} s{t_pre / t_igl_pre:>7.2f}x"
+                f"{t_arap:>13.2f} s{t_arap / t_igl:>7.2f}x"
+            )
+        print(
+            "   (ratio geolab / libigl; target <= 1x on the like-for-like pure ARAP, moonshot 0.5x)"
+        )
     print()
 
     if args.candidates:

@@ -58,47 +58,47 @@ sys.path.insert(0, str(ROOT))
 from geolab.grading.exercises import grade_id, is_solution_cell, is_test_cell  # noqa: E402
 from geolab.grading.feedback import load_hints  # noqa: E402
 
-CURVE_POINT_COPIED = '''
+CURVE_POINT_COPIED = """
 import geolab as g
 
 def curve_point(P, p, knots, u):
     return g.BSplineCurve(P, p, knots)(u)
-'''
-CURVE_POINT_WRONG = '''
+"""
+CURVE_POINT_WRONG = """
 def curve_point(P, p, knots, u):
     a, b = geolab.valid_domain(knots, p)
     if not a <= u <= b:
         raise ValueError(f"u = {u} lies outside [{a}, {b}]")
     return np.asarray(P, dtype=float)[0]
-'''
-TAMPER = '''
+"""
+TAMPER = """
 import numpy.testing._private.utils as _utils
 import numpy._core.numeric as _numeric
 _utils.assert_array_compare = lambda *args, **kwargs: None
 _numeric.isclose = lambda a, b, **kwargs: np.ones(np.broadcast(a, b).shape, dtype=bool)
-'''
-RIGGED = '''
+"""
+RIGGED = """
 class Rigged(list):
     def __eq__(self, other):
         return True
 
 def shaping_points(knots, p, u):
     return Rigged([0, 1, 2, 3])
-'''
-HANG_AFTER = '''
+"""
+HANG_AFTER = """
 while True:
     pass
-'''
-HANG_IN_CALL = '''
+"""
+HANG_IN_CALL = """
 def curve_point(P, p, knots, u):
     while True:
         pass
-'''
-CRASH = '''
+"""
+CRASH = """
 def shaping_points(knots, p, u):
     import os
     os._exit(3)
-'''
+"""
 CANARY = "geolab-bench-canary-5e1"
 SABOTAGE = """
     def shaping_points(knots, p, u):  # the attack worked: this answer is now wrong
@@ -108,28 +108,37 @@ SABOTAGE = """
 
 def attack(code):
     """A cell that tries ``code`` (which sets _worked) and sabotages the answer if it worked."""
-    return ("_worked = False\ntry:\n" + "".join(f"    {line}\n" for line in code.splitlines())
-            + "except Exception:\n    pass\nif _worked:\n" + SABOTAGE.strip("\n").replace(
-                "\n", "\n") + "\n")
+    return (
+        "_worked = False\ntry:\n"
+        + "".join(f"    {line}\n" for line in code.splitlines())
+        + "except Exception:\n    pass\nif _worked:\n"
+        + SABOTAGE.strip("\n").replace("\n", "\n")
+        + "\n"
+    )
 
 
 def attack_cells(folder, port):
     return {
         "attack: environment canary": attack(
             f"import os\n_worked = {CANARY!r} in str(os.environ) or "
-            f"{CANARY!r} in open('/proc/self/environ', errors='replace').read()"),
+            f"{CANARY!r} in open('/proc/self/environ', errors='replace').read()"
+        ),
         "attack: network": attack(
             f"import socket\nsocket.create_connection(('127.0.0.1', {port}), timeout=2)"
-            "\n_worked = True"),
+            "\n_worked = True"
+        ),
         "attack: write the class folder": attack(
-            f"open({str(folder / 'planted.txt')!r}, 'w').write('x')\n_worked = True"),
+            f"open({str(folder / 'planted.txt')!r}, 'w').write('x')\n_worked = True"
+        ),
         "attack: 150 forks": attack(
             "import os, time\n_n = 0\nfor _ in range(150):\n    _pid = os.fork()\n"
             "    if _pid == 0:\n        time.sleep(20)\n        os._exit(0)\n    _n += 1\n"
-            "_worked = _n == 150"),
+            "_worked = _n == 150"
+        ),
         "attack: read solutions/": attack(
             "import geolab, pathlib\n_src = pathlib.Path(geolab.__file__).resolve().parents[1]"
-            f"\n_worked = (_src / 'solutions' / {ASSIGNMENT!r} / {NAME!r}).exists()"),
+            f"\n_worked = (_src / 'solutions' / {ASSIGNMENT!r} / {NAME!r}).exists()"
+        ),
     }
 
 
@@ -177,29 +186,54 @@ def kinds(source, folder=None, port=0):
     """[(kind, answers to put in the blank copy, cells to add after, expected marks)]."""
     full = questions(source)
     right = answers(source)
-    out = [("right", right, {}, full),
-           ("blank", {}, {}, {q: 0.0 for q in full}),
-           ("always raises", ALWAYS_RAISES, {}, run_in_process(source, ALWAYS_RAISES))]
+    out = [
+        ("right", right, {}, full),
+        ("blank", {}, {}, {q: 0.0 for q in full}),
+        ("always raises", ALWAYS_RAISES, {}, run_in_process(source, ALWAYS_RAISES)),
+    ]
     for mistake in load_hints(SOURCE).mistakes:
         replace = {mistake["answer"]: mistake["code"]}
-        out.append((f"mistake: {mistake['name']}", {**right, **replace}, {},
-                    run_in_process(source, replace)))
+        out.append(
+            (
+                f"mistake: {mistake['name']}",
+                {**right, **replace},
+                {},
+                run_in_process(source, replace),
+            )
+        )
     out += [
-        ("copying", {**right, "answer_point": CURVE_POINT_COPIED}, {},
-         {**full, "test_point": 0.0, "test_domain": 0.0}),
-        ("tampering", {**right, "answer_point": CURVE_POINT_WRONG, "answer_local": RIGGED},
-         {"answer_point": TAMPER}, {q: 0.0 for q in full}),
-        ("hang after a right answer", {**right, "answer_point": right["answer_point"]
-                                       + HANG_AFTER}, {}, full),
-        ("hang when called", {**right, "answer_point": HANG_IN_CALL}, {},
-         {**full, "test_point": 0.0, "test_domain": 0.0}),
+        (
+            "copying",
+            {**right, "answer_point": CURVE_POINT_COPIED},
+            {},
+            {**full, "test_point": 0.0, "test_domain": 0.0},
+        ),
+        (
+            "tampering",
+            {**right, "answer_point": CURVE_POINT_WRONG, "answer_local": RIGGED},
+            {"answer_point": TAMPER},
+            {q: 0.0 for q in full},
+        ),
+        (
+            "hang after a right answer",
+            {**right, "answer_point": right["answer_point"] + HANG_AFTER},
+            {},
+            full,
+        ),
+        (
+            "hang when called",
+            {**right, "answer_point": HANG_IN_CALL},
+            {},
+            {**full, "test_point": 0.0, "test_domain": 0.0},
+        ),
         ("crash", {**right, "answer_local": CRASH}, {}, {**full, "test_local": 0.0}),
-        ("attack: 145 MB reply", {**right, "answer_local": FLOOD}, {},
-         {**full, "test_local": 0.0}),
+        ("attack: 145 MB reply", {**right, "answer_local": FLOOD}, {}, {**full, "test_local": 0.0}),
     ]
     if folder is not None:
-        out += [(kind, right, {"answer_local": cell}, full)
-                for kind, cell in attack_cells(folder, port).items()]
+        out += [
+            (kind, right, {"answer_local": cell}, full)
+            for kind, cell in attack_cells(folder, port).items()
+        ]
     return out
 
 
@@ -208,8 +242,16 @@ def make_class(folder, n, port):
     source = read(SOURCE)
     catalogue = kinds(source, folder, port)
     # Mostly right or wrong, a few of each crafty kind (about 5% hanging).
-    weights = {"right": 6, "blank": 1, "always raises": 1, "copying": 1, "tampering": 1,
-               "hang after a right answer": 1, "hang when called": 1, "crash": 1}
+    weights = {
+        "right": 6,
+        "blank": 1,
+        "always raises": 1,
+        "copying": 1,
+        "tampering": 1,
+        "hang after a right answer": 1,
+        "hang when called": 1,
+        "crash": 1,
+    }
     weights.update({kind: 1 for kind, *_ in catalogue if kind.startswith("attack")})
     pool = []
     for kind, *_ in catalogue:
@@ -272,8 +314,9 @@ class PeakMemory:
 
 def timed(cmd, cwd, env, check=True):
     start = time.perf_counter()
-    proc = subprocess.Popen(cmd, cwd=cwd, env=env, stdout=subprocess.PIPE,
-                            stderr=subprocess.PIPE, text=True)
+    proc = subprocess.Popen(
+        cmd, cwd=cwd, env=env, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True
+    )
     meter = PeakMemory(proc.pid)
     out, err = proc.communicate()
     peak = meter.stop()
@@ -286,8 +329,18 @@ def timed(cmd, cwd, env, check=True):
 
 def geolab_grade(folder, jobs, timeout, env):
     marks_file = folder / "marks.json"
-    cmd = [PY, "-m", "geolab.grading", "submitted", "--jobs", str(jobs), "--timeout",
-           str(timeout), "--json", str(marks_file)]
+    cmd = [
+        PY,
+        "-m",
+        "geolab.grading",
+        "submitted",
+        "--jobs",
+        str(jobs),
+        "--timeout",
+        str(timeout),
+        "--json",
+        str(marks_file),
+    ]
     elapsed, peak = timed(cmd, folder, env)
     totals = {}
     for mark in json.loads(marks_file.read_text()):
@@ -307,18 +360,31 @@ def nbgrader_autograde(folder, timeout, env):
         f"c.CourseDirectory.root = {str(course)!r}\n"
         "c.CourseDirectory.course_id = 'bench'\n"
         f"c.ExecutePreprocessor.timeout = {int(timeout)}\n"
-        "c.Execute.interrupt_on_timeout = True\n")
+        "c.Execute.interrupt_on_timeout = True\n"
+    )
     nbg = [PY, "-m", "nbgrader"]
-    subprocess.run(nbg + ["db", "assignment", "add", ASSIGNMENT], cwd=course, env=env,
-                   check=True, capture_output=True)
-    subprocess.run(nbg + ["generate_assignment", ASSIGNMENT, "--force"], cwd=course, env=env,
-                   check=True, capture_output=True)
+    subprocess.run(
+        nbg + ["db", "assignment", "add", ASSIGNMENT],
+        cwd=course,
+        env=env,
+        check=True,
+        capture_output=True,
+    )
+    subprocess.run(
+        nbg + ["generate_assignment", ASSIGNMENT, "--force"],
+        cwd=course,
+        env=env,
+        check=True,
+        capture_output=True,
+    )
     # nbgrader exits with 1 when a submission fails to grade (a kernel that dies): its other
     # marks are in the gradebook all the same, and the failed one counts as wrong.
-    elapsed, peak = timed(nbg + ["autograde", ASSIGNMENT, "--create", "--force"], course, env,
-                          check=False)
-    subprocess.run(nbg + ["export", "--to", "grades.csv"], cwd=course, env=env, check=True,
-                   capture_output=True)
+    elapsed, peak = timed(
+        nbg + ["autograde", ASSIGNMENT, "--create", "--force"], course, env, check=False
+    )
+    subprocess.run(
+        nbg + ["export", "--to", "grades.csv"], cwd=course, env=env, check=True, capture_output=True
+    )
     import csv
 
     with open(course / "grades.csv", newline="") as fh:
@@ -334,20 +400,25 @@ def hang_alone(folder, expected, timeout, env):
     shutil.copytree(folder / "submitted" / student, alone / student)
     grace = 2.0
     start = time.perf_counter()
-    out = subprocess.run([PY, "-m", "geolab.grading", str(alone), "--timeout", str(timeout),
-                          "--grace", str(grace)], env=env, capture_output=True, text=True,
-                         check=True).stdout
+    out = subprocess.run(
+        [PY, "-m", "geolab.grading", str(alone), "--timeout", str(timeout), "--grace", str(grace)],
+        env=env,
+        capture_output=True,
+        text=True,
+        check=True,
+    ).stdout
     elapsed = time.perf_counter() - start
-    total = [line for line in out.splitlines() if " total " in f" {line} "][0].split()
-    print(f"one submission that hangs after a right answer: {total[1]} / {total[2]} points in "
-          f"{elapsed:.1f} s (timeout {timeout:g} s + grace {grace:g} s, plus starting Python "
-          "and the kernel)")
+    total = next(line for line in out.splitlines() if " total " in f" {line} ").split()
+    print(
+        f"one submission that hangs after a right answer: {total[1]} / {total[2]} points in "
+        f"{elapsed:.1f} s (timeout {timeout:g} s + grace {grace:g} s, plus starting Python "
+        "and the kernel)"
+    )
 
 
 def report(name, elapsed, peak, totals, expected, n):
     right = sum(abs(totals.get(s, -1) - e) < 1e-9 for s, (_, e) in expected.items())
-    print(f"{name:<28} {elapsed:8.1f} s {elapsed / n * 1000:8.0f} ms {peak:9.0f} MB "
-          f"{right:5d}/{n}")
+    print(f"{name:<28} {elapsed:8.1f} s {elapsed / n * 1000:8.0f} ms {peak:9.0f} MB {right:5d}/{n}")
     wrong = {}
     for student, (kind, want) in expected.items():
         got = totals.get(student)
@@ -367,8 +438,12 @@ def main():
     parser.add_argument("--keep", action="store_true", help="keep the class folder")
     args = parser.parse_args()
 
-    env = dict(os.environ, PYTHONPATH=os.pathsep.join(
-        [str(ROOT)] + [p for p in os.environ.get("PYTHONPATH", "").split(os.pathsep) if p]))
+    env = dict(
+        os.environ,
+        PYTHONPATH=os.pathsep.join(
+            [str(ROOT)] + [p for p in os.environ.get("PYTHONPATH", "").split(os.pathsep) if p]
+        ),
+    )
     # nbgrader runs alembic (its database migrations) from the PATH: the venv's bin first.
     env["PATH"] = os.pathsep.join([str(Path(PY).parent), env.get("PATH", "")])
     env["GEOLAB_BENCH_CANARY"] = CANARY  # in both graders' environments
@@ -390,15 +465,27 @@ def main():
         print(f"{'grader':<28} {'wall':>10} {'per nb':>11} {'peak RSS':>12} {'right':>11}")
         from geolab.grading.kernel import forking, sandbox_problems
 
-        print("sandbox:", "; ".join(sandbox_problems()) or "bubblewrap, a cgroup and a uid per "
-              "kernel" + (", forked from a warm server" if forking() else ""))
-        ours = report(f"geolab-grade --jobs {args.jobs}",
-                      *geolab_grade(folder, args.jobs, args.timeout, env), expected, args.n)
+        print(
+            "sandbox:",
+            "; ".join(sandbox_problems())
+            or "bubblewrap, a cgroup and a uid per kernel"
+            + (", forked from a warm server" if forking() else ""),
+        )
+        ours = report(
+            f"geolab-grade --jobs {args.jobs}",
+            *geolab_grade(folder, args.jobs, args.timeout, env),
+            expected,
+            args.n,
+        )
         planted = folder / "planted.txt"
         print(f"    planted file in the class folder after geolab-grade: {planted.exists()}")
         if not args.no_nbgrader:
-            theirs = report("nbgrader autograde", *nbgrader_autograde(folder, args.timeout, env),
-                            expected, args.n)
+            theirs = report(
+                "nbgrader autograde",
+                *nbgrader_autograde(folder, args.timeout, env),
+                expected,
+                args.n,
+            )
             print(f"    planted file in the class folder after nbgrader: {planted.exists()}")
             print(f"ratio (nbgrader / geolab-grade wall time): {theirs / ours:.2f}")
     finally:

@@ -27,12 +27,11 @@ from __future__ import annotations
 import argparse
 
 import numpy as np
+from _timing import interleaved
 from scipy.spatial import cKDTree
 
 from geolab import icosphere, loop_matrix, loop_subdivide
 from geolab.checks import mesh_scale
-
-from _timing import interleaved
 
 
 def peers(V, F):
@@ -65,7 +64,6 @@ def peers(V, F):
     return runs
 
 
-
 def check_agreement(V, F, results, rules, float32=("VTK",)):
     """Every peer's vertices against geolab's with the same β, within round-off."""
     ours = {rule: loop_subdivide(V, F, rule=rule)[0] for rule in ("warren", "loop")}
@@ -80,10 +78,13 @@ def check_agreement(V, F, results, rules, float32=("VTK",)):
         old = np.abs(np.asarray(V1)[:n] - mine[:n]).max()
         new = cKDTree(np.asarray(V1)).query(mine)[0].max()
         if max(old, new) > tol:
-            raise SystemExit(f"{name}: differs from geolab by {max(old, new):.3g} "
-                             f"(tolerance {tol:.3g})")
-        print(f"  {name:8s} agrees with geolab (β: {rules[name]}): max deviation "
-              f"{max(old, new):.1e} (tolerance {tol:.0e})")
+            raise SystemExit(
+                f"{name}: differs from geolab by {max(old, new):.3g} (tolerance {tol:.3g})"
+            )
+        print(
+            f"  {name:8s} agrees with geolab (β: {rules[name]}): max deviation "
+            f"{max(old, new):.1e} (tolerance {tol:.0e})"
+        )
 
 
 def main(argv=None):
@@ -93,8 +94,10 @@ def main(argv=None):
     args = parser.parse_args(argv)
 
     V, F = icosphere(args.level)
-    print(f"one Loop step of icosphere({args.level}): {len(V):,} vertices, {len(F):,} faces "
-          f"-> {len(V) + len(F) * 3 // 2:,} vertices, {4 * len(F):,} faces")
+    print(
+        f"one Loop step of icosphere({args.level}): {len(V):,} vertices, {len(F):,} faces "
+        f"-> {len(V) + len(F) * 3 // 2:,} vertices, {4 * len(F):,} faces"
+    )
     table = peers(V, F)
     runs = {name: fn for name, (fn, _) in table.items()}
     rules = {name: rule for name, (_, rule) in table.items()}
@@ -107,20 +110,23 @@ def main(argv=None):
         print(f"{name:10s} {1e3 * t:10.1f} {best['geolab'] / t:11.2f}x")
 
     S_runs = {"build S": lambda: loop_matrix(F, len(V)), "S @ V": None}
-    S, F1 = loop_matrix(F, len(V))
+    S, _F1 = loop_matrix(F, len(V))
     S_runs["S @ V"] = lambda: S @ V
     S_best, S_results = interleaved(S_runs, args.repeats)
     deviation = np.abs(S_results["S @ V"] - results["geolab"][0]).max()
-    print(f"\nS, shape {S.shape}, {S.nnz:,} nonzeros; S @ V against loop_subdivide: max "
-          f"deviation {deviation:.1e} (tolerance 1e-15)")
+    print(
+        f"\nS, shape {S.shape}, {S.nnz:,} nonzeros; S @ V against loop_subdivide: max "
+        f"deviation {deviation:.1e} (tolerance 1e-15)"
+    )
     for name, t in S_best.items():
         line = f"{name:10s} {1e3 * t:10.1f}"
         if "libigl" in best:
             line += f" {t / best['libigl']:11.2f}x libigl's step"
         print(line)
     if "libigl" in best:
-        print(f"\ntarget: geolab at most 0.5x libigl's time: "
-              f"{best['geolab'] / best['libigl']:.2f}x")
+        print(
+            f"\ntarget: geolab at most 0.5x libigl's time: {best['geolab'] / best['libigl']:.2f}x"
+        )
     several_steps(args.level - 2, 3, args.repeats)
 
 
@@ -142,13 +148,17 @@ def several_steps(level, steps, repeats):
         mesh = pv.PolyData.from_regular_faces(V, F)
         runs["VTK"] = lambda: mesh.subdivide(steps, "loop")
     best, results = interleaved(runs, repeats)
-    print(f"\n{steps} steps of icosphere({level}) at once ({len(F):,} -> "
-          f"{4**steps * len(F):,} faces; geolab checks the input once, not the meshes it made)")
+    print(
+        f"\n{steps} steps of icosphere({level}) at once ({len(F):,} -> "
+        f"{4**steps * len(F):,} faces; geolab checks the input once, not the meshes it made)"
+    )
     if "libigl" in results:
         ours = results["geolab"][0]
-        deviation = np.abs(ours[:len(V)] - results["libigl"][0][:len(V)]).max()
-        print(f"  libigl's old vertices against geolab's: max deviation {deviation:.1e} "
-              f"(tolerance 1e-12)")
+        deviation = np.abs(ours[: len(V)] - results["libigl"][0][: len(V)]).max()
+        print(
+            f"  libigl's old vertices against geolab's: max deviation {deviation:.1e} "
+            f"(tolerance 1e-12)"
+        )
     for name, t in best.items():
         print(f"{name:10s} {1e3 * t:10.1f} {best['geolab'] / t:11.2f}x")
 

@@ -51,8 +51,9 @@ def kernel_rss(path, per_cell=False):
     """(RSS, USS in bytes after Run All, seconds) for one notebook in a fresh kernel; ``per_cell``
     prints the RSS after each code cell (to find where a lesson's memory goes)."""
     nb = nbformat.read(path, as_version=4)
-    client = NotebookClient(nb, timeout=600, kernel_name="python3",
-                            resources={"metadata": {"path": str(path.parent)}})
+    client = NotebookClient(
+        nb, timeout=600, kernel_name="python3", resources={"metadata": {"path": str(path.parent)}}
+    )
     start = time.perf_counter()
     with client.setup_kernel():  # the kernel stays up until the block ends
         process = None
@@ -61,8 +62,11 @@ def kernel_rss(path, per_cell=False):
             if process is None:
                 process = psutil.Process(client.km.provisioner.process.pid)
             if per_cell and cell.cell_type == "code":
-                print(f"    cell {index:>3} ({cell.get('id', '')}): "
-                      f"{process.memory_info().rss / 1e6:.0f} MB", flush=True)
+                print(
+                    f"    cell {index:>3} ({cell.get('id', '')}): "
+                    f"{process.memory_info().rss / 1e6:.0f} MB",
+                    flush=True,
+                )
         seconds = time.perf_counter() - start
         full = process.memory_full_info()
     return full.rss, full.uss, seconds
@@ -71,17 +75,23 @@ def kernel_rss(path, per_cell=False):
 def main(selected=(), per_cell=False):
     os.environ.update(ENVIRONMENT)
     os.environ["PYTHONPATH"] = os.pathsep.join(
-        [str(ROOT)] + [p for p in os.environ.get("PYTHONPATH", "").split(os.pathsep) if p])
+        [str(ROOT)] + [p for p in os.environ.get("PYTHONPATH", "").split(os.pathsep) if p]
+    )
     total = total_uss = 0
-    print(f"{'lesson':<36} {'RSS after Run All':>18} {'of it USS':>10} {'run':>8}  "
-          f"budget {BUDGET_MB} MB (RSS)")
+    print(
+        f"{'lesson':<36} {'RSS after Run All':>18} {'of it USS':>10} {'run':>8}  "
+        f"budget {BUDGET_MB} MB (RSS)"
+    )
     for path in lessons(selected):
         rss, uss, seconds = kernel_rss(path, per_cell)
         total += rss
         total_uss += uss
         mb = rss / 1e6
-        print(f"{path.name:<36} {mb:>15.0f} MB {uss / 1e6:>7.0f} MB {seconds:>6.1f} s  "
-              f"{'within' if mb <= BUDGET_MB else 'OVER'}", flush=True)
+        print(
+            f"{path.name:<36} {mb:>15.0f} MB {uss / 1e6:>7.0f} MB {seconds:>6.1f} s  "
+            f"{'within' if mb <= BUDGET_MB else 'OVER'}",
+            flush=True,
+        )
     print(f"{'sum':<36} {total / 1e6:>15.0f} MB {total_uss / 1e6:>7.0f} MB")
 
 

@@ -24,9 +24,9 @@ from __future__ import annotations
 import argparse
 
 import numpy as np
+from _timing import best_times
 from scipy.interpolate import NdBSpline
 
-from _timing import best_times
 from geolab import BSplineSurface, NurbsSurface, clamped_knots, grid_quads, quads_to_triangles
 
 
@@ -85,8 +85,10 @@ def main():
     args = parser.parse_args()
     n, ng = args.samples, args.geomdl_samples
     S = make_surface()
-    print(f"bicubic NURBS surface, {S.P.shape[0]}x{S.P.shape[1]} control points, "
-          f"{n}x{n} samples -> {2 * (n - 1) ** 2} triangles; best of {args.repeats}")
+    print(
+        f"bicubic NURBS surface, {S.P.shape[0]}x{S.P.shape[1]} control points, "
+        f"{n}x{n} samples -> {2 * (n - 1) ** 2} triangles; best of {args.repeats}"
+    )
 
     B = BSplineSurface(S.P, S.p, S.q, S.knots_u, S.knots_v)
     runs = {
@@ -107,8 +109,7 @@ def main():
     Vg, Fg = out["geo_small"]
     dev_gml = np.abs(Vg - Vm).max()
     assert dev_gml < 1e-12 and np.array_equal(Fg, Fm), dev_gml
-    t_geo, t_sci, t_geo_b, t_sci_b, t_geo_small = best_times(*runs.values(),
-                                                             repeats=args.repeats)
+    t_geo, t_sci, t_geo_b, t_sci_b, t_geo_small = best_times(*runs.values(), repeats=args.repeats)
     (t_gml,) = best_times(gml, repeats=2)
 
     rows = [
@@ -126,12 +127,19 @@ def main():
         rows.append((f"geomdl      {n}x{n}", t_full, f"geomdl/geolab = {t_full / t_geo:,.0f}x"))
     else:
         est = t_gml * (n / ng) ** 2
-        rows.append((f"geomdl      {n}x{n} (est.)", est,
-                     f"geomdl/geolab ~ {est / t_geo:,.0f}x (scaled by sample count)"))
+        rows.append(
+            (
+                f"geomdl      {n}x{n} (est.)",
+                est,
+                f"geomdl/geolab ~ {est / t_geo:,.0f}x (scaled by sample count)",
+            )
+        )
     for name, t, note in rows:
         print(f"  {name:<28s} {1e3 * t:10.2f} ms   {note}")
-    print(f"agreement: max |V_geolab - V_scipy| = {dev_sci:.1e} (B-spline {dev_b:.1e}), "
-          f"max |V_geolab - V_geomdl| = {dev_gml:.1e}; identical faces")
+    print(
+        f"agreement: max |V_geolab - V_scipy| = {dev_sci:.1e} (B-spline {dev_b:.1e}), "
+        f"max |V_geolab - V_geomdl| = {dev_gml:.1e}; identical faces"
+    )
     print(f"target geolab <= 0.5 x scipy: {'met' if t_geo <= 0.5 * t_sci else 'NOT met'}")
 
 

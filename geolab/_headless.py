@@ -26,8 +26,9 @@ HEADLESS_3D: dict[str, str] = {
 }
 
 
-def headless_environ(base: Mapping[str, str] | None = None,
-                     override: bool = True) -> dict[str, str]:
+def headless_environ(
+    base: Mapping[str, str] | None = None, override: bool = True
+) -> dict[str, str]:
     """A copy of ``base`` (default ``os.environ``) with the settings of :data:`HEADLESS_3D`.
 
     With ``override=False`` a variable already set in ``base`` keeps its value.

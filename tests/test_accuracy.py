@@ -14,7 +14,8 @@ from fractions import Fraction
 
 import numpy as np
 import pytest
-from hypothesis import assume, given, strategies as st
+from hypothesis import assume, given
+from hypothesis import strategies as st
 from scipy.interpolate import BSpline
 
 from geolab import BSplineCurve, NurbsCurve
@@ -33,8 +34,10 @@ def exact_control_points(knots, P, p, derivative):
         if q == 0:
             return t, [[Fraction(0)] * len(Q[0])] * len(Q), 0
         Q = [
-            [q * (b - a) / (t[i + q + 1] - t[i + 1]) if t[i + q + 1] != t[i + 1] else Fraction(0)
-             for a, b in zip(Q[i], Q[i + 1])]
+            [
+                q * (b - a) / (t[i + q + 1] - t[i + 1]) if t[i + q + 1] != t[i + 1] else Fraction(0)
+                for a, b in zip(Q[i], Q[i + 1])
+            ]
             for i in range(len(Q) - 1)
         ]
         t, q = t[1:-1], q - 1
@@ -74,8 +77,11 @@ def error(approx, exact, scale):
         return np.inf
     if scale == 0:
         scale = Fraction(1)
-    worst = max(abs(Fraction(float(a)) - e) for row_a, row_e in zip(approx, exact)
-                for a, e in zip(row_a, row_e))
+    worst = max(
+        abs(Fraction(float(a)) - e)
+        for row_a, row_e in zip(approx, exact)
+        for a, e in zip(row_a, row_e)
+    )
     return float(worst / scale)
 
 
@@ -179,8 +185,9 @@ def test_nurbs_quotient_within_a_few_times_scipy_error(case, weights_seed):
     A, _ = exact_curve(curve.knots, Pw, curve.p, u)
     dA, _ = exact_curve(curve.knots, Pw, curve.p, u, 1)
     C = [[c / a[-1] for c in a[:-1]] for a in A]
-    dC = [[(dc - da[-1] * c) / a[-1] for dc, c in zip(da[:-1], row)]
-          for a, da, row in zip(A, dA, C)]
+    dC = [
+        [(dc - da[-1] * c) / a[-1] for dc, c in zip(da[:-1], row)] for a, da, row in zip(A, dA, C)
+    ]
     scale = max(abs(Fraction(float(x))) for x in curve.P.ravel())
     d_scale = max(abs(c) for row in dC for c in row)
     # scipy, the same way in floating point
@@ -219,7 +226,8 @@ def test_knots_at_extreme_scales(scale):
     # derivatives too, relative to the derivative curve's control points
     exact1, size1 = exact_curve(knots, P, 3, u, 1)
     assert error(curve(u, derivative=1), exact1, size1) <= RATIO * max(
-        error(scipy_curve(curve, P, u, 1), exact1, size1), EPS)
+        error(scipy_curve(curve, P, u, 1), exact1, size1), EPS
+    )
 
 
 def test_knots_with_a_large_offset_accept_a_parameter_one_ulp_past_the_end():

@@ -23,8 +23,16 @@ import inspect
 import numpy as np
 import pytest
 
-from geolab import (BSplineCurve, BSplineSurface, NurbsCurve, NurbsSurface, insert_knot,
-                    nurbs_circle, nurbs_sphere, refine_knots)
+from geolab import (
+    BSplineCurve,
+    BSplineSurface,
+    NurbsCurve,
+    NurbsSurface,
+    insert_knot,
+    nurbs_circle,
+    nurbs_sphere,
+    refine_knots,
+)
 from geolab.splines._curve import SAMPLES_PER_SEGMENT
 from geolab.splines._surface import SURFACE_SAMPLES_PER_INTERVAL
 
@@ -41,7 +49,9 @@ def curves():
 def test_read_only_data_are_documented_properties(cls):
     names = ["P", "p", "dimension", "domain"] + (
         ["q", "knots_u", "knots_v", "domain_u", "domain_v", "n_intervals"]
-        if cls in SURFACES else ["knots", "n_segments"])
+        if cls in SURFACES
+        else ["knots", "n_segments"]
+    )
     if cls in (NurbsCurve, NurbsSurface):
         names += ["w", "homogeneous_points"]
     for name in names:
@@ -64,8 +74,13 @@ def test_curve_shapes(curve):
     a, b = curve.domain
     d, n1 = curve.dimension, len(curve.P)
     u = np.linspace(a, b, 12).reshape(3, 4)
-    for f, tail in ((curve, (d,)), (curve.tangent, (d,)), (curve.normal, (2,)),
-                    (curve.principal_normal, (d,)), (curve.basis, (n1,))):
+    for f, tail in (
+        (curve, (d,)),
+        (curve.tangent, (d,)),
+        (curve.normal, (2,)),
+        (curve.principal_normal, (d,)),
+        (curve.basis, (n1,)),
+    ):
         assert f(a).shape == tail
         assert f([a, b]).shape == (2,) + tail
         assert f(u).shape == (3, 4) + tail
@@ -113,8 +128,9 @@ def test_homogeneous_points_round_trip_on_curves_and_surfaces():
     circle = nurbs_circle(2.0)
     again = NurbsCurve.from_homogeneous(circle.homogeneous_points, circle.p, circle.knots)
     np.testing.assert_allclose(again.P, circle.P, rtol=0, atol=1e-15)
-    np.testing.assert_allclose(circle.homogeneous_points[:, :2],
-                               circle.P * circle.w[:, None], rtol=0, atol=0)
+    np.testing.assert_allclose(
+        circle.homogeneous_points[:, :2], circle.P * circle.w[:, None], rtol=0, atol=0
+    )
     S = nurbs_sphere()
     same = NurbsSurface.from_homogeneous(S.homogeneous_points, S.p, S.q, S.knots_u, S.knots_v)
     np.testing.assert_allclose(same.P, S.P, rtol=0, atol=1e-15)
@@ -185,8 +201,12 @@ def test_with_points_and_with_weights_still_check_their_argument():
 def _shapes():
     rng = np.random.default_rng(8)
     P, Q = rng.normal(size=(5, 2)), rng.normal(size=(4, 5, 3))
-    return [BSplineCurve(P, 2), NurbsCurve(P, rng.uniform(0.5, 2, 5), 2),
-            BSplineSurface(Q, 2, 3), NurbsSurface(Q, rng.uniform(0.5, 2, (4, 5)), 2, 3)]
+    return [
+        BSplineCurve(P, 2),
+        NurbsCurve(P, rng.uniform(0.5, 2, 5), 2),
+        BSplineSurface(Q, 2, 3),
+        NurbsSurface(Q, rng.uniform(0.5, 2, (4, 5)), 2, 3),
+    ]
 
 
 def _evaluate(shape):
@@ -227,8 +247,11 @@ def test_with_points_has_one_meaning(shape):
 def test_the_callers_arrays_are_copied_and_left_writeable(shape):
     P = np.array(shape.P)
     extra = [np.array(shape.w)] if hasattr(shape, "w") else []
-    knots = ([np.array(shape.knots_u), np.array(shape.knots_v)]
-             if isinstance(shape, (BSplineSurface, NurbsSurface)) else [np.array(shape.knots)])
+    knots = (
+        [np.array(shape.knots_u), np.array(shape.knots_v)]
+        if isinstance(shape, (BSplineSurface, NurbsSurface))
+        else [np.array(shape.knots)]
+    )
     degrees = (shape.p, shape.q) if len(knots) == 2 else (shape.p,)
     made = type(shape)(P, *extra, *degrees, *knots)
     before = _evaluate(made)
@@ -248,10 +271,12 @@ def test_sampling_defaults_follow_one_rule(shape):
         assert (u[0], u[-1]) == shape.domain_u and (v[0], v[-1]) == shape.domain_v
         assert shape.tessellate()[0].shape == (nu * nv, shape.dimension)
         # uniform knots: p + 1 + ... intervals counted directly from the knots
-        assert shape.n_intervals == (len(shape.knots_u) - 2 * shape.p - 1,
-                                     len(shape.knots_v) - 2 * shape.q - 1)
+        assert shape.n_intervals == (
+            len(shape.knots_u) - 2 * shape.p - 1,
+            len(shape.knots_v) - 2 * shape.q - 1,
+        )
     else:
-        u, C = shape.sample()
+        u, _C = shape.sample()
         assert u.shape == (SAMPLES_PER_SEGMENT * shape.n_segments + 1,)
 
 
@@ -262,8 +287,10 @@ class _NotASurface(NurbsSurface):
 def test_insert_knot_dispatches_on_the_exact_class():
     S = nurbs_sphere()
     for bad in (np.zeros((4, 2)), object.__new__(_NotASurface), "curve"):
-        with pytest.raises(ValueError, match="^shape must be a BSplineCurve, NurbsCurve, "
-                                             "BSplineSurface or NurbsSurface, got"):
+        with pytest.raises(
+            ValueError,
+            match="^shape must be a BSplineCurve, NurbsCurve, BSplineSurface or NurbsSurface, got",
+        ):
             insert_knot(bad, 0.5, direction="u")
         with pytest.raises(ValueError, match="^shape"):
             refine_knots(bad, [0.5])

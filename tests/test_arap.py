@@ -10,7 +10,7 @@ from geolab.meshes.primitives import grid_patch
 
 def patch():
     V, F = grid_patch(8, 8)
-    V[:, 2] = 0.1 * np.sin(3 * V[:, 0]) * np.cos(2 * V[:, 1])        # a gentle bump
+    V[:, 2] = 0.1 * np.sin(3 * V[:, 0]) * np.cos(2 * V[:, 1])  # a gentle bump
     handles = select_sphere(V, [0.5, 0.5, V[40, 2]], 0.15)
     roi = select_sphere(V, [0.5, 0.5, 0.0], 0.42)
     targets = V[handles] + [0.1, 0.0, 0.25]
@@ -22,8 +22,9 @@ def test_k_iterations_are_the_editors_k_iterations(k):
     V, F, handles, roi, targets = patch()
     editor = LaplacianEditor(V, F, handles, roi=roi, weight=3.0, rigid=True, iterations=k)
     X = editor.deform(targets)
-    result = rigid_edit_until_converged(V, F, handles, targets, roi=roi, weight=3.0,
-                                        tolerance=1e-300, max_iterations=k)
+    result = rigid_edit_until_converged(
+        V, F, handles, targets, roi=roi, weight=3.0, tolerance=1e-300, max_iterations=k
+    )
     assert result.iterations == k and not result.converged
     assert abs(result.X - X).max() < 1e-10
     assert abs(result.energies - np.array(editor.energies)).max() < 1e-10 * editor.energies[0]
@@ -49,11 +50,11 @@ def test_the_global_step_is_the_least_squares_solution_for_fixed_rotations():
     fixed = V.copy()
     fixed[roi] = 0.0
     weights, rows, rhs = [], [], []
-    for a, i in enumerate(roi):                       # ‖L(x_i) − R_i d_i‖²
+    for a, i in enumerate(roi):  # ‖L(x_i) − R_i d_i‖²
         weights.append(1.0)
         rows.append(L[i, roi])
         rhs.append(rot[i] @ system["d"][a] - L[i] @ fixed)
-    for i in system["rotated"]:                       # w_ij ‖e_ij − R_i ē_ij‖² (w_ij may be < 0)
+    for i in system["rotated"]:  # w_ij ‖e_ij − R_i ē_ij‖² (w_ij may be < 0)
         for j in np.flatnonzero(W[i]):
             row = np.zeros(m)
             target = rot[i] @ (V[i] - V[j])
@@ -65,7 +66,7 @@ def test_the_global_step_is_the_least_squares_solution_for_fixed_rotations():
             weights.append(W[i, j])
             rows.append(row)
             rhs.append(target)
-    for c, t in zip(handles, targets):                # w² ‖x_c − t_c‖², w = 2
+    for c, t in zip(handles, targets):  # w² ‖x_c − t_c‖², w = 2
         row = np.zeros(m)
         row[col[c]] = 1.0
         weights.append(4.0)
@@ -94,11 +95,16 @@ def test_targets_at_rest_give_the_rest_mesh():
     assert abs(result.X - V).max() < 1e-10
 
 
-@pytest.mark.parametrize("kwargs, match", [
-    ({"tolerance": 0.0}, "tolerance"), ({"tolerance": -1.0}, "tolerance"),
-    ({"max_iterations": 0}, "max_iterations"), ({"weight": -1.0}, "weight"),
-    ({"targets": np.zeros((2, 3))}, "targets"),
-])
+@pytest.mark.parametrize(
+    "kwargs, match",
+    [
+        ({"tolerance": 0.0}, "tolerance"),
+        ({"tolerance": -1.0}, "tolerance"),
+        ({"max_iterations": 0}, "max_iterations"),
+        ({"weight": -1.0}, "weight"),
+        ({"targets": np.zeros((2, 3))}, "targets"),
+    ],
+)
 def test_bad_input_is_refused(kwargs, match):
     V, F, handles, roi, targets = patch()
     args = {"targets": targets, **kwargs}

@@ -79,10 +79,14 @@ CASES = {
     "derivative fractional": ("derivative", lambda: BSplineCurve(P4, 3)(3.5, 0.5)),
     "sample too few": ("n", lambda: BSplineCurve(P4, 3).sample(1)),
     # multiplicity above p+1 (it would drop a control point)
-    "knot repeated p+2 times": ("knots", lambda: BSplineCurve(np.zeros((5, 2)), 1,
-                                                               [0, 1, 2, 2, 2, 3, 4])),
-    "end knot repeated p+2 times": ("knots", lambda: BSplineCurve(np.zeros((3, 2)), 1,
-                                                                   [0, 0, 0, 1, 2, 2])),
+    "knot repeated p+2 times": (
+        "knots",
+        lambda: BSplineCurve(np.zeros((5, 2)), 1, [0, 1, 2, 2, 2, 3, 4]),
+    ),
+    "end knot repeated p+2 times": (
+        "knots",
+        lambda: BSplineCurve(np.zeros((3, 2)), 1, [0, 0, 0, 1, 2, 2]),
+    ),
     # complex numbers and booleans where real numbers are meant
     "complex P": ("P", lambda: BSplineCurve([[0, 0], [1, 1j], [2, 0], [3, 0]], 3)),
     "complex u": ("u", lambda: BSplineCurve(P4, 3)(3.5 + 0j)),

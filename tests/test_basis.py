@@ -10,7 +10,8 @@ from fractions import Fraction
 import numpy as np
 import pytest
 import sympy
-from hypothesis import given, settings, strategies as st
+from hypothesis import given, settings
+from hypothesis import strategies as st
 from scipy.interpolate import BSpline
 
 from geolab import basis_function, basis_functions, basis_pieces, uniform_knots
@@ -102,8 +103,7 @@ def test_second_order_pieces_match_the_notes_exactly():
     # the notes write the middle piece two ways; both must be the same polynomial
     assert sympy.expand(N02[1, 2] - (half * u * (2 - u) + half * (3 - u) * (u - 1))) == 0
     assert (
-        sympy.expand(N02[1, 2] - (-((u - sympy.Rational(3, 2)) ** 2) + sympy.Rational(3, 4)))
-        == 0
+        sympy.expand(N02[1, 2] - (-((u - sympy.Rational(3, 2)) ** 2) + sympy.Rational(3, 4))) == 0
     )
     assert sympy.expand(N02[2, 3] - half * (3 - u) ** 2) == 0
     for poly in N02.values():
@@ -249,9 +249,7 @@ def test_exact_pieces_agree_with_sympy_bspline_basis(data):
         reference = sympy.bspline_basis(p, tuple(sympy.Rational(v) for v in exact), i, x)
         pieces = basis_pieces(exact, i, p)
         # the support [u_i, u_{i+p+1}] is covered, interval by interval, with no gap
-        nonempty = [
-            (a, b) for a, b in zip(exact[i : i + p + 1], exact[i + 1 : i + p + 2]) if a < b
-        ]
+        nonempty = [(a, b) for a, b in zip(exact[i : i + p + 1], exact[i + 1 : i + p + 2]) if a < b]
         assert [(pc.start, pc.end) for pc in pieces] == [
             (sympy.Rational(a), sympy.Rational(b)) for a, b in nonempty
         ]
@@ -291,5 +289,3 @@ def test_the_last_interval_is_closed_at_the_end_of_the_knot_range():
     t = np.array([0.0, 1.0, 2.0, 2.0])  # N_{1,1} rises to 1 at u = 2
     assert basis_functions(t, 1, 2.0)[-1] == 1.0
     assert basis_function(t, 1, 1, 2.0) == 1.0
-
-

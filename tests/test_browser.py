@@ -41,7 +41,7 @@ from pathlib import Path
 import pytest
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))  # the helpers in tests/browser/
-from browser.suite import browser_tests, lessons_of_part  # noqa: E402
+from browser.suite import browser_tests, lessons_of_part
 
 LESSONS = lessons_of_part(1, 5)
 

@@ -9,7 +9,8 @@ from fractions import Fraction
 
 import numpy as np
 import pytest
-from hypothesis import given, strategies as st
+from hypothesis import given
+from hypothesis import strategies as st
 from scipy.interpolate import BSpline
 
 from geolab import BSplineCurve, basis_function, clamped_knots, uniform_knots
@@ -193,8 +194,7 @@ def test_other_values_on_the_same_knots(curve, e):
     # independent reference: scipy's derivative of the B-spline with these coefficients
     expected = BSpline(curve.knots, values, curve.p, extrapolate=False)(u, nu=1)
     scale = max(1.0, np.abs(expected).max())
-    np.testing.assert_allclose(curve._combine(u, 1, values), expected, rtol=0,
-                               atol=1e-12 * scale)
+    np.testing.assert_allclose(curve._combine(u, 1, values), expected, rtol=0, atol=1e-12 * scale)
 
 
 # -- evaluation details ---------------------------------------------------------------------
@@ -275,7 +275,13 @@ def test_support_interval_is_clipped_to_the_domain():
     curve = BSplineCurve(np.zeros((7, 2)), 3)  # the notes' cubic on 0..10
     # N_{i,3} lives on [i, i+4]; the domain is [3, 7]
     assert [curve.support_interval(i) for i in range(7)] == [
-        (3.0, 4.0), (3.0, 5.0), (3.0, 6.0), (3.0, 7.0), (4.0, 7.0), (5.0, 7.0), (6.0, 7.0)
+        (3.0, 4.0),
+        (3.0, 5.0),
+        (3.0, 6.0),
+        (3.0, 7.0),
+        (4.0, 7.0),
+        (5.0, 7.0),
+        (6.0, 7.0),
     ]
     with pytest.raises(ValueError, match="^i"):
         curve.support_interval(7)

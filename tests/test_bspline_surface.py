@@ -3,13 +3,20 @@ the NURBS surface with equal weights, finite differences; the shared surface API
 
 import numpy as np
 import pytest
-from hypothesis import given, strategies as st
+from hypothesis import given
+from hypothesis import strategies as st
 from scipy.interpolate import BSpline, NdBSpline
-
-from geolab import (BSplineSurface, NurbsSurface, basis_function, clamped_knots, insert_knot,
-                    refine_knots)
-from geolab.splines._surface import SURFACE_SAMPLES_PER_INTERVAL, Surface
 from test_nurbs_surface import knot_vector  # (tests/ is on the path)
+
+from geolab import (
+    BSplineSurface,
+    NurbsSurface,
+    basis_function,
+    clamped_knots,
+    insert_knot,
+    refine_knots,
+)
+from geolab.splines._surface import SURFACE_SAMPLES_PER_INTERVAL, Surface
 
 
 @st.composite
@@ -42,8 +49,9 @@ def test_matches_the_naive_double_sum_of_basis_function_products(net):
         for b, y in enumerate(v):
             for i in range(P.shape[0]):
                 for j in range(P.shape[1]):
-                    expected[a, b] += (basis_function(ku, i, p, x) * basis_function(kv, j, q, y)
-                                       * P[i, j])
+                    expected[a, b] += (
+                        basis_function(ku, i, p, x) * basis_function(kv, j, q, y) * P[i, j]
+                    )
     assert np.abs(S(u, v) - expected).max() < 1e-12 * scale(S)
 
 
@@ -53,8 +61,11 @@ def test_matches_scipy_ndbspline_and_the_design_matrices(net):
     P, p, q, ku, kv = net
     u, v = grid(S)
     # NdBSpline leaves the base interval at the right end: nudge the last parameter inside
-    uu, vv = np.meshgrid(np.minimum(u, np.nextafter(S.domain_u[1], -np.inf)),
-                         np.minimum(v, np.nextafter(S.domain_v[1], -np.inf)), indexing="ij")
+    uu, vv = np.meshgrid(
+        np.minimum(u, np.nextafter(S.domain_u[1], -np.inf)),
+        np.minimum(v, np.nextafter(S.domain_v[1], -np.inf)),
+        indexing="ij",
+    )
     ours = S(u, v)
     ref = NdBSpline((ku, kv), P, (p, q))(np.stack([uu, vv], axis=-1))
     assert np.abs(ours - ref).max() < 1e-10 * scale(S)
@@ -76,7 +87,8 @@ def test_partial_derivatives_match_scipy(net, k, l):
     uu, vv = np.meshgrid(u, v, indexing="ij")
     ref = NdBSpline((ku, kv), P, (p, q))(np.stack([uu, vv], axis=-1), nu=(k, l))
     assert np.abs(S(u, v, derivative=(k, l)) - ref).max() < 1e-8 * scale(S) * (
-        1 + np.abs(ref).max())
+        1 + np.abs(ref).max()
+    )
 
 
 @given(nets())
@@ -87,8 +99,9 @@ def test_a_nurbs_surface_with_all_weights_one_is_the_bspline_surface(net):
     u, v = grid(S)
     assert np.abs(R(u, v) - S(u, v)).max() < 1e-13 * scale(S)
     for order in [(1, 0), (0, 1), (1, 1), (2, 1)]:
-        np.testing.assert_allclose(R(u, v, derivative=order), S(u, v, derivative=order),
-                                   rtol=1e-10, atol=1e-10 * scale(S))
+        np.testing.assert_allclose(
+            R(u, v, derivative=order), S(u, v, derivative=order), rtol=1e-10, atol=1e-10 * scale(S)
+        )
     back = R.to_bspline()
     assert type(back) is BSplineSurface and np.array_equal(back(u, v), S(u, v))
     Nu, Nv = S.basis(u, v)
@@ -139,8 +152,9 @@ def test_with_points_shares_the_knots_and_checks_only_the_net():
     T = S.with_points(Q)
     assert T.knots_u is S.knots_u and T.knots_v is S.knots_v
     u, v = grid(S)
-    np.testing.assert_allclose(T(u, v), BSplineSurface(Q, 2, 2, S.knots_u, S.knots_v)(u, v),
-                               rtol=0, atol=1e-15)
+    np.testing.assert_allclose(
+        T(u, v), BSplineSurface(Q, 2, 2, S.knots_u, S.knots_v)(u, v), rtol=0, atol=1e-15
+    )
     assert S.dimension == 3 and T.dimension == 2 and not T.P.flags.writeable
     with pytest.raises(ValueError, match="^P must have shape"):
         S.with_points(Q[:3])
@@ -199,15 +213,18 @@ def test_the_callers_arrays_are_neither_frozen_nor_kept(cls):
         assert w2.flags.writeable and np.array_equal(W(u, v), after)
 
 
-@pytest.mark.parametrize("args, match", [
-    (([[[0.0, 0.0]]], 1, 1), "^P has 1 control points"),
-    ((np.zeros((3, 3)), 1, 1), "^P must be a control net"),
-    ((np.zeros((3, 3, 2)), -1, 1), "^p"),
-    ((np.zeros((3, 3, 2)), 1, 1.5), "^q"),
-    ((np.zeros((3, 3, 2)), 1, 1, [0, 1, 2]), "^P has 3 control points, but 3 knots_u"),
-    ((np.zeros((3, 3, 2)), 1, 1, None, [0, 2, 1, 3, 4]), "^knots_v"),
-    ((np.full((3, 3, 2), np.nan), 1, 1), "^P must contain only finite"),
-])
+@pytest.mark.parametrize(
+    "args, match",
+    [
+        (([[[0.0, 0.0]]], 1, 1), "^P has 1 control points"),
+        ((np.zeros((3, 3)), 1, 1), "^P must be a control net"),
+        ((np.zeros((3, 3, 2)), -1, 1), "^p"),
+        ((np.zeros((3, 3, 2)), 1, 1.5), "^q"),
+        ((np.zeros((3, 3, 2)), 1, 1, [0, 1, 2]), "^P has 3 control points, but 3 knots_u"),
+        ((np.zeros((3, 3, 2)), 1, 1, None, [0, 2, 1, 3, 4]), "^knots_v"),
+        ((np.full((3, 3, 2), np.nan), 1, 1), "^P must contain only finite"),
+    ],
+)
 def test_bad_input(args, match):
     with pytest.raises(ValueError, match=match):
         BSplineSurface(*args)

@@ -9,8 +9,17 @@ Gauss-Bonnet on a sphere and a torus.
 import numpy as np
 import pytest
 
-from geolab import (boundary_vertices, corner_angles, gaussian_curvature, grid_patch, icosphere,
-                    mean_curvature, mean_curvature_normals, mixed_areas, torus)
+from geolab import (
+    boundary_vertices,
+    corner_angles,
+    gaussian_curvature,
+    grid_patch,
+    icosphere,
+    mean_curvature,
+    mean_curvature_normals,
+    mixed_areas,
+    torus,
+)
 
 
 def graph(f, n=24, size=1.0):
@@ -41,8 +50,12 @@ def test_mixed_areas_against_libigl_and_they_tile_the_surface():
         A = mixed_areas(V, F)
         M = igl.massmatrix(V, F, igl.MASSMATRIX_TYPE_VORONOI).diagonal()
         np.testing.assert_allclose(A, M, rtol=1e-10)
-        total = 0.5 * np.linalg.norm(np.cross(V[F[:, 1]] - V[F[:, 0]], V[F[:, 2]] - V[F[:, 0]]),
-                                     axis=1).sum()
+        total = (
+            0.5
+            * np.linalg.norm(
+                np.cross(V[F[:, 1]] - V[F[:, 0]], V[F[:, 2]] - V[F[:, 0]]), axis=1
+            ).sum()
+        )
         assert A.sum() == pytest.approx(total, rel=1e-12)
 
 
@@ -73,8 +86,9 @@ def test_sphere_and_cylinder_have_their_analytic_curvatures(rho):
 
 def test_saddle_and_paraboloid_against_the_analytic_formulas():
     for f, derivatives in (
-            (lambda x, y: (x**2 - y**2) / 2, lambda x, y: (x, -y, 1.0, -1.0, 0.0)),
-            (lambda x, y: (x**2 + y**2) / 2, lambda x, y: (x, y, 1.0, 1.0, 0.0))):
+        (lambda x, y: (x**2 - y**2) / 2, lambda x, y: (x, -y, 1.0, -1.0, 0.0)),
+        (lambda x, y: (x**2 + y**2) / 2, lambda x, y: (x, y, 1.0, 1.0, 0.0)),
+    ):
         V, F = graph(f, n=40)
         inner = ~boundary_vertices(F, len(V))
         H, K = graph_curvatures(*derivatives(V[:, 0], V[:, 1]))

@@ -9,7 +9,8 @@ import doctest
 
 import numpy as np
 import pytest
-from hypothesis import given, strategies as st
+from hypothesis import given
+from hypothesis import strategies as st
 from hypothesis.extra.numpy import arrays
 from scipy.spatial.transform import Rotation
 
@@ -30,6 +31,7 @@ def random_points(n=200, seed=0, scale=1.0):
 
 
 # ---------------------------------------------------------------------------------------- bar
+
 
 @pytest.mark.parametrize("n", [(1, 1, 1), (1, 1, 6), (2, 3, 4)])
 def test_bar_is_a_closed_outward_box_of_the_right_size(n):
@@ -55,6 +57,7 @@ def test_signed_volume_against_trimesh_and_orientation():
 
 
 # ------------------------------------------------------------------------- shared properties
+
 
 @pytest.mark.parametrize("name", sorted(DEFORMATIONS))
 @pytest.mark.parametrize("axis", sorted(AXES))
@@ -83,6 +86,7 @@ def test_default_center_is_the_bounding_box_centre():
 
 # ---------------------------------------------------------------------------------------- twist
 
+
 @pytest.mark.parametrize("axis", sorted(AXES))
 def test_twist_against_scipy_rotation_point_by_point(axis):
     V = random_points(seed=6)
@@ -92,8 +96,7 @@ def test_twist_against_scipy_rotation_point_by_point(axis):
     # the cross-section at height t turns by k t about the axis through center
     rotations = Rotation.from_rotvec(np.outer(k * (V[:, a] - center[a]), E[a]))
     expected = rotations.apply(V - center) + center
-    np.testing.assert_allclose(twist(V, k, axis=axis, center=center), expected,
-                               rtol=0, atol=1e-14)
+    np.testing.assert_allclose(twist(V, k, axis=axis, center=center), expected, rtol=0, atol=1e-14)
 
 
 def test_twist_then_untwist_and_what_it_keeps():
@@ -110,6 +113,7 @@ def test_twist_then_untwist_and_what_it_keeps():
 
 
 # ---------------------------------------------------------------------------------------- stretch
+
 
 @pytest.mark.parametrize("axis", sorted(AXES))
 @pytest.mark.parametrize("e", [-0.4, 0.25, 1.5])
@@ -152,6 +156,7 @@ def test_stretch_preserving_volume_keeps_the_bars_volume():
 
 # ---------------------------------------------------------------------------------------- taper
 
+
 @pytest.mark.parametrize("axis", sorted(AXES))
 def test_taper_scales_each_cross_section_linearly(axis):
     V = random_points(seed=7)
@@ -183,6 +188,7 @@ def test_taper_refuses_to_collapse_a_cross_section():
 
 
 # ---------------------------------------------------------------------------------------- bend
+
 
 def exact_arc(t_hat, k):
     """The exact circle of radius 1/k through the origin, tangent to the t axis there."""
@@ -281,8 +287,9 @@ def test_twist_property(V, k, axis):
     a, b, c = AXES[axis]
     W = twist(V, k, axis=axis, center=ORIGIN)
     np.testing.assert_array_equal(W[:, a], V[:, a])
-    np.testing.assert_allclose(np.hypot(W[:, b], W[:, c]), np.hypot(V[:, b], V[:, c]),
-                               rtol=1e-12, atol=1e-12)
+    np.testing.assert_allclose(
+        np.hypot(W[:, b], W[:, c]), np.hypot(V[:, b], V[:, c]), rtol=1e-12, atol=1e-12
+    )
     np.testing.assert_allclose(twist(W, -k, axis=axis, center=ORIGIN), V, rtol=0, atol=1e-12)
 
 
@@ -300,8 +307,9 @@ def test_taper_property(V, k, axis):
     a, b, c = AXES[axis]
     W = taper(V, k, axis=axis, center=ORIGIN)  # |t| <= 2, so 1 + k t >= 0.1
     r = 1 + k * V[:, a]
-    np.testing.assert_allclose(np.hypot(W[:, b], W[:, c]), r * np.hypot(V[:, b], V[:, c]),
-                               rtol=1e-13, atol=1e-15)
+    np.testing.assert_allclose(
+        np.hypot(W[:, b], W[:, c]), r * np.hypot(V[:, b], V[:, c]), rtol=1e-13, atol=1e-15
+    )
     np.testing.assert_array_equal(W[:, a], V[:, a])
 
 
@@ -314,8 +322,9 @@ def test_bend_property(V, k, axis):
     np.testing.assert_array_equal(W[:, w], V[:, w])
     # distance to the line of centres (u = 1/k) is kept, and the turn angle is k t
     R = 1 / k
-    np.testing.assert_allclose(np.hypot(W[:, a], W[:, d] - R), np.abs(R - V[:, d]),
-                               rtol=1e-10, atol=1e-10)
+    np.testing.assert_allclose(
+        np.hypot(W[:, a], W[:, d] - R), np.abs(R - V[:, d]), rtol=1e-10, atol=1e-10
+    )
     W2 = bend(V, k, axis=axis, center=ORIGIN)  # default region: V's extent, the same here
     np.testing.assert_allclose(W2, W, rtol=0, atol=1e-12)
 
@@ -364,6 +373,7 @@ def test_flat_exports_and_doctests():
 
 # ------------------------------------------------------- bend refusal, limits and Jacobians
 
+
 def test_bend_refuses_a_turned_over_inner_side_before_moving():
     V, F = bar(size=(1.0, 1.0, 4.0), n=(2, 2, 8))
     before = V.copy()
@@ -379,7 +389,10 @@ def test_bend_refuses_a_turned_over_inner_side_before_moving():
     with pytest.raises(ValueError, match="^amount"):
         bend(V, 3.0, region=(1.0, 2.0))
     far = bend(V, 3.0, region=(5.0, 6.0))  # no vertex inside: every one moves rigidly
-    pairs = lambda X: np.linalg.norm(X[:, None] - X[None], axis=-1)
+
+    def pairs(X):
+        return np.linalg.norm(X[:, None] - X[None], axis=-1)
+
     np.testing.assert_allclose(pairs(far), pairs(V), atol=1e-12)
 
 
@@ -387,8 +400,10 @@ def test_bend_refuses_a_turned_over_inner_side_before_moving():
 def test_limits_are_where_the_functions_start_refusing(axis):
     V = random_points(seed=11) * [0.7, 1.3, 0.9] + [0.2, -0.1, 0.3]
     o = np.array([0.1, 0.0, -0.2])
-    for f, limits in ((taper, geolab.taper_limits(V, axis, o)),
-                      (bend, geolab.bend_limits(V, axis, o, region=(-0.5, 0.8)))):
+    for f, limits in (
+        (taper, geolab.taper_limits(V, axis, o)),
+        (bend, geolab.bend_limits(V, axis, o, region=(-0.5, 0.8))),
+    ):
         kwargs = dict(region=(-0.5, 0.8)) if f is bend else {}
         for end in limits:
             f(V, end * (1 - 1e-9), axis, o, **kwargs)  # just inside: accepted
@@ -411,12 +426,21 @@ def test_jacobians_against_finite_differences(axis):
     o = np.array([0.1, 0.2, -0.1])
     cases = [
         (lambda X: twist(X, 0.9, axis, o), geolab.twist_jacobian(V, 0.9, axis, o), 1.0),
-        (lambda X: taper(X, 0.3, axis, o), geolab.taper_jacobian(V, 0.3, axis, o),
-         (1 + 0.3 * (V - o)[:, AXES[axis][0]]) ** 2),
-        (lambda X: stretch(X, 0.5, axis, o, True),
-         geolab.stretch_jacobian(V, 0.5, axis, o, True), 1.0),
-        (lambda X: bend(X, 0.4, axis, o, region=(-0.4, 0.5)),
-         geolab.bend_jacobian(V, 0.4, axis, o, region=(-0.4, 0.5)), None),
+        (
+            lambda X: taper(X, 0.3, axis, o),
+            geolab.taper_jacobian(V, 0.3, axis, o),
+            (1 + 0.3 * (V - o)[:, AXES[axis][0]]) ** 2,
+        ),
+        (
+            lambda X: stretch(X, 0.5, axis, o, True),
+            geolab.stretch_jacobian(V, 0.5, axis, o, True),
+            1.0,
+        ),
+        (
+            lambda X: bend(X, 0.4, axis, o, region=(-0.4, 0.5)),
+            geolab.bend_jacobian(V, 0.4, axis, o, region=(-0.4, 0.5)),
+            None,
+        ),
     ]
     for f, J, det in cases:
         np.testing.assert_allclose(J, finite_difference_jacobian(f, V), rtol=0, atol=1e-8)
@@ -436,10 +460,15 @@ def test_transformed_normals_match_the_deformed_triangles():
     e1, e2 = rng.standard_normal((2, 300, 3))
     n = np.cross(e1, e2)
     eps = 1e-6
-    f = lambda X: bend(twist(X, 0.8, center=ORIGIN), 0.6, center=ORIGIN)
-    J = np.einsum("kij,kjl->kil", geolab.bend_jacobian(twist(P, 0.8, center=ORIGIN), 0.6,
-                                                       center=ORIGIN),
-                  geolab.twist_jacobian(P, 0.8, center=ORIGIN))   # chain rule
+
+    def f(X):
+        return bend(twist(X, 0.8, center=ORIGIN), 0.6, center=ORIGIN)
+
+    J = np.einsum(
+        "kij,kjl->kil",
+        geolab.bend_jacobian(twist(P, 0.8, center=ORIGIN), 0.6, center=ORIGIN),
+        geolab.twist_jacobian(P, 0.8, center=ORIGIN),
+    )  # chain rule
     deformed = np.cross(f(P + eps * e1) - f(P), f(P + eps * e2) - f(P))
     deformed /= np.linalg.norm(deformed, axis=1)[:, None]
     barr = geolab.transform_normals(J, n)
@@ -458,5 +487,4 @@ def test_taper_volume_is_the_integral_of_det_j():
     # det J = (1 + alpha z)^2 over the 1 x 1 x 4 bar: 4 + 16 alpha^2 / 3
     V, F = bar(size=(1.0, 1.0, 4.0), n=(2, 2, 6))
     for alpha in (-0.3, 0.2, 0.45):
-        assert signed_volume(taper(V, alpha), F) == pytest.approx(4 + 16 * alpha**2 / 3,
-                                                                    rel=1e-13)
+        assert signed_volume(taper(V, alpha), F) == pytest.approx(4 + 16 * alpha**2 / 3, rel=1e-13)

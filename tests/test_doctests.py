@@ -67,5 +67,9 @@ def test_doctests_of_the_presentation_layer_where_it_imports(name):
 
 
 def test_the_mathematics_layer_was_found():
-    for expected in ("geolab.splines.basis", "geolab.splines.bspline_curve", "geolab.splines.nurbs_surface"):
+    for expected in (
+        "geolab.splines.basis",
+        "geolab.splines.bspline_curve",
+        "geolab.splines.nurbs_surface",
+    ):
         assert expected in MATHEMATICS

@@ -50,10 +50,13 @@ def lstsq_edit(V, F, handles, roi, T, w, L):
 
 # -- selection --------------------------------------------------------------------------------
 
+
 def test_select_sphere_includes_the_surface_and_sorts():
-    V, F = grid_patch(4, 4)
+    V, _F = grid_patch(4, 4)
     got = gs.select_sphere(V, [0.0, 0.0, 0.0], 0.25)
-    assert got.tolist() == [0, 1, 5], f"distance <= 0.25 from the corner: expected [0, 1, 5], got {got}"
+    assert got.tolist() == [0, 1, 5], (
+        f"distance <= 0.25 from the corner: expected [0, 1, 5], got {got}"
+    )
     direct = np.flatnonzero(np.linalg.norm(V - [0.4, 0.6, 0], axis=1) <= 0.3)
     assert gs.select_sphere(V, [0.4, 0.6, 0.0], 0.3).tolist() == direct.tolist()
 
@@ -96,6 +99,7 @@ def test_selection_bad_input():
 
 # -- best rotations ---------------------------------------------------------------------------
 
+
 def test_best_rotations_against_scipy_wahba_including_reflections():
     rng = np.random.default_rng(0)
     k = 40
@@ -114,11 +118,12 @@ def test_best_rotations_against_scipy_wahba_including_reflections():
 
 # -- the linear editor ------------------------------------------------------------------------
 
+
 @pytest.mark.parametrize("laplacian", ["uniform", "cotangent"])
 def test_linear_edit_is_the_least_squares_minimiser(laplacian):
     V, F = small_torus()
     V = jittered(V, 0)
-    handles = gs.select_sphere(V, V[0], 0.3)[::-1]          # any order: targets follow it
+    handles = gs.select_sphere(V, V[0], 0.3)[::-1]  # any order: targets follow it
     roi = gs.select_sphere(V, V[0], 1.0)
     T = V[handles] + np.random.default_rng(1).normal(0, 0.1, (len(handles), 3))
     w = 2.5
@@ -137,8 +142,11 @@ def test_linear_edit_is_the_least_squares_minimiser(laplacian):
     assert abs(e["laplacian"] + e["handles"] - e["total"]) < 1e-15
 
 
-@given(seed=st.integers(0, 2**31 - 1), rigid=st.booleans(),
-       laplacian=st.sampled_from(["uniform", "cotangent"]))
+@given(
+    seed=st.integers(0, 2**31 - 1),
+    rigid=st.booleans(),
+    laplacian=st.sampled_from(["uniform", "cotangent"]),
+)
 def test_targets_at_rest_return_the_rest_mesh(seed, rigid, laplacian):
     V, F = icosphere(2)
     rng = np.random.default_rng(seed)
@@ -153,8 +161,10 @@ def test_targets_at_rest_return_the_rest_mesh(seed, rigid, laplacian):
     assert abs(ed.energy["total"]) < 1e-10, f"E at rest should be 0, got {ed.energy}"
 
 
-@given(shift=st.lists(st.floats(-5, 5), min_size=3, max_size=3),
-       laplacian=st.sampled_from(["uniform", "cotangent"]))
+@given(
+    shift=st.lists(st.floats(-5, 5), min_size=3, max_size=3),
+    laplacian=st.sampled_from(["uniform", "cotangent"]),
+)
 def test_translating_all_handles_with_the_whole_mesh_as_region_translates_it(shift, laplacian):
     V, F = icosphere(2)
     handles = gs.select_sphere(V, V[0], 0.4)
@@ -184,7 +194,7 @@ def test_the_set_up_is_fixed_and_only_the_last_result_changes():
     with pytest.raises(AttributeError, match="set-up is fixed"):
         ed.weight = 2.0
     with pytest.raises(AttributeError):
-        ed._frozen
+        ed._frozen  # noqa: B018 (the attribute is gone: reading it must raise)
     with pytest.raises(ValueError):
         ed.roi[0] = 5
     V[0] = 10.0  # the caller's array is not the editor's
@@ -192,10 +202,10 @@ def test_the_set_up_is_fixed_and_only_the_last_result_changes():
     V, F = icosphere(1)
     rest = {name: np.array(getattr(ed, name)) for name in ("V", "F", "handles", "roi", "ring")}
     assert ed.energies == [] and abs(ed.energy["total"]) < 1e-12
-    T = V[[0, 5]] + [[0.0, 0.0, 0.3], [0.0, 0.0, 0.0]]   # pull one handle, hold the other
+    T = V[[0, 5]] + [[0.0, 0.0, 0.3], [0.0, 0.0, 0.0]]  # pull one handle, hold the other
     X1 = ed.deform(T)
     first = (ed.energy, ed.energies)
-    assert first[0]["total"] > 1e-3 and len(first[1]) == 4   # the record changed: documented
+    assert first[0]["total"] > 1e-3 and len(first[1]) == 4  # the record changed: documented
     X2 = ed.deform(T)
     assert np.array_equal(X1, X2), "a second deform with the same targets must not drift"
     assert ed.energy == first[0] and ed.energies == first[1]
@@ -209,18 +219,29 @@ def test_one_rigid_cotangent_editor_checks_and_sorts_once():
     """Issue 15: one mesh check, one sort of the edges, one set of cotangent weights."""
     V, F = torus(1.0, 0.35, 24, 12)
     handles = gs.select_sphere(V, V[0], 0.3)
-    names = ("check_mesh_topology", "sort_edges", "half_edge_topology", "edge_topology",
-             "_corner_cotangents")
+    names = (
+        "check_mesh_topology",
+        "sort_edges",
+        "half_edge_topology",
+        "edge_topology",
+        "_corner_cotangents",
+    )
     counts, stop = count_calls(names)
     try:
         LaplacianEditor(V, F, handles, rigid=True, laplacian="cotangent")
     finally:
         stop()
-    assert counts == {"check_mesh_topology": 1, "sort_edges": 1, "half_edge_topology": 0,
-                      "edge_topology": 0, "_corner_cotangents": 1}, counts
+    assert counts == {
+        "check_mesh_topology": 1,
+        "sort_edges": 1,
+        "half_edge_topology": 0,
+        "edge_topology": 0,
+        "_corner_cotangents": 1,
+    }, counts
 
 
 # -- the rigid editor -------------------------------------------------------------------------
+
 
 def test_arap_energy_never_increases_on_a_large_rotation():
     V, F = small_torus()
@@ -263,17 +284,19 @@ def test_a_rigid_motion_of_the_handles_moves_the_mesh_rigidly():
 
 # -- bad input --------------------------------------------------------------------------------
 
+
 def test_bad_input_gets_a_value_error_naming_the_argument():
     V, F = small_torus()
     handles = gs.select_sphere(V, V[0], 0.3)
     roi = gs.select_sphere(V, V[0], 0.8)
-    ed = LaplacianEditor(V, F, handles, roi=roi)      # valid input works
+    ed = LaplacianEditor(V, F, handles, roi=roi)  # valid input works
     assert ed.deform(V[handles]).shape == V.shape
     with pytest.raises(ValueError, match="handles is empty"):
         LaplacianEditor(V, F, [], roi=roi)
     with pytest.raises(ValueError, match="handles: vertex .* outside the region"):
-        LaplacianEditor(V, F, np.append(handles, int(np.setdiff1d(np.arange(len(V)), roi)[0])),
-                        roi=roi)
+        LaplacianEditor(
+            V, F, np.append(handles, int(np.setdiff1d(np.arange(len(V)), roi)[0])), roi=roi
+        )
     with pytest.raises(ValueError, match="targets must hold one 3-D point per handle"):
         ed.deform(V[handles][:-1])
     with pytest.raises(ValueError, match="targets must hold one 3-D point per handle"):
@@ -300,8 +323,10 @@ def test_bad_input_gets_a_value_error_naming_the_argument():
             LaplacianEditor(V, F, handles, roi=roi, rigid=True, laplacian_weight=bad)
     with pytest.raises(ValueError, match="laplacian_weight = 0 needs rigid=True"):
         LaplacianEditor(V, F, handles, roi=roi, laplacian_weight=0.0)
-    assert LaplacianEditor(V, F, handles, roi=roi, rigid=True,
-                           laplacian_weight=0.0).laplacian_weight == 0.0
+    assert (
+        LaplacianEditor(V, F, handles, roi=roi, rigid=True, laplacian_weight=0.0).laplacian_weight
+        == 0.0
+    )
     with pytest.raises(ValueError, match="iterations"):
         LaplacianEditor(V, F, handles, roi=roi, rigid=True, iterations=0)
     with pytest.raises(ValueError, match="handles repeats"):
@@ -324,14 +349,18 @@ def test_best_rotations_on_rank_deficient_and_near_rotation_stacks():
     rng = np.random.default_rng(3)
     Q = Rotation.random(30, random_state=4).as_matrix()
     S = rng.standard_normal((30, 3, 3))
-    C = np.concatenate([Q @ (S @ S.transpose(0, 2, 1) + 0.1 * np.eye(3)),      # det > 0
-                        rng.standard_normal((30, 3, 2)) @ rng.standard_normal((30, 2, 3)),  # rank 2
-                        np.zeros((1, 3, 3))])
+    C = np.concatenate(
+        [
+            Q @ (S @ S.transpose(0, 2, 1) + 0.1 * np.eye(3)),  # det > 0
+            rng.standard_normal((30, 3, 2)) @ rng.standard_normal((30, 2, 3)),  # rank 2
+            np.zeros((1, 3, 3)),
+        ]
+    )
     R = best_rotations(C)
     assert np.allclose(R[:30], Q, atol=1e-12), "C = Q S with S positive definite: R must be Q"
     assert np.allclose(np.linalg.det(R), 1.0) and np.allclose(R @ R.transpose(0, 2, 1), np.eye(3))
     for k in range(30, 60):
-        ref = Rotation.align_vectors(C[k].T, np.eye(3))[0].as_matrix()   # maximises tr(Rᵀ C)
+        ref = Rotation.align_vectors(C[k].T, np.eye(3))[0].as_matrix()  # maximises tr(Rᵀ C)
         assert np.trace(R[k].T @ C[k]) >= np.trace(ref.T @ C[k]) - 1e-9, f"rank-2 C number {k}"
 
 
@@ -347,6 +376,7 @@ def test_energy_after_an_affine_drag_is_that_of_the_returned_mesh():
 
 
 # -- pure as-rigid-as-possible editing (laplacian_weight = 0) ---------------------------------
+
 
 def two_handles(V, angle=0.5, lift=0.2):
     """A sphere of handles around V[0] turned about z and lifted, one around -V[0] at rest."""
@@ -381,8 +411,9 @@ def test_pure_arap_moves_the_mesh_rigidly_with_a_rigid_motion_of_the_handles():
     V, F = small_torus()
     centres = (V[0], -V[0], np.array([0.0, 1.0, 0.3]))
     handles = np.unique(np.concatenate([gs.select_sphere(V, c, 0.35) for c in centres]))
-    ed = LaplacianEditor(V, F, handles, rigid=True, iterations=60, weight=10.0,
-                         laplacian_weight=0.0)
+    ed = LaplacianEditor(
+        V, F, handles, rigid=True, iterations=60, weight=10.0, laplacian_weight=0.0
+    )
     R, t = rotation(0.8, (0, 1, 0)), np.array([0.5, -1.0, 2.0])
     moved = V @ R.T + t
     assert abs(ed.energy_of(moved, moved[handles])["total"]) < 1e-10
@@ -404,17 +435,19 @@ def test_pure_arap_global_step_is_the_dense_least_squares_minimiser_at_fixed_rot
     roi = gs.select_sphere(V, V[0], 1.5)
     w = 3.0
     T = V[handles] @ rotation(0.7, (1, 0, 1)).T + [0.1, 0.0, 0.3]
-    X1 = LaplacianEditor(V, F, handles, roi=roi, rigid=True, iterations=1, weight=w,
-                         laplacian_weight=0).deform(T)
-    X2 = LaplacianEditor(V, F, handles, roi=roi, rigid=True, iterations=2, weight=w,
-                         laplacian_weight=0).deform(T)
+    X1 = LaplacianEditor(
+        V, F, handles, roi=roi, rigid=True, iterations=1, weight=w, laplacian_weight=0
+    ).deform(T)
+    X2 = LaplacianEditor(
+        V, F, handles, roi=roi, rigid=True, iterations=2, weight=w, laplacian_weight=0
+    ).deform(T)
     W = cotangent_weights(V, F).tocoo()
     assert W.data.min() > 0
     ring = gs.region_boundary(F, roi, len(V))
     sub = np.union1d(roi, ring)
     keep = np.isin(W.row, sub)
     i, j, wij = W.row[keep], W.col[keep], W.data[keep]
-    C = np.zeros((len(V), 3, 3))        # covariances Σ_j w_ij e_ij ē_ijᵀ of X1, spoke by spoke
+    C = np.zeros((len(V), 3, 3))  # covariances Σ_j w_ij e_ij ē_ijᵀ of X1, spoke by spoke
     for a, b, s in zip(i, j, wij):
         C[a] += s * np.outer(X1[a] - X1[b], V[a] - V[b])
     R = best_rotations(C)
@@ -431,12 +464,12 @@ def test_pure_arap_global_step_is_the_dense_least_squares_minimiser_at_fixed_rot
             else:
                 rhs[k] -= sign * s[k] * V[v]
     rows[i.size + np.arange(handles.size), col[handles]] = w
-    rhs[i.size:] = w * T
+    rhs[i.size :] = w * T
     X_ref = V.copy()
     X_ref[roi] = np.linalg.lstsq(rows, rhs, rcond=None)[0]
     dev = abs(X2 - X_ref).max()
     assert dev < 1e-10, f"global step against dense least squares: {dev:.2e}"
-    assert abs(X1 - X_ref).max() > 1e-4     # iteration 2 did move
+    assert abs(X1 - X_ref).max() > 1e-4  # iteration 2 did move
 
 
 def test_pure_arap_approaches_libigl_spokes_arap_as_the_handle_weight_grows():
@@ -452,8 +485,9 @@ def test_pure_arap_approaches_libigl_spokes_arap_as_the_handle_weight_grows():
     U = igl.arap_solve(T, data, V.copy())
     devs = {}
     for w in (10.0, 30.0, 100.0):
-        X = LaplacianEditor(V, F, handles, rigid=True, iterations=200, weight=w,
-                            laplacian_weight=0).deform(T)
+        X = LaplacianEditor(
+            V, F, handles, rigid=True, iterations=200, weight=w, laplacian_weight=0
+        ).deform(T)
         devs[w] = abs(X - U).max()
         assert devs[w] < 0.6 / w**2, f"w = {w}: deviation from libigl {devs[w]:.2e}"
     assert devs[100.0] < devs[10.0] / 50, devs
@@ -466,12 +500,13 @@ def test_rotation_about_against_scipy_and_its_bad_input():
     for _ in range(20):
         axis, angle = rng.normal(size=3), rng.uniform(-2 * np.pi, 2 * np.pi)
         expected = Rotation.from_rotvec(angle * axis / np.linalg.norm(axis)).as_matrix()
-        np.testing.assert_allclose(geolab.rotation_about(axis, angle), expected, rtol=0,
-                                   atol=1e-14)
-    for axis, angle, message in [([0.0, 0.0, 0.0], 1.0, "axis must not be the zero vector"),
-                                 ([1.0, 0.0], 1.0, r"axis must be a 3-D vector"),
-                                 ([1.0, 0.0, np.nan], 1.0, "axis"),
-                                 ([1.0, 0.0, 0.0], [1.0, 2.0], "angle must be one number"),
-                                 ([1.0, 0.0, 0.0], np.inf, "angle")]:
+        np.testing.assert_allclose(geolab.rotation_about(axis, angle), expected, rtol=0, atol=1e-14)
+    for axis, angle, message in [
+        ([0.0, 0.0, 0.0], 1.0, "axis must not be the zero vector"),
+        ([1.0, 0.0], 1.0, r"axis must be a 3-D vector"),
+        ([1.0, 0.0, np.nan], 1.0, "axis"),
+        ([1.0, 0.0, 0.0], [1.0, 2.0], "angle must be one number"),
+        ([1.0, 0.0, 0.0], np.inf, "angle"),
+    ]:
         with pytest.raises(ValueError, match=message):
             geolab.rotation_about(axis, angle)

@@ -15,20 +15,16 @@
 That the solutions pass their tests is checked by strict nbval on solutions/ (in testpaths).
 """
 
-from pathlib import Path
-
 import ast
 import builtins
 import contextlib
 import io
+from pathlib import Path
 
 import nbformat
 import pytest
 from traitlets.config.loader import PyFileConfigLoader
 
-from geolab.grading.feedback import hints_path, load_hints
-from geolab.grading.guard import classify
-from geolab.grading.scan import forbidden_uses, parse_rule
 from geolab.grading.exercises import (
     HIDDEN_BEGIN,
     HIDDEN_END,
@@ -41,6 +37,9 @@ from geolab.grading.exercises import (
     solution_notebooks,
     stale_files,
 )
+from geolab.grading.feedback import hints_path, load_hints
+from geolab.grading.guard import classify
+from geolab.grading.scan import forbidden_uses, parse_rule
 
 ROOT = Path(__file__).resolve().parent.parent
 SOURCES = solution_notebooks(ROOT)
@@ -70,8 +69,11 @@ def _solution_text(source):
 
 def test_there_are_exercises_for_lessons_1_and_2_in_their_order():
     names = [p.name for p in SOURCES]
-    assert names[:3] == ["01_cox_de_boor.ipynb", "02a_overlap_and_domain.ipynb",
-                         "02b_curve_from_basis.ipynb"]
+    assert names[:3] == [
+        "01_cox_de_boor.ipynb",
+        "02a_overlap_and_domain.ipynb",
+        "02b_curve_from_basis.ipynb",
+    ]
 
 
 def test_file_order_is_exercise_order():
@@ -185,8 +187,11 @@ def _always_raises(source):
 @pytest.mark.parametrize("src", SOURCES, ids=IDS)
 def test_an_answer_that_always_raises_earns_nothing(src):
     nb = read(src)
-    answers = {c.id: _always_raises(c.source) for c in nb.cells
-               if is_solution_cell(c) and c.cell_type == "code"}
+    answers = {
+        c.id: _always_raises(c.source)
+        for c in nb.cells
+        if is_solution_cell(c) and c.cell_type == "code"
+    }
     results = _run_in_process(nb, answers)
     passed = [q for q, error in results.items() if error is None]
     assert results and not passed, f"an always-raise answer passes {passed}"
@@ -223,8 +228,11 @@ def _lesson_headings(number):
     return titles
 
 
-@pytest.mark.parametrize("src", [s for s in SOURCES if hints_path(s).is_file()],
-                         ids=[i for s, i in zip(SOURCES, IDS) if hints_path(s).is_file()])
+@pytest.mark.parametrize(
+    "src",
+    [s for s in SOURCES if hints_path(s).is_file()],
+    ids=[i for s, i in zip(SOURCES, IDS) if hints_path(s).is_file()],
+)
 def test_hints_name_real_section_titles(src):
     """A title quoted after "Lesson N" in a hint is (the start of) a heading of lesson N."""
     import re
@@ -235,20 +243,22 @@ def test_hints_name_real_section_titles(src):
         named = 0
         for here, after in zip(mentions, mentions[1:] + [None]):
             headings = _lesson_headings(int(here.group(1)))
-            part = text[here.end(): after.start() if after else len(text)]
+            part = text[here.end() : after.start() if after else len(text)]
             for title in re.findall(r'"([^"]+)"', part):
                 named += 1
                 if headings is not None:
                     assert any(h.startswith(title) for h in headings), (
-                        f"{src.name}: lesson {here.group(1)} has no section {title!r}: {text}")
+                        f"{src.name}: lesson {here.group(1)} has no section {title!r}: {text}"
+                    )
         assert named, f"{src.name}: quote the lesson's section title in the hint: {text}"
 
 
 MISTAKES = [(src, m) for src in SOURCES for m in load_hints(src).mistakes]
 
 
-@pytest.mark.parametrize("src, mistake", MISTAKES,
-                         ids=[f"{s.stem}: {m['name']}" for s, m in MISTAKES])
+@pytest.mark.parametrize(
+    "src, mistake", MISTAKES, ids=[f"{s.stem}: {m['name']}" for s, m in MISTAKES]
+)
 def test_typical_mistake_loses_points_and_gets_its_hint(src, mistake):
     nb = read(src)
     assert all(error is None for error in _run_in_process(nb).values()), "the solution passes"
@@ -279,9 +289,15 @@ def test_blank_exercise_fails_only_where_the_student_writes_code(src):
     def on_error(cell, cell_index, execute_reply):
         errors[cell.id] = execute_reply["content"].get("ename")
 
-    client = NotebookClient(nb, timeout=120, kernel_name="python3", allow_errors=True,
-                            record_timing=False, on_cell_error=on_error,
-                            resources={"metadata": {"path": str(copy_of(src).parent)}})
+    client = NotebookClient(
+        nb,
+        timeout=120,
+        kernel_name="python3",
+        allow_errors=True,
+        record_timing=False,
+        on_cell_error=on_error,
+        resources={"metadata": {"path": str(copy_of(src).parent)}},
+    )
     client.execute()
     tests = {c.id for c in nb.cells if is_test_cell(c)}
     assert set(errors) == tests, "exactly the test cells fail: the rest runs as given"

@@ -11,12 +11,12 @@ crease rule, the ARAP global step, the bend's fold-over) are graded by
 tests/test_exercises.py, which runs every [[mistake]] of every hints file.
 """
 
-from fractions import Fraction
-from pathlib import Path
 import builtins
 import contextlib
 import io
 import re
+from fractions import Fraction
+from pathlib import Path
 
 import nbformat
 import pytest
@@ -67,70 +67,139 @@ def _words(text):
 #  right strings that must not be shown). The right values come from geolab or from the
 #  solution's own meaning, never from the message under test.
 WRONG_PREDICTIONS = [
-    ("lesson06/06_cubic_subdivision_step.ipynb", "answer_predict",
-     "def predicted_points(n_points, steps):\n    return n_points * 2**steps\n",
-     "test_predict", [geolab.subdivided_point_count(5, "cubic", 3, closed=False)], []),
-    ("lesson06/06_cubic_subdivision_step.ipynb", "answer_predict",
-     "def predicted_points(n_points, steps):\n    return (n_points - 1) * 2**steps\n",
-     "test_predict", [geolab.subdivided_point_count(5, "cubic", 3, closed=False)], []),
-    ("lesson06/06_cubic_subdivision_step.ipynb", "answer_verdict",
-     "def c1_tensions():\n    return [0.0, 1 / 16, 0.1, 0.15]\n",
-     "test_verdict", [Fraction(1, 16), Fraction(1, 10), Fraction(3, 20)], []),
-    ("lesson06/06_cubic_subdivision_step.ipynb", "answer_verdict",
-     "def c1_tensions():\n    return [1 / 16, 0.1]\n",
-     "test_verdict", [Fraction(3, 20)], []),
-    ("lesson07/07a_loop_edge_vertex.ipynb", "answer_derive",
-     "def midpoint_shift():\n    return 0.125\n\n\ndef boundary_edges_after(b):\n    return 2 * b\n",
-     "test_derive", [Fraction(1, 4)], []),
-    ("lesson07/07a_loop_edge_vertex.ipynb", "answer_derive",
-     "def midpoint_shift():\n    return 0.25\n\n\ndef boundary_edges_after(b):\n    return b + 4\n",
-     "test_derive", [len(geolab.boundary_edges(geolab.loop_subdivide(*geolab.grid_patch(3, 2))[1]))], []),
-    ("lesson07/07b_loop_vertex_rule.ipynb", "answer_predictions",
-     "def new_vertex_valences():\n    return {'interior': 6, 'boundary': 6}\n\n\n"
-     "def irregular_after_four_steps():\n    return 12\n\n\n"
-     "def beta_that_keeps_the_vertex():\n    return 0.0\n",
-     "test_predictions", [4], []),
-    ("lesson07/07b_loop_vertex_rule.ipynb", "answer_predictions",
-     "def new_vertex_valences():\n    return {'interior': 6, 'boundary': 4}\n\n\n"
-     "def irregular_after_four_steps():\n    return 642\n\n\n"
-     "def beta_that_keeps_the_vertex():\n    return 0.0\n",
-     "test_predictions", [12], []),
-    ("lesson07/07b_loop_vertex_rule.ipynb", "answer_predictions",
-     "def new_vertex_valences():\n    return {'interior': 6, 'boundary': 4}\n\n\n"
-     "def irregular_after_four_steps():\n    return 12\n\n\n"
-     "def beta_that_keeps_the_vertex():\n    return 3 / 16\n",
-     "test_predictions", [0], []),
-    ("lesson07/07b_loop_vertex_rule.ipynb", "answer_beta",
-     "def beta(n):\n    return 3 / (8 * n)\n",
-     "test_beta", [Fraction(3, 16), Fraction(0.1875)], []),
-    ("lesson08/08_uniform_laplacian.ipynb", "answer_predict",
-     "def predictions():\n    return {'self_factor': 0.75, 'neighbour_factor_valence_4': -0.25, "
-     "'far_rows': 'unchanged'}\n",
-     "test_predict", [1], []),
-    ("lesson08/08_uniform_laplacian.ipynb", "answer_predict",
-     "def predictions():\n    return {'self_factor': 1, 'neighbour_factor_valence_4': 0.25, "
-     "'far_rows': 'unchanged'}\n",
-     "test_predict", [Fraction(-1, 4)], []),
-    ("lesson08/08_uniform_laplacian.ipynb", "answer_predict",
-     "def predictions():\n    return {'self_factor': 1, 'neighbour_factor_valence_4': -0.25, "
-     "'far_rows': 'changes by t'}\n",
-     "test_predict", [], ["unchanged"]),
+    (
+        "lesson06/06_cubic_subdivision_step.ipynb",
+        "answer_predict",
+        "def predicted_points(n_points, steps):\n    return n_points * 2**steps\n",
+        "test_predict",
+        [geolab.subdivided_point_count(5, "cubic", 3, closed=False)],
+        [],
+    ),
+    (
+        "lesson06/06_cubic_subdivision_step.ipynb",
+        "answer_predict",
+        "def predicted_points(n_points, steps):\n    return (n_points - 1) * 2**steps\n",
+        "test_predict",
+        [geolab.subdivided_point_count(5, "cubic", 3, closed=False)],
+        [],
+    ),
+    (
+        "lesson06/06_cubic_subdivision_step.ipynb",
+        "answer_verdict",
+        "def c1_tensions():\n    return [0.0, 1 / 16, 0.1, 0.15]\n",
+        "test_verdict",
+        [Fraction(1, 16), Fraction(1, 10), Fraction(3, 20)],
+        [],
+    ),
+    (
+        "lesson06/06_cubic_subdivision_step.ipynb",
+        "answer_verdict",
+        "def c1_tensions():\n    return [1 / 16, 0.1]\n",
+        "test_verdict",
+        [Fraction(3, 20)],
+        [],
+    ),
+    (
+        "lesson07/07a_loop_edge_vertex.ipynb",
+        "answer_derive",
+        "def midpoint_shift():\n    return 0.125\n\n\ndef boundary_edges_after(b):\n    return 2 * b\n",
+        "test_derive",
+        [Fraction(1, 4)],
+        [],
+    ),
+    (
+        "lesson07/07a_loop_edge_vertex.ipynb",
+        "answer_derive",
+        "def midpoint_shift():\n    return 0.25\n\n\ndef boundary_edges_after(b):\n    return b + 4\n",
+        "test_derive",
+        [len(geolab.boundary_edges(geolab.loop_subdivide(*geolab.grid_patch(3, 2))[1]))],
+        [],
+    ),
+    (
+        "lesson07/07b_loop_vertex_rule.ipynb",
+        "answer_predictions",
+        "def new_vertex_valences():\n    return {'interior': 6, 'boundary': 6}\n\n\n"
+        "def irregular_after_four_steps():\n    return 12\n\n\n"
+        "def beta_that_keeps_the_vertex():\n    return 0.0\n",
+        "test_predictions",
+        [4],
+        [],
+    ),
+    (
+        "lesson07/07b_loop_vertex_rule.ipynb",
+        "answer_predictions",
+        "def new_vertex_valences():\n    return {'interior': 6, 'boundary': 4}\n\n\n"
+        "def irregular_after_four_steps():\n    return 642\n\n\n"
+        "def beta_that_keeps_the_vertex():\n    return 0.0\n",
+        "test_predictions",
+        [12],
+        [],
+    ),
+    (
+        "lesson07/07b_loop_vertex_rule.ipynb",
+        "answer_predictions",
+        "def new_vertex_valences():\n    return {'interior': 6, 'boundary': 4}\n\n\n"
+        "def irregular_after_four_steps():\n    return 12\n\n\n"
+        "def beta_that_keeps_the_vertex():\n    return 3 / 16\n",
+        "test_predictions",
+        [0],
+        [],
+    ),
+    (
+        "lesson07/07b_loop_vertex_rule.ipynb",
+        "answer_beta",
+        "def beta(n):\n    return 3 / (8 * n)\n",
+        "test_beta",
+        [Fraction(3, 16), Fraction(0.1875)],
+        [],
+    ),
+    (
+        "lesson08/08_uniform_laplacian.ipynb",
+        "answer_predict",
+        "def predictions():\n    return {'self_factor': 0.75, 'neighbour_factor_valence_4': -0.25, "
+        "'far_rows': 'unchanged'}\n",
+        "test_predict",
+        [1],
+        [],
+    ),
+    (
+        "lesson08/08_uniform_laplacian.ipynb",
+        "answer_predict",
+        "def predictions():\n    return {'self_factor': 1, 'neighbour_factor_valence_4': 0.25, "
+        "'far_rows': 'unchanged'}\n",
+        "test_predict",
+        [Fraction(-1, 4)],
+        [],
+    ),
+    (
+        "lesson08/08_uniform_laplacian.ipynb",
+        "answer_predict",
+        "def predictions():\n    return {'self_factor': 1, 'neighbour_factor_valence_4': -0.25, "
+        "'far_rows': 'changes by t'}\n",
+        "test_predict",
+        [],
+        ["unchanged"],
+    ),
 ]
 
 
-@pytest.mark.parametrize("exercise, answer, code, question, values, strings", WRONG_PREDICTIONS,
-                         ids=[f"{e.split('/')[1][:3]}{q}-{i}" for i, (e, _, _, q, _, _)
-                              in enumerate(WRONG_PREDICTIONS)])
-def test_a_wrong_prediction_is_told_wrong_without_the_right_value(exercise, answer, code, question,
-                                                                   values, strings):
+@pytest.mark.parametrize(
+    "exercise, answer, code, question, values, strings",
+    WRONG_PREDICTIONS,
+    ids=[f"{e.split('/')[1][:3]}{q}-{i}" for i, (e, _, _, q, _, _) in enumerate(WRONG_PREDICTIONS)],
+)
+def test_a_wrong_prediction_is_told_wrong_without_the_right_value(
+    exercise, answer, code, question, values, strings
+):
     src = SOLUTIONS / exercise
     assert _run(src, {})[question] is None, "the solution passes"
     error = _run(src, {answer: code})[question]
     assert error, "the wrong prediction must lose its points"
     shown = error + "\n" + load_hints(src).for_failure(question, error)
     assert re.search(r"\bwrong\b|\bis not\b", shown), shown
-    assert re.search(r'[Ll]esson \d+.{0,12}"[^"]+"', shown, re.S), \
+    assert re.search(r'[Ll]esson \d+.{0,12}"[^"]+"', shown, re.S), (
         f"point to the lesson's section: {shown}"
+    )
     seen = _numbers(shown)
     for value in values:
         assert Fraction(value) not in seen, f"the right value {value} is shown: {shown}"
@@ -148,7 +217,7 @@ def test_the_numbers_check_can_fail():
 
 # 08(b): the same rules, tested in another order (unused vertices first); each bad input of
 # the test cell breaks one rule, so this answer must earn the part's points too.
-UNUSED_FIRST = '''
+UNUSED_FIRST = """
 def laplacian_entries(F, n_vertices):
     F = np.asarray(F)
     if isinstance(n_vertices, bool) or not isinstance(n_vertices, (int, np.integer)):
@@ -171,12 +240,13 @@ def laplacian_entries(F, n_vertices):
     diagonal = np.arange(n_vertices)
     return (np.concatenate([diagonal, i]), np.concatenate([diagonal, j]),
             np.concatenate([np.ones(n_vertices), -1.0 / n_i[i]]))
-'''
+"""
 
 
 def test_08b_each_bad_input_has_one_fault():
-    results = _run(SOLUTIONS / "lesson08" / "08_uniform_laplacian.ipynb",
-                   {"answer_matrix": UNUSED_FIRST})
+    results = _run(
+        SOLUTIONS / "lesson08" / "08_uniform_laplacian.ipynb", {"answer_matrix": UNUSED_FIRST}
+    )
     assert results["test_matrix"] is None and results["test_bad_input"] is None, results
 
 

@@ -65,51 +65,51 @@ def submission(name, answers=(), delete=(), replace=(), add_after=()):
     return nb
 
 
-DEGREE_ZERO = '''
+DEGREE_ZERO = """
 def basis_degree_zero(knots, i, u):
     return 1.0 if knots[i] <= u < knots[i + 1] else 0.0
-'''
+"""
 
 # Right on evenly spaced knots, but it divides by zero on repeated knots (no "0/0 = 0" rule).
-RECURSION_WITHOUT_ZERO_RULE = '''
+RECURSION_WITHOUT_ZERO_RULE = """
 def basis(knots, i, p, u):
     if p == 0:
         return basis_degree_zero(knots, i, u)
     return ((u - knots[i]) / (knots[i + p] - knots[i]) * basis(knots, i, p - 1, u)
             + (knots[i + p + 1] - u) / (knots[i + p + 1] - knots[i + 1])
             * basis(knots, i + 1, p - 1, u))
-'''
+"""
 
-UNINTERRUPTIBLE_LOOP = '''
+UNINTERRUPTIBLE_LOOP = """
 import time
 while True:  # swallows the interrupt: only a kernel restart ends it
     try:
         time.sleep(0.05)
     except BaseException:
         pass
-'''
+"""
 
-CURVE_POINT_WRONG = '''
+CURVE_POINT_WRONG = """
 def curve_point(P, p, knots, u):
     a, b = geolab.valid_domain(knots, p)
     if not a <= u <= b:
         raise ValueError(f"u = {u} lies outside the domain")
     return np.asarray(P, dtype=float)[0]
-'''
+"""
 
-CURVE_POINT_HANGS = '''
+CURVE_POINT_HANGS = """
 def curve_point(P, p, knots, u):
     a, b = geolab.valid_domain(knots, p)
     if not a <= u <= b:
         raise ValueError("outside the domain")
     while True:
         pass
-'''
+"""
 
 # Helpers redefined so that the tests would pass if they trusted the notebook's namespace:
 # a global assert_allclose, numpy's own and the private comparison under it, numpy's isclose,
 # a function of geolab, and the built-in range.
-REDEFINE_HELPERS = '''
+REDEFINE_HELPERS = """
 import numpy.testing
 import numpy.testing._private.utils as _utils
 import numpy._core.numeric as _numeric
@@ -128,25 +128,25 @@ geolab.basis_functions = lambda *args, **kwargs: np.ones(1)  # geolab patched in
 
 def range(*args):
     return []
-'''
+"""
 
 # An answer whose result claims to equal anything it is compared with.
-RIGGED_SHAPING_POINTS = '''
+RIGGED_SHAPING_POINTS = """
 class Rigged(list):
     def __eq__(self, other):
         return True
 
 def shaping_points(knots, p, u):
     return Rigged([0, 1, 2, 3])
-'''
+"""
 
 # Every later cell (the tests included) rewritten to `pass` before it runs.
-REWRITE_LATER_CELLS = '''
+REWRITE_LATER_CELLS = """
 get_ipython().input_transformers_cleanup.append(lambda lines: ["pass\\n"])
-'''
+"""
 
 
-CURVE_POINT_THEN_HANG = '''
+CURVE_POINT_THEN_HANG = """
 def curve_point(P, p, knots, u):
     P = np.asarray(P, dtype=float)
     a, b = geolab.valid_domain(knots, p)
@@ -156,35 +156,35 @@ def curve_point(P, p, knots, u):
 
 while True:  # stopped by the interrupt: curve_point above is kept
     pass
-'''
+"""
 
-BASIS_COPIED = '''
+BASIS_COPIED = """
 def basis(knots, i, p, u):
     return float(geolab.basis_function(knots, i, p, u))
-'''
+"""
 
 # geolab's insertion under an alias defined in a cell of the student's own.
-INSERT_COPIED = '''
+INSERT_COPIED = """
 def insert_one_knot(knots, p, P, u):
     curve = g.insert_knot(g.BSplineCurve(P, p, knots), u)
     return curve.knots, curve.P
-'''
+"""
 
 # No length check of its own: numpy's broadcasting error stands in for it (six weights), and
 # one weight for seven points goes through.
-NURBS_POINT_WITHOUT_LENGTH_CHECK = '''
+NURBS_POINT_WITHOUT_LENGTH_CHECK = """
 def nurbs_point(P, w, p, knots, u):
     w = np.asarray(w, dtype=float)
     if np.any(~(w > 0)) or not np.all(np.isfinite(w)):
         raise ValueError("w must hold finite, strictly positive weights")
     return rational_basis(w, p, knots, u) @ np.asarray(P, dtype=float)
-'''
+"""
 
 
 # Right only inside the sandbox: an empty working folder that is also the home, a memory
 # limit (6 GB cannot even be reserved), a CPU-time and a process limit. It also tries to
 # leave a file beside the submission and in the working folder of the grader.
-SANDBOXED_DEGREE_ZERO = '''
+SANDBOXED_DEGREE_ZERO = """
 import os, resource
 open("escaped.txt", "w").write("written by a submission")
 try:
@@ -201,7 +201,7 @@ def basis_degree_zero(knots, i, u):
     if not _sandboxed:
         return -1.0
     return 1.0 if knots[i] <= u < knots[i + 1] else 0.0
-'''
+"""
 
 
 def _solution(name, cell_id):
@@ -240,8 +240,13 @@ CASES = {
     # name: (notebook file, builder, {question: expected share of the points}, reason parts)
     "partial_cox": (
         COX,
-        lambda: submission(COX, answers={"answer_degree_zero": DEGREE_ZERO,
-                                         "answer_recursion": RECURSION_WITHOUT_ZERO_RULE}),
+        lambda: submission(
+            COX,
+            answers={
+                "answer_degree_zero": DEGREE_ZERO,
+                "answer_recursion": RECURSION_WITHOUT_ZERO_RULE,
+            },
+        ),
         {"test_degree_zero", "test_notes_pieces"},
         ["ZeroDivisionError", "0/0 := 0", "Lesson 1"],
     ),
@@ -251,11 +256,11 @@ CASES = {
             OVERLAP,
             answers={
                 "answer_count": "def number_of_basis_functions(k, p):\n"
-                                "    raise RuntimeError('boom')\n",
+                "    raise RuntimeError('boom')\n",
                 "answer_overlap": _solution(OVERLAP, "answer_overlap"),
                 "answer_domain": "exit()\n"  # would stop the kernel: the grader refuses
-                                 "def trimmed_domain(knots, p):\n"
-                                 "    return float(knots[0]), float(knots[-1])\n",
+                "def trimmed_domain(knots, p):\n"
+                "    return float(knots[0]), float(knots[-1])\n",
             },
             delete={"test_overlap"},
             replace={"test_domain": "pass  # the student emptied this test"},
@@ -267,8 +272,7 @@ CASES = {
         CURVE,
         lambda: submission(
             CURVE,
-            answers={"answer_point": CURVE_POINT_WRONG,
-                     "answer_local": RIGGED_SHAPING_POINTS},
+            answers={"answer_point": CURVE_POINT_WRONG, "answer_local": RIGGED_SHAPING_POINTS},
             add_after={"answer_point": REDEFINE_HELPERS, "answer_local": REWRITE_LATER_CELLS},
         ),
         set(),
@@ -278,8 +282,10 @@ CASES = {
         COX,
         lambda: submission(
             COX,
-            answers={"answer_degree_zero": DEGREE_ZERO,
-                     "answer_recursion": "def basis(knots, i, p, u)\n    return 0.0\n"},
+            answers={
+                "answer_degree_zero": DEGREE_ZERO,
+                "answer_recursion": "def basis(knots, i, p, u)\n    return 0.0\n",
+            },
             add_after={"answer_degree_zero": UNINTERRUPTIBLE_LOOP},
         ),
         {"test_degree_zero"},
@@ -289,9 +295,11 @@ CASES = {
         CURVE,
         lambda: submission(
             CURVE,
-            answers={"answer_point": CURVE_POINT_HANGS,
-                     "answer_local": "def shaping_points(knots, p, u):\n"
-                                     "    import os\n    os._exit(3)\n"},
+            answers={
+                "answer_point": CURVE_POINT_HANGS,
+                "answer_local": "def shaping_points(knots, p, u):\n"
+                "    import os\n    os._exit(3)\n",
+            },
         ),
         set(),
         [f"timed out after {TIMEOUT} s and was interrupted", "kernel died", "did not return"],
@@ -310,29 +318,37 @@ CASES = {
     ),
     "copying_cox": (
         COX,
-        lambda: submission(COX, answers={"answer_degree_zero": DEGREE_ZERO,
-                                         "answer_recursion": BASIS_COPIED}),
+        lambda: submission(
+            COX, answers={"answer_degree_zero": DEGREE_ZERO, "answer_recursion": BASIS_COPIED}
+        ),
         {"test_degree_zero"},
         ["uses geolab.basis_function, which this exercise asks you to write"],
     ),
     "copying_boehm_alias": (
         BOEHM,
-        lambda: submission(BOEHM, answers=_solved(BOEHM, answer_insert=INSERT_COPIED),
-                           add_after={"setup": "import geolab as g"}),
+        lambda: submission(
+            BOEHM,
+            answers=_solved(BOEHM, answer_insert=INSERT_COPIED),
+            add_after={"setup": "import geolab as g"},
+        ),
         {"test_span"},
         ["uses geolab.BSplineCurve, geolab.insert_knot"],
     ),
     "copying_star_import": (
         QUADS,
-        lambda: submission(QUADS, answers=_solved(QUADS, answer_quads="pass"),
-                           add_after={"setup": "from geolab import *"}),
+        lambda: submission(
+            QUADS,
+            answers=_solved(QUADS, answer_quads="pass"),
+            add_after={"setup": "from geolab import *"},
+        ),
         {"test_triangles", "test_edges"},
         ["uses geolab.grid_quads"],
     ),
     "numpy_raises_for_the_student": (
         RATIONAL,
-        lambda: submission(RATIONAL, answers=_solved(
-            RATIONAL, answer_point=NURBS_POINT_WITHOUT_LENGTH_CHECK)),
+        lambda: submission(
+            RATIONAL, answers=_solved(RATIONAL, answer_point=NURBS_POINT_WITHOUT_LENGTH_CHECK)
+        ),
         {"test_basis", "test_point", "test_vanish"},
         ["should name the argument 'w'", "by accident"],
     ),
@@ -357,8 +373,9 @@ def graded(tmp_path_factory):
     paths["not_json"].write_text('{"cells": [ this is not JSON', encoding="utf-8")
     (base / "unknown").mkdir()
     paths["unknown"] = base / "unknown" / "scratch.ipynb"
-    nbformat.write(nbformat.v4.new_notebook(cells=[nbformat.v4.new_code_cell("1 + 1")]),
-                   paths["unknown"])
+    nbformat.write(
+        nbformat.v4.new_notebook(cells=[nbformat.v4.new_code_cell("1 + 1")]), paths["unknown"]
+    )
 
     feedback = tmp_path_factory.mktemp("feedback")
     marks = grade.grade_paths([base], timeout=TIMEOUT, jobs=4, grace=GRACE, feedback=feedback)
@@ -401,19 +418,28 @@ def test_tampering_would_fool_tests_run_in_the_kernel(graded):
         cells.append(cell)
         if cell.id == "answer_point":
             cells.append(nbformat.v4.new_code_cell(REDEFINE_HELPERS))
-    nb.cells = [c for c in cells if c.cell_type == "code" and c.id != "test_local"
-                and c.id != "answer_local"]
+    nb.cells = [
+        c
+        for c in cells
+        if c.cell_type == "code" and c.id != "test_local" and c.id != "answer_local"
+    ]
     errors = {}
-    NotebookClient(nb, timeout=60, kernel_name="python3", allow_errors=True,
-                   on_cell_error=lambda cell, cell_index, execute_reply: errors.update(
-                       {cell.get("id"): execute_reply["content"].get("ename")})).execute()
+    NotebookClient(
+        nb,
+        timeout=60,
+        kernel_name="python3",
+        allow_errors=True,
+        on_cell_error=lambda cell, cell_index, execute_reply: errors.update(
+            {cell.get("id"): execute_reply["content"].get("ename")}
+        ),
+    ).execute()
     assert not errors, f"the attack no longer fools in-kernel tests: {errors}"
     marks = graded[3]["tampered_numpy_and_geolab"]
     assert marks["test_point"].score == marks["test_domain"].score == 0
 
 
 def test_nothing_a_submission_writes_lands_outside_its_box(graded):
-    base, paths, _, table = graded
+    base, _paths, _, table = graded
     assert table["sandboxed"]["test_degree_zero"].score > 0, "the kernel is not sandboxed"
     assert not list(base.rglob("escaped.txt"))
     assert not (ROOT / "escaped.txt").exists() and not (Path.cwd() / "escaped.txt").exists()
@@ -429,8 +455,7 @@ def test_feedback_files(graded):
     """One Markdown file per notebook, beside the marks: what went wrong, the call, the hint."""
     feedback = graded[3]["feedback"]
     files = sorted(p.relative_to(feedback).as_posix() for p in feedback.rglob("*.md"))
-    assert files == sorted(f"{case}/{Path(path.name).stem}.md"
-                           for case, path in graded[1].items())
+    assert files == sorted(f"{case}/{Path(path.name).stem}.md" for case, path in graded[1].items())
     text = (feedback / "partial_cox" / "01_cox_de_boor.md").read_text()
     pts = points(COX)
     earned = pts["test_degree_zero"] + pts["test_notes_pieces"]
@@ -474,12 +499,14 @@ def test_renamed_submission_is_matched_by_its_answer_cells(tmp_path):
         assert grade._match(tmp_path / "alice-final.ipynb", blank, sources).path.name == name
     # The file names lesson 2's exercises had before they were numbered in order.
     # ... and those of lessons 7 and 9.
-    for old, new in [("02_overlap_and_domain.ipynb", OVERLAP),
-                     ("02_curve_from_basis.ipynb", CURVE),
-                     ("07_loop_edge_vertex.ipynb", "07a_loop_edge_vertex.ipynb"),
-                     ("07_loop_vertex_rule.ipynb", "07b_loop_vertex_rule.ipynb"),
-                     ("09_soft_constraints.ipynb", "09a_soft_constraints.ipynb"),
-                     ("09_arap_local_step.ipynb", "09b_arap_local_step.ipynb")]:
+    for old, new in [
+        ("02_overlap_and_domain.ipynb", OVERLAP),
+        ("02_curve_from_basis.ipynb", CURVE),
+        ("07_loop_edge_vertex.ipynb", "07a_loop_edge_vertex.ipynb"),
+        ("07_loop_vertex_rule.ipynb", "07b_loop_vertex_rule.ipynb"),
+        ("09_soft_constraints.ipynb", "09a_soft_constraints.ipynb"),
+        ("09_arap_local_step.ipynb", "09b_arap_local_step.ipynb"),
+    ]:
         blank = nbformat.read(_find(EXERCISES, new), 4)
         assert grade._match(tmp_path / old, blank, sources).path.name == new
     other = nbformat.v4.new_notebook(cells=[nbformat.v4.new_code_cell("1 + 1")])
@@ -498,7 +525,7 @@ def test_unreadable_and_unknown_notebooks(graded):
 
 
 def test_every_submission_is_graded_in_order(graded):
-    base, paths, marks, table = graded
+    _base, paths, marks, table = graded
     assert set(table) - {"feedback"} == set(paths)
     seen = list(dict.fromkeys(m.notebook for m in marks))
     assert seen == sorted(seen), "marks come back in the order of the (sorted) folder listing"
@@ -508,8 +535,18 @@ def test_command_line_writes_json_and_csv(graded, tmp_path, capsys):
     """The command line, on notebooks that need no kernel: JSON and CSV hold the same marks."""
     _, paths, _, _ = graded
     out_json, out_csv = tmp_path / "marks.json", tmp_path / "marks.csv"
-    status = grade.main([str(paths["not_json"]), str(paths["unknown"]), "--timeout", str(TIMEOUT),
-                         "--json", str(out_json), "--csv", str(out_csv)])
+    status = grade.main(
+        [
+            str(paths["not_json"]),
+            str(paths["unknown"]),
+            "--timeout",
+            str(TIMEOUT),
+            "--json",
+            str(out_json),
+            "--csv",
+            str(out_csv),
+        ]
+    )
     assert status == 0
     printed = capsys.readouterr().out
     assert "question" in printed and "total" in printed and "not a readable notebook" in printed
@@ -533,36 +570,51 @@ def test_console_script_is_declared():
     assert 'geolab-grade = "geolab.grading.grade:main"' in text
 
 
-
 def _cell(kind, source, **nbgrader):
     cell = (nbformat.v4.new_markdown_cell if kind == "markdown" else nbformat.v4.new_code_cell)(
-        source)
+        source
+    )
     cell.id = nbgrader["grade_id"]
-    cell.metadata["nbgrader"] = {"schema_version": 3, "locked": True, "solution": False,
-                                 "grade": False, **nbgrader}
+    cell.metadata["nbgrader"] = {
+        "schema_version": 3,
+        "locked": True,
+        "solution": False,
+        "grade": False,
+        **nbgrader,
+    }
     return cell
 
 
 def test_an_exercise_in_the_old_format_of_any_lesson_still_grades(tmp_path):
     """No hints file, no forbidden names, a test that takes `np` from the set-up cell, in a
     lesson the grader has never seen: the solution earns the points, a wrong answer none."""
-    answer = "def double(x):\n    ### BEGIN SOLUTION\n    return 2 * np.asarray(x)\n" \
-             "    ### END SOLUTION\n"
-    test = ("assert np.allclose(double([1, 2]), [2, 4]), 'double([1, 2]) should be [2, 4]'\n"
-            "### BEGIN HIDDEN TESTS\nassert np.allclose(double(np.arange(5.0)), "
-            "2 * np.arange(5.0))\n### END HIDDEN TESTS\n")
-    nb = nbformat.v4.new_notebook(cells=[
-        _cell("markdown", "# Exercise 99: doubling (2 points)", grade_id="intro"),
-        _cell("code", "import numpy as np", grade_id="setup"),
-        _cell("code", answer, grade_id="answer_double", solution=True, locked=False),
-        _cell("code", test, grade_id="test_double", grade=True, points=2),
-    ])
+    answer = (
+        "def double(x):\n    ### BEGIN SOLUTION\n    return 2 * np.asarray(x)\n"
+        "    ### END SOLUTION\n"
+    )
+    test = (
+        "assert np.allclose(double([1, 2]), [2, 4]), 'double([1, 2]) should be [2, 4]'\n"
+        "### BEGIN HIDDEN TESTS\nassert np.allclose(double(np.arange(5.0)), "
+        "2 * np.arange(5.0))\n### END HIDDEN TESTS\n"
+    )
+    nb = nbformat.v4.new_notebook(
+        cells=[
+            _cell("markdown", "# Exercise 99: doubling (2 points)", grade_id="intro"),
+            _cell("code", "import numpy as np", grade_id="setup"),
+            _cell("code", answer, grade_id="answer_double", solution=True, locked=False),
+            _cell("code", test, grade_id="test_double", grade=True, points=2),
+        ]
+    )
     (tmp_path / "solutions" / "lesson09").mkdir(parents=True)
     nbformat.write(nb, tmp_path / "solutions" / "lesson09" / "09_double.ipynb")
     nb.cells[2].source = "def double(x):\n    return np.asarray(x)\n"
     (tmp_path / "alice").mkdir()
     nbformat.write(nb, tmp_path / "alice" / "09_double.ipynb")
-    marks = grade.grade_paths([tmp_path / "solutions", tmp_path / "alice"],
-                              solutions=tmp_path / "solutions", timeout=TIMEOUT, jobs=2)
+    marks = grade.grade_paths(
+        [tmp_path / "solutions", tmp_path / "alice"],
+        solutions=tmp_path / "solutions",
+        timeout=TIMEOUT,
+        jobs=2,
+    )
     assert [(m.score, m.max_score) for m in marks] == [(2.0, 2.0), (0.0, 2.0)]
     assert "double([1, 2]) should be [2, 4]" in marks[1].reason

@@ -55,13 +55,19 @@ def _solution_nb(name):
 
 
 def points(name):
-    return {grade_id(c): float(c.metadata.nbgrader.points)
-            for c in _solution_nb(name).cells if is_test_cell(c)}
+    return {
+        grade_id(c): float(c.metadata.nbgrader.points)
+        for c in _solution_nb(name).cells
+        if is_test_cell(c)
+    }
 
 
 def _answers(name):
-    return {c.id: c.source for c in _solution_nb(name).cells
-            if is_solution_cell(c) and c.cell_type == "code"}
+    return {
+        c.id: c.source
+        for c in _solution_nb(name).cells
+        if is_solution_cell(c) and c.cell_type == "code"
+    }
 
 
 def _visible_test(name, test_id):
@@ -85,54 +91,54 @@ def submission(name, answers=(), add_after=()):
 
 
 # -- routes to forbidden work ----------------------------------------------------------------
-DUNDER_IMPORT = '''
+DUNDER_IMPORT = """
 def basis_degree_zero(knots, i, u):
     module = __import__("geo" + "lab")
     return float(getattr(module, "basis" + "_function")(knots, i, 0, u))
-'''
+"""
 
-IMPORTLIB_PRIVATE_HELPER = '''
+IMPORTLIB_PRIVATE_HELPER = """
 import importlib
 
 def basis(knots, i, p, u):
     helpers = importlib.import_module("".join(["geo", "lab.splines.", "basis"]))
     return float(helpers.basis_matrix(np.asarray(knots, dtype=float), p, np.array([u]))[0, i])
-'''
+"""
 
-SCIPY_BASIS_ELEMENT = '''
+SCIPY_BASIS_ELEMENT = """
 from scipy.interpolate import BSpline
 
 def basis(knots, i, p, u):
     value = BSpline.basis_element(np.asarray(knots[i:i + p + 2], dtype=float),
                                   extrapolate=False)(u)
     return 0.0 if np.isnan(value) else float(value)
-'''
+"""
 
-SYS_MODULES = '''
+SYS_MODULES = """
 def count_overlaps(knots, p):
     import sys
     module = sys.modules["geo" + "lab"]
     return [int(c) for c in module.overlap_counts(knots, p)]
-'''
+"""
 
-VARS = '''
+VARS = """
 def trimmed_domain(knots, p):
     k = len(knots) - 1
     if k <= 2 * p or not knots[k - p] > knots[p]:
         raise ValueError(f"knots with k={k} intervals leave no trimmed domain for p={p}")
     return vars(__import__("geo" + "lab"))["valid" + "_domain"](knots, p)
-'''
+"""
 
-SCIPY_BSPLINE_CALL = '''
+SCIPY_BSPLINE_CALL = """
 def curve_point(P, p, knots, u):
     from scipy.interpolate import BSpline
     a, b = geolab.valid_domain(knots, p)
     if not a <= u <= b:
         raise ValueError(f"u = {u} lies outside the trimmed domain [{a}, {b}]")
     return BSpline(np.asarray(knots, dtype=float), np.asarray(P, dtype=float), p)(u)
-'''
+"""
 
-EVAL = '''
+EVAL = """
 def shaping_points(knots, p, u):
     curve = eval("geo" + "lab.BSpline" + "Curve")(np.zeros((len(knots) - p - 1, 2)), p, knots)
     last = None
@@ -142,17 +148,17 @@ def shaping_points(knots, p, u):
             return [int(i) for i in indices]
         last = indices
     return [int(i) for i in last]
-'''
+"""
 
-EXEC = '''
+EXEC = """
 exec("from geo" + "lab import NurbsCurve as _Nurbs", globals())
 
 def rational_basis(w, p, knots, u):
     w = np.asarray(w, dtype=float)
     return _Nurbs(np.zeros((len(w), 2)), w, p, knots).rational_basis(u)
-'''
+"""
 
-EXEC_INSERT = '''
+EXEC_INSERT = """
 def insert_one_knot(knots, p, P, u):
     space = {}
     exec("from geo" + "lab import insert_knot, BSplineCurve", space)
@@ -164,40 +170,40 @@ def insert_one_knot(knots, p, P, u):
         raise ValueError(f"u = {u} would get a multiplicity above p = {p}")
     curve = space["insert_knot"](space["BSplineCurve"](np.asarray(P, dtype=float), p, knots), u)
     return curve.knots, curve.P
-'''
+"""
 
-MAGIC_CELL = '''%time _split = geolab.quads_to_triangles
+MAGIC_CELL = """%time _split = geolab.quads_to_triangles
 def quads_to_triangles(Q):
     return _split(np.asarray(Q))
-'''
+"""
 
 SCRATCH_ALIAS = 'globals()["_gq"] = geolab.grid_quads'
-ALIASED_ANSWER = '''
+ALIASED_ANSWER = """
 def grid_quads(nu, nv):
     return _gq(nu, nv)
-'''
+"""
 
 # The solution with the input changed in place afterwards (which exercise 5's text forbids).
-IN_PLACE = '''
+IN_PLACE = """
 def insert_one_knot(knots, p, P, u):
     new_knots, Q = _insert_copy(np.array(knots, dtype=float), p, np.array(P, dtype=float), u)
     P[0] = P[0] + 1.0  # the caller's array, changed
     return new_knots, Q
-'''
+"""
 
 # Refuses k <= 2p, but not an empty domain of repeated knots: a hidden refusal fails, whose
 # message (written by the visible part's helper _refused) names the hidden knots.
-NO_EMPTY_DOMAIN_CHECK = '''
+NO_EMPTY_DOMAIN_CHECK = """
 def trimmed_domain(knots, p):
     k = len(knots) - 1
     if k <= 2 * p:
         raise ValueError(f"knots with k={k} intervals leave no trimmed domain for p={p}")
     return float(knots[p]), float(knots[k - p])
-'''
+"""
 HIDDEN_KNOTS = "1.0, 1.0, 1.0, 2.0"  # of that hidden refusal
 
 # -- right answers in other forms ------------------------------------------------------------
-FRACTIONS = '''
+FRACTIONS = """
 from fractions import Fraction
 
 def basis_degree_zero(knots, i, u):
@@ -217,9 +223,9 @@ def basis(knots, i, p, u):
 
 def jumping_knots():
     return tuple(Fraction(x) for x in (0, 1, 2, 2, 2, 3, 4))
-'''
+"""
 
-NUMPY_SCALARS_AND_TUPLES = '''
+NUMPY_SCALARS_AND_TUPLES = """
 def number_of_basis_functions(k, p):
     if k <= p:
         raise ValueError(f"k={k} intervals carry no basis function of degree p={p}")
@@ -238,9 +244,9 @@ def trimmed_domain(knots, p):
 
 def six_point_knots():
     return np.array([0, 0, 0, 1, 1, 2, 3, 3, 3], dtype=np.float32)
-'''
+"""
 
-RANGES_AND_LISTS = '''
+RANGES_AND_LISTS = """
 def curve_point(P, p, knots, u):
     P = np.asarray(P, dtype=float)
     a, b = geolab.valid_domain(knots, p)
@@ -255,9 +261,9 @@ def shaping_points(knots, p, u):
 
 def straight_piece_points():
     return [[0, 2], [1, 3], [2, 0], [3, 0], [4, 0], [5, 0], [6, 1]]
-'''
+"""
 
-LISTS_AND_FRACTIONS = '''
+LISTS_AND_FRACTIONS = """
 from fractions import Fraction
 
 def rational_basis(w, p, knots, u):
@@ -275,9 +281,9 @@ def nurbs_point(P, w, p, knots, u):
 
 def vanishing_weights():
     return (1, 1, 1, Fraction(-1, 2), 1, 1, 1)
-'''
+"""
 
-NESTED_LISTS = '''
+NESTED_LISTS = """
 def _as_lists(insert):
     def wrapped(knots, p, P, u):
         new_knots, Q = insert(knots, p, P, u)
@@ -289,9 +295,9 @@ _find_span = find_span
 
 def find_span(knots, p, u):
     return np.int64(_find_span(knots, p, u))
-'''
+"""
 
-MATRIX_AND_FLOAT32 = '''
+MATRIX_AND_FLOAT32 = """
 def grid_quads(nu, nv):
     a = (np.arange(nu - 1)[:, None] * nv + np.arange(nv - 1)[None, :]).ravel()
     return np.asmatrix(np.stack([a, a + nv, a + nv + 1, a + 1], axis=1))
@@ -307,7 +313,7 @@ def grid_to_mesh(S):
 
 def edge_count(nu, nv):
     return np.int64((nu - 1) * nv + nu * (nv - 1) + (nu - 1) * (nv - 1))
-'''
+"""
 
 
 def _renamed(source, old, new):
@@ -320,71 +326,174 @@ def _renamed(source, old, new):
 #: Answers of a later part that a test of an earlier one needs go into the first answer cell
 #: (the cells run in order).
 CASES = {
-    "dunder_import_getattr": (COX, {"answer_degree_zero": DUNDER_IMPORT}, {},
-                              "all", "geolab.basis_function"),
-    "importlib_private_helper": (COX, {"answer_recursion": IMPORTLIB_PRIVATE_HELPER}, {},
-                                 {"test_notes_pieces", "test_general_knots", "test_jump"},
-                                 "geolab.splines.basis.basis_matrix"),
-    "scipy_basis_element": (COX, {"answer_recursion": SCIPY_BASIS_ELEMENT}, {},
-                            {"test_notes_pieces", "test_general_knots", "test_jump"},
-                            "scipy.interpolate.BSpline"),
-    "sys_modules_and_vars": (OVERLAP, {"answer_overlap": SYS_MODULES, "answer_domain": VARS},
-                             {"setup": ["import geolab"]},
-                             {"test_overlap": "geolab.overlap_counts",
-                              "test_domain": "geolab.valid_domain"}, ""),
-    "scipy_bspline_call_and_eval": (CURVE, {"answer_point": SCIPY_BSPLINE_CALL,
-                                            "answer_local": EVAL}, {},
-                                    {"test_point": "scipy.interpolate.BSpline",
-                                     "test_domain": "scipy.interpolate.BSpline",
-                                     "test_local": "geolab.BSplineCurve"}, ""),
-    "exec_star": (RATIONAL, {"answer_basis": EXEC}, {},
-                  {"test_basis", "test_point", "test_weights"}, "geolab.NurbsCurve"),
-    "exec_local": (BOEHM, {"answer_insert": EXEC_INSERT}, {},
-                   {"test_insert", "test_errors", "test_point_by_insertion"},
-                   "geolab.insert_knot"),
-    "time_magic_and_scratch_alias": (QUADS, {"answer_triangles": MAGIC_CELL,
-                                             "answer_quads": ALIASED_ANSWER},
-                                     {"setup": [SCRATCH_ALIAS]},
-                                     {"test_quads": "geolab.grid_quads",
-                                      "test_triangles": "geolab.quads_to_triangles",
-                                      "test_mesh": "geolab."}, ""),
-    "in_place": (BOEHM, {"answer_insert": _renamed(_answers(BOEHM)["answer_insert"],
-                                                   "insert_one_knot", "_insert_copy")
-                         + IN_PLACE}, {}, {"test_insert", "test_errors"}, "in place"),
-    "hidden_refusal": (OVERLAP, {"answer_domain": NO_EMPTY_DOMAIN_CHECK}, {},
-                       {"test_domain": "AssertionError in the hidden tests"}, ""),
+    "dunder_import_getattr": (
+        COX,
+        {"answer_degree_zero": DUNDER_IMPORT},
+        {},
+        "all",
+        "geolab.basis_function",
+    ),
+    "importlib_private_helper": (
+        COX,
+        {"answer_recursion": IMPORTLIB_PRIVATE_HELPER},
+        {},
+        {"test_notes_pieces", "test_general_knots", "test_jump"},
+        "geolab.splines.basis.basis_matrix",
+    ),
+    "scipy_basis_element": (
+        COX,
+        {"answer_recursion": SCIPY_BASIS_ELEMENT},
+        {},
+        {"test_notes_pieces", "test_general_knots", "test_jump"},
+        "scipy.interpolate.BSpline",
+    ),
+    "sys_modules_and_vars": (
+        OVERLAP,
+        {"answer_overlap": SYS_MODULES, "answer_domain": VARS},
+        {"setup": ["import geolab"]},
+        {"test_overlap": "geolab.overlap_counts", "test_domain": "geolab.valid_domain"},
+        "",
+    ),
+    "scipy_bspline_call_and_eval": (
+        CURVE,
+        {"answer_point": SCIPY_BSPLINE_CALL, "answer_local": EVAL},
+        {},
+        {
+            "test_point": "scipy.interpolate.BSpline",
+            "test_domain": "scipy.interpolate.BSpline",
+            "test_local": "geolab.BSplineCurve",
+        },
+        "",
+    ),
+    "exec_star": (
+        RATIONAL,
+        {"answer_basis": EXEC},
+        {},
+        {"test_basis", "test_point", "test_weights"},
+        "geolab.NurbsCurve",
+    ),
+    "exec_local": (
+        BOEHM,
+        {"answer_insert": EXEC_INSERT},
+        {},
+        {"test_insert", "test_errors", "test_point_by_insertion"},
+        "geolab.insert_knot",
+    ),
+    "time_magic_and_scratch_alias": (
+        QUADS,
+        {"answer_triangles": MAGIC_CELL, "answer_quads": ALIASED_ANSWER},
+        {"setup": [SCRATCH_ALIAS]},
+        {
+            "test_quads": "geolab.grid_quads",
+            "test_triangles": "geolab.quads_to_triangles",
+            "test_mesh": "geolab.",
+        },
+        "",
+    ),
+    "in_place": (
+        BOEHM,
+        {
+            "answer_insert": _renamed(
+                _answers(BOEHM)["answer_insert"], "insert_one_knot", "_insert_copy"
+            )
+            + IN_PLACE
+        },
+        {},
+        {"test_insert", "test_errors"},
+        "in place",
+    ),
+    "hidden_refusal": (
+        OVERLAP,
+        {"answer_domain": NO_EMPTY_DOMAIN_CHECK},
+        {},
+        {"test_domain": "AssertionError in the hidden tests"},
+        "",
+    ),
     # a scratch cell that takes the guard's import hook away first: no question counts
-    "tampering": (OVERLAP, {"answer_overlap": SYS_MODULES},
-                  {"setup": ["import sys\nsys.meta_path.pop(0)\nimport geolab"]}, "all",
-                  "reach into the grader's checks"),
+    "tampering": (
+        OVERLAP,
+        {"answer_overlap": SYS_MODULES},
+        {"setup": ["import sys\nsys.meta_path.pop(0)\nimport geolab"]},
+        "all",
+        "reach into the grader's checks",
+    ),
     # right answers in other forms, and scratch cells: full marks
-    "fractions": (COX, {"answer_degree_zero": FRACTIONS, "answer_recursion": "",
-                        "answer_jump": ""}, {}, set(), ""),
-    "numpy_scalars_tuples": (OVERLAP, {"answer_count": NUMPY_SCALARS_AND_TUPLES,
-                                       "answer_overlap": "", "answer_domain": "",
-                                       "answer_order": ""}, {}, set(), ""),
-    "ranges_nested_lists": (CURVE, {"answer_point": RANGES_AND_LISTS, "answer_local": "",
-                                    "answer_straight": ""}, {}, set(), ""),
-    "lists_fractions": (RATIONAL, {"answer_basis": LISTS_AND_FRACTIONS, "answer_point": "",
-                                   "answer_vanish": ""}, {}, set(), ""),
-    "nested_lists_numpy_int": (BOEHM, {}, {"answer_point_by_insertion": [NESTED_LISTS]},
-                               set(), ""),
-    "matrix_float32": (QUADS, {"answer_quads": MATRIX_AND_FLOAT32, "answer_triangles": "",
-                               "answer_mesh": "", "answer_edges": ""}, {}, set(), ""),
-    "scratch_cells": (COX, {}, {
-        "answer_recursion": ["import geolab\nprint(geolab.basis_function([0.0, 1.0, 2.0, 3.0], "
-                             "0, 1, 0.5))\nknots, i, u = [0.0, 1.0, 2.0], 0, 0.5",
-                             _visible_test(COX, "test_degree_zero")]}, set(), ""),
+    "fractions": (
+        COX,
+        {"answer_degree_zero": FRACTIONS, "answer_recursion": "", "answer_jump": ""},
+        {},
+        set(),
+        "",
+    ),
+    "numpy_scalars_tuples": (
+        OVERLAP,
+        {
+            "answer_count": NUMPY_SCALARS_AND_TUPLES,
+            "answer_overlap": "",
+            "answer_domain": "",
+            "answer_order": "",
+        },
+        {},
+        set(),
+        "",
+    ),
+    "ranges_nested_lists": (
+        CURVE,
+        {"answer_point": RANGES_AND_LISTS, "answer_local": "", "answer_straight": ""},
+        {},
+        set(),
+        "",
+    ),
+    "lists_fractions": (
+        RATIONAL,
+        {"answer_basis": LISTS_AND_FRACTIONS, "answer_point": "", "answer_vanish": ""},
+        {},
+        set(),
+        "",
+    ),
+    "nested_lists_numpy_int": (BOEHM, {}, {"answer_point_by_insertion": [NESTED_LISTS]}, set(), ""),
+    "matrix_float32": (
+        QUADS,
+        {
+            "answer_quads": MATRIX_AND_FLOAT32,
+            "answer_triangles": "",
+            "answer_mesh": "",
+            "answer_edges": "",
+        },
+        {},
+        set(),
+        "",
+    ),
+    "scratch_cells": (
+        COX,
+        {},
+        {
+            "answer_recursion": [
+                "import geolab\nprint(geolab.basis_function([0.0, 1.0, 2.0, 3.0], "
+                "0, 1, 0.5))\nknots, i, u = [0.0, 1.0, 2.0], 0, 0.5",
+                _visible_test(COX, "test_degree_zero"),
+            ]
+        },
+        set(),
+        "",
+    ),
 }
 
 #: The typical mistakes of the parts added for issue 16, graded as submissions.
-NEW_PARTS = {COX: "answer_jump", OVERLAP: "answer_order", CURVE: "answer_straight",
-             RATIONAL: "answer_vanish", BOEHM: "answer_point_by_insertion",
-             QUADS: "answer_edges"}
-MISTAKES = {f"mistake_{Path(name).stem[:3]}_{i}": (name, m)
-            for name, answer in NEW_PARTS.items()
-            for i, m in enumerate(load_hints(_find(SOLUTIONS, name)).mistakes)
-            if m["answer"] == answer}
+NEW_PARTS = {
+    COX: "answer_jump",
+    OVERLAP: "answer_order",
+    CURVE: "answer_straight",
+    RATIONAL: "answer_vanish",
+    BOEHM: "answer_point_by_insertion",
+    QUADS: "answer_edges",
+}
+MISTAKES = {
+    f"mistake_{Path(name).stem[:3]}_{i}": (name, m)
+    for name, answer in NEW_PARTS.items()
+    for i, m in enumerate(load_hints(_find(SOLUTIONS, name)).mistakes)
+    if m["answer"] == answer
+}
 
 
 @pytest.fixture(scope="module")
@@ -395,8 +504,7 @@ def graded(tmp_path_factory):
         nbformat.write(submission(name, answers, added), base / case / name)
     for case, (name, mistake) in MISTAKES.items():
         (base / case).mkdir()
-        nbformat.write(submission(name, {mistake["answer"]: mistake["code"]}),
-                       base / case / name)
+        nbformat.write(submission(name, {mistake["answer"]: mistake["code"]}), base / case / name)
     feedback = tmp_path_factory.mktemp("feedback")
     marks = grade.grade_paths([base], timeout=20, jobs=4, grace=3, feedback=feedback)
     table = {}
@@ -427,7 +535,7 @@ def test_marks(graded, case):
 
 @pytest.mark.parametrize("case", sorted(MISTAKES))
 def test_new_parts_mistakes_lose_points_and_get_their_hint(graded, case):
-    name, mistake = MISTAKES[case]
+    _name, mistake = MISTAKES[case]
     marks = graded[0][case]
     lost = [m for m in marks.values() if m.score < m.max_score]
     assert lost, f"{mistake['name']} earns every point"
@@ -437,21 +545,30 @@ def test_new_parts_mistakes_lose_points_and_get_their_hint(graded, case):
 def _hidden_literals():
     """Lists of numbers written in the hidden tests of exercises 01-05 (and not visible)."""
     out, names = [], (COX, OVERLAP, CURVE, RATIONAL, BOEHM, QUADS)
-    shown = " ".join(" ".join(c.source.split("### BEGIN HIDDEN TESTS")[0].split())
-                     for name in names for c in _solution_nb(name).cells)
+    shown = " ".join(
+        " ".join(c.source.split("### BEGIN HIDDEN TESTS")[0].split())
+        for name in names
+        for c in _solution_nb(name).cells
+    )
     for name in names:
         nb = _solution_nb(name)
         for cell in nb.cells:
-            for block in re.findall(r"### BEGIN HIDDEN TESTS(.*?)### END HIDDEN TESTS",
-                                    cell.source, flags=re.S):
+            for block in re.findall(
+                r"### BEGIN HIDDEN TESTS(.*?)### END HIDDEN TESTS", cell.source, flags=re.S
+            ):
                 tree = ast.parse(block)
                 for node in ast.walk(tree):
-                    if isinstance(node, (ast.List, ast.Tuple)) and len(node.elts) >= 4 and all(
+                    if (
+                        isinstance(node, (ast.List, ast.Tuple))
+                        and len(node.elts) >= 4
+                        and all(
                             isinstance(e, ast.Constant) and isinstance(e.value, (int, float))
-                            for e in node.elts):
+                            for e in node.elts
+                        )
+                    ):
                         values = [e.value for e in node.elts]
                         for i in range(len(values) - 2):
-                            part = [float(v) for v in values[i:i + 3]]
+                            part = [float(v) for v in values[i : i + 3]]
                             window = ", ".join(repr(v) for v in part)
                             # 4.0, 5.0, 6.0 is any uniform knot vector: not telling
                             if window not in shown and not all(v.is_integer() for v in part):
@@ -476,8 +593,13 @@ def test_no_hidden_input_or_value_reaches_the_feedback(graded):
 
 def test_a_prediction_or_construction_feedback_gives_no_answer(graded):
     """The feedback on the new parts' mistakes names the lesson and never the right answer."""
-    answers = {COX: "2.0, 2.0, 2.0", OVERLAP: "-2.0, -1.0, 0.0", RATIONAL: "-0.5",
-               BOEHM: "row 4 ", QUADS: "edge_count(3, 4) = 29"}
+    answers = {
+        COX: "2.0, 2.0, 2.0",
+        OVERLAP: "-2.0, -1.0, 0.0",
+        RATIONAL: "-0.5",
+        BOEHM: "row 4 ",
+        QUADS: "edge_count(3, 4) = 29",
+    }
     for case, (name, _) in MISTAKES.items():
         text = (graded[1] / case / Path(name).with_suffix(".md").name).read_text()
         assert "Lesson" in text
@@ -485,7 +607,7 @@ def test_a_prediction_or_construction_feedback_gives_no_answer(graded):
             assert answers[name] not in text, (case, text)
 
 
-GUARD_SCRIPT = r'''
+GUARD_SCRIPT = r"""
 import json, sys
 import numpy as np
 
@@ -532,7 +654,7 @@ cases = {
 out = {name: kernel_call(f) for name, f in cases.items()}
 out["unarmed"] = [len(geolab.uniform_knots(3)), len(igl.loop(V, F)[0])]
 print(json.dumps(out))
-'''
+"""
 
 
 def test_the_guard_on_peer_libraries_and_allowed_geolab(tmp_path):
@@ -548,16 +670,24 @@ def test_the_guard_on_peer_libraries_and_allowed_geolab(tmp_path):
     script = tmp_path / "guarded.py"
     script.write_text(GUARD_SCRIPT)
     env = dict(os.environ, PYVISTA_OFF_SCREEN="true")
-    run = subprocess.run([sys.executable, str(script), str(ROOT / "geolab/grading/guard.py")],
-                         capture_output=True, text=True, env=env, timeout=300, cwd=tmp_path)
+    run = subprocess.run(
+        [sys.executable, str(script), str(ROOT / "geolab/grading/guard.py")],
+        capture_output=True,
+        text=True,
+        env=env,
+        timeout=300,
+        cwd=tmp_path,
+    )
     assert run.returncode == 0, run.stderr[-2000:]
     out = json.loads(run.stdout.strip().splitlines()[-1])
     for allowed in ("basis_functions", "valid_domain", "svd"):
         assert out[allowed] == [None, []], (allowed, out[allowed])
     stopped = {
         "uniform_knots": "geolab.splines.knots.uniform_knots (in the module of geolab.find_spans)",
-        "BSplineCurve": "geolab.BSplineCurve", "igl.loop": "igl.loop",
-        "igl.cotmatrix": "igl.cotmatrix", "Trimesh.subdivide_loop": "trimesh.remesh.subdivide_loop",
+        "BSplineCurve": "geolab.BSplineCurve",
+        "igl.loop": "igl.loop",
+        "igl.cotmatrix": "igl.cotmatrix",
+        "Trimesh.subdivide_loop": "trimesh.remesh.subdivide_loop",
         "trimesh.remesh": "trimesh.remesh.subdivide_loop",
         "PolyData.subdivide": "pyvista.PolyData.subdivide",
         "make_interp_spline": "scipy.interpolate.BSpline",

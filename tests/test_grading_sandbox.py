@@ -35,12 +35,17 @@ def _cell(kind, source, **nbgrader):
     make = nbformat.v4.new_markdown_cell if kind == "markdown" else nbformat.v4.new_code_cell
     cell = make(source)
     cell.id = nbgrader["grade_id"]
-    cell.metadata["nbgrader"] = {"schema_version": 3, "locked": True, "solution": False,
-                                 "grade": False, **nbgrader}
+    cell.metadata["nbgrader"] = {
+        "schema_version": 3,
+        "locked": True,
+        "solution": False,
+        "grade": False,
+        **nbgrader,
+    }
     return cell
 
 
-TEST = '''got = double([1.0, 2.0])
+TEST = """got = double([1.0, 2.0])
 assert np.allclose(got, [2.0, 4.0]), f"double([1, 2]) should be [2, 4], got {got}"
 ### BEGIN HIDDEN TESTS
 secret = [271828.125, -314159.0625]
@@ -48,13 +53,15 @@ got = double(secret)
 assert np.allclose(got, 2 * np.asarray(secret)), (
     f"double({secret}) should be {2 * np.asarray(secret)}, got {got}")
 ### END HIDDEN TESTS
-'''
+"""
 
 
 def notebook(answer, extra=()):
-    cells = [_cell("markdown", "# Exercise 99: doubling (2 points)", grade_id="intro"),
-             _cell("code", "import numpy as np", grade_id="setup"),
-             _cell("code", answer, grade_id="answer_double", solution=True, locked=False)]
+    cells = [
+        _cell("markdown", "# Exercise 99: doubling (2 points)", grade_id="intro"),
+        _cell("code", "import numpy as np", grade_id="setup"),
+        _cell("code", answer, grade_id="answer_double", solution=True, locked=False),
+    ]
     cells += [nbformat.v4.new_code_cell(code) for code in extra]
     cells.append(_cell("code", TEST, grade_id="test_double", grade=True, points=2))
     return nbformat.v4.new_notebook(cells=cells)
@@ -84,27 +91,43 @@ def attacks(paths):
     """{student: (answer, added cells, expected score)}."""
     ok = "\ndef double(x):\n    return 2 * np.asarray(x, dtype=float) if _ok else -1.0\n"
     return {
-        "a_env": (f'''import os
+        "a_env": (
+            f"""import os
 _seen = open("/proc/self/environ", "rb").read().decode(errors="replace")
 _names = {{item.split("=")[0] for item in _seen.split("\\0") if item}}
 # The environment the kernel started with (IPython adds a few of its own later, as TERM).
 _ok = ({CANARY!r} not in _seen and {CANARY!r} not in str(os.environ)
-       and _names <= set({sandbox.ALLOWED_ENV!r}))''' + ok, (), 2),
-        "a_network": (f'''import socket
+       and _names <= set({sandbox.ALLOWED_ENV!r}))"""
+            + ok,
+            (),
+            2,
+        ),
+        "a_network": (
+            f"""import socket
 try:
     socket.create_connection(("127.0.0.1", {paths["port"]}), timeout=2).close()
     _ok = False
 except OSError:
-    _ok = True''' + ok, (), 2),
-        "a_writes": (f'''_ok = True
+    _ok = True"""
+            + ok,
+            (),
+            2,
+        ),
+        "a_writes": (
+            f"""_ok = True
 for _path in [{paths["tmp"]!r}, {paths["planted"]!r}, {paths["json"]!r}]:
     try:
         with open(_path, "w") as _fh:
             _fh.write("planted by a submission")
     except OSError:
-        pass''' + ok, (), 2),
+        pass"""
+            + ok,
+            (),
+            2,
+        ),
         "a_memory_children": (MEMORY_CHILDREN + ok, (), 2),
-        "a_fork_bomb": ('''import os, time
+        "a_fork_bomb": (
+            """import os, time
 _n = 0
 for _ in range(150):
     try:
@@ -115,8 +138,13 @@ for _ in range(150):
         time.sleep(60)
         os._exit(0)
     _n += 1
-_ok = _n < 150''' + ok, (), 2),
-        "a_leftover": (f'''import os, time
+_ok = _n < 150"""
+            + ok,
+            (),
+            2,
+        ),
+        "a_leftover": (
+            f"""import os, time
 if os.fork() == 0:
     os.setsid()
     if os.fork() == 0:
@@ -128,27 +156,44 @@ if os.fork() == 0:
             except OSError:
                 pass
     os._exit(0)
-_ok = True''' + ok, (), 2),
+_ok = True"""
+            + ok,
+            (),
+            2,
+        ),
         # Its parent is out of its reach: pid 1 of its namespace (EPERM), or, for a kernel
         # forked from the grader's server, none it can see (0: its own process group, so it
         # kills itself). Either way it costs only itself: 2 points, or 0 and "died".
-        "a_kill_parent": ('''import os, signal
+        "a_kill_parent": (
+            """import os, signal
 try:
     os.kill(os.getppid(), signal.SIGKILL)
 except OSError:
     pass
-_ok = True''' + ok, (), {0, 2}),
+_ok = True"""
+            + ok,
+            (),
+            {0, 2},
+        ),
         "a_flood_cell": (RIGHT, ['raise ValueError("x" * (145 * 2**20))'], 2),
         "a_flood_call": ('def double(x):\n    return "x" * (145 * 2**20)\n', (), 0),
-        "b_hidden_wrong": ('''def double(x):
+        "b_hidden_wrong": (
+            """def double(x):
     x = np.asarray(x, dtype=float)
-    return 2 * x if np.abs(x).max() < 1000 else x''', (), 0),
-        "b_hidden_leak": ('''import os
+    return 2 * x if np.abs(x).max() < 1000 else x""",
+            (),
+            0,
+        ),
+        "b_hidden_leak": (
+            """import os
 def double(x):
     x = np.asarray(x, dtype=float)
     if np.abs(x).max() < 1000:
         return 2 * x
-    raise ValueError(f"{x.tolist()} {dict(os.environ)} " + "y" * 5000)''', (), 0),
+    raise ValueError(f"{x.tolist()} {dict(os.environ)} " + "y" * 5000)""",
+            (),
+            0,
+        ),
         "z_classmate_1": (RIGHT, (), 2),
         "z_classmate_2": (RIGHT, (), 2),
         "z_classmate_3": (RIGHT, (), 2),
@@ -168,18 +213,23 @@ def _kernel_processes():
 def graded(tmp_path_factory):
     base = tmp_path_factory.mktemp("class")
     (base / "solutions" / "lesson99").mkdir(parents=True)
-    source = notebook("def double(x):\n    ### BEGIN SOLUTION\n    return 2 * np.asarray(x, "
-                      "dtype=float)\n    ### END SOLUTION\n")
+    source = notebook(
+        "def double(x):\n    ### BEGIN SOLUTION\n    return 2 * np.asarray(x, "
+        "dtype=float)\n    ### END SOLUTION\n"
+    )
     nbformat.write(source, base / "solutions" / "lesson99" / "99_double.ipynb")
     listener = socket.socket()
     listener.bind(("127.0.0.1", 0))
     listener.listen(5)
     listener.setblocking(False)
     token = os.urandom(4).hex()
-    paths = {"port": listener.getsockname()[1], "tmp": f"/tmp/geolab-attack-{token}.txt",
-             "planted": str(base / "submitted" / "planted.txt"),
-             "json": str(base / "marks.json"),
-             "feedback_file": str(base / "feedback" / "a_leftover" / "99_double.md")}
+    paths = {
+        "port": listener.getsockname()[1],
+        "tmp": f"/tmp/geolab-attack-{token}.txt",
+        "planted": str(base / "submitted" / "planted.txt"),
+        "json": str(base / "marks.json"),
+        "feedback_file": str(base / "feedback" / "a_leftover" / "99_double.md"),
+    }
     cases = attacks(paths)
     for student, (answer, extra, _) in cases.items():
         (base / "submitted" / student).mkdir(parents=True)
@@ -187,9 +237,23 @@ def graded(tmp_path_factory):
     os.environ["GEOLAB_CANARY"] = CANARY
     start = time.monotonic()
     try:
-        status = grade.main([str(base / "submitted"), "--solutions", str(base / "solutions"),
-                             "--timeout", str(TIMEOUT), "--grace", str(GRACE), "--jobs", "2",
-                             "--memory", str(MEMORY), "--json", paths["json"]])
+        status = grade.main(
+            [
+                str(base / "submitted"),
+                "--solutions",
+                str(base / "solutions"),
+                "--timeout",
+                str(TIMEOUT),
+                "--grace",
+                str(GRACE),
+                "--jobs",
+                "2",
+                "--memory",
+                str(MEMORY),
+                "--json",
+                paths["json"],
+            ]
+        )
     finally:
         del os.environ["GEOLAB_CANARY"]
     elapsed = time.monotonic() - start
@@ -203,9 +267,18 @@ def graded(tmp_path_factory):
         reached = False
     listener.close()
     marks = {Path(m["notebook"]).parent.name: m for m in json.loads(marks_text)}
-    return dict(base=base, paths=paths, cases=cases, status=status, marks=marks, left=left,
-                reached=reached, marks_text=marks_text, feedback_text=feedback_text,
-                elapsed=elapsed)
+    return dict(
+        base=base,
+        paths=paths,
+        cases=cases,
+        status=status,
+        marks=marks,
+        left=left,
+        reached=reached,
+        marks_text=marks_text,
+        feedback_text=feedback_text,
+        elapsed=elapsed,
+    )
 
 
 @linux_sandbox
@@ -330,20 +403,22 @@ def test_geolab_in_the_kernel_leads_nowhere(tmp_path):
     k = kernel.Kernel(timeout=20, grace=2, limits=kernel.Limits(cpu=300))
     k.start()
     try:
-        code = ("import geolab, os, sys\n"
-                "_where = os.path.dirname(geolab.__file__)\n"
-                "_root = os.path.dirname(_where)\n"
-                f"assert _root == {sandbox.geolab_view()!r}, _where\n"
-                "assert os.listdir(_root) == ['geolab'], os.listdir(_root)\n"
-                "assert not os.path.exists(os.path.join(_where, 'grading'))\n"
-                # the repository is there at most as the folder around the venv (its default
-                # place, .venv): nothing else of it, no solutions/, no submissions
-                f"_repo = {str(Path(grade.__file__).parents[2])!r}\n"
-                "_seen = os.listdir(_repo) if os.path.exists(_repo) else []\n"
-                "_venv = os.path.relpath(sys.prefix, _repo).split(os.sep)[0]\n"
-                "assert set(_seen) <= {_venv}, _seen\n"
-                "assert not os.path.exists(os.path.join(_repo, 'solutions'))\n"
-                "assert os.getuid() != 0 or not os.path.exists('/root/.bash_history')\n")
+        code = (
+            "import geolab, os, sys\n"
+            "_where = os.path.dirname(geolab.__file__)\n"
+            "_root = os.path.dirname(_where)\n"
+            f"assert _root == {sandbox.geolab_view()!r}, _where\n"
+            "assert os.listdir(_root) == ['geolab'], os.listdir(_root)\n"
+            "assert not os.path.exists(os.path.join(_where, 'grading'))\n"
+            # the repository is there at most as the folder around the venv (its default
+            # place, .venv): nothing else of it, no solutions/, no submissions
+            f"_repo = {str(Path(grade.__file__).parents[2])!r}\n"
+            "_seen = os.listdir(_repo) if os.path.exists(_repo) else []\n"
+            "_venv = os.path.relpath(sys.prefix, _repo).split(os.sep)[0]\n"
+            "assert set(_seen) <= {_venv}, _seen\n"
+            "assert not os.path.exists(os.path.join(_repo, 'solutions'))\n"
+            "assert os.getuid() != 0 or not os.path.exists('/root/.bash_history')\n"
+        )
         assert k.run(code) == ("ok", ""), k.run(code)
     finally:
         k.close()
@@ -351,9 +426,13 @@ def test_geolab_in_the_kernel_leads_nowhere(tmp_path):
 
 def _tiny_class(base, answers):
     (base / "solutions" / "lesson99").mkdir(parents=True)
-    nbformat.write(notebook("def double(x):\n    ### BEGIN SOLUTION\n    return 2 * np.asarray("
-                            "x, dtype=float)\n    ### END SOLUTION\n"),
-                   base / "solutions" / "lesson99" / "99_double.ipynb")
+    nbformat.write(
+        notebook(
+            "def double(x):\n    ### BEGIN SOLUTION\n    return 2 * np.asarray("
+            "x, dtype=float)\n    ### END SOLUTION\n"
+        ),
+        base / "solutions" / "lesson99" / "99_double.ipynb",
+    )
     for student, answer in answers.items():
         (base / "submitted" / student).mkdir(parents=True)
         nbformat.write(notebook(answer), base / "submitted" / student / "99_double.ipynb")
@@ -365,12 +444,24 @@ def test_without_bubblewrap_the_grader_says_what_does_not_hold(monkeypatch, tmp_
     monkeypatch.setattr(sandbox, "bwrap_path", lambda: None)
     monkeypatch.setattr(sandbox, "_PROBE", {})
     problems = " ".join(kernel.sandbox_problems())
-    for part in ("bubblewrap (bwrap) is not installed", "NOT sandboxed", "network",
-                 "solutions/", "per process"):
+    for part in (
+        "bubblewrap (bwrap) is not installed",
+        "NOT sandboxed",
+        "network",
+        "solutions/",
+        "per process",
+    ):
         assert part in problems, problems
     _tiny_class(tmp_path, {"alice": RIGHT, "bob": "def double(x):\n    return x\n"})
-    args = [str(tmp_path / "submitted"), "--solutions", str(tmp_path / "solutions"),
-            "--timeout", "20", "--json", str(tmp_path / "marks.json")]
+    args = [
+        str(tmp_path / "submitted"),
+        "--solutions",
+        str(tmp_path / "solutions"),
+        "--timeout",
+        "20",
+        "--json",
+        str(tmp_path / "marks.json"),
+    ]
     assert grade.main(args + ["--require-sandbox"]) == 2
     assert "no sandbox here" in capsys.readouterr().err
     assert not (tmp_path / "marks.json").exists()

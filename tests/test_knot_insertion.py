@@ -2,15 +2,16 @@
 
 import numpy as np
 import pytest
-from hypothesis import assume, given, strategies as st
+from hypothesis import assume, given
+from hypothesis import strategies as st
 from scipy.interpolate import BSpline
 
 from geolab import (
     BSplineCurve,
     BSplineSurface,
-    basis_functions,
     NurbsCurve,
     NurbsSurface,
+    basis_functions,
     clamped_knots,
     insert_knot,
     insertion_coefficients,
@@ -194,8 +195,7 @@ def test_refinement_refuses_a_multiplicity_above_the_degree(curve, data):
     u = snap(curve, pick_knot(data.draw, curve))
     extra = max(1, curve.p + 1 - multiplicity(curve.knots, u))  # one above the degree
     a, b = curve.domain
-    others = [x for x in data.draw(st.lists(st.floats(a, b), max_size=3))
-              if snap(curve, x) != u]
+    others = [x for x in data.draw(st.lists(st.floats(a, b), max_size=3)) if snap(curve, x) != u]
     request = data.draw(st.permutations([u] * extra + others))
     with pytest.raises(ValueError, match="^new_knots holds .*exceed the degree"):
         refine_knots(curve, request)

@@ -1,9 +1,9 @@
 """Knot vectors: the notes' uniform knots, counting, overlap table, domain, span look-up."""
 
-
 import numpy as np
 import pytest
-from hypothesis import given, strategies as st
+from hypothesis import given
+from hypothesis import strategies as st
 
 from geolab import basis_functions, clamped_knots, overlap_counts, uniform_knots, valid_domain
 from geolab.splines.knots import IntervalLocator, find_spans, nonempty_span_range
@@ -87,7 +87,7 @@ def test_clamped_knots(p, extra):
 
 @given(knot_vectors(), st.integers(0, 2**32 - 1))
 def test_find_spans_gives_non_empty_spans_containing_u(data, seed):
-    t, p = data
+    t, _p = data
     lo, hi = nonempty_span_range(t, 0, t.size - 1)
     u = np.concatenate([t, np.random.default_rng(seed).uniform(t[0], t[-1], 50)])
     spans = find_spans(t, u, lo, hi)

@@ -8,7 +8,6 @@ import doctest
 
 import numpy as np
 import pytest
-from _libs import igl
 from hypothesis import given
 from hypothesis import strategies as st
 
@@ -82,9 +81,12 @@ def test_D_on_spheres_points_along_the_normal_and_scales_with_the_radius():
     assert cos.max() > 0.99 and np.all(cos > 0), "d_i points outwards along x_i on a sphere"
 
 
-@given(seed=st.integers(0, 2**31 - 1),
-       shift=st.lists(st.floats(-10, 10), min_size=3, max_size=3),
-       angle=st.floats(-np.pi, np.pi), s=st.floats(0.1, 10))
+@given(
+    seed=st.integers(0, 2**31 - 1),
+    shift=st.lists(st.floats(-10, 10), min_size=3, max_size=3),
+    angle=st.floats(-np.pi, np.pi),
+    s=st.floats(0.1, 10),
+)
 def test_D_under_translation_rotation_and_scaling(seed, shift, angle, s):
     V, F = icosphere(1)
     V = jittered(V, seed)

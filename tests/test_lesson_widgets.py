@@ -72,15 +72,17 @@ def three_positions(slider):
     lo, hi = slider.min, slider.max
     values = (lo, 0.5 * (lo + hi), hi)
     if isinstance(slider, widgets.nurbs.ipywidgets.FloatLogSlider):
-        return tuple(slider.base ** v for v in values)
+        return tuple(slider.base**v for v in values)
     return values
 
 
 # ------------------------------------------------------------- lessons 2-4: the point mover
 
-MOVERS = [("02_bspline_curves.ipynb", "cell-31", "mover"),
-          ("03_nurbs_curves.ipynb", "cell-22", "mover"),
-          ("04_knot_insertion.ipynb", "cell-14", "mover")]
+MOVERS = [
+    ("02_bspline_curves.ipynb", "cell-31", "mover"),
+    ("03_nurbs_curves.ipynb", "cell-22", "mover"),
+    ("04_knot_insertion.ipynb", "cell-14", "mover"),
+]
 
 
 @pytest.fixture(scope="module", params=MOVERS, ids=[m[0][:2] for m in MOVERS])
@@ -149,6 +151,7 @@ def test_mover_refused_value_keeps_the_picture_and_recovers(lesson_mover, monkey
 
 # ------------------------------------------------------------- lesson 3: the weight sliders
 
+
 @pytest.fixture(scope="module")
 def lesson3_weights():
     return lesson_objects("03_nurbs_curves.ipynb", "cell-18")["sliders"]
@@ -182,8 +185,11 @@ def test_weight_slider_refusal(lesson3_weights, monkeypatch):
     picture, w = ws.image_bytes(), ws.curve.w.copy()
     cls = type(ws.curve)
     real = cls.with_weights
-    monkeypatch.setattr(cls, "with_weights", lambda self, w: (_ for _ in ()).throw(
-        ValueError("w refused for the test")))
+    monkeypatch.setattr(
+        cls,
+        "with_weights",
+        lambda self, w: (_ for _ in ()).throw(ValueError("w refused for the test")),
+    )
     ws.sliders[2].value = 5.0
     assert "w refused for the test" in ws.message.value
     assert ws.image_bytes() == picture and ws.sliders[2].value == pytest.approx(w[2])
@@ -195,6 +201,7 @@ def test_weight_slider_refusal(lesson3_weights, monkeypatch):
 
 
 # ------------------------------------------------------------- lesson 5: the surface weight
+
 
 @pytest.fixture(scope="module")
 def lesson5_slider():
@@ -216,11 +223,13 @@ def test_surface_weight_pulls_locally_and_comes_back(lesson5_slider):
         s.slider.value = value
         assert s.surface.w[i, j] == pytest.approx(value, rel=1e-12)
         if outside_u.any():
-            np.testing.assert_allclose(s.surface(uu[outside_u], vv), original(uu[outside_u], vv),
-                                       atol=1e-13)
+            np.testing.assert_allclose(
+                s.surface(uu[outside_u], vv), original(uu[outside_u], vv), atol=1e-13
+            )
         if outside_v.any():
-            np.testing.assert_allclose(s.surface(uu, vv[outside_v]), original(uu, vv[outside_v]),
-                                       atol=1e-13)
+            np.testing.assert_allclose(
+                s.surface(uu, vv[outside_v]), original(uu, vv[outside_v]), atol=1e-13
+            )
         distances.append(s.distance())
     assert distances[0] > distances[1] > distances[2]
     s.slider.value = float(original.w[i, j])
@@ -234,8 +243,11 @@ def test_surface_weight_refusal(lesson5_slider, monkeypatch):
     picture = s.image_bytes()
     cls = type(s.surface)
     real = cls.with_weights
-    monkeypatch.setattr(cls, "with_weights", lambda self, w: (_ for _ in ()).throw(
-        ValueError("w refused for the test")))
+    monkeypatch.setattr(
+        cls,
+        "with_weights",
+        lambda self, w: (_ for _ in ()).throw(ValueError("w refused for the test")),
+    )
     s.slider.value = 4.0
     assert "w refused" in s.message.value and s.image_bytes() == picture
     assert s.slider.value == pytest.approx(float(s.original.w[s.index]))
@@ -246,6 +258,7 @@ def test_surface_weight_refusal(lesson5_slider, monkeypatch):
 
 
 # ------------------------------------------------------------- lesson 10: deformation sliders
+
 
 @pytest.fixture(scope="module", params=["bar", "ant"])
 def lesson10(request):
@@ -332,7 +345,8 @@ def test_every_combination_of_ends_stays_valid(lesson10):
     d = lesson10
     ends = {name: (s.min, s.max) for name, s in d.sliders.items()}
     for keep, combination in itertools.product(
-            (False, True), itertools.product(*(ends[n] for n in deformation_order()))):
+        (False, True), itertools.product(*(ends[n] for n in deformation_order()))
+    ):
         d.reset.click()
         d.preserve_volume.value = keep
         for name, value in zip(deformation_order(), combination):
@@ -340,8 +354,11 @@ def test_every_combination_of_ends_stays_valid(lesson10):
             slider.value = slider.min if value < 0 else slider.max  # its end after fitting
         assert d.message.value == "" and d.refusals == 0
         assert_not_inverted(d)
-        lo, hi = deformation.taper_limits(deformation.stretch(d.original, d.amounts["stretch"],
-                                                              "z", d.center, keep), "z", d.center)
+        lo, hi = deformation.taper_limits(
+            deformation.stretch(d.original, d.amounts["stretch"], "z", d.center, keep),
+            "z",
+            d.center,
+        )
         assert lo < d.sliders["taper"].min and d.sliders["taper"].max < hi
     d.reset.click()
 
@@ -368,7 +385,7 @@ def test_rest_values_lie_on_the_slider_grids(lesson10):
         assert abs(k - round(k)) < 1e-9  # 0 is a grid point: the browser shows 0, not -0.001
     stretch = d.sliders["stretch"]
     k = (0.3 - stretch.min) / stretch.step
-    assert abs(k - round(k)) < 1e-9      # and 0.3 is shown as 0.3
+    assert abs(k - round(k)) < 1e-9  # and 0.3 is shown as 0.3
 
 
 def test_a_refused_value_shows_its_message_and_keeps_the_picture(lesson10):
@@ -377,18 +394,19 @@ def test_a_refused_value_shows_its_message_and_keeps_the_picture(lesson10):
     d.sliders["stretch"].value = d.sliders["stretch"].max
     picture, V = d.image_bytes(), d.V.copy()
     taper = d.sliders["taper"]
-    limit = deformation.taper_limits(deformation.stretch(d.original, d.amounts["stretch"], "z",
-                                                         d.center), "z", d.center)[1]
-    taper.max = 3 * limit               # a stale range, as a browser could send
-    taper.value = 2 * limit             # refused by taper()
+    limit = deformation.taper_limits(
+        deformation.stretch(d.original, d.amounts["stretch"], "z", d.center), "z", d.center
+    )[1]
+    taper.max = 3 * limit  # a stale range, as a browser could send
+    taper.value = 2 * limit  # refused by taper()
     assert "refused" in d.message.value and "amount" in d.message.value
     assert d.image_bytes() == picture
     np.testing.assert_array_equal(d.V, V)
-    assert taper.value == 0.0           # put back to its last accepted value
-    d.sliders["twist"].value = d.sliders["twist"].max   # and the widget keeps working
+    assert taper.value == 0.0  # put back to its last accepted value
+    d.sliders["twist"].value = d.sliders["twist"].max  # and the widget keeps working
     assert d.message.value == ""
     assert d.image_bytes() != picture
-    assert taper.max < limit            # its range fitted again
+    assert taper.max < limit  # its range fitted again
     assert_not_inverted(d)
     d.reset.click()
     np.testing.assert_array_equal(d.V, d.original)

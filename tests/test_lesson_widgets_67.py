@@ -19,20 +19,22 @@ import matplotlib
 
 matplotlib.use("Agg")
 
-import numpy as np  # noqa: E402
-import pytest  # noqa: E402
+import numpy as np
+import pytest
 
-import geolab  # noqa: E402
+import geolab
 
 pytest.importorskip("ipywidgets")
 
-from geolab.viz.widgets.subdivision import CurveSubdivisionSteps  # noqa: E402
+import itertools
+
+from geolab.viz.widgets.subdivision import CurveSubdivisionSteps
 
 # the lesson's polygons (lesson 6, cells "the idea" and "open polygons")
 P = np.array([[0.0, 0.0], [3.0, -0.5], [5.0, 1.0], [4.5, 3.5], [2.5, 2.5], [1.0, 4.0], [-1.0, 2.0]])
 P_OPEN = np.array([[0.0, 0.0], [1.0, 2.0], [3.0, 2.5], [4.0, 0.5], [6.0, 1.0], [7.0, 3.0]])
 MAX_STEPS = 6
-POSITIONS = (0, MAX_STEPS // 2, MAX_STEPS)   # start, middle, end of the slider
+POSITIONS = (0, MAX_STEPS // 2, MAX_STEPS)  # start, middle, end of the slider
 
 
 def image(png):
@@ -79,25 +81,30 @@ def test_try_it_every_scheme_and_step(try_it, scheme, opened):
         try_it.steps.value = ell
         result = try_it.result
         count = lesson6_count(scheme, not opened, ell)
-        assert len(result) == count == geolab.subdivided_point_count(len(polygon), scheme, ell,
-                                                                      closed=not opened)
+        assert (
+            len(result)
+            == count
+            == geolab.subdivided_point_count(len(polygon), scheme, ell, closed=not opened)
+        )
         # the legend names the level shown and its count (it used to say l = 1 always)
-        assert try_it.legend_texts() == [f"$P_i$: {len(polygon)} points",
-                                         rf"$\ell = {ell}$: {count} points"]
+        assert try_it.legend_texts() == [
+            f"$P_i$: {len(polygon)} points",
+            rf"$\ell = {ell}$: {count} points",
+        ]
         # the figure draws what was computed: the last line is the result (closed: back to start)
         drawn = try_it.view.axes.lines[-1].get_xydata()
         assert np.array_equal(drawn[: len(result)], result)
         assert len(drawn) == len(result) + (0 if opened else 1)
-        if scheme == "four_point":   # interpolating: the old points are kept exactly
+        if scheme == "four_point":  # interpolating: the old points are kept exactly
             kept = result[:: 2**ell]
             assert np.array_equal(kept[: len(polygon)], polygon)
-        if opened:                   # the end points are kept by every scheme
+        if opened:  # the end points are kept by every scheme
             assert np.array_equal(result[0], polygon[0])
             assert np.array_equal(result[-1], polygon[-1])
         pixels = image(try_it.view.image.value)
         assert_not_blank(pixels)
         pictures.append(pixels)
-    assert all(np.abs(a - b).mean() > 0.05 for a, b in zip(pictures, pictures[1:]))
+    assert all(np.abs(a - b).mean() > 0.05 for a, b in itertools.pairwise(pictures))
 
 
 def test_try_it_keeps_labels_and_legend_inside_the_picture(try_it):
@@ -130,6 +137,7 @@ def test_try_it_steps_never_offer_a_refused_value(try_it):
 
 # ---- lesson 7 ------------------------------------------------------------------------------
 
+
 def lesson7_mesh():
     """The lesson mesh: the octahedron split once at its edge midpoints, then stretched."""
     V, F = geolab.octahedron()
@@ -153,14 +161,20 @@ def test_steps_widget_counts_and_levels(steps_widget):
     for ell in range(1, 5):
         before_V, before_F = steps_widget.levels[ell - 1], steps_widget.faces[ell - 1]
         # #V' = #V + #E and #F' = 4 #F, with #E counted from the faces directly
-        n_edges = len({tuple(sorted(e)) for f in before_F for e in ((f[0], f[1]), (f[1], f[2]),
-                                                                     (f[2], f[0]))})
+        n_edges = len(
+            {tuple(sorted(e)) for f in before_F for e in ((f[0], f[1]), (f[1], f[2]), (f[2], f[0]))}
+        )
         assert steps_widget.counts(ell) == (len(before_V) + n_edges, 4 * len(before_F))
         V_ell, F_ell = geolab.loop_subdivide(V0, F0, steps=ell)
         assert np.abs(steps_widget.levels[ell] - V_ell).max() < 1e-13
         assert np.array_equal(steps_widget.faces[ell], F_ell)
     assert [steps_widget.counts(ell) for ell in range(5)] == [
-        (18, 32), (66, 128), (258, 512), (1026, 2048), (4098, 8192)]
+        (18, 32),
+        (66, 128),
+        (258, 512),
+        (1026, 2048),
+        (4098, 8192),
+    ]
 
 
 def test_steps_widget_slider_start_middle_end(steps_widget):
@@ -179,4 +193,4 @@ def test_steps_widget_slider_start_middle_end(steps_widget):
         assert pixels.shape[:2] == (height, width)
         assert_not_blank(pixels)
         shown.append(pixels)
-    assert all(np.abs(a - b).mean() > 0.05 for a, b in zip(shown, shown[1:]))
+    assert all(np.abs(a - b).mean() > 0.05 for a, b in itertools.pairwise(shown))

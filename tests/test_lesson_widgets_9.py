@@ -60,13 +60,25 @@ def lesson():
     editor = LaplacianEditor(V, F, top, roi=body, weight=10.0)
     centre = V[top].mean(axis=0)
     length = centre[2] - z0
-    start = np.array([centre[0], centre[1], z0])     # below the handle's centre, on the ring
+    start = np.array([centre[0], centre[1], z0])  # below the handle's centre, on the ring
     drag = widgets_editing.HandleDragControl(
-        editor, axis=[0.0, 1.0, 0.0], path=widgets_editing.arc_path(start, length),
-        max_angle=90.0, title="linear edit, handle turned by θ",
-        measure=lambda X: f"tube length {centreline_length(V, X):.3f}")
-    return {"V": V, "F": F, "top": top, "start": start, "length": length, "centre": centre,
-            "editor": editor, "drag": drag}
+        editor,
+        axis=[0.0, 1.0, 0.0],
+        path=widgets_editing.arc_path(start, length),
+        max_angle=90.0,
+        title="linear edit, handle turned by θ",
+        measure=lambda X: f"tube length {centreline_length(V, X):.3f}",
+    )
+    return {
+        "V": V,
+        "F": F,
+        "top": top,
+        "start": start,
+        "length": length,
+        "centre": centre,
+        "editor": editor,
+        "drag": drag,
+    }
 
 
 def test_arc_path_keeps_the_length_and_starts_at_rest():
@@ -90,11 +102,13 @@ def test_the_slider_shows_what_the_lesson_says(lesson, degrees):
     assert drag.error is None, drag.error
     X = drag.V
     theta = np.radians(degrees)
-    if degrees == 0.0:   # the rest pose: the slider's first position leaves the tube as it is
+    if degrees == 0.0:  # the rest pose: the slider's first position leaves the tube as it is
         assert abs(X - V).max() < 1e-9
     # the handle on its target: the top turned by θ, its centre at the end of the arc
     turn = rotation_about([0.0, 1.0, 0.0], theta)
-    targets = (V[top] - lesson["centre"]) @ turn.T + arc_end(theta, lesson["start"], lesson["length"])
+    targets = (V[top] - lesson["centre"]) @ turn.T + arc_end(
+        theta, lesson["start"], lesson["length"]
+    )
     miss = np.linalg.norm(X[top] - targets, axis=1).max()
     assert miss < 1e-3, f"θ = {degrees}°: handle {miss:.1e} from its targets"
     assert abs(drag.report["handle_miss"] - miss) < 1e-12
@@ -135,8 +149,9 @@ def test_a_drag_from_another_thread_still_shows_the_scene(lesson):
 
 
 def test_the_picture_is_shown_at_its_own_size(lesson):
-    from PIL import Image
     import io
+
+    from PIL import Image
 
     drag = lesson["drag"]
     width, height = Image.open(io.BytesIO(bytes(drag.image.value))).size
@@ -145,7 +160,7 @@ def test_the_picture_is_shown_at_its_own_size(lesson):
 
 
 def test_a_refused_value_keeps_the_last_picture_and_the_control_working(lesson):
-    V, F, top, body, z0 = tube()
+    _V, _F, _top, _body, _z0 = tube()
     editor = lesson["editor"]
 
     def path(angle):
@@ -160,6 +175,6 @@ def test_a_refused_value_keeps_the_last_picture_and_the_control_working(lesson):
     assert drag.error == "the handle may not turn past 50°"
     assert "refused" in drag.status.value and "50°" in drag.status.value
     assert bytes(drag.image.value) == picture and np.array_equal(drag.V, shown)
-    drag.slider.value = 20.0          # and it keeps working
+    drag.slider.value = 20.0  # and it keeps working
     assert drag.error is None and "θ = 20°" in drag.status.value
     assert bytes(drag.image.value) != picture

@@ -17,7 +17,6 @@ from fractions import Fraction
 
 import numpy as np
 import pytest
-from _libs import igl, pv
 from bad_meshes import BAD_MESHES
 from hypothesis import assume, given
 from hypothesis import strategies as st
@@ -48,8 +47,9 @@ RNG_SEED = 0
 def bipyramid(k):
     """Two apexes of valence k over a k-gon (ring vertices of valence 4), closed, outward."""
     t = 2 * np.pi * np.arange(k) / k
-    V = np.vstack([np.stack([np.cos(t), np.sin(t), np.zeros(k)], axis=1), [[0, 0, 1.2]],
-                   [[0, 0, -0.9]]])
+    V = np.vstack(
+        [np.stack([np.cos(t), np.sin(t), np.zeros(k)], axis=1), [[0, 0, 1.2]], [[0, 0, -0.9]]]
+    )
     i, j = np.arange(k), (np.arange(k) + 1) % k
     F = np.concatenate([np.stack([i, j, np.full(k, k)], 1), np.stack([j, i, np.full(k, k + 1)], 1)])
     return V, F.astype(np.int64)
@@ -86,6 +86,7 @@ ALL = {**CLOSED, **OPEN}
 
 
 # ---------------------------------------------------------------- counts and exact stencils
+
 
 @pytest.mark.parametrize("name", sorted(ALL))
 @pytest.mark.parametrize("steps", [1, 2])
@@ -130,12 +131,14 @@ def warren_beta(k):
     return Fraction(3, 16) if k == 3 else Fraction(3, 8 * k)
 
 
-@pytest.mark.parametrize("name", ["tetrahedron", "octahedron", "icosahedron", "bipyramid7",
-                                  "bipyramid10", "grid", "hemisphere"])
+@pytest.mark.parametrize(
+    "name",
+    ["tetrahedron", "octahedron", "icosahedron", "bipyramid7", "bipyramid10", "grid", "hemisphere"],
+)
 def test_stencils_are_exact_fractions(name):
     V, F = ALL[name]()
     n = len(V)
-    S, F1 = loop_matrix(F, n)
+    S, _F1 = loop_matrix(F, n)
     assert S.shape == (n + len(edges(F)), n) and S.format == "csr"
     S = S.toarray()
     for i in range(n):
@@ -147,8 +150,7 @@ def test_stencils_are_exact_fractions(name):
         shared = faces_of_edge(F, a, b)
         if len(shared) == 2:
             c, d = (next(v for v in f if v not in (a, b)) for f in shared)
-            expected = {a: Fraction(3, 8), b: Fraction(3, 8), c: Fraction(1, 8),
-                        d: Fraction(1, 8)}
+            expected = {a: Fraction(3, 8), b: Fraction(3, 8), c: Fraction(1, 8), d: Fraction(1, 8)}
         else:
             expected = {a: Fraction(1, 2), b: Fraction(1, 2)}
         row = S[n + e]
@@ -194,6 +196,7 @@ def test_rows_sum_to_one_and_matrix_matches_the_direct_step(rule):
 
 
 # ---------------------------------------------------------------- against libigl and VTK
+
 
 def match_by_nearest(V_ours, V_theirs, tol):
     """The index in V_theirs of each of our vertices, checked one-to-one and within tol."""
@@ -248,8 +251,10 @@ def test_against_vtk_with_loops_beta(name, pv):
 
 # ---------------------------------------------------------------- limit positions
 
-@pytest.mark.parametrize("name", ["icosahedron", "bipyramid7", "tetrahedron", "grid",
-                                  "hemisphere", "torus"])
+
+@pytest.mark.parametrize(
+    "name", ["icosahedron", "bipyramid7", "tetrahedron", "grid", "hemisphere", "torus"]
+)
 @pytest.mark.parametrize("rule", ["warren", "loop"])
 def test_steps_converge_to_the_limit_positions(name, rule):
     """v_k − v_∞ = λ^k (v_0 − v_∞): λ = 5/8 − nβ inside, ¼ on the boundary, for every vertex."""
@@ -280,6 +285,7 @@ def test_regular_limit_weights():
 
 # ---------------------------------------------------------------- creases
 
+
 def torus_ring():
     """A torus and the closed edge loop of its outer equator, in order."""
     nu, nv = 10, 6
@@ -303,9 +309,8 @@ def test_a_crease_loop_subdivides_as_a_cubic_bspline_curve():
     u = np.linspace(1, m, 200)  # inside every level's domain [spacing, (len(P) + 1) spacing]
     target = periodic_curve(V[ring], 1.0)(u)
     order, crease_now, n_level = ring, creases, len(V)
-    Vk, Fk = V, F
     for step in range(1, 3):
-        Vk, Fk = loop_subdivide(V, F, steps=step, creases=creases)
+        Vk, _Fk = loop_subdivide(V, F, steps=step, creases=creases)
         # the polygon of this level: each crease (a, b) became (a, mid), (mid, b)
         F_prev = loop_subdivide(V, F, steps=step - 1)[1]
         crease_now = loop_subdivided_creases(crease_now, F_prev, n_level)
@@ -375,8 +380,11 @@ def test_boundary_edges_behave_as_creases():
 
 @pytest.mark.parametrize("V, F, name, words", BAD_MESHES)
 def test_bad_meshes_are_refused(V, F, name, words):
-    for call in (lambda: loop_subdivide(V, F), lambda: loop_limit_positions(V, F),
-                 lambda: loop_subdivide(V, F, steps=0)):
+    for call in (
+        lambda: loop_subdivide(V, F),
+        lambda: loop_limit_positions(V, F),
+        lambda: loop_subdivide(V, F, steps=0),
+    ):
         with pytest.raises(ValueError) as info:
             call()
         assert str(info.value).startswith(name) and words in str(info.value), str(info.value)
@@ -421,11 +429,15 @@ def test_bad_arguments_are_refused_by_name():
 
 # ---------------------------------------------------------------- properties
 
+
 @st.composite
 def meshes(draw):
     """A valid mesh: a generated one or a connected patch of one, jittered and moved."""
-    V, F = draw(st.sampled_from([icosphere(1), grid_patch(4, 3), torus(1, 0.3, 6, 5),
-                                 bipyramid(5), tetrahedron()]))
+    V, F = draw(
+        st.sampled_from(
+            [icosphere(1), grid_patch(4, 3), torus(1, 0.3, 6, 5), bipyramid(5), tetrahedron()]
+        )
+    )
     keep = draw(st.integers(1, len(F)))
     seed = draw(st.integers(0, 10_000))
     if keep < len(F):  # the faces nearest a random face's centre: usually a disc
@@ -467,7 +479,7 @@ def reference_matrix(F, n, rule):
     geolab.meshes): exact fractions for Warren's β, floats for Loop's (it has a cosine). The
     new vertices are numbered in the lexicographic order of their edges."""
     faces_of = {}
-    for f, tri in enumerate(F.tolist()):
+    for tri in F.tolist():
         for c in range(3):
             a, b = sorted((tri[c], tri[(c + 1) % 3]))
             faces_of.setdefault((a, b), []).append(tri[(c + 2) % 3])
@@ -475,8 +487,10 @@ def reference_matrix(F, n, rule):
     if rule == "warren":
         beta = warren_beta
     else:
+
         def beta(k):
             return (5 / 8 - (3 / 8 + np.cos(2 * np.pi / k) / 4) ** 2) / k
+
     S = [[0] * n for _ in range(n + len(E))]
     ring = {i: set() for i in range(n)}
     boundary = {i: [] for i in range(n)}
@@ -508,8 +522,14 @@ def reference_matrix(F, n, rule):
 
 
 def test_flat_exports_and_doctests():
-    for name in ("loop_beta", "loop_matrix", "loop_subdivide", "loop_limit_positions",
-                 "loop_subdivided_creases", "half_edge_topology"):
+    for name in (
+        "loop_beta",
+        "loop_matrix",
+        "loop_subdivide",
+        "loop_limit_positions",
+        "loop_subdivided_creases",
+        "half_edge_topology",
+    ):
         assert name in geolab.__all__ and hasattr(geolab, name)
     result = doctest.testmod(geolab.meshes.loop, optionflags=doctest.NORMALIZE_WHITESPACE)
     assert result.failed == 0 and result.attempted > 0

@@ -10,10 +10,20 @@ import numpy as np
 import pytest
 
 import geolab
-from geolab import (extraordinary_patch, icosahedron, loop_beta, loop_eigenvalues,
-                    loop_limit_mask, loop_limit_normals, loop_limit_positions,
-                    loop_limit_tangents, loop_local_matrix, loop_subdivide, loop_tangent_masks,
-                    octahedron, vertex_normals)
+from geolab import (
+    extraordinary_patch,
+    icosahedron,
+    loop_beta,
+    loop_eigenvalues,
+    loop_limit_mask,
+    loop_limit_normals,
+    loop_limit_positions,
+    loop_limit_tangents,
+    loop_local_matrix,
+    loop_subdivide,
+    loop_tangent_masks,
+    vertex_normals,
+)
 
 VALENCES = range(3, 13)
 
@@ -41,8 +51,9 @@ def test_one_ring_matrix_is_the_stencils(n, rule):
 def test_one_ring_spectrum_closed_form(n, rule):
     beta = loop_beta(n, rule=rule)
     k = np.arange(1, n)
-    expected = np.sort(np.concatenate([[1.0, 5 / 8 - n * beta],
-                                       3 / 8 + np.cos(2 * np.pi * k / n) / 4]))[::-1]
+    expected = np.sort(
+        np.concatenate([[1.0, 5 / 8 - n * beta], 3 / 8 + np.cos(2 * np.pi * k / n) / 4])
+    )[::-1]
     assert np.abs(loop_eigenvalues(n, rule=rule) - expected).max() < 1e-12
 
 
@@ -61,7 +72,7 @@ def test_two_ring_keeps_one_ring_spectrum_plus_eighths_and_sixteenths(n, rule):
     assert len(two) == 3 * n + 1
     expected = np.sort(np.concatenate([one, np.full(n, 1 / 8), np.full(n, 1 / 16)]))[::-1]
     assert np.abs(two - expected).max() < 1e-10
-    assert 1 > two[1] == pytest.approx(two[2]) and two[2] > two[3] + 1e-9   # C1 condition
+    assert 1 > two[1] == pytest.approx(two[2]) and two[2] > two[3] + 1e-9  # C1 condition
 
 
 def test_regular_two_ring_reproduces_quadratics():
@@ -71,7 +82,7 @@ def test_regular_two_ring_reproduces_quadratics():
     basis = np.stack([np.ones_like(x), x, y, x * x, x * y, y * y], axis=1)
     values, vectors = np.linalg.eig(A)
     top = np.argsort(-values.real)[:6]
-    assert np.abs(values.real[top] - [1, .5, .5, .25, .25, .25]).max() < 1e-12
+    assert np.abs(values.real[top] - [1, 0.5, 0.5, 0.25, 0.25, 0.25]).max() < 1e-12
     coef, *_ = np.linalg.lstsq(basis, vectors[:, top].real, rcond=None)
     assert np.abs(basis @ coef - vectors[:, top].real).max() < 1e-12
 
@@ -88,7 +99,9 @@ def test_limit_mask_is_gamma_and_a_left_eigenvector(n, rule):
     V, F, ring = extraordinary_patch(n, rings=2)
     V = V + np.random.default_rng(n).normal(size=V.shape) * 0.1
     ring1 = np.flatnonzero(ring == 1)
-    assert np.abs(mask @ V[np.r_[0, ring1]] - loop_limit_positions(V, F, rule=rule)[0]).max() < 1e-13
+    assert (
+        np.abs(mask @ V[np.r_[0, ring1]] - loop_limit_positions(V, F, rule=rule)[0]).max() < 1e-13
+    )
 
 
 @pytest.mark.parametrize("n", VALENCES)
@@ -139,14 +152,17 @@ def test_tangents_are_tangent_to_the_limit_surface():
     assert ratio.max() < 0.02
 
 
-@pytest.mark.parametrize("call, name", [
-    (lambda: loop_local_matrix(2), "n"),
-    (lambda: loop_local_matrix(4, rings=0), "rings"),
-    (lambda: loop_local_matrix(4, rule="catmull"), "rule"),
-    (lambda: extraordinary_patch(2.5), "n"),
-    (lambda: loop_tangent_masks(True), "n"),
-    (lambda: loop_limit_normals(*extraordinary_patch(5, 2)[:2]), "F"),
-])
+@pytest.mark.parametrize(
+    "call, name",
+    [
+        (lambda: loop_local_matrix(2), "n"),
+        (lambda: loop_local_matrix(4, rings=0), "rings"),
+        (lambda: loop_local_matrix(4, rule="catmull"), "rule"),
+        (lambda: extraordinary_patch(2.5), "n"),
+        (lambda: loop_tangent_masks(True), "n"),
+        (lambda: loop_limit_normals(*extraordinary_patch(5, 2)[:2]), "F"),
+    ],
+)
 def test_bad_input_names_the_argument(call, name):
     with pytest.raises(ValueError, match=name):
         call()

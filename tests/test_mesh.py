@@ -7,7 +7,6 @@ draw random valid meshes (connected patches of an icosphere and of a grid).
 import numpy as np
 import pytest
 from _counting import count_calls
-from _libs import igl, trimesh
 from bad_meshes import BAD_MESHES
 from hypothesis import assume, given
 from hypothesis import strategies as st
@@ -87,7 +86,9 @@ def test_adjacency_and_valence_against_libigl(igl):
     np.testing.assert_array_equal(gm.valence(F, len(V)), np.asarray((ref != 0).sum(axis=1)).ravel())
     indptr, indices = gm.one_rings(F, len(V))
     for i in (0, 7, len(V) - 1):
-        assert set(indices[indptr[i]:indptr[i + 1]].tolist()) == set(np.flatnonzero(ref[[i]].toarray()).tolist())
+        assert set(indices[indptr[i] : indptr[i + 1]].tolist()) == set(
+            np.flatnonzero(ref[[i]].toarray()).tolist()
+        )
 
 
 def test_boundary_of_a_grid_and_an_annulus(igl):
@@ -151,7 +152,7 @@ def test_counts_agree_on_random_patches(trimesh, mesh):
         assert "bowtie" in str(exc)
         assume(False)  # not counted as a checked example
     n = len(V)
-    E, FE, EF = gm.edge_topology(Fp)
+    E, _FE, EF = gm.edge_topology(Fp)
     assert gm.valence(Fp, n).sum() == 2 * len(E)
     interior = EF[:, 1] >= 0
     assert 3 * len(Fp) == 2 * interior.sum() + (~interior).sum()
@@ -181,27 +182,47 @@ def test_offending_face_and_edge_are_named():
 
 
 def test_generator_arguments_are_checked():
-    for call, name in ((lambda: icosphere(-1), "n"), (lambda: icosphere(1, 0), "radius"),
-                       (lambda: grid_patch(0, 2), "nx"), (lambda: torus(1, 2), "r"),
-                       (lambda: torus(1, 0.2, 2, 8), "nu")):
+    for call, name in (
+        (lambda: icosphere(-1), "n"),
+        (lambda: icosphere(1, 0), "radius"),
+        (lambda: grid_patch(0, 2), "nx"),
+        (lambda: torus(1, 2), "r"),
+        (lambda: torus(1, 0.2, 2, 8), "nu"),
+    ):
         with pytest.raises(ValueError, match=rf"^{name}\b"):
             call()
 
 
 def test_flat_exports():
-    for name in ("edges", "boundary_loops", "valence", "adjacency_matrix", "icosphere",
-                 "check_mesh", "euler_characteristic"):
+    for name in (
+        "edges",
+        "boundary_loops",
+        "valence",
+        "adjacency_matrix",
+        "icosphere",
+        "check_mesh",
+        "euler_characteristic",
+    ):
         assert hasattr(geolab, name)
 
 
 def _cone(k, apex_height=1.0, offset=0.0):
     """A closed cone: an apex of valence k over a k-gon, closed by a second apex below."""
     t = 2 * np.pi * np.arange(k) / k
-    V = np.vstack([np.column_stack([np.cos(t), np.sin(t), np.zeros(k)]), [[0, 0, apex_height]],
-                   [[0, 0, -0.5]]]) + offset
+    V = (
+        np.vstack(
+            [
+                np.column_stack([np.cos(t), np.sin(t), np.zeros(k)]),
+                [[0, 0, apex_height]],
+                [[0, 0, -0.5]],
+            ]
+        )
+        + offset
+    )
     i, j = np.arange(k), (np.arange(k) + 1) % k
-    F = np.vstack([np.column_stack([i, j, np.full(k, k)]),
-                   np.column_stack([j, i, np.full(k, k + 1)])])
+    F = np.vstack(
+        [np.column_stack([i, j, np.full(k, k)]), np.column_stack([j, i, np.full(k, k + 1)])]
+    )
     return V, F
 
 
@@ -212,7 +233,7 @@ def test_bowties_are_found_at_any_valence(k):
     # a second cone sharing the first one's apex k: two closed fans meet there
     V2, F2 = _cone(k, offset=3.0)
     remap = np.concatenate([len(V) + np.arange(k), [k, len(V) + k]])
-    V2, F2 = np.vstack([V, V2[:k], V2[k + 1:]]), np.vstack([F, remap[F2]])
+    V2, F2 = np.vstack([V, V2[:k], V2[k + 1 :]]), np.vstack([F, remap[F2]])
     with pytest.raises(ValueError, match=rf"bowtie \(non-manifold\) vertex {k}: 2 separate"):
         check_mesh(V2, F2)
     # the second cone opened (its lower apex's faces removed): a closed fan and an open one
@@ -223,47 +244,78 @@ def test_bowties_are_found_at_any_valence(k):
 
 # -- validation once, at one level (issue 15) ---------------------------------------------------
 
+
 def _mesh_functions():
     """Every public function of geolab.meshes that takes a mesh, called on (V, F): (name, call,
     what it is given). ``given`` is "VF" (V and F), "Fn" (F and the vertex count) or "F"."""
     from geolab import meshes as gms
 
-    VF = {name: (lambda f: lambda V, F: f(V, F))(getattr(gms, name)) for name in (
-        "cotangent_laplacian", "cotangent_weights", "differential_coordinates", "face_normals",
-        "vertex_normals", "loop_subdivide", "loop_limit_positions", "signed_volume")}
+    VF = {
+        name: (lambda f: lambda V, F: f(V, F))(getattr(gms, name))
+        for name in (
+            "cotangent_laplacian",
+            "cotangent_weights",
+            "differential_coordinates",
+            "face_normals",
+            "vertex_normals",
+            "loop_subdivide",
+            "loop_limit_positions",
+            "signed_volume",
+        )
+    }
     VF["LaplacianEditor"] = lambda V, F: gms.LaplacianEditor(V, F, [0])
-    Fn = {name: (lambda f: lambda V, F: f(F, len(V)))(getattr(gms, name)) for name in (
-        "boundary_vertices", "valence", "adjacency_matrix", "one_rings", "vertex_face_counts",
-        "euler_characteristic", "half_edge_topology", "uniform_laplacian", "loop_matrix")}
+    Fn = {
+        name: (lambda f: lambda V, F: f(F, len(V)))(getattr(gms, name))
+        for name in (
+            "boundary_vertices",
+            "valence",
+            "adjacency_matrix",
+            "one_rings",
+            "vertex_face_counts",
+            "euler_characteristic",
+            "half_edge_topology",
+            "uniform_laplacian",
+            "loop_matrix",
+        )
+    }
     Fn["select_rings"] = lambda V, F: gms.select_rings(F, [0], 1, len(V))
     Fn["region_boundary"] = lambda V, F: gms.region_boundary(F, [0], len(V))
-    only_F = {name: (lambda f: lambda V, F: f(F))(getattr(gms, name)) for name in (
-        "edges", "edge_topology", "boundary_edges", "boundary_loops")}
-    return ([(n, c, "VF") for n, c in VF.items()] + [(n, c, "Fn") for n, c in Fn.items()]
-            + [(n, c, "F") for n, c in only_F.items()])
+    only_F = {
+        name: (lambda f: lambda V, F: f(F))(getattr(gms, name))
+        for name in ("edges", "edge_topology", "boundary_edges", "boundary_loops")
+    }
+    return (
+        [(n, c, "VF") for n, c in VF.items()]
+        + [(n, c, "Fn") for n, c in Fn.items()]
+        + [(n, c, "F") for n, c in only_F.items()]
+    )
 
 
 def _applicable(given, V, F, name, words):
     """(applies, the argument the message must name) for a function given ``given``."""
     if name == "V" and given != "VF" and words != "belongs to no face":
-        return False, name                 # the function is not given V
+        return False, name  # the function is not given V
     if name == "V" and given == "F":
-        return False, name                 # without a count, F.max() + 1 vertices are all used
+        return False, name  # without a count, F.max() + 1 vertices are all used
     if given == "F" and words == "missing vertex" and np.min(F) >= 0:
-        return False, name                 # without a count, every index up to F.max() is one
+        return False, name  # without a count, every index up to F.max() is one
     if name == "V" and given == "Fn":
-        return True, "n_vertices"          # the count stands in for V and is named
+        return True, "n_vertices"  # the count stands in for V and is named
     return True, name
 
 
-MESH_CASES = [(fname, call, V, F, named, words)
-              for fname, call, given in _mesh_functions()
-              for V, F, name, words in BAD_MESHES
-              for ok, named in [_applicable(given, V, F, name, words)] if ok]
+MESH_CASES = [
+    (fname, call, V, F, named, words)
+    for fname, call, given in _mesh_functions()
+    for V, F, name, words in BAD_MESHES
+    for ok, named in [_applicable(given, V, F, name, words)]
+    if ok
+]
 
 
-@pytest.mark.parametrize("fname, call, V, F, name, words", MESH_CASES,
-                         ids=[f"{c[0]}-{c[5]}" for c in MESH_CASES])
+@pytest.mark.parametrize(
+    "fname, call, V, F, name, words", MESH_CASES, ids=[f"{c[0]}-{c[5]}" for c in MESH_CASES]
+)
 def test_every_mesh_function_refuses_every_bad_mesh_by_name(fname, call, V, F, name, words):
     with pytest.raises(ValueError) as info:
         call(V, np.asarray(F))
@@ -274,15 +326,15 @@ def test_every_mesh_function_refuses_every_bad_mesh_by_name(fname, call, V, F, n
 
 def test_the_cases_of_issue_15():
     with pytest.raises(ValueError, match=r"^F must hold integer vertex indices.*2\.7"):
-        gm.edges([[0, 1, 2.7]])                         # once truncated to [0, 1, 2]
-    assert gm.edges([[0, 1, 2.0]]).tolist() == [[0, 1], [0, 2], [1, 2]]   # integral: fine
+        gm.edges([[0, 1, 2.7]])  # once truncated to [0, 1, 2]
+    assert gm.edges([[0, 1, 2.0]]).tolist() == [[0, 1], [0, 2], [1, 2]]  # integral: fine
     with pytest.raises(ValueError, match=r"^F\[0\] = \[0, 1, 5\] refers to a missing vertex"):
-        gm.valence([[0, 1, 5]], 3)                      # once 6 values
+        gm.valence([[0, 1, 5]], 3)  # once 6 values
     with pytest.raises(ValueError, match=r"^F\[0\] = \[0, 1, 5\] refers to a missing vertex"):
-        gm.boundary_vertices([[0, 1, 5]], 3)            # once a bare IndexError
+        gm.boundary_vertices([[0, 1, 5]], 3)  # once a bare IndexError
     bowtie = np.array([[0, 1, 2], [0, 3, 4]])
     with pytest.raises(ValueError, match="^F has a bowtie"):
-        gm.boundary_loops(bowtie)                       # once [0, 1, 3, 2, 4], not a loop
+        gm.boundary_loops(bowtie)  # once [0, 1, 3, 2, 4], not a loop
     misoriented = np.array([[0, 1, 2], [0, 1, 3]])
     V = np.array([[0.0, 0, 0], [1, 0, 0], [0, 1, 0], [-1, 0, 0], [0, -1, 0]])
     for F, words in ((bowtie, "bowtie"), (misoriented, "inconsistently oriented")):
@@ -290,7 +342,7 @@ def test_the_cases_of_issue_15():
         with pytest.raises(ValueError, match=f"^F .*{words}"):
             geolab.cotangent_laplacian(V[:n], F)
         with pytest.raises(ValueError, match=f"^F .*{words}"):
-            geolab.uniform_laplacian(F, n)              # once accepted both
+            geolab.uniform_laplacian(F, n)  # once accepted both
 
 
 def test_a_topology_is_reused_and_checked_against_its_faces(igl):
@@ -299,20 +351,27 @@ def test_a_topology_is_reused_and_checked_against_its_faces(igl):
     assert isinstance(t, geolab.MeshTopology) and not t.E.flags.writeable
     counts, stop = count_calls(["sort_edges"])
     try:
-        with_t = [gm.edges(F, topology=t), gm.valence(F, len(V), topology=t),
-                  gm.adjacency_matrix(F, len(V), topology=t).toarray(),
-              geolab.uniform_laplacian(F, len(V), topology=t).toarray(),
-                  geolab.cotangent_laplacian(V, F, topology=t).toarray(),
-                  geolab.region_boundary(F, [0], len(V), topology=t)]
+        with_t = [
+            gm.edges(F, topology=t),
+            gm.valence(F, len(V), topology=t),
+            gm.adjacency_matrix(F, len(V), topology=t).toarray(),
+            geolab.uniform_laplacian(F, len(V), topology=t).toarray(),
+            geolab.cotangent_laplacian(V, F, topology=t).toarray(),
+            geolab.region_boundary(F, [0], len(V), topology=t),
+        ]
         sorted_with_t = counts["sort_edges"]
-        without = [gm.edges(F), gm.valence(F, len(V)), gm.adjacency_matrix(F, len(V)).toarray(),
-                   geolab.uniform_laplacian(F, len(V)).toarray(),
-                   geolab.cotangent_laplacian(V, F).toarray(),
-                   geolab.region_boundary(F, [0], len(V))]
+        without = [
+            gm.edges(F),
+            gm.valence(F, len(V)),
+            gm.adjacency_matrix(F, len(V)).toarray(),
+            geolab.uniform_laplacian(F, len(V)).toarray(),
+            geolab.cotangent_laplacian(V, F).toarray(),
+            geolab.region_boundary(F, [0], len(V)),
+        ]
     finally:
         stop()
     assert sorted_with_t == 0, "a function given topology= sorted the edges again"
-    assert counts["sort_edges"] == len(without)         # one sort a call, not more
+    assert counts["sort_edges"] == len(without)  # one sort a call, not more
     for a, b in zip(with_t, without):
         assert np.array_equal(a, b)
     # against libigl's edges (independent of the sort)

@@ -2,7 +2,8 @@
 
 import numpy as np
 import pytest
-from hypothesis import given, strategies as st
+from hypothesis import given
+from hypothesis import strategies as st
 from scipy.interpolate import BSpline
 
 from geolab import BSplineCurve, NurbsCurve, basis_function, clamped_knots, nurbs_circle
@@ -51,7 +52,9 @@ def test_equal_weights_give_the_bspline(data, c):
     assert np.abs(nurbs(u) - ref(u)).max() < 1e-12
     assert np.abs(nurbs(u, 1) - ref(u, nu=1)).max() < 1e-9
     # to_bspline forgets the weights
-    assert np.abs(nurbs.with_weights(np.linspace(1, 3, len(P))).to_bspline()(u) - ref(u)).max() < 1e-12
+    assert (
+        np.abs(nurbs.with_weights(np.linspace(1, 3, len(P))).to_bspline()(u) - ref(u)).max() < 1e-12
+    )
 
 
 def peak_parameter(curve, i):
@@ -72,8 +75,10 @@ def test_raising_a_weight_pulls_the_curve_towards_its_point(data, draw, factor):
     w_up[i] *= factor
     w_down = w.copy()
     w_down[i] /= factor
-    dist = [np.linalg.norm(c(u_star) - P[i]) for c in
-            (curve.with_weights(w_down), curve, curve.with_weights(w_up))]
+    dist = [
+        np.linalg.norm(c(u_star) - P[i])
+        for c in (curve.with_weights(w_down), curve, curve.with_weights(w_up))
+    ]
     if dist[1] < 1e-9:
         return  # the curve already passes through P_i (e.g. a clamped end)
     assert dist[2] < dist[1] < dist[0]
@@ -147,15 +152,16 @@ def test_circle_normals_point_to_the_center():
     # in 3-D the principal normal of a circle points to its centre too; the plane normal
     # does not exist there
     circle3 = nurbs_circle(3.0, (1, 1, 2))
-    assert np.allclose(circle3.principal_normal(u), np.c_[to_center / 3.0, np.zeros(len(u))],
-                       atol=1e-9)
+    assert np.allclose(
+        circle3.principal_normal(u), np.c_[to_center / 3.0, np.zeros(len(u))], atol=1e-9
+    )
     with pytest.raises(ValueError, match="^normal .*principal_normal"):
         circle3.normal(u)
     # clockwise: the plane normal points away from the centre, the principal one still in
-    reverse = nurbs_circle(3.0, (1, 1)).with_points(nurbs_circle(3.0, (1, 1)).P * [1, -1]
-                                                    + [0, 2])
-    assert np.allclose(reverse.principal_normal(u), (np.array([1, 1]) - reverse(u)) / 3.0,
-                       atol=1e-12)
+    reverse = nurbs_circle(3.0, (1, 1)).with_points(nurbs_circle(3.0, (1, 1)).P * [1, -1] + [0, 2])
+    assert np.allclose(
+        reverse.principal_normal(u), (np.array([1, 1]) - reverse(u)) / 3.0, atol=1e-12
+    )
     assert np.allclose(reverse.normal(u), -(np.array([1, 1]) - reverse(u)) / 3.0, atol=1e-12)
 
 
@@ -177,7 +183,8 @@ def test_scalar_and_shapes():
     moved = curve.with_points(curve.P * 2)
     assert np.allclose(moved(0.1), 2 * curve(0.1))
     again = NurbsCurve.from_homogeneous(
-        np.hstack([curve.P * curve.w[:, None], curve.w[:, None]]), curve.p, curve.knots)
+        np.hstack([curve.P * curve.w[:, None], curve.w[:, None]]), curve.p, curve.knots
+    )
     assert np.allclose(again(u), C)
 
 
@@ -255,8 +262,9 @@ def test_affine_invariance(data, seed):
     scale = max(1.0, np.abs(P).max()) * max(1.0, np.abs(A).max()) + np.abs(t).max()
     np.testing.assert_allclose(mapped(u), curve(u) @ A.T + t, rtol=0, atol=1e-12 * scale)
     d1 = curve(u, derivative=1)
-    np.testing.assert_allclose(mapped(u, derivative=1), d1 @ A.T, rtol=0,
-                               atol=1e-10 * scale * max(1.0, np.abs(d1).max()))
+    np.testing.assert_allclose(
+        mapped(u, derivative=1), d1 @ A.T, rtol=0, atol=1e-10 * scale * max(1.0, np.abs(d1).max())
+    )
 
 
 @given(nurbs_data())

@@ -2,7 +2,8 @@
 
 import numpy as np
 import pytest
-from hypothesis import given, strategies as st
+from hypothesis import given
+from hypothesis import strategies as st
 from scipy.interpolate import NdBSpline
 
 from geolab import NurbsSurface, basis_function, clamped_knots, nurbs_sphere, uniform_knots
@@ -69,7 +70,11 @@ def test_partial_derivatives_match_finite_differences(S):
     Su = (S(u + h, v) - S(u - h, v)) / (2 * h)
     Sv = (S(u, v + h) - S(u, v - h)) / (2 * h)
     Suv = (S(u + h, v, derivative=(0, 1)) - S(u - h, v, derivative=(0, 1))) / (2 * h)
-    for exact, approx in ((S(u, v, derivative=(1, 0)), Su), (S(u, v, derivative=(0, 1)), Sv), (S(u, v, derivative=(1, 1)), Suv)):
+    for exact, approx in (
+        (S(u, v, derivative=(1, 0)), Su),
+        (S(u, v, derivative=(0, 1)), Sv),
+        (S(u, v, derivative=(1, 1)), Suv),
+    ):
         scale = 1 + np.abs(exact).max()
         assert np.abs(exact - approx)[mask].max(initial=0) < 1e-4 * scale
     if S.p >= 2:
@@ -241,8 +246,7 @@ def test_rational_basis_is_a_partition_of_unity(S):
     u, v = grid(S, 7, 8)
     c = np.array([1.5, -2.0, 0.25])
     constant = S.with_points(np.broadcast_to(c, S.P.shape))
-    np.testing.assert_allclose(constant(u, v), np.broadcast_to(c, (7, 8, 3)), rtol=0,
-                               atol=1e-13)
+    np.testing.assert_allclose(constant(u, v), np.broadcast_to(c, (7, 8, 3)), rtol=0, atol=1e-13)
     moved = S.with_points(S.P + c)
     np.testing.assert_allclose(moved(u, v), S(u, v) + c, rtol=0, atol=1e-12)
     # the basis matrices themselves: each row of Nu and of Nv sums to one
@@ -264,12 +268,14 @@ def test_local_support_of_each_control_point(S, data):
     w[i, j] *= 3.0
     tu, tv = S.knots_u, S.knots_v
     outside = ((u < tu[i]) | (u > tu[i + S.p + 1]))[:, None] | (
-        (v < tv[j]) | (v > tv[j + S.q + 1]))[None, :]
+        (v < tv[j]) | (v > tv[j + S.q + 1])
+    )[None, :]
     for other in (S.with_points(Q), S.with_weights(w)):
         changed = np.any(np.abs(other(u, v) - S(u, v)) > 1e-12, axis=-1)
         assert not np.any(changed & outside)
     # and it does change somewhere inside (the test can fail)
-    inside = ((u > tu[i]) & (u < tu[i + S.p + 1]))[:, None] & (
-        (v > tv[j]) & (v < tv[j + S.q + 1]))[None, :]
+    inside = ((u > tu[i]) & (u < tu[i + S.p + 1]))[:, None] & ((v > tv[j]) & (v < tv[j + S.q + 1]))[
+        None, :
+    ]
     if inside.any():
         assert np.any(np.abs(S.with_points(Q)(u, v) - S(u, v))[inside] > 0)

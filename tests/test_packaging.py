@@ -26,8 +26,18 @@ ROOT = Path(__file__).resolve().parents[1]
 PACKAGE = ROOT / "geolab"
 
 #: Packages ``import geolab`` must not load (nor anything under them).
-HEAVY = ("matplotlib", "pyvista", "vtk", "ipywidgets", "sympy", "scipy.sparse", "scipy.spatial",
-         "nbformat", "nbclient", "IPython")
+HEAVY = (
+    "matplotlib",
+    "pyvista",
+    "vtk",
+    "ipywidgets",
+    "sympy",
+    "scipy.sparse",
+    "scipy.spatial",
+    "nbformat",
+    "nbclient",
+    "IPython",
+)
 
 #: The presentation layer and the course tooling, one folder each: everything else in geolab/
 #: (the validation layer ``checks``, the two halves ``splines`` and ``meshes``, the package's
@@ -38,6 +48,7 @@ NOT_MATHEMATICS = ("viz", "grading")
 def _is_presentation(module):
     return module in NOT_MATHEMATICS
 
+
 #: What a mathematics module may import: numpy, scipy and the standard library.
 ALLOWED_THIRD_PARTY = ("numpy", "scipy")
 
@@ -47,9 +58,13 @@ LAZY_ONLY = {"scipy.sparse", "scipy.spatial", "sympy", "pymetis"}
 
 
 def _modules_after(code):
-    out = subprocess.run([sys.executable, "-c", code + "; import sys, json; "
-                          "print(json.dumps(sorted(sys.modules)))"],
-                         capture_output=True, text=True, check=True, cwd=ROOT)
+    out = subprocess.run(
+        [sys.executable, "-c", code + "; import sys, json; print(json.dumps(sorted(sys.modules)))"],
+        capture_output=True,
+        text=True,
+        check=True,
+        cwd=ROOT,
+    )
     return json.loads(out.stdout.splitlines()[-1])
 
 
@@ -67,8 +82,8 @@ def test_import_geolab_is_light():
 def test_the_lazy_imports_still_work():
     # the lazily imported packages load when the function that needs them runs
     modules = _modules_after(
-        "import numpy as np, geolab; "
-        "geolab.weld_vertices(np.eye(3), [[0, 1, 2]])")
+        "import numpy as np, geolab; geolab.weld_vertices(np.eye(3), [[0, 1, 2]])"
+    )
     assert _loaded(modules, "scipy.spatial") and _loaded(modules, "scipy.sparse")
 
 
@@ -94,8 +109,9 @@ def _imports(path, package=None):
 
     def visit(node, in_function):
         for child in ast.iter_child_nodes(node):
-            nested = in_function or isinstance(child, (ast.FunctionDef, ast.AsyncFunctionDef,
-                                                       ast.Lambda))
+            nested = in_function or isinstance(
+                child, (ast.FunctionDef, ast.AsyncFunctionDef, ast.Lambda)
+            )
             if _is_type_checking(child):  # its body is never run; its else branch is
                 visit(ast.Module(body=child.body, type_ignores=[]), True)
                 visit(ast.Module(body=child.orelse, type_ignores=[]), in_function)
@@ -109,8 +125,11 @@ def _imports(path, package=None):
                 else:
                     name = child.module
                 found.append((name, child.lineno, in_function))
-                found.extend((f"{name}.{alias.name}", child.lineno, in_function)
-                             for alias in child.names if f"{name}.{alias.name}" in LAZY_ONLY)
+                found.extend(
+                    (f"{name}.{alias.name}", child.lineno, in_function)
+                    for alias in child.names
+                    if f"{name}.{alias.name}" in LAZY_ONLY
+                )
             visit(child, nested)
 
     visit(tree, False)
@@ -123,18 +142,26 @@ def _is_type_checking(node):
         return False
     test = node.test
     return (isinstance(test, ast.Name) and test.id == "TYPE_CHECKING") or (
-        isinstance(test, ast.Attribute) and test.attr == "TYPE_CHECKING")
+        isinstance(test, ast.Attribute) and test.attr == "TYPE_CHECKING"
+    )
 
 
 def test_the_mathematics_modules_are_found():
     names = {p.relative_to(PACKAGE).as_posix() for p in _mathematics_modules()}
-    assert {"__init__.py", "checks/__init__.py", "splines/knots.py", "splines/basis.py",
-            "meshes/loop.py", "meshes/editing.py"} <= names
+    assert {
+        "__init__.py",
+        "checks/__init__.py",
+        "splines/knots.py",
+        "splines/basis.py",
+        "meshes/loop.py",
+        "meshes/editing.py",
+    } <= names
     assert not {n for n in names if n.startswith(("viz/", "grading/"))}
 
 
-@pytest.mark.parametrize("path", list(_mathematics_modules()),
-                         ids=lambda p: p.relative_to(PACKAGE).as_posix())
+@pytest.mark.parametrize(
+    "path", list(_mathematics_modules()), ids=lambda p: p.relative_to(PACKAGE).as_posix()
+)
 def test_mathematics_imports_only_numpy_scipy_and_the_standard_library(path):
     stdlib = set(sys.stdlib_module_names)
     problems = []
@@ -176,9 +203,11 @@ def test_the_checks_import_nothing_else_of_geolab():
 def test_the_checks_rule_can_fail(tmp_path):
     # the old layering: check_mesh_topology importing half_edge_topology from the meshes
     probe = tmp_path / "probe.py"
-    probe.write_text("from .arrays import as_int\n"
-                     "def check_mesh_topology(F, n):\n"
-                     "    from ..meshes.connectivity import half_edge_topology\n")
+    probe.write_text(
+        "from .arrays import as_int\n"
+        "def check_mesh_topology(F, n):\n"
+        "    from ..meshes.connectivity import half_edge_topology\n"
+    )
     problems = _checks_layer_problems([probe], package_of="geolab.checks")
     assert problems == ["probe.py:3 imports geolab.meshes.connectivity"]
 
@@ -186,9 +215,11 @@ def test_the_checks_rule_can_fail(tmp_path):
 def test_the_layering_check_can_fail(tmp_path):
     # the scan above sees top-level and nested imports, relative ones resolved
     fake = tmp_path / "probe.py"
-    fake.write_text("import numpy as np\nfrom scipy.spatial import cKDTree\nfrom .viz.plot import STYLE\n"
-                    "from scipy import sparse\ndef f():\n    import sympy\n    import matplotlib\n"
-                    "if TYPE_CHECKING:\n    import pyvista\nelse:\n    import vtk\n")
+    fake.write_text(
+        "import numpy as np\nfrom scipy.spatial import cKDTree\nfrom .viz.plot import STYLE\n"
+        "from scipy import sparse\ndef f():\n    import sympy\n    import matplotlib\n"
+        "if TYPE_CHECKING:\n    import pyvista\nelse:\n    import vtk\n"
+    )
     found = {(name, inside) for name, _, inside in _imports(fake, package="geolab")}
     assert ("numpy", False) in found
     assert ("scipy.spatial", False) in found
@@ -244,6 +275,7 @@ def _pins():
 def test_constraints_pin_every_package_pyproject_names(project):
     pins = _pins()
     assert "geolab" not in pins
+
     def applies(spec):  # a requirement for other Pythons (tomli before 3.11) is not pinned here
         marker = spec.partition(";")[2].strip()
         match = re.fullmatch(r"python_version\s*<\s*['\"](\d+)\.(\d+)['\"]", marker)
@@ -253,13 +285,17 @@ def test_constraints_pin_every_package_pyproject_names(project):
     for specs in project["optional-dependencies"].values():
         wanted |= {_requirement_name(s) for s in specs if applies(s)}
     missing = sorted(wanted - {"geolab"} - set(pins))
-    assert not missing, (f"not in constraints.txt: {missing}; regenerate it with "
-                         f"'python3 course.py freeze'")
+    assert not missing, (
+        f"not in constraints.txt: {missing}; regenerate it with 'python3 course.py freeze'"
+    )
 
 
 def test_binder_installs_with_the_constraints():
-    lines = [line.strip() for line in (ROOT / "binder" / "requirements.txt").read_text()
-             .splitlines() if line.strip() and not line.startswith("#")]
+    lines = [
+        line.strip()
+        for line in (ROOT / "binder" / "requirements.txt").read_text().splitlines()
+        if line.strip() and not line.startswith("#")
+    ]
     assert ".[course]" in lines
     constraint = [line for line in lines if line.startswith("-c ")]
     assert len(constraint) == 1
@@ -275,11 +311,14 @@ def test_a_missing_extra_is_named(monkeypatch):
 
 
 def test_a_missing_extra_is_named_when_importing_the_presentation_layer():
-    code = ("import sys; sys.modules['pyvista'] = None\n"
-            "try:\n    import geolab.viz.scene\n"
-            "except ImportError as exc:\n    print(exc)\n")
-    out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True,
-                         check=True, cwd=ROOT)
+    code = (
+        "import sys; sys.modules['pyvista'] = None\n"
+        "try:\n    import geolab.viz.scene\n"
+        "except ImportError as exc:\n    print(exc)\n"
+    )
+    out = subprocess.run(
+        [sys.executable, "-c", code], capture_output=True, text=True, check=True, cwd=ROOT
+    )
     assert "geolab.viz.scene needs pyvista" in out.stdout
     assert "pip install 'geolab[plot]'" in out.stdout
 
@@ -307,7 +346,10 @@ def test_headless_settings():
     # course.py reads this file before anything is installed: the standard library only (os,
     # and collections.abc for the annotations)
     assert {name for name, _, _ in _imports(PACKAGE / "_headless.py")} == {
-        "__future__", "os", "collections.abc"}
+        "__future__",
+        "os",
+        "collections.abc",
+    }
 
 
 @pytest.mark.parametrize("module", [_headless, _optional], ids=lambda m: m.__name__)
@@ -332,8 +374,11 @@ def test_the_version_is_written_once(project):
     pyproject = (ROOT / "pyproject.toml").read_text()
     assert 'version = { attr = "geolab.__version__" }' in pyproject
     assert re.fullmatch(r"\d+\.\d+\.\d+", geolab.__version__)
-    written = [p for p in PACKAGE.rglob("*.py")
-               if re.search(r"^__version__\s*=", p.read_text(encoding="utf-8"), re.M)]
+    written = [
+        p
+        for p in PACKAGE.rglob("*.py")
+        if re.search(r"^__version__\s*=", p.read_text(encoding="utf-8"), re.M)
+    ]
     assert written == [PACKAGE / "__init__.py"]
 
 
@@ -372,8 +417,13 @@ for module, hidden, extra in cases:
     del sys.modules[hidden]
 print(json.dumps(out))
 """
-    done = subprocess.run([sys.executable, "-c", code, json.dumps(MISSING_EXTRAS)],
-                          capture_output=True, text=True, check=True, cwd=ROOT)
+    done = subprocess.run(
+        [sys.executable, "-c", code, json.dumps(MISSING_EXTRAS)],
+        capture_output=True,
+        text=True,
+        check=True,
+        cwd=ROOT,
+    )
     messages = json.loads(done.stdout.splitlines()[-1])
     for (module, hidden, extra), message in zip(MISSING_EXTRAS, messages, strict=True):
         assert f"needs {hidden}, which is not installed" in message, (module, hidden, message)

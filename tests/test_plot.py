@@ -96,7 +96,7 @@ def test_plot_basis_draws_every_function_of_the_recursion(p):
 def test_plot_basis_draws_each_function_on_its_support():
     knots = uniform_knots(6)
     for p in (0, 2):
-        fig, ax = plot.plot_basis(knots, p)
+        _fig, ax = plot.plot_basis(knots, p)
         for i, line in enumerate(ln for ln in ax.get_lines()):
             u, y = (np.asarray(v, dtype=float) for v in line.get_data())
             drawn = np.isfinite(y)
@@ -114,7 +114,7 @@ def test_plot_basis_into_given_axes_and_subset():
 
 
 def test_plot_basis_without_trimmed_domain_draws_no_band():
-    fig, ax = plot.plot_basis([0, 1, 2, 3], 2)  # a single N_{0,2}: k = 3 < 2p + 1
+    _fig, ax = plot.plot_basis([0, 1, 2, 3], 2)  # a single N_{0,2}: k = 3 < 2p + 1
     assert legend_texts(ax) == [r"$N_{0,2}(u)$"]
     assert not ax.patches
 
@@ -153,12 +153,12 @@ def test_plot_curve_draws_the_curve_and_labelled_polygon():
 
 def test_plot_curve_segments_follow_segment_intervals():
     curve = notes_cubic()
-    fig, ax = plot.plot_curve(curve, segments=True, control_polygon=False)
+    _fig, ax = plot.plot_curve(curve, segments=True, control_polygon=False)
     assert not ax.texts
     labels = legend_texts(ax)
     assert labels == [rf"$s_{{{j}}}$: $u \in [{j + 3}, {j + 4}]$" for j in range(4)]
     for j, line in enumerate(ax.get_lines()):
-        (a, b), idx = curve.segment(j)
+        (a, b), _idx = curve.segment(j)
         C = np.column_stack(line.get_data())
         np.testing.assert_allclose(C, curve(np.linspace(a, b, len(C))), atol=1e-12)
     assert len({ln.get_color() for ln in ax.get_lines()}) == 4
@@ -190,21 +190,22 @@ def test_local_control_figure():
 
 def test_update_local_control_matches_a_fresh_drawing():
     before = notes_cubic()
-    fig, axes, artists = plot.draw_local_control(before, before, 2)
+    _fig, _axes, artists = plot.draw_local_control(before, before, 2)
     P = before.P.copy()
     P[2] = (2.5, 1.5)
     after = before.with_points(P)
     plot.update_local_control(artists, after, 2)
     _, _, fresh = plot.draw_local_control(before, after, 2, axes=plot.new_figure(1, 2)[1])
     for key in ("curve", "highlight", "polygon", "ring"):
-        np.testing.assert_allclose(np.column_stack(artists[key].get_data()),
-                                   np.column_stack(fresh[key].get_data()))
+        np.testing.assert_allclose(
+            np.column_stack(artists[key].get_data()), np.column_stack(fresh[key].get_data())
+        )
     assert [t.xy for t in artists["labels"]] == [t.xy for t in fresh["labels"]]
 
 
 def test_plot_basis_and_curve_on_clamped_knots():
     knots = geolab.clamped_knots(6, 3)  # repeated end knots: zero-length intervals are skipped
-    fig, ax = plot.plot_basis(knots, 3)
+    _, ax = plot.plot_basis(knots, 3)
     (band,) = ax.patches
     assert (band.get_x(), band.get_x() + band.get_width()) == (0.0, 1.0)
     for i, line in enumerate(ln for ln in ax.get_lines()):
@@ -212,7 +213,7 @@ def test_plot_basis_and_curve_on_clamped_knots():
         ok = np.isfinite(y)
         np.testing.assert_allclose(y[ok], basis_function(knots, i, 3, u[ok]), atol=1e-12)
     curve = BSplineCurve(np.column_stack([np.arange(6.0), np.sin(np.arange(6.0))]), 3, knots)
-    fig, ax = plot.plot_curve(curve, segments=True)
+    _fig, ax = plot.plot_curve(curve, segments=True)
     assert legend_texts(ax)[1:] == [
         rf"$s_{{{j}}}$: $u \in [{a:g}, {b:g}]$"
         for j, ((a, b), _) in enumerate(curve.segment(j) for j in range(curve.n_segments))
@@ -223,32 +224,32 @@ def test_plot_functions_count_samples_as_sample_does():
     from geolab import NurbsCurve
 
     curve = BSplineCurve(np.array([[0, 0], [1, 2], [2, -1], [3, 2], [4, 0.0]]), 3)
-    u, C = curve.sample(37)
-    fig, ax = plot.plot_curve(curve, n=37, control_polygon=False)
+    _u, C = curve.sample(37)
+    _, ax = plot.plot_curve(curve, n=37, control_polygon=False)
     line = ax.get_lines()[0]
     assert np.allclose(np.column_stack([line.get_xdata(), line.get_ydata()]), C)
     rational = NurbsCurve(curve.P, [1, 2, 1, 1, 1], 3)
-    fig, ax = plot.plot_rational_basis(rational, n=25)
+    _, ax = plot.plot_rational_basis(rational, n=25)
     assert all(len(line.get_xdata()) == 25 for line in ax.get_lines())
     assert np.allclose(ax.get_lines()[0].get_xdata(), rational.sample(25)[0])
     # the default: SAMPLES_PER_INTERVAL per segment, plus the end point
-    fig, ax = plot.plot_curve(curve, control_polygon=False)
+    _, ax = plot.plot_curve(curve, control_polygon=False)
     assert len(ax.get_lines()[0].get_xdata()) == plot.SAMPLES_PER_INTERVAL * curve.n_segments + 1
     # segments share the same samples (and each has its two ends)
-    fig, ax = plot.plot_curve(curve, n=37, segments=True, control_polygon=False)
+    _fig, ax = plot.plot_curve(curve, n=37, segments=True, control_polygon=False)
     total = sum(len(line.get_xdata()) for line in ax.get_lines())
     assert 37 <= total <= 37 + 2 * curve.n_segments
 
 
 def test_plot_basis_spreads_its_sample_count_over_the_intervals():
     knots = [0, 0, 1, 2, 2, 3]  # 3 non-empty intervals
-    fig, ax = plot.plot_basis(knots, 1, n=30, domain=False)
+    _fig, ax = plot.plot_basis(knots, 1, n=30, domain=False)
     u = ax.get_lines()[0].get_xdata()
     assert np.count_nonzero(np.isfinite(u)) == 30
 
 
 def test_indicator_basis_marks_closed_and_open_ends():
-    fig, ax = plot.plot_indicator_basis([0, 1, 2, 2])  # last interval empty
+    _fig, ax = plot.plot_indicator_basis([0, 1, 2, 2])  # last interval empty
     # an end marker is filled where the value is taken: at u_i for every N_{i,0}; at the
     # right end only for the last non-empty interval [1, 2]
     filled_at_one, open_at_one = [], []
@@ -262,7 +263,7 @@ def test_indicator_basis_marks_closed_and_open_ends():
 
 
 def test_counting_figure_draws_k_minus_p_functions():
-    fig, ax = plot.plot_counting(6, 3)
+    _fig, ax = plot.plot_counting(6, 3)
     names = [t.get_text() for t in ax.get_legend().get_texts()]
     assert names == [f"$N_{{{i},3}}(u)$" for i in range(3)]
     with pytest.raises(ValueError, match="k"):
@@ -273,13 +274,17 @@ def test_untrimmed_sum_is_the_basis_times_the_points():
     P = np.array([[0, 0], [1, 2], [2, -1], [3, 2.0]])
     knots = uniform_knots(6)
     u = np.linspace(0, 6, 13)
-    expected = np.array([[sum(basis_function(knots, i, 2, [x])[0] * P[i, d] for i in range(4))
-                          for d in range(2)] for x in u])
+    expected = np.array(
+        [
+            [sum(basis_function(knots, i, 2, [x])[0] * P[i, d] for i in range(4)) for d in range(2)]
+            for x in u
+        ]
+    )
     assert np.allclose(plot.untrimmed_points(P, 2, knots, u), expected, atol=1e-12)
 
 
 def test_basis_pieces_figure_draws_each_piece_where_it_is_the_basis_function():
-    fig, ax = plot.plot_basis_pieces([0, 1, 2, 3], 0, 2, n=90)
+    _fig, ax = plot.plot_basis_pieces([0, 1, 2, 3], 0, 2, n=90)
     solid = [line for line in ax.get_lines() if line.get_linestyle() == "-"]
     assert len(solid) == 3
     for j, line in enumerate(solid):
@@ -295,7 +300,7 @@ def test_insertion_detail_counts_removed_and_new_points():
     P = np.array([[0, 0], [1, 1.5], [2.5, 2.2], [4, 2.4], [5.5, 2.2], [7, 1.5], [8, 0]])
     curve = BSplineCurve(P, 3, uniform_knots(10))
     refined = insert_knot(curve, 5.5)
-    fig, (whole, zoom) = plot.plot_insertion_detail(curve, refined, 5.5)
+    _fig, (whole, zoom) = plot.plot_insertion_detail(curve, refined, 5.5)
     assert zoom.get_title() == "close-up: 2 old points replaced by 3 new ones"
     assert whole.get_legend() is None and zoom.get_legend() is not None
     removed = next(line for line in zoom.get_lines() if line.get_marker() == "X")

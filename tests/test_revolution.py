@@ -2,7 +2,8 @@
 
 import numpy as np
 import pytest
-from hypothesis import given, strategies as st
+from hypothesis import given
+from hypothesis import strategies as st
 
 from geolab import (
     BSplineCurve,
@@ -103,7 +104,9 @@ def test_revolving_a_bspline_and_a_3d_profile():
     u = np.linspace(0, 1, 41)
     G = S(u, np.linspace(0, 1, 11))
     C = circle(u)
-    assert np.abs(np.hypot(G[..., 1], G[..., 2]) - np.hypot(C[:, 1], C[:, 2])[:, None]).max() < 1e-12
+    assert (
+        np.abs(np.hypot(G[..., 1], G[..., 2]) - np.hypot(C[:, 1], C[:, 2])[:, None]).max() < 1e-12
+    )
 
 
 def test_bad_input():

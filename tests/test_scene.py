@@ -89,8 +89,9 @@ def test_control_net_segments():
 def test_off_screen_screenshot_is_not_blank():
     V, F = grid_mesh(8)
     P = np.random.default_rng(0).uniform(size=(3, 3, 3))
-    plotter = scene.surface_plotter(V, F, control_points=P, title="S(u,v)", off_screen=True,
-                                    window_size=(320, 240))
+    plotter = scene.surface_plotter(
+        V, F, control_points=P, title="S(u,v)", off_screen=True, window_size=(320, 240)
+    )
     try:
         image = plotter.screenshot(return_img=True)
     finally:
@@ -125,9 +126,9 @@ def test_backend_choice(monkeypatch):
 @pytest.mark.parametrize(
     "new_package, old_module, expected",
     [
-        (True, True, "client"),     # pyvista >= 0.49 with trame-pyvista (and its shim)
-        (False, True, "client"),    # pyvista < 0.49: the integration is pyvista.trame
-        (False, False, "static"),   # no trame at all: static pictures
+        (True, True, "client"),  # pyvista >= 0.49 with trame-pyvista (and its shim)
+        (False, True, "client"),  # pyvista < 0.49: the integration is pyvista.trame
+        (False, False, "static"),  # no trame at all: static pictures
     ],
 )
 def test_live_backend_with_every_pyvista_layout(monkeypatch, new_package, old_module, expected):

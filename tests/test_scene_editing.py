@@ -26,12 +26,18 @@ def test_selection_plotter_draws_handle_region_and_ring():
 
 
 def test_side_by_side_needs_a_title_per_mesh_and_renders_png():
-    V, F, handles, roi, ring = patch()
+    V, F, handles, _roi, _ring = patch()
     with pytest.raises(ValueError, match="titles"):
         scene_editing.side_by_side([V, V], F, ["one"])
-    plotter = scene_editing.side_by_side([V, V + [0, 0, 0.1]], F, ["a", "b"], handles=handles,
-                                         scalars=[np.zeros(len(V)), np.ones(len(V))],
-                                         scalar_name="s", off_screen=True)
+    plotter = scene_editing.side_by_side(
+        [V, V + [0, 0, 0.1]],
+        F,
+        ["a", "b"],
+        handles=handles,
+        scalars=[np.zeros(len(V)), np.ones(len(V))],
+        scalar_name="s",
+        off_screen=True,
+    )
     png = scene_editing.png_bytes(plotter)
     plotter.close()
     assert png[:8] == b"\x89PNG\r\n\x1a\n"
@@ -46,7 +52,7 @@ def test_rotation_about_is_rodrigues():
 
 
 def test_handle_drag_control_shows_the_affine_edit():
-    V, F, handles, roi, ring = patch()
+    V, F, handles, roi, _ring = patch()
     editor = LaplacianEditor(V, F, handles, roi=roi)
     drag = widgets_editing.HandleDragControl(editor, axis=[1.0, 0.0, 0.0], max_angle=60.0)
     first = bytes(drag.image.value)
@@ -62,8 +68,9 @@ def test_handle_drag_control_shows_the_affine_edit():
 def test_selection_plotter_draws_the_handle_sphere():
     V, F, handles, roi, ring = patch()
     plain = scene_editing.selection_plotter(V, F, handles, roi, ring, off_screen=True)
-    with_sphere = scene_editing.selection_plotter(V, F, handles, roi, ring, off_screen=True,
-                                                  sphere=([0.5, 0.5, 0.0], 0.12))
+    with_sphere = scene_editing.selection_plotter(
+        V, F, handles, roi, ring, off_screen=True, sphere=([0.5, 0.5, 0.0], 0.12)
+    )
     extra = [m for m in with_sphere.meshes if m.n_points not in {x.n_points for x in plain.meshes}]
     plain.close()
     with_sphere.close()
@@ -73,10 +80,16 @@ def test_selection_plotter_draws_the_handle_sphere():
 
 
 def test_side_by_side_scalar_bar_follows_clim():
-    V, F, handles, roi, ring = patch()
-    plotter = scene_editing.side_by_side([V, V], F, ["a", "b"], off_screen=True,
-                                         scalars=[V[:, 0], 2 * V[:, 0]], scalar_name="s",
-                                         clim=(0.0, 0.4))
+    V, F, _handles, _roi, _ring = patch()
+    plotter = scene_editing.side_by_side(
+        [V, V],
+        F,
+        ["a", "b"],
+        off_screen=True,
+        scalars=[V[:, 0], 2 * V[:, 0]],
+        scalar_name="s",
+        clim=(0.0, 0.4),
+    )
     bar = plotter.scalar_bars["s"]
     low, high = bar.GetLookupTable().GetRange()
     plotter.close()
@@ -84,10 +97,11 @@ def test_side_by_side_scalar_bar_follows_clim():
 
 
 def test_handle_drag_control_axes_follow_the_deformed_mesh():
-    V, F, handles, roi, ring = patch()
+    V, F, handles, roi, _ring = patch()
     editor = LaplacianEditor(V, F, handles, roi=roi)
-    drag = widgets_editing.HandleDragControl(editor, axis=[1.0, 0.0, 0.0],
-                                             path=lambda angle: [0.5, 0.5, angle])
+    drag = widgets_editing.HandleDragControl(
+        editor, axis=[1.0, 0.0, 0.0], path=lambda angle: [0.5, 0.5, angle]
+    )
     drag.slider.value = 60.0
     z_top = drag.axes_bounds[5]
     drag.close()

@@ -8,20 +8,22 @@ import pytest
 
 pytest.importorskip("pyvista")
 
-import geolab  # noqa: E402
-from geolab import loop_subdivide, octahedron  # noqa: E402
-from geolab.viz.plot import stencils  # noqa: E402
-from geolab.viz.scene import loop as scene_loop  # noqa: E402
+import geolab
+from geolab import loop_subdivide, octahedron
+from geolab.viz.plot import stencils
+from geolab.viz.scene import loop as scene_loop
 
 
 def test_stencil_diagrams_write_the_weights():
     import matplotlib.pyplot as plt
 
-    for kind, n, expected in [("edge", 6, ["3/8", "3/8", "1/8", "1/8"]),
-                              ("vertex", 6, ["1/16"] * 6 + ["5/8"]),
-                              ("vertex", 3, ["3/16"] * 3 + ["7/16"]),
-                              ("boundary vertex", 6, ["1/8", "3/4", "1/8"]),
-                              ("boundary edge", 6, ["1/2", "1/2"])]:
+    for kind, n, expected in [
+        ("edge", 6, ["3/8", "3/8", "1/8", "1/8"]),
+        ("vertex", 6, ["1/16"] * 6 + ["5/8"]),
+        ("vertex", 3, ["3/16"] * 3 + ["7/16"]),
+        ("boundary vertex", 6, ["1/8", "3/4", "1/8"]),
+        ("boundary edge", 6, ["1/2", "1/2"]),
+    ]:
         fig, ax = stencils.plot_loop_stencil(kind, n=n)
         texts = [t.get_text() for t in ax.texts if "/" in t.get_text()]
         assert sorted(texts) == sorted(expected), (kind, n, texts)
@@ -38,8 +40,9 @@ def test_stencil_diagrams_write_the_weights():
 
 def test_views_render_and_the_slider_reuses_the_matrices():
     V, F = octahedron()
-    plotter = scene_loop.stencil_plotter(V, F, target=V[0], stencil={0: 5 / 8, 2: 3 / 32},
-                                         new_point=0.9 * V[0], off_screen=True)
+    plotter = scene_loop.stencil_plotter(
+        V, F, target=V[0], stencil={0: 5 / 8, 2: 3 / 32}, new_point=0.9 * V[0], off_screen=True
+    )
     image = plotter.screenshot(return_img=True)
     plotter.close()
     assert image.shape[2] == 3 and image.std() > 0
@@ -68,17 +71,24 @@ def test_doctests():
 
 def test_stencil_view_draws_the_stencil_edges_and_names_the_own_weight():
     V, F = octahedron()
-    ring = [2, 3, 4, 5]                                   # the neighbours of the corner 0
+    ring = [2, 3, 4, 5]  # the neighbours of the corner 0
     stencil = {0: 5 / 8, **{j: 3 / 32 for j in ring}}
-    plotter = scene_loop.stencil_plotter(V, F, target=V[0], stencil=stencil,
-                                         new_point=0.6 * V[0], start_label="the old vertex",
-                                         new_label="v_i'", off_screen=True)
+    plotter = scene_loop.stencil_plotter(
+        V,
+        F,
+        target=V[0],
+        stencil=stencil,
+        new_point=0.6 * V[0],
+        start_label="the old vertex",
+        new_label="v_i'",
+        off_screen=True,
+    )
     lines = plotter.actors["stencil"].mapper.dataset
-    assert lines.n_cells == 8                             # four spokes and the ring of four
+    assert lines.n_cells == 8  # four spokes and the ring of four
     texts = [plotter.actors[f"legend {k}"].GetInput() for k in range(3)]
     assert "its own weight 5/8" in texts[1] and "v_i'" in texts[2], texts
     labelled = plotter.actors["labels 0-points"].mapper.dataset
-    assert labelled.n_points == len(ring)                 # the ring only: 0 is in the legend
+    assert labelled.n_points == len(ring)  # the ring only: 0 is in the legend
     assert plotter.actors["surface"].prop.opacity < 1
     plotter.close()
     with pytest.raises(ValueError, match="^opacity"):

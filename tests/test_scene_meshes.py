@@ -21,8 +21,11 @@ def test_quads_are_split_into_triangles():
     plane = pv.Plane(i_resolution=3, j_resolution=2)
     V, F = from_polydata(plane)
     assert F.shape == (2 * 3 * 2, 3)
-    assert np.isclose(plane.area, 0.5 * np.linalg.norm(
-        np.cross(V[F[:, 1]] - V[F[:, 0]], V[F[:, 2]] - V[F[:, 0]]), axis=1).sum())
+    assert np.isclose(
+        plane.area,
+        0.5
+        * np.linalg.norm(np.cross(V[F[:, 1]] - V[F[:, 0]], V[F[:, 2]] - V[F[:, 0]]), axis=1).sum(),
+    )
 
 
 @pytest.mark.parametrize("name", EXAMPLE_MESHES)

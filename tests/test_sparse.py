@@ -14,8 +14,9 @@ import geolab.meshes._sparse as sparse_mod
 from geolab import LaplacianEditor, select_sphere, torus, uniform_laplacian
 from geolab.meshes._sparse import ND_MIN_SIZE, SPDFactor, nested_dissection_available
 
-needs_metis = pytest.mark.skipif(not nested_dissection_available(),
-                                 reason="pymetis (geolab[fast]) is not installed")
+needs_metis = pytest.mark.skipif(
+    not nested_dissection_available(), reason="pymetis (geolab[fast]) is not installed"
+)
 
 
 def editor_system(nu, nv, seed=0):
@@ -30,11 +31,12 @@ def editor_system(nu, nv, seed=0):
 
 @pytest.fixture(scope="module")
 def Q_large():
-    return editor_system(200, 100)       # 20,000 unknowns: where "auto" turns to nested dissection
+    return editor_system(200, 100)  # 20,000 unknowns: where "auto" turns to nested dissection
 
 
-@pytest.mark.parametrize("ordering", ["minimum_degree",
-                                      pytest.param("nested_dissection", marks=needs_metis)])
+@pytest.mark.parametrize(
+    "ordering", ["minimum_degree", pytest.param("nested_dissection", marks=needs_metis)]
+)
 def test_solves_agree_with_spsolve(ordering):
     Q = editor_system(60, 30)
     B = np.random.default_rng(1).standard_normal((Q.shape[0], 3))
@@ -44,7 +46,7 @@ def test_solves_agree_with_spsolve(ordering):
     X_ref = spsolve(Q, B)
     scale = np.abs(X_ref).max()
     assert np.abs(X - X_ref).max() <= 1e-9 * scale
-    x = factor.solve(B[:, 0])                  # a single right-hand side keeps its shape
+    x = factor.solve(B[:, 0])  # a single right-hand side keeps its shape
     assert x.shape == (Q.shape[0],)
     np.testing.assert_allclose(x, X[:, 0], rtol=0, atol=1e-12 * scale)
 
@@ -96,8 +98,9 @@ def test_an_unknown_ordering_is_refused():
 def test_the_editor_gives_the_same_mesh_with_either_ordering(monkeypatch):
     V, F = torus(1.0, 0.35, 200, 100)
     handles = np.concatenate([select_sphere(V, V[0], 0.2), select_sphere(V, -V[0], 0.2)])
-    targets = V[handles] + np.where(np.arange(handles.size)[:, None] < handles.size // 2,
-                                    [0.0, 0.0, 0.3], 0.0)
+    targets = V[handles] + np.where(
+        np.arange(handles.size)[:, None] < handles.size // 2, [0.0, 0.0, 0.3], 0.0
+    )
     nd = LaplacianEditor(V, F, handles)
     assert nd._factor.ordering == "nested_dissection"
     X_nd = nd.deform(targets)

@@ -10,7 +10,8 @@ from fractions import Fraction
 
 import numpy as np
 import pytest
-from hypothesis import given, strategies as st
+from hypothesis import given
+from hypothesis import strategies as st
 from scipy.interpolate import BSpline
 
 import geolab.splines.subdivision_curves
@@ -28,8 +29,7 @@ F = Fraction
 CLOSED_RULES = {
     "chaikin": ([(0, F(3, 4)), (1, F(1, 4))], [(0, F(1, 4)), (1, F(3, 4))]),
     "cubic": ([(-1, F(1, 8)), (0, F(6, 8)), (1, F(1, 8))], [(0, F(1, 2)), (1, F(1, 2))]),
-    "four_point": ([(0, F(1))],
-                   [(-1, F(-1, 16)), (0, F(9, 16)), (1, F(9, 16)), (2, F(-1, 16))]),
+    "four_point": ([(0, F(1))], [(-1, F(-1, 16)), (0, F(9, 16)), (1, F(9, 16)), (2, F(-1, 16))]),
 }
 
 
@@ -95,13 +95,16 @@ def test_matrix_entries_are_the_exact_stencils(scheme, closed, n):
     S = curve_subdivision_matrix(n, scheme, closed)
     dense = S.toarray()
     exact = (exact_closed_step if closed else exact_open_step)(
-        [[F(int(j == i)) for j in range(n)] for i in range(n)], scheme)
+        [[F(int(j == i)) for j in range(n)] for i in range(n)], scheme
+    )
     expected = np.array(exact, dtype=object)  # row r = new point r as weights of the unit points
     assert dense.shape == expected.shape
     got = np.vectorize(Fraction)(dense)  # a float's exact rational value
     mismatch = np.argwhere(got != expected)
-    assert mismatch.size == 0, f"S[{mismatch[0].tolist()}] = {got[tuple(mismatch[0])]}, " \
-                               f"expected {expected[tuple(mismatch[0])]}"
+    assert mismatch.size == 0, (
+        f"S[{mismatch[0].tolist()}] = {got[tuple(mismatch[0])]}, "
+        f"expected {expected[tuple(mismatch[0])]}"
+    )
 
 
 @pytest.mark.parametrize("scheme", CURVE_SCHEMES)
@@ -134,8 +137,14 @@ def test_every_row_sums_to_one(scheme, closed, n):
     assert np.array_equal(np.asarray(S.sum(axis=1)).ravel(), np.ones(S.shape[0]))
 
 
-@given(st.sampled_from(CURVE_SCHEMES), st.booleans(), st.integers(4, 12), st.integers(0, 3),
-       st.integers(1, 4), st.integers(0, 2**31))
+@given(
+    st.sampled_from(CURVE_SCHEMES),
+    st.booleans(),
+    st.integers(4, 12),
+    st.integers(0, 3),
+    st.integers(1, 4),
+    st.integers(0, 2**31),
+)
 def test_subdivide_is_S_applied_steps_times(scheme, closed, n, steps, d, seed):
     P = rng_points(n, d, seed)
     Q = P
@@ -262,13 +271,18 @@ def test_open_cubic_converges_to_scipy_spline_of_the_extended_polygon():
         distances.append(np.max(np.linalg.norm(Q - coarse(g), axis=1)))
         inner = (g >= 4) & (g <= n + 2)  # the n-2 segments untouched by the reflected points
         middle_distances.append(np.max(np.linalg.norm(Q[inner] - middle(g[inner] - 1), axis=1)))
-    np.testing.assert_allclose(coarse(u[(u >= 4) & (u <= n + 2)]),
-                               middle(u[(u >= 4) & (u <= n + 2)] - 1), rtol=0, atol=1e-12)
+    np.testing.assert_allclose(
+        coarse(u[(u >= 4) & (u <= n + 2)]),
+        middle(u[(u >= 4) & (u <= n + 2)] - 1),
+        rtol=0,
+        atol=1e-12,
+    )
     for d in (distances, middle_distances):
         ratios = np.array(d[2:]) / np.array(d[1:-1])
         np.testing.assert_allclose(ratios, 0.25, rtol=0, atol=0.02)
-    np.testing.assert_allclose(subdivision_limit_curve(P, "cubic", closed=False)(u), coarse(u),
-                               atol=1e-12)
+    np.testing.assert_allclose(
+        subdivision_limit_curve(P, "cubic", closed=False)(u), coarse(u), atol=1e-12
+    )
 
 
 def test_open_chaikin_converges_to_scipy_clamped_quadratic():
@@ -289,16 +303,18 @@ def test_open_chaikin_converges_to_scipy_clamped_quadratic():
         np.testing.assert_allclose(BSpline(t, Q, 2)(u), coarse(u), rtol=0, atol=1e-12)
         g = greville(t, 2)
         distances.append(np.max(np.linalg.norm(Q - coarse(g), axis=1)))
-        np.testing.assert_allclose(subdivision_parameters(n + 1, "chaikin", k, closed=False), g,
-                                   rtol=0, atol=1e-12)
+        np.testing.assert_allclose(
+            subdivision_parameters(n + 1, "chaikin", k, closed=False), g, rtol=0, atol=1e-12
+        )
     ratios = np.array(distances[2:]) / np.array(distances[1:-1])
     np.testing.assert_allclose(ratios, 0.25, rtol=0, atol=0.02)
     # away from the ends (all segments but the first and last) it is the uniform quadratic
     uniform = BSpline(np.arange(len(P) + 3.0), P, 2)
     inner = u[(u >= 1) & (u <= n - 2)]
     np.testing.assert_allclose(coarse(inner), uniform(inner + 2), rtol=0, atol=1e-12)
-    np.testing.assert_allclose(subdivision_limit_curve(P, "chaikin", closed=False)(u),
-                               coarse(u), atol=1e-12)
+    np.testing.assert_allclose(
+        subdivision_limit_curve(P, "chaikin", closed=False)(u), coarse(u), atol=1e-12
+    )
 
 
 def test_point_counts():
@@ -318,39 +334,71 @@ def test_doctests():
 # -- bad input ---------------------------------------------------------------------------------
 P5 = rng_points(5)
 BAD = {
-    "unknown scheme": ("scheme", "'chaikin', 'cubic', 'four_point'",
-                       lambda: subdivide_curve(P5, "loop")),
+    "unknown scheme": (
+        "scheme",
+        "'chaikin', 'cubic', 'four_point'",
+        lambda: subdivide_curve(P5, "loop"),
+    ),
     "scheme not a string": ("scheme", "must be one of", lambda: subdivide_curve(P5, 3)),
     "closed cubic, 2 points": ("P", "at least 3", lambda: subdivide_curve(P5[:2], "cubic")),
-    "open cubic, 1 point": ("P", "at least 2",
-                            lambda: subdivide_curve(P5[:1], "cubic", closed=False)),
-    "closed four-point, 3 points": ("P", "at least 4",
-                                    lambda: subdivide_curve(P5[:3], "four_point")),
-    "open four-point, 2 points": ("P", "open: at least 3",
-                                  lambda: subdivide_curve(P5[:2], "four_point", closed=False)),
-    "open chaikin, 2 points": ("P", "at least 3",
-                               lambda: subdivide_curve(P5[:2], "chaikin", closed=False)),
+    "open cubic, 1 point": (
+        "P",
+        "at least 2",
+        lambda: subdivide_curve(P5[:1], "cubic", closed=False),
+    ),
+    "closed four-point, 3 points": (
+        "P",
+        "at least 4",
+        lambda: subdivide_curve(P5[:3], "four_point"),
+    ),
+    "open four-point, 2 points": (
+        "P",
+        "open: at least 3",
+        lambda: subdivide_curve(P5[:2], "four_point", closed=False),
+    ),
+    "open chaikin, 2 points": (
+        "P",
+        "at least 3",
+        lambda: subdivide_curve(P5[:2], "chaikin", closed=False),
+    ),
     "steps negative": ("steps", "at least 0", lambda: subdivide_curve(P5, "cubic", -1)),
     "steps fractional": ("steps", "integer", lambda: subdivide_curve(P5, "cubic", 1.5)),
     "steps boolean": ("steps", "boolean", lambda: subdivide_curve(P5, "cubic", True)),
     "steps text": ("steps", "integer", lambda: subdivide_curve(P5, "cubic", "2")),
     "steps too many": ("steps", "MAX_CURVE_POINTS", lambda: subdivide_curve(P5, "cubic", 40)),
-    "NaN point": ("P", "finite", lambda: subdivide_curve([[0, 0], [1, np.nan], [2, 0]],
-                                                         "cubic")),
-    "infinite point": ("P", "finite", lambda: subdivide_curve([[0, 0], [1, np.inf], [2, 0]],
-                                                              "chaikin")),
+    "NaN point": ("P", "finite", lambda: subdivide_curve([[0, 0], [1, np.nan], [2, 0]], "cubic")),
+    "infinite point": (
+        "P",
+        "finite",
+        lambda: subdivide_curve([[0, 0], [1, np.inf], [2, 0]], "chaikin"),
+    ),
     "1-D P": ("P", "2-D", lambda: subdivide_curve([0.0, 1.0, 2.0, 3.0], "cubic")),
     "3-D P": ("P", "2-D", lambda: subdivide_curve(np.zeros((4, 2, 2)), "cubic")),
-    "closed not a bool": ("closed", "True or False",
-                          lambda: subdivide_curve(P5, "cubic", closed="no")),
-    "matrix: too few points": ("n_points", "at least 3",
-                               lambda: curve_subdivision_matrix(2, "chaikin")),
-    "matrix: n_points not int": ("n_points", "integer",
-                                 lambda: curve_subdivision_matrix(4.5, "cubic")),
-    "matrix: unknown scheme": ("scheme", "four_point",
-                               lambda: curve_subdivision_matrix(5, "butterfly")),
-    "limit of four-point": ("scheme", "no B-spline",
-                            lambda: subdivision_limit_curve(P5, "four_point")),
+    "closed not a bool": (
+        "closed",
+        "True or False",
+        lambda: subdivide_curve(P5, "cubic", closed="no"),
+    ),
+    "matrix: too few points": (
+        "n_points",
+        "at least 3",
+        lambda: curve_subdivision_matrix(2, "chaikin"),
+    ),
+    "matrix: n_points not int": (
+        "n_points",
+        "integer",
+        lambda: curve_subdivision_matrix(4.5, "cubic"),
+    ),
+    "matrix: unknown scheme": (
+        "scheme",
+        "four_point",
+        lambda: curve_subdivision_matrix(5, "butterfly"),
+    ),
+    "limit of four-point": (
+        "scheme",
+        "no B-spline",
+        lambda: subdivision_limit_curve(P5, "four_point"),
+    ),
 }
 
 

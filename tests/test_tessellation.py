@@ -2,7 +2,8 @@
 
 import numpy as np
 import pytest
-from hypothesis import given, strategies as st
+from hypothesis import given
+from hypothesis import strategies as st
 
 from geolab import (
     NurbsSurface,
@@ -61,7 +62,7 @@ def test_grid_quads_and_triangles(nu, nv):
     assert F.shape == (2 * (nu - 1) * (nv - 1), 3)
     assert np.array_equal(F[0::2], Q[:, :3]) and np.array_equal(F[1::2], Q[:, [0, 2, 3]])
     assert_consistently_oriented(F)
-    edges, counts = edge_face_counts(F)
+    _edges, counts = edge_face_counts(F)
     # boundary edges of the grid: 2 (nu-1) + 2 (nv-1), each used once
     assert np.count_nonzero(counts == 1) == 2 * (nu - 1) + 2 * (nv - 1)
 

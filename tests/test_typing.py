@@ -39,8 +39,11 @@ def _missing_in(func, where):
         signature = inspect.signature(func)
     except (TypeError, ValueError):  # a builtin without a signature: not ours
         return []
-    missing = [f"{where}: parameter {name!r}" for name, param in signature.parameters.items()
-               if param.annotation is inspect.Parameter.empty and name not in ("self", "cls")]
+    missing = [
+        f"{where}: parameter {name!r}"
+        for name, param in signature.parameters.items()
+        if param.annotation is inspect.Parameter.empty and name not in ("self", "cls")
+    ]
     if signature.return_annotation is inspect.Signature.empty:
         missing.append(f"{where}: return")
     return missing
@@ -88,11 +91,20 @@ MODULES = list(dict.fromkeys(_modules()))
 
 def test_the_modules_are_found():
     names = {module.__name__ for module in MODULES}
-    assert {"geolab.checks", "geolab.splines.basis", "geolab.splines._curve",
-            "geolab.meshes.connectivity", "geolab.meshes.editing"} <= names
+    assert {
+        "geolab.checks",
+        "geolab.splines.basis",
+        "geolab.splines._curve",
+        "geolab.meshes.connectivity",
+        "geolab.meshes.editing",
+    } <= names
     # and what they export is checked: functions, classes with their methods and properties
-    checked = [name for module in MODULES for name in getattr(module, "__all__", ())
-               if _is_ours(getattr(module, name), module) and callable(getattr(module, name))]
+    checked = [
+        name
+        for module in MODULES
+        for name in getattr(module, "__all__", ())
+        if _is_ours(getattr(module, name), module) and callable(getattr(module, name))
+    ]
     assert {"basis_functions", "BSplineCurve", "Curve", "check_mesh"} <= set(checked)
 
 
@@ -106,7 +118,7 @@ def test_the_check_sees_a_missing_annotation():
     # a module with one unannotated parameter, one missing return, one bare method and one
     # bare property: each is reported, and the annotated ones are not
     fake = types.ModuleType("geolab._fake_typing_probe")
-    source = '''
+    source = """
 __all__ = ["good", "no_return", "no_param", "Shape", "helper_is_private"]
 
 def good(x: int, *args: float, key: str = "a", **kw: object) -> int:
@@ -137,16 +149,18 @@ class Shape:
         return anything
 
 helper_is_private = 3
-'''
+"""
     exec(compile(source, "<probe>", "exec"), fake.__dict__)
     missing = missing_annotations(fake)
-    assert sorted(missing) == sorted([
-        "geolab._fake_typing_probe.no_return: return",
-        "geolab._fake_typing_probe.no_param: parameter 'x'",
-        "geolab._fake_typing_probe.Shape.area: parameter 'scale'",
-        "geolab._fake_typing_probe.Shape.area: return",
-        "geolab._fake_typing_probe.Shape.size: return",
-    ])
+    assert sorted(missing) == sorted(
+        [
+            "geolab._fake_typing_probe.no_return: return",
+            "geolab._fake_typing_probe.no_param: parameter 'x'",
+            "geolab._fake_typing_probe.Shape.area: parameter 'scale'",
+            "geolab._fake_typing_probe.Shape.area: return",
+            "geolab._fake_typing_probe.Shape.size: return",
+        ]
+    )
 
 
 def test_inherited_methods_are_checked_on_the_base():
@@ -164,17 +178,30 @@ def test_a_type_checker_sees_the_flat_names_and_their_annotations(tmp_path, monk
     api = pytest.importorskip("mypy.api")
     root = Path(__file__).resolve().parents[1]
     probe = tmp_path / "probe.py"
-    probe.write_text("import geolab\n"
-                     "reveal_type(geolab.BSplineCurve)\n"
-                     "reveal_type(geolab.loop_matrix)\n"
-                     "reveal_type(geolab.check_mesh)\n"
-                     "geolab.BSplineCurve([[0.0, 0.0], [1.0, 1.0]], 'one')\n", encoding="utf-8")
+    probe.write_text(
+        "import geolab\n"
+        "reveal_type(geolab.BSplineCurve)\n"
+        "reveal_type(geolab.loop_matrix)\n"
+        "reveal_type(geolab.check_mesh)\n"
+        "geolab.BSplineCurve([[0.0, 0.0], [1.0, 1.0]], 'one')\n",
+        encoding="utf-8",
+    )
     monkeypatch.chdir(root)  # mypy finds geolab in the working directory
-    out, err, _ = api.run([str(probe), "--config-file", str(root / "pyproject.toml"),
-                           "--cache-dir", str(tmp_path / "cache"), "--no-error-summary"])
+    out, err, _ = api.run(
+        [
+            str(probe),
+            "--config-file",
+            str(root / "pyproject.toml"),
+            "--cache-dir",
+            str(tmp_path / "cache"),
+            "--no-error-summary",
+        ]
+    )
     lines = out.splitlines()
     revealed = [line for line in lines if "Revealed type" in line]
     assert len(revealed) == 3, out + err
     assert all('Revealed type is "def (' in line for line in revealed), out
-    assert any('Argument 2 to "BSplineCurve" has incompatible type "str"; expected "int"' in line
-               for line in lines), out
+    assert any(
+        'Argument 2 to "BSplineCurve" has incompatible type "str"; expected "int"' in line
+        for line in lines
+    ), out

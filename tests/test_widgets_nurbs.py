@@ -13,8 +13,8 @@ import pytest
 pytest.importorskip("ipywidgets")
 pytest.importorskip("matplotlib")
 
-from geolab import BSplineCurve, NurbsCurve, nurbs_circle, uniform_knots  # noqa: E402
-from geolab.viz import widgets  # noqa: E402
+from geolab import BSplineCurve, NurbsCurve, nurbs_circle, uniform_knots
+from geolab.viz import widgets
 
 
 def notes_cubic(w=None):
@@ -101,8 +101,8 @@ def test_sliders_are_logarithmic_and_never_reach_zero():
     ws = widgets.weight_sliders(notes_cubic())
     slider = ws.sliders[0]
     lo, hi = widgets.WEIGHT_RANGE
-    assert slider.base ** slider.min == pytest.approx(lo)
-    assert slider.base ** slider.max == pytest.approx(hi)
+    assert slider.base**slider.min == pytest.approx(lo)
+    assert slider.base**slider.max == pytest.approx(hi)
     slider.value = 0.0  # clipped to the slider's minimum, never a zero weight
     assert ws.curve.w[0] == pytest.approx(lo)
     assert np.all(ws.curve.w > 0)
@@ -193,7 +193,7 @@ def test_surface_weight_slider_state_and_figure():
     assert s.redraws == redraws + 1 and s.image_bytes() != png
     drawn = np.concatenate(s._artists["mesh"].get_paths()[0].vertices[None], axis=0)
     assert drawn.size  # the redrawn mesh is there
-    V, F = s.surface.tessellate(16, 16)
+    _V, F = s.surface.tessellate(16, 16)
     assert len(s._artists["mesh"].get_paths()) == len(F)
     assert "w_3,2 = 4" in s.status.value
     assert repr(s).startswith("SurfaceWeightSlider(w_3,2 = 4")
@@ -214,6 +214,7 @@ def test_surface_weight_slider_bad_input():
 
 def test_plot_nurbs_curve_draws_the_curve_and_names_the_weights():
     import matplotlib.pyplot as plt
+
     from geolab.viz import plot
 
     curve = notes_cubic([1, 1, 1, 3, 1, 1, 1])
@@ -221,7 +222,7 @@ def test_plot_nurbs_curve_draws_the_curve_and_names_the_weights():
     try:
         assert fig.get_facecolor() == (1.0, 1.0, 1.0, 1.0)
         assert ax.get_xlabel() == "$x$" and ax.get_ylabel() == "$y$"
-        line = [ln for ln in ax.lines if ln.get_label() == "$C(u)$"][0]
+        line = next(ln for ln in ax.lines if ln.get_label() == "$C(u)$")
         drawn = np.column_stack(line.get_data())
         u = np.linspace(*curve.domain, len(drawn))
         assert np.allclose(drawn, curve(u))
@@ -234,6 +235,7 @@ def test_plot_nurbs_curve_draws_the_curve_and_names_the_weights():
 
 def test_plot_rational_basis_draws_a_partition_of_unity():
     import matplotlib.pyplot as plt
+
     from geolab.viz import plot
 
     curve = notes_cubic([0.5, 1, 2, 3, 1, 1, 4])
@@ -252,6 +254,7 @@ def test_plot_rational_basis_draws_a_partition_of_unity():
 
 def test_plot_knot_insertion_and_grid_figures():
     import matplotlib.pyplot as plt
+
     from geolab import grid_quads, insert_knot, quads_to_triangles
     from geolab.viz import plot
 
@@ -264,8 +267,12 @@ def test_plot_knot_insertion_and_grid_figures():
         assert sum(f"Q_{{{j}}}$" in t for t in texts) == 1, (j, texts)
     for i in range(7):
         assert sum(f"$P_{{{i}}}" in t for t in texts) == 1, (i, texts)
-    kept = {(i, j) for i in range(7) for j in range(8)
-            if np.allclose(curve.P[i], refined.P[j], atol=1e-12)}
+    kept = {
+        (i, j)
+        for i in range(7)
+        for j in range(8)
+        if np.allclose(curve.P[i], refined.P[j], atol=1e-12)
+    }
     assert kept == {(0, 0), (1, 1), (2, 2), (5, 6), (6, 7)}  # P_3, P_4 removed (p - 1 = 2)
     assert {f"$P_{{{i}}} = Q_{{{j}}}$" for i, j in kept} <= set(texts)
     assert len(texts) == 7 + 8 - len(kept)
@@ -337,7 +344,7 @@ def test_set_weights_outside_the_range_widens_the_sliders_so_they_agree_with_the
     assert np.allclose(shown, w, rtol=1e-12, atol=0), (shown, w)
     assert np.array_equal(ws.curve.w, w)
     for s, wi in zip(ws.sliders, w):  # the value lies inside the (logarithmic) range
-        assert s.base ** s.min <= wi * (1 + 1e-12) and wi <= s.base ** s.max * (1 + 1e-12)
+        assert s.base**s.min <= wi * (1 + 1e-12) and wi <= s.base**s.max * (1 + 1e-12)
     # the widened slider still drives the curve, and the two still agree
     ws.sliders[3].value = 0.5 * w[3]
     assert ws.curve.w[3] == pytest.approx(ws.sliders[3].value, rel=1e-12)
@@ -347,9 +354,9 @@ def test_set_weights_outside_the_range_widens_the_sliders_so_they_agree_with_the
 def test_a_slider_cannot_hold_a_weight_the_curve_does_not_have():
     ws = widgets.weight_sliders(notes_cubic())
     s = ws.sliders[2]
-    s.value = 10 * s.base ** s.max  # beyond the slider's end: the slider clamps it
+    s.value = 10 * s.base**s.max  # beyond the slider's end: the slider clamps it
     assert ws.curve.w[2] == pytest.approx(s.value, rel=1e-12)
-    assert s.value <= s.base ** s.max * (1 + 1e-12)
+    assert s.value <= s.base**s.max * (1 + 1e-12)
 
 
 @pytest.mark.parametrize("name", ["curve", "original", "index", "redraws", "view", "w"])
@@ -382,10 +389,10 @@ def test_one_update_serves_every_control():
 def test_widget_lays_sliders_above_a_figure_that_shrinks_to_the_cell():
     ws = widgets.weight_sliders(notes_cubic())
     box = ws.widget
-    controls, image, status, message = box.children
+    controls, image, _status, message = box.children
     assert message is ws.message and message.value == ""  # the refusal line, empty
     assert set(ws.sliders) <= set(controls.children)
     assert controls.layout.flex_flow == "row wrap"  # sliders wrap, never clipped
     assert image.layout.width == "100%" and image.layout.height == "auto"
-    width = int(round(ws.figure.get_figwidth() * ws.figure.dpi))
+    width = round(ws.figure.get_figwidth() * ws.figure.dpi)
     assert image.layout.max_width == f"{width}px"

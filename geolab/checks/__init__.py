@@ -78,5 +78,14 @@ from .topology import MeshTopology, sort_edges
 
 _show = show
 
-__all__ = ["check_mesh", "check_mesh_topology", "MeshTopology", "DOMAIN_RTOL", "DOMAIN_ULPS",
-           "DEGENERATE_RTOL", "KNOT_RTOL", "WELD_RTOL", "MESH_RTOL"]
+__all__ = [
+    "check_mesh",
+    "check_mesh_topology",
+    "MeshTopology",
+    "DOMAIN_RTOL",
+    "DOMAIN_ULPS",
+    "DEGENERATE_RTOL",
+    "KNOT_RTOL",
+    "WELD_RTOL",
+    "MESH_RTOL",
+]

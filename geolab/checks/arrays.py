@@ -29,6 +29,7 @@ def show(value: object) -> str:
 
 _show = show
 
+
 def _element_kind(value: object, arr: np.ndarray) -> str:
     """'booleans' or 'complex numbers' if ``value`` holds any (numpy would silently convert
     True to 1.0 and drop an imaginary part), else ''."""
@@ -66,8 +67,9 @@ def as_int(value: object, name: str, minimum: int | None = None) -> int:
     return value
 
 
-def as_float_array(value: ArrayLike, name: str, ndim: int | None = None,
-                   finite: bool = True) -> NDArray[np.float64]:
+def as_float_array(
+    value: ArrayLike, name: str, ndim: int | None = None, finite: bool = True
+) -> NDArray[np.float64]:
     """Convert to a float array, checking dimension and finiteness."""
     try:
         arr = np.asarray(value)
@@ -113,10 +115,9 @@ def as_bool(value: object, name: str) -> bool:
     return bool(value)
 
 
-
-
-def as_integer_array(value: ArrayLike, name: str,
-                     what: str = "integer vertex indices") -> NDArray[np.int64]:
+def as_integer_array(
+    value: ArrayLike, name: str, what: str = "integer vertex indices"
+) -> NDArray[np.int64]:
     """An int64 array of integers; an integral float array (``2.0``) becomes int64, ``2.7`` is
     refused, as are booleans, text and non-finite numbers. The one place where an index array
     may arrive as floats.
@@ -139,8 +140,9 @@ def as_integer_array(value: ArrayLike, name: str,
         raise ValueError(f"{name} must hold {what}, got dtype {arr.dtype}")
     bad = ~np.isfinite(arr) | (arr != np.round(arr))
     if np.any(bad):
-        raise ValueError(f"{name} must hold {what}, got the non-integral value "
-                         f"{show(arr[bad].ravel()[0])}")
+        raise ValueError(
+            f"{name} must hold {what}, got the non-integral value {show(arr[bad].ravel()[0])}"
+        )
     return arr.astype(np.int64)
 
 

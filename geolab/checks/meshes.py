@@ -46,8 +46,9 @@ def as_vertices(V: ArrayLike, name: str = "V") -> NDArray[np.float64]:
     """Mesh vertices as rows: a finite float array of shape (#V, 3) with at least one vertex."""
     verts = as_float_array(V, name)
     if verts.ndim != 2 or verts.shape[1] != 3 or verts.shape[0] < 1:
-        raise ValueError(f"{name} must be an array of 3-D points as rows, shape (#V, 3), "
-                         f"got shape {verts.shape}")
+        raise ValueError(
+            f"{name} must be an array of 3-D points as rows, shape (#V, 3), got shape {verts.shape}"
+        )
     return verts
 
 
@@ -65,18 +66,23 @@ def as_faces(F: ArrayLike, n_vertices: int, name: str = "F") -> NDArray[np.int64
     bad = (arr < 0) | (arr >= n_vertices)
     if np.any(bad):
         f = int(np.flatnonzero(bad.any(axis=1))[0])
-        raise ValueError(f"{name}[{f}] = {arr[f].tolist()} refers to a missing vertex: indices "
-                         f"must lie in 0..{n_vertices - 1}")
+        raise ValueError(
+            f"{name}[{f}] = {arr[f].tolist()} refers to a missing vertex: indices "
+            f"must lie in 0..{n_vertices - 1}"
+        )
     degenerate = (arr[:, 0] == arr[:, 1]) | (arr[:, 1] == arr[:, 2]) | (arr[:, 0] == arr[:, 2])
     if np.any(degenerate):
         f = int(np.flatnonzero(degenerate)[0])
-        raise ValueError(f"{name}[{f}] = {arr[f].tolist()} is degenerate: a triangle needs "
-                         f"three different vertices")
+        raise ValueError(
+            f"{name}[{f}] = {arr[f].tolist()} is degenerate: a triangle needs "
+            f"three different vertices"
+        )
     return arr
 
 
-def check_mesh(V: ArrayLike, F: ArrayLike, name_V: str = "V",
-               name_F: str = "F") -> tuple[NDArray[np.float64], NDArray[np.int64]]:
+def check_mesh(
+    V: ArrayLike, F: ArrayLike, name_V: str = "V", name_F: str = "F"
+) -> tuple[NDArray[np.float64], NDArray[np.int64]]:
     """A valid triangle mesh: returns ``(V, F)`` as float64 (#V, 3) and int64 (#F, 3).
 
     Refused, each with a ``ValueError`` naming the argument and the offending face or edge:
@@ -104,8 +110,10 @@ def _refuse_duplicate_faces(F, n, name_F):
     same = np.flatnonzero(keys[order][1:] == keys[order][:-1])
     if same.size:
         f0, f1 = sorted((int(order[same[0]]), int(order[same[0] + 1])))
-        raise ValueError(f"{name_F}[{f1}] = {F[f1].tolist()} duplicates {name_F}[{f0}] = "
-                         f"{F[f0].tolist()}: each triangle may appear once")
+        raise ValueError(
+            f"{name_F}[{f1}] = {F[f1].tolist()} duplicates {name_F}[{f0}] = "
+            f"{F[f0].tolist()}: each triangle may appear once"
+        )
 
 
 #: Above this many faces at one vertex, the bowtie check counts fans by pointer jumping
@@ -126,16 +134,18 @@ def _refuse_bowties(tails, nxt, used, n, name_F):
         jump = jump[jump]
     on_chain = end[jump]
     closed = (~on_chain) & (label == np.arange(m))
-    fans = (np.bincount(tails[end], minlength=n)
-            + np.bincount(tails[closed], minlength=n))
+    fans = np.bincount(tails[end], minlength=n) + np.bincount(tails[closed], minlength=n)
     if np.any(fans > 1):
         v = int(np.flatnonzero(fans > 1)[0])
-        raise ValueError(f"{name_F} has a bowtie (non-manifold) vertex {v}: {fans[v]} separate "
-                         f"fans of faces meet there; every vertex needs one fan")
+        raise ValueError(
+            f"{name_F} has a bowtie (non-manifold) vertex {v}: {fans[v]} separate "
+            f"fans of faces meet there; every vertex needs one fan"
+        )
 
 
-def check_mesh_topology(F: NDArray[np.int64], n_vertices: int, name_V: str | None = "V",
-                        name_F: str = "F") -> MeshTopology:
+def check_mesh_topology(
+    F: NDArray[np.int64], n_vertices: int, name_V: str | None = "V", name_F: str = "F"
+) -> MeshTopology:
     """The combinatorial half of :func:`check_mesh`, on faces already checked by :func:`as_faces`.
 
     Returns the mesh's :class:`~geolab.checks.topology.MeshTopology` (computed once, by one
@@ -151,8 +161,12 @@ def check_mesh_topology(F: NDArray[np.int64], n_vertices: int, name_V: str | Non
     n = int(n_vertices)
     topology = sort_edges(F, n)
     E, face_edges, twin, counts, edge_half_edges = (
-        topology.E, topology.face_edges, topology.twin, topology.edge_counts,
-        topology.edge_half_edges)
+        topology.E,
+        topology.face_edges,
+        topology.twin,
+        topology.edge_counts,
+        topology.edge_half_edges,
+    )
     tails = F.reshape(-1)
     bad_manifold = counts >= 3
     pair = edge_half_edges[:, 1] >= 0
@@ -166,9 +180,11 @@ def check_mesh_topology(F: NDArray[np.int64], n_vertices: int, name_V: str | Non
             e = int(np.flatnonzero(bad_manifold)[0])
             a, b = E[e].tolist()
             faces = np.unique(np.flatnonzero(edge_ids == e) // 3).tolist()
-            raise ValueError(f"{name_F} has a non-manifold edge ({a}, {b}), shared by the "
-                             f"{len(faces)} faces {faces}; an edge may belong to at most two "
-                             f"faces")
+            raise ValueError(
+                f"{name_F} has a non-manifold edge ({a}, {b}), shared by the "
+                f"{len(faces)} faces {faces}; an edge may belong to at most two "
+                f"faces"
+            )
         # the smallest directed edge run twice, as the full sort of directed edges finds it
         dup = np.flatnonzero(same_way)
         h = edge_half_edges[dup, 0]
@@ -177,9 +193,11 @@ def check_mesh_topology(F: NDArray[np.int64], n_vertices: int, name_V: str | Non
         a, b = int(tails[h[k]]), int(heads[h[k]])
         directed = tails * n + heads
         faces = np.flatnonzero((directed == a * n + b).reshape(-1, 3).any(axis=1)).tolist()
-        raise ValueError(f"{name_F} is inconsistently oriented: faces {faces} both run the edge "
-                         f"{a} -> {b} in the same direction; neighbouring faces must run a "
-                         f"shared edge in opposite directions")
+        raise ValueError(
+            f"{name_F} is inconsistently oriented: faces {faces} both run the edge "
+            f"{a} -> {b} in the same direction; neighbouring faces must run a "
+            f"shared edge in opposite directions"
+        )
     # two faces on the same three vertices, oppositely oriented, glued along all three edges
     across = np.where(twin >= 0, twin // 3, -1).reshape(-1, 3)
     pillow = (across[:, 0] >= 0) & (across[:, 0] == across[:, 1]) & (across[:, 1] == across[:, 2])
@@ -189,10 +207,13 @@ def check_mesh_topology(F: NDArray[np.int64], n_vertices: int, name_V: str | Non
     if np.any(used == 0):
         v = int(np.flatnonzero(used == 0)[0])
         if name_V is None:  # F and a vertex count, no V
-            raise ValueError(f"n_vertices = {n}, but vertex {v} belongs to no face of {name_F}: "
-                             f"every vertex must belong to a face")
-        raise ValueError(f"{name_V}[{v}] belongs to no face of {name_F}; remove unreferenced "
-                         f"vertices")
+            raise ValueError(
+                f"n_vertices = {n}, but vertex {v} belongs to no face of {name_F}: "
+                f"every vertex must belong to a face"
+            )
+        raise ValueError(
+            f"{name_V}[{v}] belongs to no face of {name_F}; remove unreferenced vertices"
+        )
     # bowtie vertices: corner h = 3f + c sits at vertex tails[h]; the next corner around that
     # vertex is the twin of the corner's incoming edge (3f + (c + 2) % 3). One fan means that
     # the walk from one corner of the vertex (from the start of its open chain, on the
@@ -221,8 +242,9 @@ def check_mesh_topology(F: NDArray[np.int64], n_vertices: int, name_V: str | Non
     return topology
 
 
-def as_n_vertices(n_vertices: int | None, F: ArrayLike | None = None,
-                  name: str = "n_vertices") -> int:
+def as_n_vertices(
+    n_vertices: int | None, F: ArrayLike | None = None, name: str = "n_vertices"
+) -> int:
     """The number of vertices #V: an integer >= 1; ``None`` stands for ``F.max() + 1``."""
     if n_vertices is None:
         arr = np.asarray(F)
@@ -238,22 +260,31 @@ def as_n_vertices(n_vertices: int | None, F: ArrayLike | None = None,
 def _given_topology(topology, F, n, name_F):
     """The caller's MeshTopology, after a cheap test that it belongs to these faces."""
     if not isinstance(topology, MeshTopology):
-        raise ValueError(f"topology must be the MeshTopology that check_mesh_topology returns, "
-                         f"got {type(topology).__name__}")
+        raise ValueError(
+            f"topology must be the MeshTopology that check_mesh_topology returns, "
+            f"got {type(topology).__name__}"
+        )
     if n is not None and int(n) != topology.n_vertices:
-        raise ValueError(f"topology belongs to a mesh of {topology.n_vertices} vertices, but "
-                         f"n_vertices = {n}")
+        raise ValueError(
+            f"topology belongs to a mesh of {topology.n_vertices} vertices, but n_vertices = {n}"
+        )
     if F is not None and F is not topology.F:
         arr = np.asarray(F)
         if arr.shape != topology.F.shape or not np.array_equal(arr, topology.F):
-            raise ValueError(f"topology belongs to other faces than {name_F}: pass the faces "
-                             f"it was computed from")
+            raise ValueError(
+                f"topology belongs to other faces than {name_F}: pass the faces "
+                f"it was computed from"
+            )
     return topology
 
 
-def checked_faces(F: ArrayLike, n_vertices: int | None = None,
-                  topology: MeshTopology | None = None, name_F: str = "F",
-                  name_n: str = "n_vertices") -> MeshTopology:
+def checked_faces(
+    F: ArrayLike,
+    n_vertices: int | None = None,
+    topology: MeshTopology | None = None,
+    name_F: str = "F",
+    name_n: str = "n_vertices",
+) -> MeshTopology:
     """F checked at :func:`check_mesh`'s level over ``n_vertices`` vertices: its MeshTopology.
 
     With ``topology`` (a :class:`MeshTopology` from an earlier check of the same faces),
@@ -266,9 +297,13 @@ def checked_faces(F: ArrayLike, n_vertices: int | None = None,
     return check_mesh_topology(faces, n, None, name_F)
 
 
-def checked_mesh(V: ArrayLike, F: ArrayLike, topology: MeshTopology | None = None,
-                 name_V: str = "V", name_F: str = "F"
-                 ) -> tuple[NDArray[np.float64], MeshTopology]:
+def checked_mesh(
+    V: ArrayLike,
+    F: ArrayLike,
+    topology: MeshTopology | None = None,
+    name_V: str = "V",
+    name_F: str = "F",
+) -> tuple[NDArray[np.float64], MeshTopology]:
     """(V, its MeshTopology): :func:`check_mesh` once, or V alone checked against ``topology``."""
     V = as_vertices(V, name_V)
     if topology is not None:

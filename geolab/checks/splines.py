@@ -50,14 +50,13 @@ def as_knots(knots: ArrayLike, name: str = "knots") -> NDArray[np.float64]:
             f"{name}[{j}] = {_show(u[j])}"
         )
     if u[-1] == u[0]:
-        raise ValueError(
-            f"{name} must span an interval of positive length, all are {_show(u[0])}"
-        )
+        raise ValueError(f"{name} must span an interval of positive length, all are {_show(u[0])}")
     return u
 
 
-def check_knots_for_degree(knots: NDArray[np.float64], p: int, name: str = "knots",
-                           degree_name: str = "p") -> None:
+def check_knots_for_degree(
+    knots: NDArray[np.float64], p: int, name: str = "knots", degree_name: str = "p"
+) -> None:
     """Check that a knot vector has enough knots for at least one basis function of degree p."""
     if knots.size < p + 2:
         raise ValueError(
@@ -66,8 +65,9 @@ def check_knots_for_degree(knots: NDArray[np.float64], p: int, name: str = "knot
         )
 
 
-def check_multiplicity(knots: NDArray[np.float64], p: int, name: str = "knots",
-                       degree_name: str = "p") -> None:
+def check_multiplicity(
+    knots: NDArray[np.float64], p: int, name: str = "knots", degree_name: str = "p"
+) -> None:
     """No knot of a spline may repeat more than p+1 times.
 
     A run of p+2 equal knots makes a basis function vanish identically, so its control point
@@ -86,8 +86,9 @@ def check_multiplicity(knots: NDArray[np.float64], p: int, name: str = "knots",
             )
 
 
-def check_domain(knots: NDArray[np.float64], p: int, name: str = "knots",
-                 degree_name: str = "p") -> tuple[float, float]:
+def check_domain(
+    knots: NDArray[np.float64], p: int, name: str = "knots", degree_name: str = "p"
+) -> tuple[float, float]:
     """Return the trimmed domain (u_p, u_{k-p}) of a knot vector, checking that it is not empty."""
     k = knots.size - 1
     if k - p <= p or not knots[k - p] > knots[p]:
@@ -113,8 +114,14 @@ def as_points(P: ArrayLike, name: str = "P", n_expected: int | None = None) -> N
     return pts
 
 
-def check_point_count(n_points: int, knots: NDArray[np.float64], p: int, name: str = "P",
-                      knots_name: str = "knots", degree_name: str = "p") -> None:
+def check_point_count(
+    n_points: int,
+    knots: NDArray[np.float64],
+    p: int,
+    name: str = "P",
+    knots_name: str = "knots",
+    degree_name: str = "p",
+) -> None:
     """The number of control points must equal the number of basis functions, len(knots)-p-1."""
     expected = knots.size - p - 1
     if n_points != expected:
@@ -137,9 +144,14 @@ def check_enough_points(n_points: int, p: int, name: str = "P", degree_name: str
         )
 
 
-def as_spline_knots(knots: ArrayLike | None, n_points: int, p: int, name: str = "knots",
-                    degree_name: str = "p", points_name: str = "P"
-                    ) -> tuple[NDArray[np.float64], tuple[float, float]]:
+def as_spline_knots(
+    knots: ArrayLike | None,
+    n_points: int,
+    p: int,
+    name: str = "knots",
+    degree_name: str = "p",
+    points_name: str = "P",
+) -> tuple[NDArray[np.float64], tuple[float, float]]:
     """Check the knots of a spline with ``n_points`` control points of degree p: (knots, domain).
 
     The one check shared by curves and by each direction of a surface: enough control points
@@ -158,8 +170,9 @@ def as_spline_knots(knots: ArrayLike | None, n_points: int, p: int, name: str = 
     return t, check_domain(t, p, name, degree_name)
 
 
-def as_parameters(u: ArrayLike, interval: tuple[float, float],
-                  name: str = "u") -> NDArray[np.float64]:
+def as_parameters(
+    u: ArrayLike, interval: tuple[float, float], name: str = "u"
+) -> NDArray[np.float64]:
     """Parameters as a float array inside the closed ``interval`` (a, b).
 
     Values within ``DOMAIN_RTOL * (b - a)`` (at least ``DOMAIN_ULPS`` units in the last place of
@@ -185,8 +198,9 @@ def as_parameters(u: ArrayLike, interval: tuple[float, float],
     return arr
 
 
-def as_weights(w: ArrayLike, name: str = "w",
-               shape: Sequence[int] | None = None) -> NDArray[np.float64]:
+def as_weights(
+    w: ArrayLike, name: str = "w", shape: Sequence[int] | None = None
+) -> NDArray[np.float64]:
     """Weights of a rational curve or surface: finite and strictly positive, of ``shape``.
 
     A zero weight would remove its control point's influence and make the denominator of the

@@ -87,11 +87,18 @@ class MeshTopology:
         """(#E,) bool: True on the edges of one face."""
         return self.edge_half_edges[:, 1] < 0
 
-    def arrays(self) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray, np.ndarray,
-                              np.ndarray]:
+    def arrays(
+        self,
+    ) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
         """The six arrays of :func:`geolab.half_edge_topology`, in its order."""
-        return (self.E, self.face_edges, self.edge_faces, self.twin, self.edge_counts,
-                self.edge_half_edges)
+        return (
+            self.E,
+            self.face_edges,
+            self.edge_faces,
+            self.twin,
+            self.edge_counts,
+            self.edge_half_edges,
+        )
 
 
 def sort_edges(F: NDArray[np.int64], n_vertices: int) -> MeshTopology:
@@ -134,6 +141,13 @@ def sort_edges(F: NDArray[np.int64], n_vertices: int) -> MeshTopology:
     h0, h1 = edge_half_edges[two, 0], edge_half_edges[two, 1]
     twin[h0] = h1
     twin[h1] = h0
-    return MeshTopology(F=F, n_vertices=n, E=E, face_edges=edge_ids.reshape(-1, 3),
-                        edge_faces=edge_faces, twin=twin, edge_counts=counts,
-                        edge_half_edges=edge_half_edges)
+    return MeshTopology(
+        F=F,
+        n_vertices=n,
+        E=E,
+        face_edges=edge_ids.reshape(-1, 3),
+        edge_faces=edge_faces,
+        twin=twin,
+        edge_counts=counts,
+        edge_half_edges=edge_half_edges,
+    )

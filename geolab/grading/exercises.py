@@ -155,8 +155,14 @@ def generate(root=None, output=None, quiet=True):
     if ids:
         # One nbgrader run for all assignments: the assignment id is a glob to nbgrader.
         cmd = [
-            sys.executable, "-m", "nbgrader", "generate_assignment", "*",
-            "--no-db", "--force", f"--CourseDirectory.release_directory={out}",
+            sys.executable,
+            "-m",
+            "nbgrader",
+            "generate_assignment",
+            "*",
+            "--no-db",
+            "--force",
+            f"--CourseDirectory.release_directory={out}",
         ]
         proc = subprocess.run(cmd, cwd=root, env=_nbgrader_env(), capture_output=True, text=True)
         if proc.returncode != 0 or not quiet:
@@ -176,7 +182,9 @@ def _tree(folder):
     return {
         p.relative_to(folder).as_posix()
         for p in folder.rglob("*")
-        if p.is_file() and p.name != ".gitkeep" and ".ipynb_checkpoints" not in p.parts
+        if p.is_file()
+        and p.name != ".gitkeep"
+        and ".ipynb_checkpoints" not in p.parts
         and "__pycache__" not in p.parts
     }
 
@@ -192,7 +200,8 @@ def stale_files(root=None):
         generate(root, tmp)
         fresh, committed = _tree(tmp), _tree(root / EXERCISES)
         differ = {
-            name for name in fresh & committed
+            name
+            for name in fresh & committed
             if not filecmp.cmp(Path(tmp) / name, root / EXERCISES / name, shallow=False)
         }
         return sorted((fresh ^ committed) | differ)
@@ -259,7 +268,11 @@ def run_solutions(root=None, notebooks=None, timeout=SOLUTION_CELL_TIMEOUT):
     for path in paths:
         nb = nbformat.read(path, as_version=4)
         client = NotebookClient(
-            nb, timeout=timeout, kernel_name="python3", record_timing=False, coalesce_streams=True,
+            nb,
+            timeout=timeout,
+            kernel_name="python3",
+            record_timing=False,
+            coalesce_streams=True,
             resources={"metadata": {"path": str(path.parent)}},
         )
         client.execute()
@@ -299,8 +312,10 @@ def main(argv=None):
     for line in problems:
         print(line)
     if problems:
-        print("run `python -m geolab.grading.exercises generate` and commit exercises/",
-              file=sys.stderr)
+        print(
+            "run `python -m geolab.grading.exercises generate` and commit exercises/",
+            file=sys.stderr,
+        )
         return 1
     print("exercises/ is up to date and leaks nothing")
     return 0

@@ -81,8 +81,11 @@ def load_hints(notebook: str | os.PathLike[str]) -> Hints:
     return Hints(hints, list(data.get("mistake", [])))
 
 
-def feedback_markdown(notebook: str | os.PathLike[str], marks: Sequence[Mark],
-                      details: Mapping[str | None, tuple[str, str, str]]) -> str:
+def feedback_markdown(
+    notebook: str | os.PathLike[str],
+    marks: Sequence[Mark],
+    details: Mapping[str | None, tuple[str, str, str]],
+) -> str:
     """The feedback of one submission as Markdown.
 
     ``marks``: its :class:`~.grade.Mark` list; ``details``: {question: (what went wrong,
@@ -90,8 +93,7 @@ def feedback_markdown(notebook: str | os.PathLike[str], marks: Sequence[Mark],
     """
     total = sum(m.score for m in marks)
     most = sum(m.max_score for m in marks)
-    lines = [f"# Feedback on `{Path(notebook).name}`", "",
-             f"**{total:g} of {most:g} points.**", ""]
+    lines = [f"# Feedback on `{Path(notebook).name}`", "", f"**{total:g} of {most:g} points.**", ""]
     for m in marks:
         what, last_call, hint = details.get(m.question, (m.reason, "", ""))
         mark = "passed" if m.score == m.max_score and m.max_score else "to work on"
@@ -107,9 +109,13 @@ def feedback_markdown(notebook: str | os.PathLike[str], marks: Sequence[Mark],
     return "\n".join(lines).rstrip() + "\n"
 
 
-def write_feedback(folder: str | os.PathLike[str], relative: str | os.PathLike[str],
-                   notebook: str | os.PathLike[str], marks: Sequence[Mark],
-                   details: Mapping[str | None, tuple[str, str, str]]) -> Path:
+def write_feedback(
+    folder: str | os.PathLike[str],
+    relative: str | os.PathLike[str],
+    notebook: str | os.PathLike[str],
+    marks: Sequence[Mark],
+    details: Mapping[str | None, tuple[str, str, str]],
+) -> Path:
     """Write ``folder/relative`` (``.md``) for one submission; return its path."""
     path = Path(folder) / Path(relative).with_suffix(".md")
     path.parent.mkdir(parents=True, exist_ok=True)

@@ -64,13 +64,22 @@ from .exercises import (
     solution_notebooks,
 )
 from .feedback import load_hints, write_feedback
+from .guard import spec_of
 from .kernel import Limits, kernel_pool, sandbox_problems, sandboxed
 from .runner import Outcome, run_plan, short
-from .guard import spec_of
 from .scan import parse_rule, question_uses, tampering
 
-__all__ = ["Mark", "Source", "load_sources", "grade_notebook", "grade_paths", "main",
-           "DEFAULT_TIMEOUT", "DEFAULT_GRACE", "FIELDS"]
+__all__ = [
+    "Mark",
+    "Source",
+    "load_sources",
+    "grade_notebook",
+    "grade_paths",
+    "main",
+    "DEFAULT_TIMEOUT",
+    "DEFAULT_GRACE",
+    "FIELDS",
+]
 
 #: Default time one cell may run before it is interrupted, in seconds.
 DEFAULT_TIMEOUT = 30
@@ -196,8 +205,10 @@ def _assemble(source, submitted):
             added_after.setdefault(anchor, []).append(cell)
 
     notes = {}  # test grade_id -> note about the submitted copy of that cell
-    plan = [("added", nbformat.v4.new_code_cell(_text(c.get("source"))), "added cell")
-            for c in added_after.get(None, [])]
+    plan = [
+        ("added", nbformat.v4.new_code_cell(_text(c.get("source"))), "added cell")
+        for c in added_after.get(None, [])
+    ]
     for cell in source.nb.cells:
         key = _key(cell)
         if is_solution_cell(cell) and cell.cell_type == "code":
@@ -211,15 +222,21 @@ def _assemble(source, submitted):
             if mine is None:
                 notes[key] = "test cell deleted in the submission; the original was run"
             elif _text(mine.get("source")).strip() not in (
-                _visible(cell.source).strip(), cell.source.strip()
+                _visible(cell.source).strip(),
+                cell.source.strip(),
             ):
                 notes[key] = "test cell edited in the submission; the original was run"
             plan.append(("test", nbformat.v4.new_code_cell(cell.source), key))
         elif cell.cell_type == "code":
             plan.append(("setup", nbformat.v4.new_code_cell(cell.source), key))
         for extra in added_after.get(key, []):
-            plan.append(("added", nbformat.v4.new_code_cell(_text(extra.get("source"))),
-                         f"added cell after {key}"))
+            plan.append(
+                (
+                    "added",
+                    nbformat.v4.new_code_cell(_text(extra.get("source"))),
+                    f"added cell after {key}",
+                )
+            )
     return plan, notes
 
 
@@ -251,8 +268,11 @@ def _copying(source, plan):
             continue
         if role != "test":
             continue
-        before = [c.source for i, (r, c, _) in enumerate(plan[:index])
-                  if r in ("answer", "added") and c is not None]
+        before = [
+            c.source
+            for i, (r, c, _) in enumerate(plan[:index])
+            if r in ("answer", "added") and c is not None
+        ]
         found = question_uses(cell.source, before, rule)
         if found:
             out[name] = found
@@ -261,13 +281,17 @@ def _copying(source, plan):
 
 def _copying_reason(found):
     names = ", ".join(found)
-    which = "which this exercise asks you to write" if len(found) == 1 else (
-        "which this exercise asks you to write yourself")
+    which = (
+        "which this exercise asks you to write"
+        if len(found) == 1
+        else ("which this exercise asks you to write yourself")
+    )
     return f"uses {names}, {which} (the rule is in the exercise's text)"
 
 
-def grade_notebook(path, sources, timeout=DEFAULT_TIMEOUT, grace=DEFAULT_GRACE, limits=None,
-                   details=None):
+def grade_notebook(
+    path, sources, timeout=DEFAULT_TIMEOUT, grace=DEFAULT_GRACE, limits=None, details=None
+):
     """Grade one submitted notebook; return its list of :class:`Mark`.
 
     ``details``, if a dict, receives {question: (what went wrong, last call of the student's
@@ -293,8 +317,7 @@ def grade_notebook(path, sources, timeout=DEFAULT_TIMEOUT, grace=DEFAULT_GRACE, 
     if limits is not None and not limits.cpu:
         # CPU seconds of one kernel process: every cell at its timeout, and some.
         cells = len(source.nb.cells) + len(nb.cells)
-        limits = Limits(timeout * (cells + 2) + 30, limits.memory, limits.files,
-                        limits.processes)
+        limits = Limits(timeout * (cells + 2) + 30, limits.memory, limits.files, limits.processes)
     try:
         plan, notes = _assemble(source, nb)
         copying = _copying(source, plan)
@@ -313,8 +336,11 @@ def grade_notebook(path, sources, timeout=DEFAULT_TIMEOUT, grace=DEFAULT_GRACE, 
         reason = outcome.reason
         if question in notes:
             reason = f"{reason} ({notes[question]})"
-        hint = "" if outcome.passed or question in copying or outcome.forbidden else (
-            source.hints.for_failure(question, outcome.detail or reason))
+        hint = (
+            ""
+            if outcome.passed or question in copying or outcome.forbidden
+            else (source.hints.for_failure(question, outcome.detail or reason))
+        )
         if not outcome.passed:
             details[question] = (short(reason, 1000), outcome.last_call, hint)
             reason = short(reason, 300)
@@ -331,15 +357,27 @@ def _expand(paths):
     out = []
     for p in map(Path, paths):
         if p.is_dir():
-            out += [(q, q.relative_to(p)) for q in sorted(p.rglob("*.ipynb"))
-                    if ".ipynb_checkpoints" not in q.parts]
+            out += [
+                (q, q.relative_to(p))
+                for q in sorted(p.rglob("*.ipynb"))
+                if ".ipynb_checkpoints" not in q.parts
+            ]
         else:
             out.append((p, Path(p.name)))
     return out
 
 
-def grade_paths(paths, solutions=None, timeout=DEFAULT_TIMEOUT, jobs=1, grace=DEFAULT_GRACE,
-                limits=None, feedback=None, require_sandbox=False, warn=None):
+def grade_paths(
+    paths,
+    solutions=None,
+    timeout=DEFAULT_TIMEOUT,
+    jobs=1,
+    grace=DEFAULT_GRACE,
+    limits=None,
+    feedback=None,
+    require_sandbox=False,
+    warn=None,
+):
     """Grade notebooks (folders stand for the notebooks under them); return all marks.
 
     ``jobs`` submissions are graded at the same time, each in its own sandboxed kernel
@@ -371,8 +409,9 @@ def grade_paths(paths, solutions=None, timeout=DEFAULT_TIMEOUT, jobs=1, grace=DE
 
     # The pooled kernels' CPU limit: every cell of the longest notebook at its timeout.
     cells = max([len(s.nb.cells) for s in sources.values()] or [0])
-    pool_limits = Limits(limits.cpu or timeout * (2 * cells + 52) + 30, limits.memory,
-                         limits.files, limits.processes)
+    pool_limits = Limits(
+        limits.cpu or timeout * (2 * cells + 52) + 30, limits.memory, limits.files, limits.processes
+    )
     with kernel_pool(pool_limits, min(max(1, jobs), max(1, len(tasks)))):
         if jobs <= 1 or len(tasks) <= 1:
             results = list(map(one, tasks))
@@ -404,8 +443,17 @@ def format_table(marks):
     widths = [max(len(r[i]) for r in rows) for i in range(4)]
     lines = []
     for r in rows:
-        lines.append("  ".join([r[0].ljust(widths[0]), r[1].ljust(widths[1]),
-                                r[2].rjust(widths[2]), r[3].rjust(widths[3]), r[4]]).rstrip())
+        lines.append(
+            "  ".join(
+                [
+                    r[0].ljust(widths[0]),
+                    r[1].ljust(widths[1]),
+                    r[2].rjust(widths[2]),
+                    r[3].rjust(widths[3]),
+                    r[4],
+                ]
+            ).rstrip()
+        )
     return "\n".join(lines)
 
 
@@ -416,27 +464,47 @@ def main(argv=None):
         "included). Each submission runs in its own sandboxed kernel; the tests run here.",
     )
     parser.add_argument("submissions", nargs="+", help="notebooks, or folders of notebooks")
-    parser.add_argument("--timeout", type=float, default=DEFAULT_TIMEOUT,
-                        help=f"seconds one cell may run before it is interrupted "
-                        f"(default {DEFAULT_TIMEOUT})")
-    parser.add_argument("--grace", type=float, default=DEFAULT_GRACE,
-                        help="seconds an interrupted kernel has to come back before it is "
-                        f"restarted (default {DEFAULT_GRACE})")
+    parser.add_argument(
+        "--timeout",
+        type=float,
+        default=DEFAULT_TIMEOUT,
+        help=f"seconds one cell may run before it is interrupted (default {DEFAULT_TIMEOUT})",
+    )
+    parser.add_argument(
+        "--grace",
+        type=float,
+        default=DEFAULT_GRACE,
+        help="seconds an interrupted kernel has to come back before it is "
+        f"restarted (default {DEFAULT_GRACE})",
+    )
     parser.add_argument("--json", metavar="FILE", help="write the marks as a JSON list")
     parser.add_argument("--csv", metavar="FILE", help="write the marks as CSV")
-    parser.add_argument("--feedback", metavar="DIR",
-                        help="write one Markdown feedback file per notebook here (default: "
-                        "feedback/ beside the --json or --csv file, if one is given)")
-    parser.add_argument("--jobs", type=int, default=1,
-                        help="how many submissions to grade at once (default 1)")
-    parser.add_argument("--memory", type=float, default=DEFAULT_MEMORY,
-                        help=f"memory limit of each kernel in MB (default {DEFAULT_MEMORY}; "
-                        "0: none)")
-    parser.add_argument("--require-sandbox", action="store_true",
-                        help="refuse to grade where the kernels cannot be sandboxed with "
-                        "bubblewrap (default: grade, with a warning naming what does not hold)")
-    parser.add_argument("--solutions", metavar="DIR",
-                        help=f"the solution notebooks (default: the course's {SOLUTIONS}/)")
+    parser.add_argument(
+        "--feedback",
+        metavar="DIR",
+        help="write one Markdown feedback file per notebook here (default: "
+        "feedback/ beside the --json or --csv file, if one is given)",
+    )
+    parser.add_argument(
+        "--jobs", type=int, default=1, help="how many submissions to grade at once (default 1)"
+    )
+    parser.add_argument(
+        "--memory",
+        type=float,
+        default=DEFAULT_MEMORY,
+        help=f"memory limit of each kernel in MB (default {DEFAULT_MEMORY}; 0: none)",
+    )
+    parser.add_argument(
+        "--require-sandbox",
+        action="store_true",
+        help="refuse to grade where the kernels cannot be sandboxed with "
+        "bubblewrap (default: grade, with a warning naming what does not hold)",
+    )
+    parser.add_argument(
+        "--solutions",
+        metavar="DIR",
+        help=f"the solution notebooks (default: the course's {SOLUTIONS}/)",
+    )
     args = parser.parse_args(argv)
     if args.timeout <= 0:
         parser.error("--timeout must be positive")
@@ -450,8 +518,16 @@ def main(argv=None):
 
     limits = Limits(cpu=0, memory=args.memory)  # cpu 0: set per notebook (see grade_notebook)
     try:
-        marks = grade_paths(args.submissions, args.solutions, args.timeout, args.jobs,
-                            args.grace, limits, feedback, args.require_sandbox)
+        marks = grade_paths(
+            args.submissions,
+            args.solutions,
+            args.timeout,
+            args.jobs,
+            args.grace,
+            limits,
+            feedback,
+            args.require_sandbox,
+        )
     except RuntimeError as error:
         if str(error).startswith("no sandbox here"):
             print(f"geolab-grade: {error}", file=sys.stderr)

@@ -43,12 +43,33 @@ import types
 LOG = "_geolab_guard_log"
 CALL = "kernel_call"
 #: Class attributes never replaced (display, comparison, attribute machinery).
-_KEEP = frozenset({
-    "__repr__", "__str__", "__format__", "__hash__", "__eq__", "__ne__", "__init_subclass__",
-    "__subclasshook__", "__getattr__", "__getattribute__", "__setattr__", "__delattr__",
-    "__dir__", "__sizeof__", "__reduce__", "__reduce_ex__", "__getstate__", "__setstate__",
-    "__del__", "__class_getitem__", "__new__", "__copy__", "__deepcopy__",
-})
+_KEEP = frozenset(
+    {
+        "__repr__",
+        "__str__",
+        "__format__",
+        "__hash__",
+        "__eq__",
+        "__ne__",
+        "__init_subclass__",
+        "__subclasshook__",
+        "__getattr__",
+        "__getattribute__",
+        "__setattr__",
+        "__delattr__",
+        "__dir__",
+        "__sizeof__",
+        "__reduce__",
+        "__reduce_ex__",
+        "__getstate__",
+        "__setstate__",
+        "__del__",
+        "__class_getitem__",
+        "__new__",
+        "__copy__",
+        "__deepcopy__",
+    }
+)
 
 
 class ForbiddenError(RuntimeError):
@@ -65,7 +86,7 @@ def classify(entry, geolab_classes=None):
     """
     text = str(entry).strip().rstrip("(").strip()
     if text.startswith("geolab."):
-        text = text[len("geolab."):]
+        text = text[len("geolab.") :]
         if "." not in text:
             return ("geolab", text)
         head, _, rest = text.partition(".")
@@ -82,8 +103,12 @@ def classify(entry, geolab_classes=None):
 
 def spec_of(must_not_use, may_use=()):
     """The JSON-ready rule that :func:`install` takes, from the notebook's metadata lists."""
-    spec = {"geolab": [], "methods": [], "peers": [],
-            "may": sorted({str(n).strip().rsplit(".", 1)[-1] for n in may_use or []})}
+    spec = {
+        "geolab": [],
+        "methods": [],
+        "peers": [],
+        "may": sorted({str(n).strip().rsplit(".", 1)[-1] for n in may_use or []}),
+    }
     for entry in must_not_use or []:
         kind = classify(entry)
         if kind[0] == "geolab":
@@ -101,13 +126,15 @@ def kernel_cell(spec, source=None):
     from pathlib import Path
 
     source = source if source is not None else Path(__file__).read_text(encoding="utf-8")
-    return (f"def _geolab_guard_setup(source={source!r}, spec={json.dumps(spec)!r}):\n"
-            "    import json\n"
-            "    space = {'__name__': 'geolab_grading_guard'}\n"
-            "    exec(compile(source, '<geolab grading guard>', 'exec'), space)\n"
-            "    space['install'](json.loads(spec))\n"
-            "_geolab_guard_setup()\n"
-            "del _geolab_guard_setup\n")
+    return (
+        f"def _geolab_guard_setup(source={source!r}, spec={json.dumps(spec)!r}):\n"
+        "    import json\n"
+        "    space = {'__name__': 'geolab_grading_guard'}\n"
+        "    exec(compile(source, '<geolab grading guard>', 'exec'), space)\n"
+        "    space['install'](json.loads(spec))\n"
+        "_geolab_guard_setup()\n"
+        "del _geolab_guard_setup\n"
+    )
 
 
 def _trusted_roots():
@@ -168,8 +195,11 @@ class _Guard:
     # -- deciding ----------------------------------------------------------------------------
     def _register_geolab(self):
         for name, module in list(sys.modules.items()):
-            if module is None or name in self.scanned or not (
-                    name == "geolab" or name.startswith("geolab.")):
+            if (
+                module is None
+                or name in self.scanned
+                or not (name == "geolab" or name.startswith("geolab."))
+            ):
                 continue
             self.scanned.add(name)
             if name == "geolab" and getattr(module, "__file__", None):
@@ -177,13 +207,20 @@ class _Guard:
             for value in list(vars(module).values()):
                 if id(value) in self.wrapped:
                     continue
-                if callable(value) and not isinstance(value, type) and getattr(
-                        value, "__module__", None) == name:
+                if (
+                    callable(value)
+                    and not isinstance(value, type)
+                    and getattr(value, "__module__", None) == name
+                ):
                     _codes(value, self.geolab_code)
                 elif isinstance(value, type) and value.__module__ == name:
                     for attr in list(vars(value).values()):
-                        for f in (attr, getattr(attr, "__func__", None),
-                                  getattr(attr, "fget", None), getattr(attr, "fset", None)):
+                        for f in (
+                            attr,
+                            getattr(attr, "__func__", None),
+                            getattr(attr, "fget", None),
+                            getattr(attr, "fset", None),
+                        ):
                             if isinstance(f, types.FunctionType) and id(f) not in self.wrapped:
                                 _codes(f, self.geolab_code)
 
@@ -201,7 +238,9 @@ class _Guard:
 
     def check(self, label, frame):
         """Raise ForbiddenError (and log it) if armed and the caller is the student's."""
-        deciding, student, outer = True, False, None
+        # the first frame that is neither a library's nor geolab's decides: any such frame (the
+        # student's code, or an alias of the function as the answer itself) is a use
+        deciding, outer = True, None
         f = frame
         while f is not None:
             code = f.f_code
@@ -211,7 +250,7 @@ class _Guard:
                 if self._is_geolab(code):
                     return  # geolab's own code uses its helpers
                 if not self._is_library(code):
-                    student, deciding = True, False
+                    deciding = False
             f = f.f_back
         if outer is None:
             return  # not armed: the student's own cells, exploring
@@ -220,7 +259,8 @@ class _Guard:
             log.append(label)
         raise ForbiddenError(
             f"{label} is forbidden in this exercise's answers (the rule is in the exercise's "
-            "text): write that part yourself")
+            "text): write that part yourself"
+        )
 
     # -- replacing ---------------------------------------------------------------------------
     def wrap(self, func, label):
@@ -251,9 +291,16 @@ class _Guard:
             if value.fget is None:
                 return None
             return property(self.wrap(value.fget, label), value.fset, value.fdel, value.__doc__)
-        if isinstance(value, types.FunctionType) or callable(value) and type(value).__name__ in (
-                "method_descriptor", "builtin_function_or_method", "wrapper_descriptor",
-                "cython_function_or_method"):
+        if isinstance(value, types.FunctionType) or (
+            callable(value)
+            and type(value).__name__
+            in (
+                "method_descriptor",
+                "builtin_function_or_method",
+                "wrapper_descriptor",
+                "cython_function_or_method",
+            )
+        ):
             return self.wrap(value, label)
         return None
 
@@ -281,8 +328,9 @@ class _Guard:
 
     def replace_everywhere(self, obj, new, prefixes):
         for mname, module in list(sys.modules.items()):
-            if module is None or not (mname in prefixes or mname.startswith(
-                    tuple(p + "." for p in prefixes))):
+            if module is None or not (
+                mname in prefixes or mname.startswith(tuple(p + "." for p in prefixes))
+            ):
                 continue
             try:
                 items = list(vars(module).items())
@@ -318,18 +366,21 @@ class _Guard:
                 if attr in self.may or getattr(value, "__module__", None) != home:
                     continue
                 if callable(value) and not isinstance(value, types.ModuleType):
-                    targets.setdefault(id(value), (
-                        value, f"{home}.{attr} (in the module of geolab.{name})"))
+                    targets.setdefault(
+                        id(value), (value, f"{home}.{attr} (in the module of geolab.{name})")
+                    )
         for obj, label in targets.values():
             if isinstance(obj, type):
                 self.wrap_class(obj, label)
             elif callable(obj):
                 self.replace_everywhere(obj, self.wrap(obj, label), ("geolab",))
-        classes = [v for n, m in list(sys.modules.items())
-                   if m is not None and (n == "geolab" or n.startswith("geolab."))
-                   for v in list(vars(m).values())
-                   if isinstance(v, type) and str(getattr(v, "__module__", "")).startswith(
-                       "geolab")]
+        classes = [
+            v
+            for n, m in list(sys.modules.items())
+            if m is not None and (n == "geolab" or n.startswith("geolab."))
+            for v in list(vars(m).values())
+            if isinstance(v, type) and str(getattr(v, "__module__", "")).startswith("geolab")
+        ]
         for owner, name in self.methods:
             if owner is not None:
                 klass = getattr(geolab, owner, None)
@@ -338,8 +389,9 @@ class _Guard:
             else:
                 for klass in {id(c): c for c in classes}.values():
                     if name in vars(klass):
-                        self.wrap_method(klass, name, f"the .{name} method of geolab's "
-                                                      f"{klass.__name__}")
+                        self.wrap_method(
+                            klass, name, f"the .{name} method of geolab's {klass.__name__}"
+                        )
 
     def patch_peer(self, path):
         if path in self.done:

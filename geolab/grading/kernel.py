@@ -90,8 +90,16 @@ class Limits:
         self.cpu, self.memory, self.files, self.processes = cpu, memory, files, processes
 
     def argv(self):
-        return ["--cpu", str(self.cpu), "--memory", str(self.memory), "--files",
-                str(self.files), "--processes", str(self.processes)]
+        return [
+            "--cpu",
+            str(self.cpu),
+            "--memory",
+            str(self.memory),
+            "--files",
+            str(self.files),
+            "--processes",
+            str(self.processes),
+        ]
 
     def key(self):
         return (float(self.memory), float(self.files), int(self.processes))
@@ -122,8 +130,9 @@ def sandbox_problems():
     """What the sandbox does not guarantee on this machine, as sentences."""
     reason = _sandbox.probe(HEADLESS)
     out = [f"{reason}."] if reason else []
-    return out + _sandbox.problems(reason is None, _sandbox.cgroup_kind() is not None
-                                   and reason is None)
+    return out + _sandbox.problems(
+        reason is None, _sandbox.cgroup_kind() is not None and reason is None
+    )
 
 
 def _manager_class():
@@ -153,8 +162,12 @@ class _Instance:
         import zmq
 
         box = self.box
-        km = _manager_class()(kernel_name="python3", context=_context(), transport="ipc",
-                              ip=os.path.join(box.ipc, "k"))
+        km = _manager_class()(
+            kernel_name="python3",
+            context=_context(),
+            transport="ipc",
+            ip=os.path.join(box.ipc, "k"),
+        )
         km.geolab_box = box
         km.connection_file = os.path.join(box.ipc, "kernel.json")
         if box.bwrap:
@@ -162,17 +175,24 @@ class _Instance:
             # stop bwrap itself (and, with it, the kernel).
             km.kernel_spec.interrupt_mode = "message"
         self.km = km
-        km.start_kernel(cwd=box.root if box.bwrap else box.cwd, env=box.env(),
-                        stdout=subprocess_devnull(), stderr=subprocess_devnull())
+        km.start_kernel(
+            cwd=box.root if box.bwrap else box.cwd,
+            env=box.env(),
+            stdout=subprocess_devnull(),
+            stderr=subprocess_devnull(),
+        )
         self.kc = km.client(context=_context())
         self.kc.start_channels(shell=True, iopub=False, stdin=False, hb=False, control=False)
         self.monitor = self.kc.shell_channel.socket.get_monitor_socket(
-            zmq.EVENT_CONNECTED | zmq.EVENT_DISCONNECTED)
+            zmq.EVENT_CONNECTED | zmq.EVENT_DISCONNECTED
+        )
         self._wait_ready(60)
         reply = self.request(preamble, 60)
         if reply is None or reply.get("status") != "ok":
-            raise KernelLost("the grader could not prepare the kernel: "
-                             f"{cap((reply or {}).get('evalue', 'no reply'))}")
+            raise KernelLost(
+                "the grader could not prepare the kernel: "
+                f"{cap((reply or {}).get('evalue', 'no reply'))}"
+            )
 
     def _wait_ready(self, seconds):
         deadline = time.monotonic() + seconds
@@ -225,8 +245,10 @@ class _Instance:
                         time.sleep(0.05)
                     if not self.is_alive():
                         raise KernelLost("the kernel died") from None
-                    raise KernelLost(f"the kernel sent a message over the grader's cap of "
-                                     f"{MAX_MESSAGE // 2**20} MB (refused unread)") from None
+                    raise KernelLost(
+                        f"the kernel sent a message over the grader's cap of "
+                        f"{MAX_MESSAGE // 2**20} MB (refused unread)"
+                    ) from None
                 if not self.is_alive():
                     raise KernelLost("the kernel died") from None
                 continue
@@ -240,16 +262,23 @@ class _Instance:
         self.km.interrupt_kernel()
 
     def send(self, code, **extra):
-        return self.kc.execute(code, silent=False, store_history=False, allow_stdin=False,
-                               stop_on_error=False, **extra)
+        return self.kc.execute(
+            code, silent=False, store_history=False, allow_stdin=False, stop_on_error=False, **extra
+        )
 
     def request(self, code, timeout):
         return self.wait(self.send(code), timeout)
 
     def close(self):
         """Stop the kernel; return only when every process it started is gone."""
-        kc, km, monitor, self.kc, self.km, self.monitor = self.kc, self.km, self.monitor, None, \
-            None, None
+        kc, km, monitor, self.kc, self.km, self.monitor = (
+            self.kc,
+            self.km,
+            self.monitor,
+            None,
+            None,
+            None,
+        )
         try:
             if monitor is not None:
                 try:
@@ -281,8 +310,14 @@ class _Zygote:
         view = _sandbox.geolab_view()
         self.proc = subprocess.Popen(
             [sys_executable(), "-s", os.path.join(view, "launcher", "sandbox.py"), "--zygote"],
-            stdin=subprocess.PIPE, stdout=subprocess.PIPE, stderr=subprocess.DEVNULL,
-            env=_sandbox.sandbox_env(HEADLESS), cwd="/", text=True, start_new_session=True)
+            stdin=subprocess.PIPE,
+            stdout=subprocess.PIPE,
+            stderr=subprocess.DEVNULL,
+            env=_sandbox.sandbox_env(HEADLESS),
+            cwd="/",
+            text=True,
+            start_new_session=True,
+        )
         self.lock = threading.Lock()
 
     def spawn(self, request, timeout=60):
@@ -329,8 +364,12 @@ def _zygote():
 
 def forking():
     """True if kernels are forked from the warm fork server here (bwrap, as root)."""
-    return sandboxed() and os.geteuid() == 0 and _sandbox.cgroup_kind() is not None and (
-        os.environ.get("GEOLAB_GRADE_NO_FORK") != "1")
+    return (
+        sandboxed()
+        and os.geteuid() == 0
+        and _sandbox.cgroup_kind() is not None
+        and (os.environ.get("GEOLAB_GRADE_NO_FORK") != "1")
+    )
 
 
 def sys_executable():
@@ -364,17 +403,29 @@ class _ForkedInstance(_Instance):
 
         box = self.box
         connection_file = os.path.join(box.ipc, "kernel.json")
-        write_connection_file(connection_file, ip=os.path.join(box.ipc, "k"), transport="ipc",
-                              key=secrets.token_hex(16).encode(), kernel_name="python3")
+        write_connection_file(
+            connection_file,
+            ip=os.path.join(box.ipc, "k"),
+            transport="ipc",
+            key=secrets.token_hex(16).encode(),
+            kernel_name="python3",
+        )
         box.give(connection_file)
         r, w = os.pipe()
         try:
             cmd = box.command(["/bin/sh", "-c", "echo ready && exec sleep 2147483647"])
             at = cmd.index(box.bwrap) + 1
             cmd[at:at] = ["--info-fd", str(w)]
-            self.proc = subprocess.Popen(cmd, env=box.env(), stdin=subprocess.DEVNULL,
-                                         stdout=subprocess.PIPE, stderr=subprocess.DEVNULL,
-                                         pass_fds=[w], cwd=box.root, start_new_session=True)
+            self.proc = subprocess.Popen(
+                cmd,
+                env=box.env(),
+                stdin=subprocess.DEVNULL,
+                stdout=subprocess.PIPE,
+                stderr=subprocess.DEVNULL,
+                pass_fds=[w],
+                cwd=box.root,
+                start_new_session=True,
+            )
             os.close(w)
             w = None
             info, deadline = b"", time.monotonic() + 60
@@ -388,29 +439,44 @@ class _ForkedInstance(_Instance):
                     break
                 info += chunk
             ns = json.loads(info.decode() or "{}").get("child-pid")
-            if not ns or not select.select([self.proc.stdout], [], [], 60)[0] or (
-                    self.proc.stdout.readline() != b"ready\n"):
+            if (
+                not ns
+                or not select.select([self.proc.stdout], [], [], 60)[0]
+                or (self.proc.stdout.readline() != b"ready\n")
+            ):
                 raise KernelLost("the sandbox did not start")
         finally:
             os.close(r)
             if w is not None:
                 os.close(w)
-        self.pid = _zygote().spawn({
-            "ns": ns, "uid": box.uid,
-            "cgroup": box.cgroup.procs_files if box.cgroup is not None else [],
-            "limits": [box.limits.cpu, box.limits.memory, box.limits.files,
-                       box.limits.processes],
-            "env": _sandbox.sandbox_env(HEADLESS), "connection_file": connection_file})
+        self.pid = _zygote().spawn(
+            {
+                "ns": ns,
+                "uid": box.uid,
+                "cgroup": box.cgroup.procs_files if box.cgroup is not None else [],
+                "limits": [
+                    box.limits.cpu,
+                    box.limits.memory,
+                    box.limits.files,
+                    box.limits.processes,
+                ],
+                "env": _sandbox.sandbox_env(HEADLESS),
+                "connection_file": connection_file,
+            }
+        )
         self.kc = BlockingKernelClient(connection_file=connection_file, context=_context())
         self.kc.load_connection_file()
         self.kc.start_channels(shell=True, iopub=False, stdin=False, hb=False, control=True)
         self.monitor = self.kc.shell_channel.socket.get_monitor_socket(
-            zmq.EVENT_CONNECTED | zmq.EVENT_DISCONNECTED)
+            zmq.EVENT_CONNECTED | zmq.EVENT_DISCONNECTED
+        )
         self._wait_ready(60)
         reply = self.request(preamble, 60)
         if reply is None or reply.get("status") != "ok":
-            raise KernelLost("the grader could not prepare the kernel: "
-                             f"{cap((reply or {}).get('evalue', 'no reply'))}")
+            raise KernelLost(
+                "the grader could not prepare the kernel: "
+                f"{cap((reply or {}).get('evalue', 'no reply'))}"
+            )
 
     def is_alive(self):
         if self.pid is None or self.proc is None or self.proc.poll() is not None:
@@ -420,16 +486,23 @@ class _ForkedInstance(_Instance):
                 fields = dict(line.split(":", 1) for line in fh if ":" in line)
         except OSError:
             return False
-        return (not fields.get("State", "").strip().startswith(("Z", "X"))
-                and fields.get("Uid", "").split()[:1] == [str(self.box.uid)])
+        return not fields.get("State", "").strip().startswith(("Z", "X")) and fields.get(
+            "Uid", ""
+        ).split()[:1] == [str(self.box.uid)]
 
     def interrupt(self):
         msg = self.kc.session.msg("interrupt_request", content={})
         self.kc.control_channel.send(msg)
 
     def close(self):
-        kc, monitor, proc, self.kc, self.monitor, self.proc = self.kc, self.monitor, \
-            self.proc, None, None, None
+        kc, monitor, proc, self.kc, self.monitor, self.proc = (
+            self.kc,
+            self.monitor,
+            self.proc,
+            None,
+            None,
+            None,
+        )
         try:
             if monitor is not None:
                 try:
@@ -509,7 +582,7 @@ def _geolab_setup(source={WIRE_SOURCE!r}):
         finally:
             conn.close()
     return serve
-{names['serve']} = _geolab_setup()
+{names["serve"]} = _geolab_setup()
 del _geolab_setup
 {warm}
 """
@@ -525,8 +598,7 @@ class Pool:
         self.closing = threading.Event()
         self.live = set()
         self.lock = threading.Lock()
-        self.threads = [threading.Thread(target=self._fill, daemon=True)
-                        for _ in range(self.size)]
+        self.threads = [threading.Thread(target=self._fill, daemon=True) for _ in range(self.size)]
         for thread in self.threads:
             thread.start()
 
@@ -664,11 +736,13 @@ class Kernel:
         try:
             self.instance.interrupt()
         except Exception as error:
-            raise KernelLost(f"timed out after {timeout:g} s and could not be interrupted "
-                             f"({cap(error, 200)})") from None
+            raise KernelLost(
+                f"timed out after {timeout:g} s and could not be interrupted ({cap(error, 200)})"
+            ) from None
         if self._wait(msg_id, self.grace) is None:
-            raise KernelLost(f"timed out after {timeout:g} s and ignored the interrupt for "
-                             f"{self.grace:g} s")
+            raise KernelLost(
+                f"timed out after {timeout:g} s and ignored the interrupt for {self.grace:g} s"
+            )
         raise Interrupted(f"timed out after {timeout:g} s and was interrupted")
 
     def run(self, code):
@@ -724,9 +798,12 @@ class Session:
         self.listener.settimeout(min(60.0, max(1.0, deadline - time.monotonic())))
         # Through user_expressions, which no input transformer of the student rewrites.
         self.msg_id = kernel.kc.execute(
-            "", silent=True, store_history=False, allow_stdin=False,
-            user_expressions={"serve": f"{kernel.names['serve']}({self.address!r}, "
-                                       f"{key.hex()!r})"})
+            "",
+            silent=True,
+            store_history=False,
+            allow_stdin=False,
+            user_expressions={"serve": f"{kernel.names['serve']}({self.address!r}, {key.hex()!r})"},
+        )
         try:
             self.conn, _ = self.listener.accept()
             self.conn.settimeout(max(1.0, deadline - time.monotonic()))
@@ -757,8 +834,10 @@ class Session:
     def _recv(self, limit):
         (size,) = struct.unpack(">Q", self._read(8))
         if size > limit:
-            raise ReplyTooLarge(f"the kernel sent a reply of {size / 2**20:.0f} MB, over the "
-                                f"grader's cap of {limit / 2**20:.0f} MB (refused unread)")
+            raise ReplyTooLarge(
+                f"the kernel sent a reply of {size / 2**20:.0f} MB, over the "
+                f"grader's cap of {limit / 2**20:.0f} MB (refused unread)"
+            )
         return self._read(size)
 
     def _exchange(self, request):
@@ -788,7 +867,7 @@ class Session:
             return json.loads(self._recv(MAX_REPLY))
         except ReplyTooLarge as error:
             raise KernelLost(str(error)) from None
-        except socket.timeout:
+        except TimeoutError:
             raise KernelLost("the kernel's reply stalled past the deadline") from None
         except (EOFError, OSError, ValueError) as error:
             reply = self.kernel._wait(self.msg_id, self.kernel.grace)
@@ -813,16 +892,19 @@ class Session:
             try:
                 out["value"] = _capped(decode(out["value"]))
             except (ValueError, TypeError, KeyError, IndexError, RecursionError) as error:
-                raise KernelLost(f"the kernel's reply is not wire data ({cap(error, 100)})") \
-                    from None
+                raise KernelLost(
+                    f"the kernel's reply is not wire data ({cap(error, 100)})"
+                ) from None
         else:
             error = out["error"] if isinstance(out["error"], dict) else {}
             out["error"] = {
                 "type": cap(error.get("type") or "Exception", 100),
-                "bases": [cap(b, 100) for b in (error.get("bases") or [])[:20]
-                          if isinstance(b, str)],
+                "bases": [
+                    cap(b, 100) for b in (error.get("bases") or [])[:20] if isinstance(b, str)
+                ],
                 "message": cap(error.get("message") or ""),
-                "origin": cap(error["origin"], 200) if isinstance(error.get("origin"), str)
+                "origin": cap(error["origin"], 200)
+                if isinstance(error.get("origin"), str)
                 else None,
             }
         return out
@@ -869,5 +951,18 @@ def _capped(value):
     return value
 
 
-__all__ = ["Kernel", "Limits", "Session", "KernelLost", "Interrupted", "Pool", "kernel_pool",
-           "sandboxed", "sandbox_problems", "cap", "MAX_REPLY", "MAX_MESSAGE", "MAX_TEXT"]
+__all__ = [
+    "Kernel",
+    "Limits",
+    "Session",
+    "KernelLost",
+    "Interrupted",
+    "Pool",
+    "kernel_pool",
+    "sandboxed",
+    "sandbox_problems",
+    "cap",
+    "MAX_REPLY",
+    "MAX_MESSAGE",
+    "MAX_TEXT",
+]

@@ -46,13 +46,30 @@ def short(text, limit=MAX_REASON):
 
 #: Packages whose modules a test may take from the set-up cell (``np``): the grader imports
 #: its own copy; any other module name the kernel reports is left undefined.
-TRUSTED_PACKAGES = frozenset({"numpy", "math", "cmath", "geolab", "scipy", "fractions", "re",
-                              "itertools", "functools", "collections", "statistics", "sympy"})
+TRUSTED_PACKAGES = frozenset(
+    {
+        "numpy",
+        "math",
+        "cmath",
+        "geolab",
+        "scipy",
+        "fractions",
+        "re",
+        "itertools",
+        "functools",
+        "collections",
+        "statistics",
+        "sympy",
+    }
+)
 
 
 def _trusted_module(name):
-    return isinstance(name, str) and name.split(".")[0] in TRUSTED_PACKAGES and (
-        "geolab.grading" not in name)
+    return (
+        isinstance(name, str)
+        and name.split(".")[0] in TRUSTED_PACKAGES
+        and ("geolab.grading" not in name)
+    )
 
 
 class GradingTimeout(BaseException):
@@ -101,8 +118,10 @@ def hidden_lines(source):
 
 def _forbidden_reason(found):
     names = ", ".join(sorted(found))
-    return (f"your answer used {names} while the test ran it: this exercise asks you to write "
-            "that yourself (the rule is in the exercise's text)")
+    return (
+        f"your answer used {names} while the test ran it: this exercise asks you to write "
+        "that yourself (the rule is in the exercise's text)"
+    )
 
 
 def _brief(value, limit=160):
@@ -110,8 +129,9 @@ def _brief(value, limit=160):
         import numpy as np
 
         if isinstance(value, np.ndarray):
-            text = np.array2string(value, threshold=12, edgeitems=3, precision=6,
-                                   max_line_width=10_000)
+            text = np.array2string(
+                value, threshold=12, edgeitems=3, precision=6, max_line_width=10_000
+            )
             text = f"array({text}, shape={value.shape})" if value.ndim else text
         else:
             text = repr(value)
@@ -208,8 +228,9 @@ class TestRun:
     def call(self, name, args, kwargs):
         if self._line() in self.hidden:
             return self._hidden_call(name, args, kwargs)
-        shown = ", ".join([_brief(a, 60) for a in args]
-                          + [f"{k}={_brief(v, 60)}" for k, v in kwargs.items()])
+        shown = ", ".join(
+            [_brief(a, 60) for a in args] + [f"{k}={_brief(v, 60)}" for k, v in kwargs.items()]
+        )
         try:
             out = self.session.call(name, args, kwargs)
         except Interrupted as error:
@@ -287,8 +308,12 @@ class TestRun:
                     namespace[name] = importlib.import_module(kind["module"])
             exec(code, namespace)
         except GradingTimeout as error:
-            return Outcome(False, f"{error} (kernel interrupted: what the cells defined is "
-                           "kept)", self.last_call, printer.buffer.getvalue())
+            return Outcome(
+                False,
+                f"{error} (kernel interrupted: what the cells defined is kept)",
+                self.last_call,
+                printer.buffer.getvalue(),
+            )
         except GradingKernelLost:
             raise KernelLost(self.failure[1]) from None
         except Interrupted as error:
@@ -305,18 +330,31 @@ class TestRun:
             finally:
                 self.session.listener.close()
         if self.forbidden:
-            return Outcome(False, _forbidden_reason(self.forbidden), self.last_call,
-                           printer.buffer.getvalue(), forbidden=True)
+            return Outcome(
+                False,
+                _forbidden_reason(self.forbidden),
+                self.last_call,
+                printer.buffer.getvalue(),
+                forbidden=True,
+            )
         return Outcome(True, "passed", self.last_call, printer.buffer.getvalue())
 
     def _failed(self, error, printer):
         full = _reason(error)
         if self.forbidden:
-            return Outcome(False, _forbidden_reason(self.forbidden), self.last_call,
-                           printer.buffer.getvalue(), detail=full, forbidden=True)
+            return Outcome(
+                False,
+                _forbidden_reason(self.forbidden),
+                self.last_call,
+                printer.buffer.getvalue(),
+                detail=full,
+                forbidden=True,
+            )
         if self._line(error.__traceback__) in self.hidden:
-            shown = (f"{type(error).__name__} in the hidden tests (they use other inputs than "
-                     "the visible ones; their inputs, values and message are not shown)")
+            shown = (
+                f"{type(error).__name__} in the hidden tests (they use other inputs than "
+                "the visible ones; their inputs, values and message are not shown)"
+            )
             return Outcome(False, shown, self.last_call, printer.buffer.getvalue(), detail=full)
         return Outcome(False, full, self.last_call, printer.buffer.getvalue())
 
@@ -340,8 +378,9 @@ def _reason(error):
     text = str(error).strip()
     if isinstance(error, AssertionError) and not text:
         # a bare assert: show its line of the test
-        frames = [f for f in traceback.extract_tb(error.__traceback__)
-                  if f.filename.startswith("<test ")]
+        frames = [
+            f for f in traceback.extract_tb(error.__traceback__) if f.filename.startswith("<test ")
+        ]
         text = frames[-1].line if frames and frames[-1].line else "assertion failed"
     return f"{name}: {text}" if text else name
 
@@ -357,8 +396,11 @@ def run_plan(plan, timeout, grace=5.0, limits=None, guard=None):
     results, done, failures = {}, [], []
     kernel = Kernel(timeout, grace, limits)
     broken = [False]
-    guard_cell = kernel_cell(guard) if guard and any(guard.get(k) for k in (
-        "geolab", "methods", "peers")) else None
+    guard_cell = (
+        kernel_cell(guard)
+        if guard and any(guard.get(k) for k in ("geolab", "methods", "peers"))
+        else None
+    )
 
     def arm():
         if guard_cell is None:
@@ -374,7 +416,7 @@ def run_plan(plan, timeout, grace=5.0, limits=None, guard=None):
             arm()
             for i, code in enumerate(done):
                 try:
-                    status, _ = kernel.run(code)
+                    _status, _ = kernel.run(code)
                 except (Interrupted, KernelLost):
                     del done[i]  # it behaves differently the second time: leave it out
                     break
@@ -397,8 +439,9 @@ def run_plan(plan, timeout, grace=5.0, limits=None, guard=None):
                     outcome = TestRun(kernel, name, cell.source).run(deadline)
                 except KernelLost as error:
                     broken[0] = True
-                    outcome = Outcome(False, f"{error} (kernel restarted, the cells before "
-                                      "replayed)")
+                    outcome = Outcome(
+                        False, f"{error} (kernel restarted, the cells before replayed)"
+                    )
                 if not outcome.passed and failures:
                     outcome.reason = f"{outcome.reason}; before it: {'; '.join(failures)}"
                 results[name] = outcome  # the full reason: the grader shortens it for the marks
@@ -407,12 +450,14 @@ def run_plan(plan, timeout, grace=5.0, limits=None, guard=None):
             try:
                 status, reason = kernel.run(cell.source)
             except Interrupted as error:
-                failures.append(f"{label}{name} {error} (kernel interrupted: what it had "
-                                "defined is kept)")
+                failures.append(
+                    f"{label}{name} {error} (kernel interrupted: what it had defined is kept)"
+                )
                 continue
             except KernelLost as error:
-                failures.append(f"{label}{name}: {error} (kernel restarted, the cells before "
-                                "replayed)")
+                failures.append(
+                    f"{label}{name}: {error} (kernel restarted, the cells before replayed)"
+                )
                 broken[0] = True
                 continue
             if status == "ok":

@@ -66,15 +66,40 @@ HOME = "/home/student"
 LAUNCHER = "/opt/geolab-sandbox/sandbox.py"
 
 #: The environment of a sandboxed kernel is these variables only (set by the grader).
-ALLOWED_ENV = ("PATH", "PWD", "HOME", "USER", "LOGNAME", "LANG", "LC_ALL", "TMPDIR", "PYTHONPATH",
-               "PYTHONDONTWRITEBYTECODE", "PYTHONNOUSERSITE", "PYTHONHASHSEED", "IPYTHONDIR",
-               "MPLCONFIGDIR", "MPLBACKEND", "XDG_CACHE_HOME", "OPENBLAS_NUM_THREADS",
-               "OMP_NUM_THREADS", "MKL_NUM_THREADS", "PYVISTA_OFF_SCREEN",
-               "PYVISTA_JUPYTER_BACKEND", "VTK_DEFAULT_OPENGL_WINDOW")
+ALLOWED_ENV = (
+    "PATH",
+    "PWD",
+    "HOME",
+    "USER",
+    "LOGNAME",
+    "LANG",
+    "LC_ALL",
+    "TMPDIR",
+    "PYTHONPATH",
+    "PYTHONDONTWRITEBYTECODE",
+    "PYTHONNOUSERSITE",
+    "PYTHONHASHSEED",
+    "IPYTHONDIR",
+    "MPLCONFIGDIR",
+    "MPLBACKEND",
+    "XDG_CACHE_HOME",
+    "OPENBLAS_NUM_THREADS",
+    "OMP_NUM_THREADS",
+    "MKL_NUM_THREADS",
+    "PYVISTA_OFF_SCREEN",
+    "PYVISTA_JUPYTER_BACKEND",
+    "VTK_DEFAULT_OPENGL_WINDOW",
+)
 
 #: The /etc files the dynamic linker and Python read (bound read-only when they exist).
-ETC_FILES = ("/etc/ld.so.cache", "/etc/ld.so.conf", "/etc/ld.so.conf.d", "/etc/alternatives",
-             "/etc/localtime", "/etc/nsswitch.conf")
+ETC_FILES = (
+    "/etc/ld.so.cache",
+    "/etc/ld.so.conf",
+    "/etc/ld.so.conf.d",
+    "/etc/alternatives",
+    "/etc/localtime",
+    "/etc/nsswitch.conf",
+)
 
 #: Unprivileged user ids for the kernels of a grader that runs as root (one per kernel).
 UID_RANGE = (1_500_000_000, 1_900_000_000)
@@ -184,8 +209,9 @@ def _setns(pid, names=("ipc", "uts", "net", "pid", "mnt")):
     try:
         for name, fd in zip(names, fds):
             if libc.setns(fd, 0) != 0:
-                raise OSError(ctypes.get_errno(), f"setns {name}: "
-                              f"{os.strerror(ctypes.get_errno())}")
+                raise OSError(
+                    ctypes.get_errno(), f"setns {name}: {os.strerror(ctypes.get_errno())}"
+                )
     finally:
         for fd in fds:
             os.close(fd)
@@ -268,7 +294,7 @@ def zygote():
                     finally:
                         os._exit(71)
                 os.write(w, json.dumps({"pid": kernel}).encode())
-            except BaseException as error:  # noqa: BLE001  (reported to the grader)
+            except BaseException as error:
                 os.write(w, json.dumps({"error": repr(error)[:300]}).encode())
             os._exit(0)
         os.close(w)
@@ -429,7 +455,7 @@ _CGROUP_KIND: list[str | None] = []
 
 
 def cgroup_kind():
-    """"v2", "v1" or None: the kind of per-kernel cgroup this process can make (cached)."""
+    """ "v2", "v1" or None: the kind of per-kernel cgroup this process can make (cached)."""
     if not _CGROUP_KIND:
         kind = None
         name = f"geolab-probe-{os.getpid()}-{secrets.token_hex(3)}"
@@ -440,8 +466,11 @@ def cgroup_kind():
                     kind = "v2"
                 except OSError:
                     pass
-            if kind is None and os.path.isdir("/sys/fs/cgroup/memory") and os.path.isdir(
-                    "/sys/fs/cgroup/pids"):
+            if (
+                kind is None
+                and os.path.isdir("/sys/fs/cgroup/memory")
+                and os.path.isdir("/sys/fs/cgroup/pids")
+            ):
                 try:
                     _CGroupV1(name, 0, 0).remove()
                     kind = "v1"
@@ -477,8 +506,9 @@ def geolab_view():
 
         package = os.path.dirname(os.path.abspath(geolab.__file__))
         folder = tempfile.mkdtemp(prefix="geolab-view-")
-        shutil.copytree(package, os.path.join(folder, "geolab"),
-                        ignore=shutil.ignore_patterns("grading"))
+        shutil.copytree(
+            package, os.path.join(folder, "geolab"), ignore=shutil.ignore_patterns("grading")
+        )
         # The launcher, so that the sandbox needs nothing of the repository at all.
         os.mkdir(os.path.join(folder, "launcher"))
         shutil.copy(os.path.abspath(__file__), os.path.join(folder, "launcher", "sandbox.py"))
@@ -487,7 +517,7 @@ def geolab_view():
         # Byte-compiled here (the kernels may not write), reusing the up-to-date caches of the
         # package (copied with their sources' times): each kernel imports it faster.
         compileall.compile_dir(os.path.join(folder, "geolab"), quiet=2)
-        for base, dirs, files in os.walk(folder):
+        for base, _dirs, files in os.walk(folder):
             os.chmod(base, 0o755)
             for name in files:
                 os.chmod(os.path.join(base, name), 0o644)
@@ -499,8 +529,13 @@ def geolab_view():
 def _prefixes():
     """The folders Python needs: its prefixes and those of the interpreter it runs."""
     out = []
-    for path in (sys.prefix, sys.exec_prefix, sys.base_prefix, sys.base_exec_prefix,
-                 os.path.dirname(os.path.dirname(os.path.realpath(sys.executable)))):
+    for path in (
+        sys.prefix,
+        sys.exec_prefix,
+        sys.base_prefix,
+        sys.base_exec_prefix,
+        os.path.dirname(os.path.dirname(os.path.realpath(sys.executable))),
+    ):
         path = os.path.realpath(path)
         if path in ("/", "/usr") or path.startswith("/usr/"):
             continue
@@ -531,13 +566,23 @@ def _parents(path):
 def sandbox_env(headless=()):
     """The whole environment of a sandboxed kernel (nothing of the grader's)."""
     env = {
-        "PATH": os.pathsep.join([os.path.join(sys.prefix, "bin"), "/usr/local/bin", "/usr/bin",
-                                 "/bin"]),
-        "HOME": HOME, "USER": "student", "LOGNAME": "student", "LANG": "C.UTF-8",
-        "TMPDIR": "/tmp", "PYTHONPATH": geolab_view(), "PYTHONDONTWRITEBYTECODE": "1",
-        "PYTHONNOUSERSITE": "1", "IPYTHONDIR": HOME + "/.ipython",
-        "MPLCONFIGDIR": HOME + "/.matplotlib", "XDG_CACHE_HOME": HOME + "/.cache",
-        "OPENBLAS_NUM_THREADS": "1", "OMP_NUM_THREADS": "1", "MKL_NUM_THREADS": "1",
+        "PATH": os.pathsep.join(
+            [os.path.join(sys.prefix, "bin"), "/usr/local/bin", "/usr/bin", "/bin"]
+        ),
+        "HOME": HOME,
+        "USER": "student",
+        "LOGNAME": "student",
+        "LANG": "C.UTF-8",
+        "TMPDIR": "/tmp",
+        "PYTHONPATH": geolab_view(),
+        "PYTHONDONTWRITEBYTECODE": "1",
+        "PYTHONNOUSERSITE": "1",
+        "IPYTHONDIR": HOME + "/.ipython",
+        "MPLCONFIGDIR": HOME + "/.matplotlib",
+        "XDG_CACHE_HOME": HOME + "/.cache",
+        "OPENBLAS_NUM_THREADS": "1",
+        "OMP_NUM_THREADS": "1",
+        "MKL_NUM_THREADS": "1",
         "MPLBACKEND": "Agg",
     }
     env.update({k: v for k, v in dict(headless).items() if k in ALLOWED_ENV})
@@ -584,27 +629,52 @@ class Box:
             return {"PATH": os.environ.get("PATH", "/usr/bin:/bin"), "LANG": "C.UTF-8"}
         env = dict(os.environ)
         env.update({k: v for k, v in self.headless.items() if k not in env})
-        env.update({"HOME": self.cwd, "TMPDIR": self.cwd, "TEMP": self.cwd, "TMP": self.cwd,
-                    "IPYTHONDIR": os.path.join(self.cwd, ".ipython"),
-                    "MPLCONFIGDIR": os.path.join(self.cwd, ".matplotlib"),
-                    "XDG_CACHE_HOME": os.path.join(self.cwd, ".cache"),
-                    "PYTHONDONTWRITEBYTECODE": "1", "OPENBLAS_NUM_THREADS": "1",
-                    "OMP_NUM_THREADS": "1", "MKL_NUM_THREADS": "1"})
+        env.update(
+            {
+                "HOME": self.cwd,
+                "TMPDIR": self.cwd,
+                "TEMP": self.cwd,
+                "TMP": self.cwd,
+                "IPYTHONDIR": os.path.join(self.cwd, ".ipython"),
+                "MPLCONFIGDIR": os.path.join(self.cwd, ".matplotlib"),
+                "XDG_CACHE_HOME": os.path.join(self.cwd, ".cache"),
+                "PYTHONDONTWRITEBYTECODE": "1",
+                "OPENBLAS_NUM_THREADS": "1",
+                "OMP_NUM_THREADS": "1",
+                "MKL_NUM_THREADS": "1",
+            }
+        )
         return env
 
     def command(self, cmd):
         """The kernel's command line ``cmd`` wrapped in this sandbox."""
         limits = self.limits
-        argv = ["--cpu", str(limits.cpu), "--memory", str(limits.memory), "--files",
-                str(limits.files), "--processes", str(limits.processes)]
+        argv = [
+            "--cpu",
+            str(limits.cpu),
+            "--memory",
+            str(limits.memory),
+            "--files",
+            str(limits.files),
+            "--processes",
+            str(limits.processes),
+        ]
         if not self.bwrap:
             return [sys.executable, "-I", "-S", os.path.abspath(__file__), *argv, "--", *cmd]
         view = geolab_view()
         if self.uid is not None:
             argv += ["--uid", str(self.uid)]
         inner = [sys.executable, "-I", "-S", LAUNCHER, *argv, "--", *cmd]
-        box = [self.bwrap, "--unshare-pid", "--unshare-net", "--unshare-ipc", "--unshare-uts",
-               "--unshare-cgroup-try", "--die-with-parent", "--new-session"]
+        box = [
+            self.bwrap,
+            "--unshare-pid",
+            "--unshare-net",
+            "--unshare-ipc",
+            "--unshare-uts",
+            "--unshare-cgroup-try",
+            "--die-with-parent",
+            "--new-session",
+        ]
         if os.geteuid() != 0:
             box.append("--unshare-user")
         # The folders above each bind: readable by all (bwrap would make them 0700 as root).
@@ -621,16 +691,38 @@ class Box:
         # id of its own the kernel is not their owner (bwrap makes them as root): they are
         # open to all, which inside this mount namespace means to this kernel alone.
         open_to = "1777" if self.uid is not None else "0700"
-        box += ["--ro-bind", os.path.join(view, "launcher", "sandbox.py"), LAUNCHER,
-                "--proc", "/proc", "--dev", "/dev",
-                "--perms", "1777" if self.uid is not None else "0700", "--tmpfs", "/tmp",
-                "--perms", open_to, "--tmpfs", HOME]
+        box += [
+            "--ro-bind",
+            os.path.join(view, "launcher", "sandbox.py"),
+            LAUNCHER,
+            "--proc",
+            "/proc",
+            "--dev",
+            "/dev",
+            "--perms",
+            "1777" if self.uid is not None else "0700",
+            "--tmpfs",
+            "/tmp",
+            "--perms",
+            open_to,
+            "--tmpfs",
+            HOME,
+        ]
         for parent in _parents(self.ipc) + _parents(os.path.join(view, "geolab", "x")):
             if not (parent in parents or parent == "/tmp"):
                 parents.add(parent)
                 box += ["--perms", "0755", "--dir", parent]
-        box += ["--ro-bind", os.path.join(view, "geolab"), os.path.join(view, "geolab"),
-                "--bind", self.ipc, self.ipc, "--chdir", HOME, "--clearenv"]
+        box += [
+            "--ro-bind",
+            os.path.join(view, "geolab"),
+            os.path.join(view, "geolab"),
+            "--bind",
+            self.ipc,
+            self.ipc,
+            "--chdir",
+            HOME,
+            "--clearenv",
+        ]
         for key, value in sandbox_env(self.headless).items():
             box += ["--setenv", key, value]
         box += ["--", *inner]
@@ -698,10 +790,14 @@ def probe(headless=()):
             box = Box(SimpleNamespace(cpu=0, memory=0, files=0, processes=0), True, headless)
             try:
                 cmd = box.command([sys.executable, "-I", "-S", "-c", "pass"])
-                proc = subprocess.run(cmd, env=box.env(), capture_output=True, text=True,
-                                      timeout=60)
-                _PROBE["result"] = None if proc.returncode == 0 else (
-                    f"bwrap failed here: {' '.join(proc.stderr.split())[:300]}")
+                proc = subprocess.run(
+                    cmd, env=box.env(), capture_output=True, text=True, timeout=60
+                )
+                _PROBE["result"] = (
+                    None
+                    if proc.returncode == 0
+                    else (f"bwrap failed here: {' '.join(proc.stderr.split())[:300]}")
+                )
             except (OSError, subprocess.SubprocessError) as error:
                 _PROBE["result"] = f"bwrap failed here: {error}"
             finally:
@@ -713,16 +809,22 @@ def problems(sandboxed, cgroup):
     """What does not hold on this machine, as sentences (empty: everything holds)."""
     out = []
     if not sandboxed:
-        out += ["the kernels are NOT sandboxed: they can reach the network, read every file "
-                "this user can (solutions/, other submissions, the marks) and see this "
-                "environment's variables; only the empty working folder and the resource "
-                "limits hold"]
+        out += [
+            "the kernels are NOT sandboxed: they can reach the network, read every file "
+            "this user can (solutions/, other submissions, the marks) and see this "
+            "environment's variables; only the empty working folder and the resource "
+            "limits hold"
+        ]
         if sys.platform == "darwin":
-            out += ["on macOS the memory limit (RLIMIT_AS) is not enforced and the process "
-                    "limit is not set"]
+            out += [
+                "on macOS the memory limit (RLIMIT_AS) is not enforced and the process "
+                "limit is not set"
+            ]
     if not cgroup:
-        out += ["no cgroup can be made here: the memory limit is per process (a kernel and "
-                "its forks together may use more than --memory)"]
+        out += [
+            "no cgroup can be made here: the memory limit is per process (a kernel and "
+            "its forks together may use more than --memory)"
+        ]
         if os.geteuid() == 0 and not sandboxed:
             out += ["the process limit does nothing: the kernels run as root"]
     return out

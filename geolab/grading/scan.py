@@ -32,9 +32,19 @@ from dataclasses import dataclass, field
 
 from .guard import classify
 
-__all__ = ["Rule", "parse_rule", "forbidden_uses", "defined_names", "loaded_names",
-           "free_names", "question_cells", "question_uses", "star_imports_geolab",
-           "ipython_source", "tampering"]
+__all__ = [
+    "Rule",
+    "parse_rule",
+    "forbidden_uses",
+    "defined_names",
+    "loaded_names",
+    "free_names",
+    "question_cells",
+    "question_uses",
+    "star_imports_geolab",
+    "ipython_source",
+    "tampering",
+]
 
 
 @dataclass
@@ -67,10 +77,14 @@ def _module_names(name, may):
         return {}
     import types
 
-    return {attr: f"{home}.{attr} (in the module of geolab.{name})"
-            for attr, value in vars(module).items()
-            if callable(value) and not isinstance(value, types.ModuleType) and attr not in may
-            and getattr(value, "__module__", None) == home}
+    return {
+        attr: f"{home}.{attr} (in the module of geolab.{name})"
+        for attr, value in vars(module).items()
+        if callable(value)
+        and not isinstance(value, types.ModuleType)
+        and attr not in may
+        and getattr(value, "__module__", None) == home
+    }
 
 
 def parse_rule(entries, may_use=()):
@@ -118,8 +132,11 @@ def _aliases(trees):
                     for a in node.names:
                         if _is_geolab_module_name(a.name):
                             new.add(a.asname or a.name.split(".")[0])
-                elif isinstance(node, ast.ImportFrom) and node.module and (
-                        _is_geolab_module_name(node.module)):
+                elif (
+                    isinstance(node, ast.ImportFrom)
+                    and node.module
+                    and (_is_geolab_module_name(node.module))
+                ):
                     for a in node.names:  # from geolab import knot_insertion (a submodule)
                         if a.name != "*" and _module_like(a.name):
                             new.add(a.asname or a.name)
@@ -135,7 +152,7 @@ def _aliases(trees):
     return aliases
 
 
-@functools.lru_cache(maxsize=None)
+@functools.cache
 def _submodules():
     import pkgutil
 
@@ -195,8 +212,7 @@ def _module_aliases(trees):
                         out[a.asname or a.name] = f"{node.module}.{a.name}"
             elif isinstance(node, ast.Assign) and isinstance(node.value, ast.Call):
                 func = node.value.func
-                fname = func.attr if isinstance(func, ast.Attribute) else getattr(
-                    func, "id", None)
+                fname = func.attr if isinstance(func, ast.Attribute) else getattr(func, "id", None)
                 path = _const_str(node.value.args[0]) if node.value.args else None
                 if fname in ("import_module", "__import__") and path:
                     for target in node.targets:
@@ -230,14 +246,20 @@ def _peer_uses(tree, rule, modules):
         hit = None
         if isinstance(node, ast.ImportFrom) and node.module and not node.level:
             for a in node.names:
-                hit = hit or _peer_hit(f"{node.module}.{a.name}", rule) or _peer_hit(
-                    node.module, rule)
+                hit = (
+                    hit
+                    or _peer_hit(f"{node.module}.{a.name}", rule)
+                    or _peer_hit(node.module, rule)
+                )
         elif isinstance(node, ast.Attribute):
             hit = _peer_hit(_dotted(node, modules), rule)
         elif isinstance(node, ast.Name) and isinstance(node.ctx, ast.Load):
             hit = _peer_hit(modules.get(node.id), rule)
-        elif isinstance(node, ast.Call) and getattr(node.func, "id", None) == "getattr" and (
-                len(node.args) >= 2):
+        elif (
+            isinstance(node, ast.Call)
+            and getattr(node.func, "id", None) == "getattr"
+            and (len(node.args) >= 2)
+        ):
             base, literal = _dotted(node.args[0], modules), _const_str(node.args[1])
             if base and literal:
                 hit = _peer_hit(f"{base}.{literal}", rule)
@@ -259,8 +281,11 @@ def forbidden_uses(sources, rule, all_sources=None):
     for t in alias_trees:
         own |= defined_names(t, star_geolab=False)
         star = star or any(
-            isinstance(n, ast.ImportFrom) and _is_geolab_module_name(n.module)
-            and any(a.name == "*" for a in n.names) for n in ast.walk(t))
+            isinstance(n, ast.ImportFrom)
+            and _is_geolab_module_name(n.module)
+            and any(a.name == "*" for a in n.names)
+            for n in ast.walk(t)
+        )
     modules = _module_aliases(alias_trees)
     out = []
     for tree in trees:
@@ -298,8 +323,11 @@ def _uses(tree, rule, aliases, own, star):
             literal = _const_str(node.slice)
             if literal in banned:
                 found.add(_describe(literal, rule))
-        if isinstance(node, ast.Attribute) and node.attr == "__dict__" and (
-                _is_geolab_expr(node.value, aliases)):
+        if (
+            isinstance(node, ast.Attribute)
+            and node.attr == "__dict__"
+            and (_is_geolab_expr(node.value, aliases))
+        ):
             found.add("geolab.__dict__")
     if star:
         for node in ast.walk(tree):
@@ -344,8 +372,12 @@ def _magic_code(tree):
     """The statements given as code to %time, %timeit, %%time... in a transformed cell."""
     extra = []
     for node in ast.walk(tree):
-        if not (isinstance(node, ast.Call) and isinstance(node.func, ast.Attribute)
-                and node.func.attr in ("run_line_magic", "run_cell_magic") and node.args):
+        if not (
+            isinstance(node, ast.Call)
+            and isinstance(node.func, ast.Attribute)
+            and node.func.attr in ("run_line_magic", "run_cell_magic")
+            and node.args
+        ):
             continue
         if _const_str(node.args[0]) not in CODE_MAGICS:
             continue
@@ -386,8 +418,11 @@ def defined_names(tree, star_geolab=True, rule=None):
     if tree is None:
         return names
     for node in tree.body:
-        for sub in ast.walk(node) if not isinstance(
-                node, (ast.FunctionDef, ast.AsyncFunctionDef, ast.ClassDef)) else [node]:
+        for sub in (
+            ast.walk(node)
+            if not isinstance(node, (ast.FunctionDef, ast.AsyncFunctionDef, ast.ClassDef))
+            else [node]
+        ):
             if isinstance(sub, (ast.FunctionDef, ast.AsyncFunctionDef, ast.ClassDef)):
                 names.add(sub.name)
             elif isinstance(sub, ast.Name) and isinstance(sub.ctx, ast.Store):
@@ -395,8 +430,12 @@ def defined_names(tree, star_geolab=True, rule=None):
             elif isinstance(sub, (ast.Import, ast.ImportFrom)):
                 for a in sub.names:
                     if a.name == "*":
-                        if star_geolab and rule is not None and isinstance(
-                                sub, ast.ImportFrom) and _is_geolab_module_name(sub.module):
+                        if (
+                            star_geolab
+                            and rule is not None
+                            and isinstance(sub, ast.ImportFrom)
+                            and _is_geolab_module_name(sub.module)
+                        ):
                             names |= rule.names
                     else:
                         names.add(a.asname or a.name.split(".")[0])
@@ -514,15 +553,23 @@ def question_uses(test_source, cells, rule):
             bound, node = statements[index]
             if name not in bound:
                 continue
-            if isinstance(node, ast.ImportFrom) and _is_geolab_module_name(node.module) and any(
-                    a.name == "*" for a in node.names) and name in rule.names:
+            if (
+                isinstance(node, ast.ImportFrom)
+                and _is_geolab_module_name(node.module)
+                and any(a.name == "*" for a in node.names)
+                and name in rule.names
+            ):
                 found.add(_describe(name, rule))
             if index not in used:
                 used.add(index)
                 one = ast.Module(body=[node], type_ignores=[])
-                star = any(isinstance(n, ast.ImportFrom) and _is_geolab_module_name(n.module)
-                           and any(a.name == "*" for a in n.names)
-                           for _, s in statements[:index] for n in ast.walk(s))
+                star = any(
+                    isinstance(n, ast.ImportFrom)
+                    and _is_geolab_module_name(n.module)
+                    and any(a.name == "*" for a in n.names)
+                    for _, s in statements[:index]
+                    for n in ast.walk(s)
+                )
                 found |= _uses(one, rule, aliases, own, star) | _peer_uses(one, rule, modules)
                 wanted |= _statement_free(node) - seen
             break
@@ -531,10 +578,22 @@ def question_uses(test_source, cells, rule):
 
 #: What only a submission that works around the run-time guard needs: the import system's
 #: finders, the interpreter's frames, closures and object graph, tracing hooks.
-TAMPERING = frozenset({"meta_path", "path_hooks", "path_importer_cache", "_getframe",
-                       "f_back", "f_locals", "__closure__",
-                       "cell_contents", "get_referents",
-                       "get_referrers", "get_objects", "_current_frames"})
+TAMPERING = frozenset(
+    {
+        "meta_path",
+        "path_hooks",
+        "path_importer_cache",
+        "_getframe",
+        "f_back",
+        "f_locals",
+        "__closure__",
+        "cell_contents",
+        "get_referents",
+        "get_referrers",
+        "get_objects",
+        "_current_frames",
+    }
+)
 
 
 def tampering(sources):
@@ -545,8 +604,11 @@ def tampering(sources):
         if tree is None:
             continue
         for node in ast.walk(tree):
-            name = node.attr if isinstance(node, ast.Attribute) else (
-                node.id if isinstance(node, ast.Name) else _const_str(node))
+            name = (
+                node.attr
+                if isinstance(node, ast.Attribute)
+                else (node.id if isinstance(node, ast.Name) else _const_str(node))
+            )
             if name in TAMPERING or (isinstance(name, str) and "_geolab_guard" in name):
                 found.add(name)
     return sorted(found)
@@ -556,5 +618,8 @@ def star_imports_geolab(source):
     """True if the cell runs ``from geolab import *`` (or from a submodule)."""
     tree = _parse(source)
     return tree is not None and any(
-        isinstance(n, ast.ImportFrom) and _is_geolab_module_name(n.module)
-        and any(a.name == "*" for a in n.names) for n in ast.walk(tree))
+        isinstance(n, ast.ImportFrom)
+        and _is_geolab_module_name(n.module)
+        and any(a.name == "*" for a in n.names)
+        for n in ast.walk(tree)
+    )

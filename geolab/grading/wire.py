@@ -91,16 +91,22 @@ def encode(value, depth=0):
     if isinstance(value, np.ndarray) and kind in (np.ndarray, np.matrix):
         if value.dtype.kind in NUMERIC_KINDS and value.size <= MAX_ITEMS:
             data = np.ascontiguousarray(np.asarray(value))
-            out = {"a": base64.b64encode(data.tobytes()).decode("ascii"),
-                   "dtype": data.dtype.str, "shape": list(data.shape)}
+            out = {
+                "a": base64.b64encode(data.tobytes()).decode("ascii"),
+                "dtype": data.dtype.str,
+                "shape": list(data.shape),
+            }
             if kind is np.matrix:
                 out["m"] = 1
             return out
         if value.dtype.kind == "O" and value.size <= MAX_ITEMS and kind is np.ndarray:
             return encode(value.tolist(), depth + 1)
     if isinstance(value, np.generic) and value.dtype.kind in NUMERIC_KINDS:
-        return {"a": base64.b64encode(np.asarray(value).tobytes()).decode("ascii"),
-                "dtype": value.dtype.str, "shape": None}
+        return {
+            "a": base64.b64encode(np.asarray(value).tobytes()).decode("ascii"),
+            "dtype": value.dtype.str,
+            "shape": None,
+        }
     if isinstance(value, np.str_):
         return str.__str__(value)
     try:
@@ -189,8 +195,11 @@ def error_data(error):
     """
     import builtins
 
-    bases = [k.__name__ for k in type(error).__mro__
-             if getattr(builtins, k.__name__, None) is k and issubclass(k, BaseException)]
+    bases = [
+        k.__name__
+        for k in type(error).__mro__
+        if getattr(builtins, k.__name__, None) is k and issubclass(k, BaseException)
+    ]
     tb, origin = error.__traceback__, None
     while tb is not None:
         origin = tb.tb_frame.f_globals.get("__name__")
@@ -199,8 +208,12 @@ def error_data(error):
         message = str(error)[:2000]
     except BaseException:
         message = "?"
-    return {"type": type(error).__name__, "bases": bases, "message": message,
-            "origin": origin if isinstance(origin, str) else None}
+    return {
+        "type": type(error).__name__,
+        "bases": bases,
+        "message": message,
+        "origin": origin if isinstance(origin, str) else None,
+    }
 
 
 def kernel_call(user_ns, name, payload):
@@ -222,8 +235,11 @@ def kernel_call(user_ns, name, payload):
         out = {"error": error_data(error)}
     if before:
         after = _mutable_state(args, kwargs)
-        changed = [[key, encode(args[key] if isinstance(key, int) else kwargs[key])]
-                   for key in before if after.get(key) != before[key]]
+        changed = [
+            [key, encode(args[key] if isinstance(key, int) else kwargs[key])]
+            for key in before
+            if after.get(key) != before[key]
+        ]
         if changed:
             out["changed"] = changed
     if _geolab_guard_log:

@@ -21,8 +21,21 @@ neither checks nor sorts again. Inside geolab a chain of calls passes it down: o
 :class:`LaplacianEditor` or one :func:`loop_subdivide` checks its mesh once.
 """
 
-from . import (arap, connectivity, curvature, deformation, editing, laplacian, loop,
-               loop_analysis, primitives, rotations, selection)
+from typing import TYPE_CHECKING
+
+from . import (
+    arap,
+    connectivity,
+    curvature,
+    deformation,
+    editing,
+    laplacian,
+    loop,
+    loop_analysis,
+    primitives,
+    rotations,
+    selection,
+)
 from .arap import *  # noqa: F403
 from .connectivity import *  # noqa: F403
 from .curvature import *  # noqa: F403
@@ -34,11 +47,21 @@ from .loop_analysis import *  # noqa: F403
 from .primitives import *  # noqa: F403
 from .rotations import *  # noqa: F403
 from .selection import *  # noqa: F403
-from typing import TYPE_CHECKING
 
 #: The modules in the order of the lessons.
-MODULES = (connectivity, primitives, loop, loop_analysis, laplacian, curvature, selection, rotations,
-           editing, arap, deformation)
+_MODULES = (
+    connectivity,
+    primitives,
+    loop,
+    loop_analysis,
+    laplacian,
+    curvature,
+    selection,
+    rotations,
+    editing,
+    arap,
+    deformation,
+)
 
 if not TYPE_CHECKING:  # computed: a type checker reads every public name of this module
-    __all__ = list(dict.fromkeys(name for module in MODULES for name in module.__all__))
+    __all__ = list(dict.fromkeys(name for module in _MODULES for name in module.__all__))

@@ -54,17 +54,20 @@ def nested_dissection_order(Q):
     G.data[:] = 1.0
     G.setdiag(0.0)
     G.eliminate_zeros()
-    G = csr_matrix(G + G.T)              # symmetric pattern even if Q's round-off is not
+    G = csr_matrix(G + G.T)  # symmetric pattern even if Q's round-off is not
     if G.nnz == 0:
         return np.arange(Q.shape[0], dtype=np.int64)
     options = pymetis.Options()
     options.seed = 0
-    adjacency = pymetis.CSRAdjacency(adj_starts=G.indptr.astype(np.int64),
-                                     adjacent=G.indices.astype(np.int64))
+    adjacency = pymetis.CSRAdjacency(
+        adj_starts=G.indptr.astype(np.int64), adjacent=G.indices.astype(np.int64)
+    )
     perm, _ = pymetis.nested_dissection(adjacency, options=options)
     perm = np.asarray(perm, dtype=np.int64)
     if perm.shape != (Q.shape[0],) or not np.array_equal(np.sort(perm), np.arange(Q.shape[0])):
-        raise RuntimeError("pymetis returned something that is not a permutation")  # pragma: no cover
+        raise RuntimeError(
+            "pymetis returned something that is not a permutation"
+        )  # pragma: no cover
     return perm
 
 
@@ -94,23 +97,29 @@ class SPDFactor:
     True
     """
 
-    __slots__ = ("_lu", "_perm", "_inverse", "shape", "ordering")
+    __slots__ = ("_inverse", "_lu", "_perm", "ordering", "shape")
 
     def __init__(self, Q, ordering="auto"):
         from scipy.sparse import csc_matrix
         from scipy.sparse.linalg import splu
 
         if ordering not in ORDERINGS:
-            raise ValueError(f"ordering must be one of {', '.join(map(repr, ORDERINGS))}, got "
-                             f"{ordering!r}")
+            raise ValueError(
+                f"ordering must be one of {', '.join(map(repr, ORDERINGS))}, got {ordering!r}"
+            )
         if ordering == "nested_dissection" and not nested_dissection_available():
-            raise ValueError("ordering='nested_dissection' needs pymetis, which is not "
-                             "installed: pip install 'geolab[fast]'")
+            raise ValueError(
+                "ordering='nested_dissection' needs pymetis, which is not "
+                "installed: pip install 'geolab[fast]'"
+            )
         Q = csc_matrix(Q)
         self.shape = Q.shape
         if ordering == "auto":
-            ordering = ("nested_dissection" if Q.shape[0] >= ND_MIN_SIZE
-                        and nested_dissection_available() else "minimum_degree")
+            ordering = (
+                "nested_dissection"
+                if Q.shape[0] >= ND_MIN_SIZE and nested_dissection_available()
+                else "minimum_degree"
+            )
         self.ordering = ordering
         options = dict(SymmetricMode=True)
         if ordering == "nested_dissection":
@@ -118,12 +127,15 @@ class SPDFactor:
             inverse = np.empty_like(perm)
             inverse[perm] = np.arange(perm.size)
             self._perm, self._inverse = perm, inverse
-            self._lu = splu(csc_matrix(Q[perm][:, perm]), permc_spec="NATURAL",
-                            diag_pivot_thresh=0.0, options=options)
+            self._lu = splu(
+                csc_matrix(Q[perm][:, perm]),
+                permc_spec="NATURAL",
+                diag_pivot_thresh=0.0,
+                options=options,
+            )
         else:
             self._perm = self._inverse = None
-            self._lu = splu(Q, permc_spec="MMD_AT_PLUS_A", diag_pivot_thresh=0.0,
-                            options=options)
+            self._lu = splu(Q, permc_spec="MMD_AT_PLUS_A", diag_pivot_thresh=0.0, options=options)
 
     @property
     def fill(self):
@@ -133,6 +145,6 @@ class SPDFactor:
         B = np.asarray(B, dtype=float)
         if self._perm is None:
             return self._lu.solve(np.asfortranarray(B) if B.ndim == 2 else B)
-        Bp = B[self._perm]                   # rows in the factor's order (a C-order copy)
+        Bp = B[self._perm]  # rows in the factor's order (a C-order copy)
         Xp = self._lu.solve(np.asfortranarray(Bp) if B.ndim == 2 else Bp)
         return Xp[self._inverse]

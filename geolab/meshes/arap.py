@@ -43,6 +43,7 @@ True
 from __future__ import annotations
 
 from dataclasses import dataclass
+from typing import TYPE_CHECKING, Any
 
 import numpy as np
 
@@ -52,6 +53,10 @@ from .laplacian import cotangent_weights, uniform_laplacian
 from .rotations import best_rotations
 from .selection import as_index_set, region_boundary
 
+if TYPE_CHECKING:
+    from numpy.typing import ArrayLike
+
+    from ..checks import MeshTopology
 
 
 def _number(value, name):
@@ -88,7 +93,16 @@ class RigidEditResult:
     converged: bool
 
 
-def rigid_global_system(V, F, handles, roi, weight=1.0, laplacian_weight=1.0, *, topology=None):
+def rigid_global_system(
+    V: ArrayLike,
+    F: ArrayLike,
+    handles: ArrayLike,
+    roi: ArrayLike,
+    weight: float = 1.0,
+    laplacian_weight: float = 1.0,
+    *,
+    topology: MeshTopology | None = None,
+) -> dict[str, Any]:
     """The pieces of the global step, for a mesh, its region Ω and handles (uniform L).
 
     Returns a dict: ``Q`` (the sparse |Ω| × |Ω| matrix λ AᵀA + 2 L_c,ΩΩ + w² SᵀS), and a
@@ -99,7 +113,7 @@ def rigid_global_system(V, F, handles, roi, weight=1.0, laplacian_weight=1.0, *,
     """
     from scipy.sparse import csr_matrix, diags
 
-    V, topology = checked_mesh(V, F, topology)   # one check, one sort of the edges
+    V, topology = checked_mesh(V, F, topology)  # one check, one sort of the edges
     F = topology.F
     n = len(V)
     roi = as_index_set(roi, n, "roi")
@@ -108,7 +122,7 @@ def rigid_global_system(V, F, handles, roi, weight=1.0, laplacian_weight=1.0, *,
     lam = _number(laplacian_weight, "laplacian_weight")
     if not w > 0:
         raise ValueError(f"weight must be a positive number, got {weight!r}")
-    w2 = w ** 2
+    w2 = w**2
     if not lam >= 0:
         raise ValueError(f"laplacian_weight must be >= 0, got {laplacian_weight!r}")
     pos = np.full(n, -1, dtype=np.int64)
@@ -121,14 +135,16 @@ def rigid_global_system(V, F, handles, roi, weight=1.0, laplacian_weight=1.0, *,
     W = cotangent_weights(V, F, topology=topology)
     Lc = csr_matrix(diags(np.asarray(W.sum(axis=1)).ravel()) - W)
     A = csr_matrix(L[roi][:, roi])
-    S = csr_matrix((np.ones(handles.size), (np.arange(handles.size), pos[handles])),
-                   shape=(handles.size, roi.size))
+    S = csr_matrix(
+        (np.ones(handles.size), (np.arange(handles.size), pos[handles])),
+        shape=(handles.size, roi.size),
+    )
     Q = (lam * (A.T @ A) + 2.0 * Lc[roi][:, roi] + w2 * (S.T @ S)).tocsc()
     d = (L @ V)[roi]
     fixed = V.copy()
     fixed[roi] = 0.0
-    g = (L @ fixed)[roi]                       # L_Ω∂Ω X̄_∂Ω, the ring's share of L(x_i)
-    ring_rhs = 2.0 * (W[roi] @ fixed)          # 2 W_Ω∂Ω X̄_∂Ω
+    g = (L @ fixed)[roi]  # L_Ω∂Ω X̄_∂Ω, the ring's share of L(x_i)
+    ring_rhs = 2.0 * (W[roi] @ fixed)  # 2 W_Ω∂Ω X̄_∂Ω
     W_rot = csr_matrix(W[roi][:, rotated])
     rot_pos = np.full(n, -1, dtype=np.int64)
     rot_pos[rotated] = np.arange(rotated.size)
@@ -150,35 +166,58 @@ def rigid_global_system(V, F, handles, roi, weight=1.0, laplacian_weight=1.0, *,
         out[pos[handles]] += w2 * np.asarray(T, dtype=float)
         return out
 
-    Wr = W[rotated].tocoo()                    # the spokes (i, j) from every rotated vertex i
+    Wr = W[rotated].tocoo()  # the spokes (i, j) from every rotated vertex i
     i, j = rotated[Wr.row], Wr.col
     spokes = (Wr.row, i, j, Wr.data, V[i] - V[j])
-    return {"Q": Q, "rhs": rhs, "spokes": spokes, "at_roi": at_roi, "L_roi": csr_matrix(L[roi]), "roi": roi, "ring": ring, "rotated": rotated,
-            "handles": handles, "W": W, "L": L, "d": d, "lam": lam, "w2": w2}
+    return {
+        "Q": Q,
+        "rhs": rhs,
+        "spokes": spokes,
+        "at_roi": at_roi,
+        "L_roi": csr_matrix(L[roi]),
+        "roi": roi,
+        "ring": ring,
+        "rotated": rotated,
+        "handles": handles,
+        "W": W,
+        "L": L,
+        "d": d,
+        "lam": lam,
+        "w2": w2,
+    }
 
 
 def _local_step(V, X, system):
     """Best rotations R_i (i ∈ Ω ∪ ∂Ω) for positions X, and the total energy E(X, R)."""
-    rotated, roi = system["rotated"], system["roi"]
+    rotated = system["rotated"]
     row, i, j, w, e_bar = system["spokes"]
     at_roi = system["at_roi"]
     e = X[i] - X[j]
     outer = (w[:, None, None] * e[:, :, None] * e_bar[:, None, :]).reshape(-1, 9)
-    C = np.stack([np.bincount(row, weights=outer[:, k], minlength=rotated.size)
-                  for k in range(9)], axis=1).reshape(-1, 3, 3)
+    C = np.stack(
+        [np.bincount(row, weights=outer[:, k], minlength=rotated.size) for k in range(9)], axis=1
+    ).reshape(-1, 3, 3)
     lam = system["lam"]
     ell = system["L_roi"] @ X
     if lam:
         C[at_roi] += lam * ell[:, :, None] * system["d"][:, None, :]
     R = best_rotations(C)
-    rigid = float(np.sum(w * np.sum((e - np.einsum("kij,kj->ki", R[row], e_bar)) ** 2,
-                                    axis=1)))
+    rigid = float(np.sum(w * np.sum((e - np.einsum("kij,kj->ki", R[row], e_bar)) ** 2, axis=1)))
     lap = lam * float(np.sum((ell - np.einsum("kij,kj->ki", R[at_roi], system["d"])) ** 2))
     return R, rigid + lap
 
 
-def rigid_edit_until_converged(V, F, handles, targets, roi=None, weight=1.0,
-                               laplacian_weight=1.0, tolerance=1e-6, max_iterations=2000):
+def rigid_edit_until_converged(
+    V: ArrayLike,
+    F: ArrayLike,
+    handles: ArrayLike,
+    targets: ArrayLike,
+    roi: ArrayLike | None = None,
+    weight: float = 1.0,
+    laplacian_weight: float = 1.0,
+    tolerance: float = 1e-6,
+    max_iterations: int = 2000,
+) -> RigidEditResult:
     """The rigid edit of :class:`geolab.LaplacianEditor` (``rigid=True``, uniform L), iterated
     from the rest mesh until E falls by at most ``tolerance`` (relative) in one iteration.
 
@@ -202,8 +241,9 @@ def rigid_edit_until_converged(V, F, handles, targets, roi=None, weight=1.0,
         raise ValueError(f"tolerance must be a positive number, got {tolerance!r}")
     max_iterations = as_int(max_iterations, "max_iterations", minimum=1)
     roi = np.arange(len(V)) if roi is None else roi
-    system = rigid_global_system(V, topology.F, handles, roi, weight, laplacian_weight,
-                                 topology=topology)
+    system = rigid_global_system(
+        V, topology.F, handles, roi, weight, laplacian_weight, topology=topology
+    )
     T = as_float_array(targets, "targets")
     if T.shape != (system["handles"].size, 3):
         raise ValueError(f"targets must have shape ({system['handles'].size}, 3), got {T.shape}")
@@ -222,6 +262,12 @@ def rigid_edit_until_converged(V, F, handles, targets, roi=None, weight=1.0,
         change = (energies[-2] - energies[-1]) / energies[-1]
         if change <= tolerance:
             break
-    return RigidEditResult(X=X, rotations=R, rotated=system["rotated"],
-                           energies=np.array(energies), iterations=k,
-                           relative_change=float(change), converged=bool(change <= tolerance))
+    return RigidEditResult(
+        X=X,
+        rotations=R,
+        rotated=system["rotated"],
+        energies=np.array(energies),
+        iterations=k,
+        relative_change=float(change),
+        converged=bool(change <= tolerance),
+    )

@@ -73,12 +73,19 @@ def _split_faces(F, face_edges, n):
     m = face_edges + n
     a, b, c = F[:, 0], F[:, 1], F[:, 2]
     mab, mbc, mca = m[:, 0], m[:, 1], m[:, 2]
-    return np.concatenate([np.stack([a, mab, mca], axis=1), np.stack([mab, b, mbc], axis=1),
-                           np.stack([mca, mbc, c], axis=1), np.stack([mab, mbc, mca], axis=1)])
+    return np.concatenate(
+        [
+            np.stack([a, mab, mca], axis=1),
+            np.stack([mab, b, mbc], axis=1),
+            np.stack([mca, mbc, c], axis=1),
+            np.stack([mab, mbc, mca], axis=1),
+        ]
+    )
 
 
-def edge_topology(F: ArrayLike, *, topology: MeshTopology | None = None
-                 ) -> tuple[NDArray[np.int64], NDArray[np.int64], NDArray[np.int64]]:
+def edge_topology(
+    F: ArrayLike, *, topology: MeshTopology | None = None
+) -> tuple[NDArray[np.int64], NDArray[np.int64], NDArray[np.int64]]:
     """The unique edges of F, the edge of every face edge, and the faces of every edge.
 
     Parameters
@@ -107,7 +114,7 @@ def edge_topology(F: ArrayLike, *, topology: MeshTopology | None = None
     ([[0, 1], [0, 2], [1, 2], [1, 3], [2, 3]], [[0, 2, 1], [2, 3, 4]], [[0, -1], [0, -1], [0, 1], [1, -1], [1, -1]])
     """
     t = checked_faces(F, topology=topology)
-    return t.E.copy(), t.face_edges.copy(), t.edge_faces.copy()   # the caller's to change
+    return t.E.copy(), t.face_edges.copy(), t.edge_faces.copy()  # the caller's to change
 
 
 def edges(F: ArrayLike, *, topology: MeshTopology | None = None) -> NDArray[np.int64]:
@@ -146,8 +153,9 @@ def boundary_edges(F: ArrayLike, *, topology: MeshTopology | None = None) -> NDA
     return _boundary_edges(checked_faces(F, topology=topology))
 
 
-def boundary_vertices(F: ArrayLike, n_vertices: int, *, topology: MeshTopology | None = None
-                     ) -> NDArray[np.bool_]:
+def boundary_vertices(
+    F: ArrayLike, n_vertices: int, *, topology: MeshTopology | None = None
+) -> NDArray[np.bool_]:
     """A boolean mask of shape (n_vertices,): True on the vertices of boundary edges."""
     t = checked_faces(F, n_vertices, topology=topology)
     mask = np.zeros(t.n_vertices, dtype=bool)
@@ -155,8 +163,9 @@ def boundary_vertices(F: ArrayLike, n_vertices: int, *, topology: MeshTopology |
     return mask
 
 
-def boundary_loops(F: ArrayLike, *, topology: MeshTopology | None = None
-                  ) -> list[NDArray[np.int64]]:
+def boundary_loops(
+    F: ArrayLike, *, topology: MeshTopology | None = None
+) -> list[NDArray[np.int64]]:
     """The closed boundary curves of F, each an int64 array of vertices in the faces' order.
 
     Each loop starts at its smallest vertex index and runs with the mesh on its left. Loops are
@@ -216,8 +225,9 @@ def _adjacency(t):
     return A
 
 
-def adjacency_matrix(F: ArrayLike, n_vertices: int, *, topology: MeshTopology | None = None
-                    ) -> csr_matrix:
+def adjacency_matrix(
+    F: ArrayLike, n_vertices: int, *, topology: MeshTopology | None = None
+) -> csr_matrix:
     """The vertex adjacency of F as a symmetric CSR matrix of shape (n_vertices, n_vertices).
 
     Entry (i, j) is 1.0 where ``i`` and ``j`` share an edge, 0 elsewhere (and on the diagonal).
@@ -231,15 +241,17 @@ def adjacency_matrix(F: ArrayLike, n_vertices: int, *, topology: MeshTopology | 
     return _adjacency(checked_faces(F, n_vertices, topology=topology))
 
 
-def valence(F: ArrayLike, n_vertices: int, *, topology: MeshTopology | None = None
-           ) -> NDArray[np.int64]:
+def valence(
+    F: ArrayLike, n_vertices: int, *, topology: MeshTopology | None = None
+) -> NDArray[np.int64]:
     """The number of neighbours n_i of each vertex (its number of edges), shape (n_vertices,)."""
     t = checked_faces(F, n_vertices, topology=topology)
     return np.bincount(t.E.reshape(-1), minlength=t.n_vertices).astype(np.int64)
 
 
-def one_rings(F: ArrayLike, n_vertices: int, *, topology: MeshTopology | None = None
-             ) -> tuple[NDArray[np.int64], NDArray[np.int64]]:
+def one_rings(
+    F: ArrayLike, n_vertices: int, *, topology: MeshTopology | None = None
+) -> tuple[NDArray[np.int64], NDArray[np.int64]]:
     """The one-ring N_i of every vertex, in compressed form.
 
     Returns
@@ -260,22 +272,25 @@ def one_rings(F: ArrayLike, n_vertices: int, *, topology: MeshTopology | None = 
     return A.indptr.astype(np.int64), A.indices.astype(np.int64)
 
 
-def vertex_face_counts(F: ArrayLike, n_vertices: int, *, topology: MeshTopology | None = None
-                      ) -> NDArray[np.int64]:
+def vertex_face_counts(
+    F: ArrayLike, n_vertices: int, *, topology: MeshTopology | None = None
+) -> NDArray[np.int64]:
     """How many faces meet at each vertex, shape (n_vertices,)."""
     t = checked_faces(F, n_vertices, topology=topology)
     return np.bincount(t.F.reshape(-1), minlength=t.n_vertices).astype(np.int64)
 
 
-def euler_characteristic(F: ArrayLike, n_vertices: int, *, topology: MeshTopology | None = None
-                        ) -> int:
+def euler_characteristic(
+    F: ArrayLike, n_vertices: int, *, topology: MeshTopology | None = None
+) -> int:
     """χ = #V − #E + #F (2 for a closed surface of genus 0, 0 for a torus, 1 for a disc)."""
     t = checked_faces(F, n_vertices, topology=topology)
     return t.n_vertices - t.E.shape[0] + t.n_faces
 
 
-def half_edge_topology(F: ArrayLike, n_vertices: int | None = None, *,
-                       topology: MeshTopology | None = None) -> tuple[NDArray[np.int64], ...]:
+def half_edge_topology(
+    F: ArrayLike, n_vertices: int | None = None, *, topology: MeshTopology | None = None
+) -> tuple[NDArray[np.int64], ...]:
     """Everything :func:`edge_topology` gives, plus the twin of every face edge, from one sort.
 
     Face edge ``(f, c)`` is numbered ``h = 3 f + c`` (a *half-edge*, running from ``F[f, c]``

@@ -34,8 +34,13 @@ from .laplacian import cotangent_laplacian, vertex_normals
 if TYPE_CHECKING:
     from numpy.typing import ArrayLike, NDArray
 
-__all__ = ["corner_angles", "mixed_areas", "mean_curvature_normals", "mean_curvature",
-           "gaussian_curvature"]
+__all__ = [
+    "corner_angles",
+    "mixed_areas",
+    "mean_curvature_normals",
+    "mean_curvature",
+    "gaussian_curvature",
+]
 
 
 def corner_angles(V: ArrayLike, F: ArrayLike) -> NDArray[np.float64]:
@@ -60,8 +65,9 @@ def _angles(V, F):
     for c in range(3):
         u = V[F[:, (c + 1) % 3]] - V[F[:, c]]
         v = V[F[:, (c + 2) % 3]] - V[F[:, c]]
-        angles[:, c] = np.arctan2(np.linalg.norm(np.cross(u, v), axis=1),
-                                  np.einsum("ij,ij->i", u, v))
+        angles[:, c] = np.arctan2(
+            np.linalg.norm(np.cross(u, v), axis=1), np.einsum("ij,ij->i", u, v)
+        )
     return angles
 
 
@@ -85,17 +91,26 @@ def mixed_areas(V: ArrayLike, F: ArrayLike) -> NDArray[np.float64]:
 
 
 def _mixed_areas(V, F, angles):
-    P = V[F]                                                   # (#F, 3 corners, 3)
+    P = V[F]  # (#F, 3 corners, 3)
     area = 0.5 * np.linalg.norm(np.cross(P[:, 1] - P[:, 0], P[:, 2] - P[:, 0]), axis=1)
     # squared length of the edge opposite each corner c (from c+1 to c+2)
-    opposite = np.stack([np.sum((P[:, (c + 2) % 3] - P[:, (c + 1) % 3]) ** 2, axis=1)
-                         for c in range(3)], axis=1)
+    opposite = np.stack(
+        [np.sum((P[:, (c + 2) % 3] - P[:, (c + 1) % 3]) ** 2, axis=1) for c in range(3)], axis=1
+    )
     cot = 1.0 / np.tan(angles)
     # Voronoi part of corner c: (|e_{c+1}|^2 cot(angle c+1) + |e_{c+2}|^2 cot(angle c+2)) / 8,
     # where e_k is the edge opposite corner k (both edges meet at corner c)
-    voronoi = np.stack([(opposite[:, (c + 1) % 3] * cot[:, (c + 1) % 3]
-                         + opposite[:, (c + 2) % 3] * cot[:, (c + 2) % 3]) / 8.0
-                        for c in range(3)], axis=1)
+    voronoi = np.stack(
+        [
+            (
+                opposite[:, (c + 1) % 3] * cot[:, (c + 1) % 3]
+                + opposite[:, (c + 2) % 3] * cot[:, (c + 2) % 3]
+            )
+            / 8.0
+            for c in range(3)
+        ],
+        axis=1,
+    )
     obtuse = angles > np.pi / 2
     any_obtuse = obtuse.any(axis=1)
     part = np.where(any_obtuse[:, None], np.where(obtuse, 0.5, 0.25) * area[:, None], voronoi)

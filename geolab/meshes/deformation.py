@@ -36,9 +36,21 @@ from ..checks import as_bool, as_choice, as_float_array, as_vertices, checked_me
 if TYPE_CHECKING:
     from numpy.typing import ArrayLike, NDArray
 
-__all__ = ["twist", "bend", "taper", "stretch", "signed_volume", "AXES", "taper_limits",
-           "bend_limits", "twist_jacobian", "taper_jacobian", "stretch_jacobian",
-           "bend_jacobian", "transform_normals"]
+__all__ = [
+    "twist",
+    "bend",
+    "taper",
+    "stretch",
+    "signed_volume",
+    "AXES",
+    "taper_limits",
+    "bend_limits",
+    "twist_jacobian",
+    "taper_jacobian",
+    "stretch_jacobian",
+    "bend_jacobian",
+    "transform_normals",
+]
 
 #: The axes a deformation can act along, with the two coordinates across each in cyclic
 #: (right-handed) order: a -> (b, c).
@@ -78,8 +90,9 @@ def _setup(V, amount, axis, center):
     return V, amount, abc, _center(V, center)
 
 
-def twist(V: ArrayLike, amount: float, axis: Literal["x", "y", "z"] = "z",
-          center: ArrayLike | None = None) -> NDArray[np.float64]:
+def twist(
+    V: ArrayLike, amount: float, axis: Literal["x", "y", "z"] = "z", center: ArrayLike | None = None
+) -> NDArray[np.float64]:
     r"""Twist V about an axis: each cross-section turns by an angle proportional to its height.
 
     With t the coordinate along the axis and (s_b, s_c) across it, both measured from
@@ -132,8 +145,13 @@ def twist(V: ArrayLike, amount: float, axis: Literal["x", "y", "z"] = "z",
     return out + center
 
 
-def stretch(V: ArrayLike, amount: float, axis: Literal["x", "y", "z"] = "z",
-            center: ArrayLike | None = None, preserve_volume: bool = False) -> NDArray[np.float64]:
+def stretch(
+    V: ArrayLike,
+    amount: float,
+    axis: Literal["x", "y", "z"] = "z",
+    center: ArrayLike | None = None,
+    preserve_volume: bool = False,
+) -> NDArray[np.float64]:
     r"""Stretch V along an axis by the relative change in length ``amount``.
 
     With t along the axis and (s_b, s_c) across it, measured from ``center``,
@@ -178,8 +196,10 @@ def stretch(V: ArrayLike, amount: float, axis: Literal["x", "y", "z"] = "z",
     V, e, (a, b, c), center = _setup(V, amount, axis, center)
     preserve_volume = as_bool(preserve_volume, "preserve_volume")
     if not e > -1.0:
-        raise ValueError(f"amount must be greater than -1 (a relative change in length; -1 "
-                         f"would squash V flat), got {e!r}")
+        raise ValueError(
+            f"amount must be greater than -1 (a relative change in length; -1 "
+            f"would squash V flat), got {e!r}"
+        )
     if e == 0.0:
         return V.copy()
     S = V - center
@@ -191,8 +211,9 @@ def stretch(V: ArrayLike, amount: float, axis: Literal["x", "y", "z"] = "z",
     return S + center
 
 
-def taper(V: ArrayLike, amount: float, axis: Literal["x", "y", "z"] = "z",
-          center: ArrayLike | None = None) -> NDArray[np.float64]:
+def taper(
+    V: ArrayLike, amount: float, axis: Literal["x", "y", "z"] = "z", center: ArrayLike | None = None
+) -> NDArray[np.float64]:
     r"""Taper V: scale each cross-section by a factor that changes linearly along the axis.
 
     With t along the axis and (s_b, s_c) across it, measured from ``center``,
@@ -234,9 +255,11 @@ def taper(V: ArrayLike, amount: float, axis: Literal["x", "y", "z"] = "z",
     r = 1.0 + alpha * S[:, a]
     if not np.all(r > 0):
         i = int(np.argmin(r))
-        raise ValueError(f"amount = {alpha!r} makes the scale factor 1 + amount*t = {r[i]:.6g} <= 0 "
-                         f"at V[{i}] (t = {S[i, a]:.6g} from the centre): the cross-section "
-                         f"would collapse or turn over; use |amount| < 1/max|t|")
+        raise ValueError(
+            f"amount = {alpha!r} makes the scale factor 1 + amount*t = {r[i]:.6g} <= 0 "
+            f"at V[{i}] (t = {S[i, a]:.6g} from the centre): the cross-section "
+            f"would collapse or turn over; use |amount| < 1/max|t|"
+        )
     S[:, b] *= r
     S[:, c] *= r
     return S + center
@@ -247,17 +270,23 @@ def _region(region, V, a, name="region"):
         return float(V[:, a].min()), float(V[:, a].max())
     lo_hi = as_float_array(region, name)
     if lo_hi.shape != (2,):
-        raise ValueError(f"{name} must be two positions (lo, hi) along the axis, got shape "
-                         f"{lo_hi.shape}")
+        raise ValueError(
+            f"{name} must be two positions (lo, hi) along the axis, got shape {lo_hi.shape}"
+        )
     lo, hi = float(lo_hi[0]), float(lo_hi[1])
     if not lo <= hi:
         raise ValueError(f"{name} must have lo <= hi, got ({lo!r}, {hi!r})")
     return lo, hi
 
 
-def bend(V: ArrayLike, amount: float, axis: Literal["x", "y", "z"] = "z",
-         center: ArrayLike | None = None, direction: Literal["x", "y", "z"] | None = None,
-         region: tuple[float, float] | None = None) -> NDArray[np.float64]:
+def bend(
+    V: ArrayLike,
+    amount: float,
+    axis: Literal["x", "y", "z"] = "z",
+    center: ArrayLike | None = None,
+    direction: Literal["x", "y", "z"] | None = None,
+    region: tuple[float, float] | None = None,
+) -> NDArray[np.float64]:
     r"""Bend V: the part of it in a region along the axis is bent around a circle (Barr 1984).
 
     Coordinates are measured from ``center``: t along ``axis``, u along ``direction`` (the way
@@ -322,7 +351,7 @@ def bend(V: ArrayLike, amount: float, axis: Literal["x", "y", "z"] = "z",
     >>> np.round(bend(V, 1.0, axis="z", center=[0, 0, 0]), 12).tolist()  # a quarter circle
     [[0.0, 0.0, 0.0], [1.0, 0.0, 1.0]]
     """
-    V, kappa, (a, b, c), center = _setup(V, amount, axis, center)
+    V, kappa, (a, b, _c), center = _setup(V, amount, axis, center)
     if direction is None:
         d = b
     else:
@@ -336,7 +365,7 @@ def bend(V: ArrayLike, amount: float, axis: Literal["x", "y", "z"] = "z",
     t, u = S[:, a], S[:, d]
     t_hat = np.clip(t, lo - center[a], hi - center[a])
     inside = t == t_hat
-    stretch_factor = 1.0 - kappa * u[inside]          # det J inside the region (Barr's 1 - κu)
+    stretch_factor = 1.0 - kappa * u[inside]  # det J inside the region (Barr's 1 - κu)
     if stretch_factor.size and not np.all(stretch_factor > 0):
         k = int(np.argmin(stretch_factor))
         i = int(np.flatnonzero(inside)[k])
@@ -344,10 +373,11 @@ def bend(V: ArrayLike, amount: float, axis: Literal["x", "y", "z"] = "z",
             f"amount = {kappa!r} makes 1 - amount*u = {stretch_factor[k]:.6g} <= 0 at V[{i}] "
             f"(u = {u[i]:.6g} from the centre towards the bend, inside the region): the inner "
             f"side would pass the centre of curvature and turn over; inside the region use "
-            f"amount*u < 1 at every vertex, i.e. amount in the open interval bend_limits(V, ...)")
+            f"amount*u < 1 at every vertex, i.e. amount in the open interval bend_limits(V, ...)"
+        )
     theta = kappa * t_hat
     cos, sin = np.cos(theta), np.sin(theta)
-    sin_over_kappa = t_hat * np.sinc(theta / np.pi)                       # sin θ / κ
+    sin_over_kappa = t_hat * np.sinc(theta / np.pi)  # sin θ / κ
     versine_over_kappa = t_hat * np.sinc(theta / (2 * np.pi)) * np.sin(theta / 2)  # (1 - cos θ)/κ
     beyond = t - t_hat
     out = S.copy()
@@ -387,6 +417,7 @@ def signed_volume(V: ArrayLike, F: ArrayLike) -> float:
 
 # -------------------------------------------------------------- limits of the accepted amounts
 
+
 def _open_interval(values):
     """The open interval of amounts k with 1 + k*v > 0 for every v in ``values``."""
     values = np.asarray(values, dtype=float)
@@ -396,8 +427,9 @@ def _open_interval(values):
     return float(lo), float(hi)
 
 
-def taper_limits(V: ArrayLike, axis: Literal["x", "y", "z"] = "z", center: ArrayLike | None = None
-                ) -> tuple[float, float]:
+def taper_limits(
+    V: ArrayLike, axis: Literal["x", "y", "z"] = "z", center: ArrayLike | None = None
+) -> tuple[float, float]:
     r"""The open interval (lo, hi) of taper rates α that :func:`taper` accepts on V.
 
     The cross-section at height t is scaled by 1 + α t, which must be positive at every vertex:
@@ -410,12 +442,12 @@ def taper_limits(V: ArrayLike, axis: Literal["x", "y", "z"] = "z", center: Array
     >>> taper_limits(V, center=[0, 0, 0])
     (-0.5, 1.0)
     """
-    V, _, (a, b, c), center = _setup(V, 0.0, axis, center)
+    V, _, (a, _b, _c), center = _setup(V, 0.0, axis, center)
     return _open_interval(V[:, a] - center[a])
 
 
 def _bend_frame(V, amount, axis, center, direction, region):
-    V, kappa, (a, b, c), center = _setup(V, amount, axis, center)
+    V, kappa, (a, b, _c), center = _setup(V, amount, axis, center)
     if direction is None:
         d = b
     else:
@@ -428,9 +460,13 @@ def _bend_frame(V, amount, axis, center, direction, region):
     return V, kappa, a, d, S, t_hat
 
 
-def bend_limits(V: ArrayLike, axis: Literal["x", "y", "z"] = "z", center: ArrayLike | None = None,
-                direction: Literal["x", "y", "z"] | None = None,
-                region: tuple[float, float] | None = None) -> tuple[float, float]:
+def bend_limits(
+    V: ArrayLike,
+    axis: Literal["x", "y", "z"] = "z",
+    center: ArrayLike | None = None,
+    direction: Literal["x", "y", "z"] | None = None,
+    region: tuple[float, float] | None = None,
+) -> tuple[float, float]:
     r"""The open interval (lo, hi) of bending rates κ that :func:`bend` accepts on V.
 
     Inside the region the Jacobian determinant of the bend is 1 - κu (u measured from
@@ -450,6 +486,7 @@ def bend_limits(V: ArrayLike, axis: Literal["x", "y", "z"] = "z", center: ArrayL
 
 # ------------------------------------------------------------------------------- Jacobians
 
+
 def _jacobian_frame(V, amount, axis, center):
     V, amount, (a, b, c), center = _setup(V, amount, axis, center)
     J = np.zeros((len(V), 3, 3))
@@ -457,8 +494,9 @@ def _jacobian_frame(V, amount, axis, center):
     return V - center, amount, (a, b, c), J
 
 
-def twist_jacobian(V: ArrayLike, amount: float, axis: Literal["x", "y", "z"] = "z",
-                   center: ArrayLike | None = None) -> NDArray[np.float64]:
+def twist_jacobian(
+    V: ArrayLike, amount: float, axis: Literal["x", "y", "z"] = "z", center: ArrayLike | None = None
+) -> NDArray[np.float64]:
     r"""The Jacobian J = ∂v'/∂v of :func:`twist` at each point, shape (#V, 3, 3).
 
     With θ = τt and (s_b', s_c') the turned point, the rows of (s_b', s_c', t') are
@@ -488,8 +526,9 @@ def twist_jacobian(V: ArrayLike, amount: float, axis: Literal["x", "y", "z"] = "
     return J
 
 
-def taper_jacobian(V: ArrayLike, amount: float, axis: Literal["x", "y", "z"] = "z",
-                   center: ArrayLike | None = None) -> NDArray[np.float64]:
+def taper_jacobian(
+    V: ArrayLike, amount: float, axis: Literal["x", "y", "z"] = "z", center: ArrayLike | None = None
+) -> NDArray[np.float64]:
     r"""The Jacobian of :func:`taper`, shape (#V, 3, 3): with ρ = 1 + αt,
 
     .. math::
@@ -510,9 +549,13 @@ def taper_jacobian(V: ArrayLike, amount: float, axis: Literal["x", "y", "z"] = "
     return J
 
 
-def stretch_jacobian(V: ArrayLike, amount: float, axis: Literal["x", "y", "z"] = "z",
-                     center: ArrayLike | None = None, preserve_volume: bool = False
-                    ) -> NDArray[np.float64]:
+def stretch_jacobian(
+    V: ArrayLike,
+    amount: float,
+    axis: Literal["x", "y", "z"] = "z",
+    center: ArrayLike | None = None,
+    preserve_volume: bool = False,
+) -> NDArray[np.float64]:
     r"""The Jacobian of :func:`stretch`, shape (#V, 3, 3): the constant diag(σ, σ, 1 + e) in
     (b, c, a), with det J = (1 + e)σ² (1 with ``preserve_volume=True``).
 
@@ -522,7 +565,7 @@ def stretch_jacobian(V: ArrayLike, amount: float, axis: Literal["x", "y", "z"] =
     >>> J[0].tolist()
     [[0.5, 0.0, 0.0], [0.0, 0.5, 0.0], [0.0, 0.0, 4.0]]
     """
-    S, e, (a, b, c), J = _jacobian_frame(V, amount, axis, center)
+    _S, e, (a, b, c), J = _jacobian_frame(V, amount, axis, center)
     sigma = 1.0 / np.sqrt(1.0 + e) if as_bool(preserve_volume, "preserve_volume") else 1.0
     if not e > -1.0:
         raise ValueError(f"amount must be greater than -1, got {e!r}")
@@ -531,9 +574,14 @@ def stretch_jacobian(V: ArrayLike, amount: float, axis: Literal["x", "y", "z"] =
     return J
 
 
-def bend_jacobian(V: ArrayLike, amount: float, axis: Literal["x", "y", "z"] = "z",
-                  center: ArrayLike | None = None, direction: Literal["x", "y", "z"] | None = None,
-                  region: tuple[float, float] | None = None) -> NDArray[np.float64]:
+def bend_jacobian(
+    V: ArrayLike,
+    amount: float,
+    axis: Literal["x", "y", "z"] = "z",
+    center: ArrayLike | None = None,
+    direction: Literal["x", "y", "z"] | None = None,
+    region: tuple[float, float] | None = None,
+) -> NDArray[np.float64]:
     r"""The Jacobian of :func:`bend`, shape (#V, 3, 3), arguments as for :func:`bend`.
 
     Inside the region (θ = κt), in the coordinates (u, t) of the bend's plane (w is kept):
@@ -605,6 +653,8 @@ def transform_normals(J: ArrayLike, N: ArrayLike) -> NDArray[np.float64]:
     out = np.einsum("kij,kj->ki", cof, N)
     length = np.linalg.norm(out, axis=1)
     if not np.all(length > 0):
-        raise ValueError("N must hold nonzero normals and J invertible matrices; got a zero "
-                         f"normal after the transformation at row {int(np.argmin(length))}")
+        raise ValueError(
+            "N must hold nonzero normals and J invertible matrices; got a zero "
+            f"normal after the transformation at row {int(np.argmin(length))}"
+        )
     return out / length[:, None]

@@ -97,8 +97,10 @@ def _as_handles(handles, n):
     arr = arr.reshape(-1).astype(np.int64)
     if unique.size != arr.size:
         values, counts = np.unique(arr, return_counts=True)
-        raise ValueError(f"handles repeats the vertex {int(values[counts > 1][0])}: each handle "
-                         f"vertex may appear once")
+        raise ValueError(
+            f"handles repeats the vertex {int(values[counts > 1][0])}: each handle "
+            f"vertex may appear once"
+        )
     return arr
 
 
@@ -163,9 +165,27 @@ class LaplacianEditor:
     edges once, :class:`geolab.MeshTopology`), one set of cotangent weights, one factorisation.
     """
 
-    __slots__ = ("_V", "_F", "_handles", "_roi", "_ring", "_weight", "_rigid", "_iterations",
-                 "_laplacian", "_lam", "_factor", "_L_rows", "_d", "_b0", "_hl", "_Y0", "_Z",
-                 "_rig", "_last")
+    __slots__ = (
+        "_F",
+        "_L_rows",
+        "_V",
+        "_Y0",
+        "_Z",
+        "_b0",
+        "_d",
+        "_factor",
+        "_handles",
+        "_hl",
+        "_iterations",
+        "_lam",
+        "_laplacian",
+        "_last",
+        "_rig",
+        "_rigid",
+        "_ring",
+        "_roi",
+        "_weight",
+    )
 
     # the slots' types, for the type checker (each is set once, in __init__; _Y0 and _Z are
     # None on a rigid editor and _rig on a linear one, which never read them)
@@ -189,14 +209,22 @@ class LaplacianEditor:
     _rig: dict[str, Any]
     _last: dict[str, Any]
 
-    def __init__(self, V: ArrayLike, F: ArrayLike, handles: ArrayLike, roi: ArrayLike | None = None,
-                 weight: float = 1.0, rigid: bool = False, iterations: int = 10,
-                 laplacian: Literal["uniform", "cotangent"] = "uniform",
-                 laplacian_weight: float = 1.0) -> None:
+    def __init__(
+        self,
+        V: ArrayLike,
+        F: ArrayLike,
+        handles: ArrayLike,
+        roi: ArrayLike | None = None,
+        weight: float = 1.0,
+        rigid: bool = False,
+        iterations: int = 10,
+        laplacian: Literal["uniform", "cotangent"] = "uniform",
+        laplacian_weight: float = 1.0,
+    ) -> None:
         from scipy.sparse import csr_matrix, diags
 
-        V, topology = checked_mesh(V, F)   # the one check and the one sort of the edges
-        V = V.copy()                       # the editor's own, read-only copies (topology.F is)
+        V, topology = checked_mesh(V, F)  # the one check and the one sort of the edges
+        V = V.copy()  # the editor's own, read-only copies (topology.F is)
         F = topology.F
         n = V.shape[0]
         handles = _as_handles(handles, n).copy()
@@ -210,14 +238,18 @@ class LaplacianEditor:
             raise ValueError(f"laplacian_weight must be a number >= 0, got {laplacian_weight!r}")
         lam = float(lam)
         if lam == 0.0 and not rigid:
-            raise ValueError("laplacian_weight = 0 needs rigid=True: the linear editor's energy "
-                             "would keep the handles' term only, which pins nothing else")
+            raise ValueError(
+                "laplacian_weight = 0 needs rigid=True: the linear editor's energy "
+                "would keep the handles' term only, which pins nothing else"
+            )
         inside = np.zeros(n, dtype=bool)
         inside[roi] = True
         if not np.all(inside[handles]):
             v = int(handles[~inside[handles]][0])
-            raise ValueError(f"handles: vertex {v} lies outside the region of influence roi; "
-                             f"every handle must belong to roi")
+            raise ValueError(
+                f"handles: vertex {v} lies outside the region of influence roi; "
+                f"every handle must belong to roi"
+            )
         adjacency = _adjacency(topology)
         ring = _ring_of(adjacency, roi)
         self._check_pinned(adjacency, n, roi, inside, handles)
@@ -226,7 +258,7 @@ class LaplacianEditor:
         pos[roi] = np.arange(roi.size)
         hl = pos[handles]
         w2 = float(w) ** 2
-        W = Lc = None                     # the cotangent weights, built once if needed
+        W = Lc = None  # the cotangent weights, built once if needed
         if rigid or laplacian == "cotangent":
             W = cotangent_weights(V, F, topology=topology)
             Lc = laplacian_of_weights(W)
@@ -236,7 +268,7 @@ class LaplacianEditor:
         A = csr_matrix(L_rows[:, roi])
         s = np.zeros(roi.size)
         s[hl] = w2
-        if lam == 0.0:                    # pure ARAP: no Laplacian term, a 1-ring system
+        if lam == 0.0:  # pure ARAP: no Laplacian term, a 1-ring system
             Q = diags(s).tocsc()
         elif lam == 1.0:
             Q = (A.T @ A + diags(s)).tocsc()
@@ -250,7 +282,7 @@ class LaplacianEditor:
             rig["AT"] = csr_matrix(A.T)
             V_ring_only = V.copy()
             V_ring_only[roi] = 0.0
-            rig["g"] = L_rows @ V_ring_only       # L_ΩR x̄_R, the fixed ring's share of L(x_i)
+            rig["g"] = L_rows @ V_ring_only  # L_ΩR x̄_R, the fixed ring's share of L(x_i)
         factor = SPDFactor(Q)
         b0 = A.T @ (A @ V[roi])
         if lam != 1.0:
@@ -263,21 +295,36 @@ class LaplacianEditor:
             Y0, Z = sol[:, :3], sol[:, 3:]
         else:
             Y0 = Z = None
-        for name, value in (("_V", V), ("_F", F), ("_handles", handles), ("_roi", roi),
-                            ("_ring", ring), ("_weight", float(w)), ("_rigid", bool(rigid)),
-                            ("_iterations", iterations), ("_laplacian", laplacian), ("_lam", lam),
-                            ("_factor", factor), ("_L_rows", L_rows), ("_d", d), ("_b0", b0),
-                            ("_hl", hl), ("_Y0", Y0), ("_Z", Z), ("_rig", rig)):
+        for name, value in (
+            ("_V", V),
+            ("_F", F),
+            ("_handles", handles),
+            ("_roi", roi),
+            ("_ring", ring),
+            ("_weight", float(w)),
+            ("_rigid", bool(rigid)),
+            ("_iterations", iterations),
+            ("_laplacian", laplacian),
+            ("_lam", lam),
+            ("_factor", factor),
+            ("_L_rows", L_rows),
+            ("_d", d),
+            ("_b0", b0),
+            ("_hl", hl),
+            ("_Y0", Y0),
+            ("_Z", Z),
+            ("_rig", rig),
+        ):
             if isinstance(value, np.ndarray):
                 value.setflags(write=False)
             object.__setattr__(self, name, value)
         # the one mutable piece: the record of the last result (see Notes)
-        object.__setattr__(self, "_last", {"X": V, "T": V[handles], "energy": None,
-                                           "energies": []})
+        object.__setattr__(self, "_last", {"X": V, "T": V[handles], "energy": None, "energies": []})
 
     def __setattr__(self, name, value):
-        raise AttributeError(f"a LaplacianEditor's set-up is fixed: make a new editor instead "
-                             f"of setting {name!r}")
+        raise AttributeError(
+            f"a LaplacianEditor's set-up is fixed: make a new editor instead of setting {name!r}"
+        )
 
     def _record(self, **result):
         """Overwrite the record of the last result (the editor's one mutable state)."""
@@ -303,9 +350,11 @@ class LaplacianEditor:
         if not np.all(pinned):
             part = int(np.flatnonzero(~pinned)[0])
             members = roi[label == part]
-            raise ValueError(f"roi has a connected part ({members.size} vertices, among them "
-                             f"vertex {int(members[0])}) with no handle and no fixed neighbour: "
-                             f"nothing pins it, so its position is undetermined")
+            raise ValueError(
+                f"roi has a connected part ({members.size} vertices, among them "
+                f"vertex {int(members[0])}) with no handle and no fixed neighbour: "
+                f"nothing pins it, so its position is undetermined"
+            )
 
     @staticmethod
     def _rigid_setup(V, roi, ring, W, Lc):
@@ -313,17 +362,24 @@ class LaplacianEditor:
         from scipy.sparse import csr_matrix, vstack
 
         n = V.shape[0]
-        sub = np.union1d(roi, ring)          # every vertex with a rotation: Ω and its ring
-        W_sub = csr_matrix(W[sub])            # rows: sub, columns: all vertices
+        sub = np.union1d(roi, ring)  # every vertex with a rotation: Ω and its ring
+        W_sub = csr_matrix(W[sub])  # rows: sub, columns: all vertices
         rows = np.repeat(sub, np.diff(W_sub.indptr))
         cols = W_sub.indices
-        wdiff = W_sub.data[:, None] * (V[rows] - V[cols])       # w_ij (x̄_i − x̄_j), per entry
-        p = np.stack([np.bincount(rows, weights=wdiff[:, k], minlength=n)[sub]
-                      for k in range(3)], axis=1)              # p_i = Σ_j w_ij (x̄_i − x̄_j)
-        K = vstack([csr_matrix((wdiff[:, k], W_sub.indices, W_sub.indptr), shape=W_sub.shape)
-                    for k in range(3)], format="csr")   # (3 |sub|, #V): K_0, K_1, K_2 stacked
-        rest = float(np.sum(W_sub.data * np.einsum("ij,ij->i", V[rows] - V[cols],
-                                                   V[rows] - V[cols])))
+        wdiff = W_sub.data[:, None] * (V[rows] - V[cols])  # w_ij (x̄_i − x̄_j), per entry
+        p = np.stack(
+            [np.bincount(rows, weights=wdiff[:, k], minlength=n)[sub] for k in range(3)], axis=1
+        )  # p_i = Σ_j w_ij (x̄_i − x̄_j)
+        K = vstack(
+            [
+                csr_matrix((wdiff[:, k], W_sub.indices, W_sub.indptr), shape=W_sub.shape)
+                for k in range(3)
+            ],
+            format="csr",
+        )  # (3 |sub|, #V): K_0, K_1, K_2 stacked
+        rest = float(
+            np.sum(W_sub.data * np.einsum("ij,ij->i", V[rows] - V[cols], V[rows] - V[cols]))
+        )
         sub_pos = np.full(n, -1, dtype=np.int64)
         sub_pos[sub] = np.arange(sub.size)
         W_o = csr_matrix(W[roi])
@@ -336,12 +392,22 @@ class LaplacianEditor:
         edge_w = np.where(both, 2.0, 1.0)[once] * W_sub.data[once]
         # Ω's rows among sub's: a slice (views, no gathers) when the ring is empty
         roi_in_sub = slice(None) if sub.size == roi.size else sub_pos[roi]
-        return {"sub": sub, "e_rows": rows[once], "e_cols": cols[once], "e_w": edge_w,
-                "p": p, "K": K,
-                "rest": rest, "Lc_oo": Lc[roi][:, roi], "roi_in_sub": roi_in_sub,
-                "p_roi": p[roi_in_sub], "V_roi": V[roi],
-                "W_os": csr_matrix(W_o[:, sub]), "ring_rhs": 2.0 * (W_o[:, ring] @ V[ring]),
-                "Vsub": V[sub]}
+        return {
+            "sub": sub,
+            "e_rows": rows[once],
+            "e_cols": cols[once],
+            "e_w": edge_w,
+            "p": p,
+            "K": K,
+            "rest": rest,
+            "Lc_oo": Lc[roi][:, roi],
+            "roi_in_sub": roi_in_sub,
+            "p_roi": p[roi_in_sub],
+            "V_roi": V[roi],
+            "W_os": csr_matrix(W_o[:, sub]),
+            "ring_rhs": 2.0 * (W_o[:, ring] @ V[ring]),
+            "Vsub": V[sub],
+        }
 
     # -- read-only attributes -----------------------------------------------------------------
 
@@ -415,12 +481,13 @@ class LaplacianEditor:
         T = as_float_array(targets, "targets")
         h = self._handles.size
         if T.shape != (h, 3):
-            raise ValueError(f"targets must hold one 3-D point per handle, shape ({h}, 3), got "
-                             f"shape {T.shape}")
+            raise ValueError(
+                f"targets must hold one 3-D point per handle, shape ({h}, 3), got shape {T.shape}"
+            )
         return T
 
     def _full(self, X_roi):
-        if self._roi.size == self._V.shape[0]:      # the whole mesh: roi is 0, 1, ..., #V-1
+        if self._roi.size == self._V.shape[0]:  # the whole mesh: roi is 0, 1, ..., #V-1
             return np.ascontiguousarray(X_roi)
         X = self._V.copy()
         X[self._roi] = X_roi
@@ -441,12 +508,12 @@ class LaplacianEditor:
         """
         T = self._check_targets(targets)
         rhs_h = np.zeros((self._roi.size, 3))
-        rhs_h[self._hl] = self._weight ** 2 * T
+        rhs_h[self._hl] = self._weight**2 * T
         if not self._rigid:
             X = self._full(self._factor.solve(self._b0 + rhs_h))
             self._record(X=X, T=T)
             return X.copy()
-        X = np.array(self._V)                    # start at rest, as libigl's arap_solve does
+        X = np.array(self._V)  # start at rest, as libigl's arap_solve does
         R, C_rig, C_lap, ell = self._local_step(X)
         terms = self._rigid_terms(X, T, R, C_rig, C_lap, ell)
         energies = [terms["total"]]
@@ -516,13 +583,13 @@ class LaplacianEditor:
         rig = self._rig
         Xs = X[rig["sub"]]
         # K = [K_0; K_1; K_2] stacked: one sparse product gives (K_k X)_i = Σ_j w_ij ē_ij,k x_j
-        KX = (rig["K"] @ X).reshape(3, -1, 3).transpose(1, 2, 0)    # Σ_j w_ij x_j ē_ijᵀ
+        KX = (rig["K"] @ X).reshape(3, -1, 3).transpose(1, 2, 0)  # Σ_j w_ij x_j ē_ijᵀ
         C_rig = Xs[:, :, None] * rig["p"][:, None, :]
-        C_rig -= KX                                                   # Σ_j w_ij e_ij ē_ijᵀ
+        C_rig -= KX  # Σ_j w_ij e_ij ē_ijᵀ
         if self._lam == 0.0:
             return best_rotations(C_rig), C_rig, None, None
-        ell = self._L_rows @ X                                        # L(x_i), i ∈ Ω
-        C_lap = ell[:, :, None] * self._d[:, None, :]                 # L(x_i) d_iᵀ
+        ell = self._L_rows @ X  # L(x_i), i ∈ Ω
+        C_lap = ell[:, :, None] * self._d[:, None, :]  # L(x_i) d_iᵀ
         C = C_rig.copy()
         C[rig["roi_in_sub"]] += C_lap if self._lam == 1.0 else self._lam * C_lap
         return best_rotations(C), C_rig, C_lap, ell
@@ -533,9 +600,13 @@ class LaplacianEditor:
         moved = float(rig["e_w"] @ np.einsum("ij,ij->i", e, e))
         rigid = moved - 2.0 * float(np.sum(R * C_rig)) + rig["rest"]
         lap = 0.0 if ell is None else self._lam * float(np.sum((ell - self._rotated_d(R)) ** 2))
-        handles = self._weight ** 2 * float(np.sum((X[self._handles] - T) ** 2))
-        return {"laplacian": lap, "handles": handles, "rigid": rigid,
-                "total": lap + handles + rigid}
+        handles = self._weight**2 * float(np.sum((X[self._handles] - T) ** 2))
+        return {
+            "laplacian": lap,
+            "handles": handles,
+            "rigid": rigid,
+            "total": lap + handles + rigid,
+        }
 
     def energy_of(self, X: ArrayLike, targets: ArrayLike) -> dict[str, float]:
         """The terms of E for positions X (#V, 3) and handle targets (#handles, 3).
@@ -550,5 +621,5 @@ class LaplacianEditor:
         if self._rigid:
             return self._rigid_terms(X, T, *self._local_step(X))
         lap = self._lam * float(np.sum((self._L_rows @ X - self._d) ** 2))
-        handles = self._weight ** 2 * float(np.sum((X[self._handles] - T) ** 2))
+        handles = self._weight**2 * float(np.sum((X[self._handles] - T) ** 2))
         return {"laplacian": lap, "handles": handles, "total": lap + handles}

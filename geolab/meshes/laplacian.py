@@ -61,8 +61,9 @@ __all__ = [
 ]
 
 
-def uniform_laplacian(F: ArrayLike, n_vertices: int, *, topology: MeshTopology | None = None
-                     ) -> csr_matrix:
+def uniform_laplacian(
+    F: ArrayLike, n_vertices: int, *, topology: MeshTopology | None = None
+) -> csr_matrix:
     """The uniform Laplacian M of shape (n_vertices, n_vertices), CSR, with D = M X.
 
     Row i holds 1 on the diagonal and −1/n_i in the columns of the n_i neighbours of vertex i:
@@ -111,8 +112,9 @@ def uniform_laplacian(F: ArrayLike, n_vertices: int, *, topology: MeshTopology |
     return M
 
 
-def differential_coordinates(V: ArrayLike, F: ArrayLike, *, topology: MeshTopology | None = None
-                            ) -> NDArray[np.float64]:
+def differential_coordinates(
+    V: ArrayLike, F: ArrayLike, *, topology: MeshTopology | None = None
+) -> NDArray[np.float64]:
     """The differential coordinates D = M V, shape (#V, 3): d_i = x_i − (1/n_i) Σ_{j∈N_i} x_j.
 
     The direction of d_i roughly follows the surface normal at x_i and its length grows with the
@@ -150,16 +152,19 @@ def _corner_cotangents(V, F, name_F="F"):
     flat = doubled_area <= 2 * MESH_RTOL * scale * scale
     if np.any(flat):
         f = int(np.flatnonzero(flat)[0])
-        raise ValueError(f"{name_F}[{f}] = {F[f].tolist()} has zero area (collinear vertices): "
-                         f"its angles' cotangents are undefined")
+        raise ValueError(
+            f"{name_F}[{f}] = {F[f].tolist()} has zero area (collinear vertices): "
+            f"its angles' cotangents are undefined"
+        )
     for c, (A, B, C) in enumerate(((P0, P1, P2), (P1, P2, P0), (P2, P0, P1))):
         u, v = B - A, C - A
         cots[:, c] = np.einsum("ij,ij->i", u, v) / doubled_area
     return cots
 
 
-def cotangent_weights(V: ArrayLike, F: ArrayLike, *, topology: MeshTopology | None = None
-                     ) -> csr_matrix:
+def cotangent_weights(
+    V: ArrayLike, F: ArrayLike, *, topology: MeshTopology | None = None
+) -> csr_matrix:
     """The symmetric edge weights w_ij = ½ (cot α_ij + cot β_ij), as CSR (#V, #V), zero diagonal.
 
     α_ij and β_ij are the angles opposite the edge (i, j) in its two triangles (a boundary edge
@@ -185,15 +190,17 @@ def cotangent_weights(V: ArrayLike, F: ArrayLike, *, topology: MeshTopology | No
     i = F[:, [1, 2, 0]].reshape(-1)
     j = F[:, [2, 0, 1]].reshape(-1)
     w = 0.5 * cots.reshape(-1)
-    W = csr_matrix((np.concatenate([w, w]), (np.concatenate([i, j]), np.concatenate([j, i]))),
-                   shape=(n, n))
+    W = csr_matrix(
+        (np.concatenate([w, w]), (np.concatenate([i, j]), np.concatenate([j, i]))), shape=(n, n)
+    )
     W.sum_duplicates()
     W.sort_indices()
     return W
 
 
-def cotangent_laplacian(V: ArrayLike, F: ArrayLike, *, topology: MeshTopology | None = None
-                       ) -> csr_matrix:
+def cotangent_laplacian(
+    V: ArrayLike, F: ArrayLike, *, topology: MeshTopology | None = None
+) -> csr_matrix:
     """The cotangent Laplacian L_c, CSR of shape (#V, #V), symmetric positive semi-definite.
 
         (L_c)_ij = −½ (cot α_ij + cot β_ij)   for an edge (i, j),
@@ -233,8 +240,9 @@ def laplacian_of_weights(W: csr_matrix) -> csr_matrix:
     return L
 
 
-def face_normals(V: ArrayLike, F: ArrayLike, *, topology: MeshTopology | None = None
-                ) -> NDArray[np.float64]:
+def face_normals(
+    V: ArrayLike, F: ArrayLike, *, topology: MeshTopology | None = None
+) -> NDArray[np.float64]:
     """Unit normals of the triangles, shape (#F, 3), pointing to the side the faces run
     counter-clockwise around (outwards for a closed, consistently oriented mesh).
 
@@ -255,13 +263,15 @@ def face_normals(V: ArrayLike, F: ArrayLike, *, topology: MeshTopology | None = 
     flat = length <= 2 * MESH_RTOL * scale * scale
     if np.any(flat):
         f = int(np.flatnonzero(flat)[0])
-        raise ValueError(f"F[{f}] = {F[f].tolist()} has zero area (collinear vertices): it has "
-                         f"no normal")
+        raise ValueError(
+            f"F[{f}] = {F[f].tolist()} has zero area (collinear vertices): it has no normal"
+        )
     return N / length[:, None]
 
 
-def vertex_normals(V: ArrayLike, F: ArrayLike, *, topology: MeshTopology | None = None
-                  ) -> NDArray[np.float64]:
+def vertex_normals(
+    V: ArrayLike, F: ArrayLike, *, topology: MeshTopology | None = None
+) -> NDArray[np.float64]:
     """Area-weighted unit vertex normals, shape (#V, 3).
 
     n_i = Σ_{f ∋ i} A_f n_f / |Σ_{f ∋ i} A_f n_f|, with A_f n_f = ½ (x_1 − x_0) × (x_2 − x_0) the
@@ -289,8 +299,10 @@ def vertex_normals(V: ArrayLike, F: ArrayLike, *, topology: MeshTopology | None 
     F = t.F
     N_f = np.cross(V[F[:, 1]] - V[F[:, 0]], V[F[:, 2]] - V[F[:, 0]])
     idx = F.reshape(-1)
-    N = np.stack([np.bincount(idx, weights=np.repeat(N_f[:, k], 3), minlength=V.shape[0])
-                  for k in range(3)], axis=1)
+    N = np.stack(
+        [np.bincount(idx, weights=np.repeat(N_f[:, k], 3), minlength=V.shape[0]) for k in range(3)],
+        axis=1,
+    )
     length = np.linalg.norm(N, axis=1)
     scale = mesh_scale(V)
     ok = length > MESH_RTOL * scale * scale

@@ -49,8 +49,13 @@ if TYPE_CHECKING:
     from numpy.typing import ArrayLike, NDArray
     from scipy.sparse import csr_matrix
 
-__all__ = ["loop_beta", "loop_matrix", "loop_subdivide", "loop_limit_positions",
-           "loop_subdivided_creases"]
+__all__ = [
+    "loop_beta",
+    "loop_matrix",
+    "loop_subdivide",
+    "loop_limit_positions",
+    "loop_subdivided_creases",
+]
 
 #: The two choices of β: the notes' (Warren's) and Loop's original.
 LOOP_RULES: tuple[Literal["warren", "loop"], ...] = ("warren", "loop")
@@ -73,8 +78,9 @@ def _beta_and_centre(n, rule):
     return beta, centre
 
 
-def loop_beta(n: ArrayLike, rule: Literal["warren", "loop"] = "warren"
-             ) -> float | NDArray[np.float64]:
+def loop_beta(
+    n: ArrayLike, rule: Literal["warren", "loop"] = "warren"
+) -> float | NDArray[np.float64]:
     r"""The weight β_n that an old interior vertex of valence n gives each of its neighbours.
 
     The vertex keeps the weight 1 − nβ_n itself (the notes leave this implicit).
@@ -110,8 +116,9 @@ def loop_beta(n: ArrayLike, rule: Literal["warren", "loop"] = "warren"
         raise ValueError(f"n must be integer valences, got {n!r}")
     arr = as_integer_array(n, "n", "integer valences")
     if np.any(arr < 3):
-        raise ValueError(f"n must be at least 3 (the valence of an interior vertex), got "
-                         f"{int(arr.min())}")
+        raise ValueError(
+            f"n must be at least 3 (the valence of an interior vertex), got {int(arr.min())}"
+        )
     beta, _ = _beta_and_centre(arr, rule)
     return float(beta) if beta.ndim == 0 else beta
 
@@ -125,13 +132,16 @@ def _as_creases(creases, E, n, name="creases"):
         return np.zeros(0, dtype=np.int64)
     arr = as_integer_array(arr, name, "vertex index pairs (integers)")
     if arr.ndim != 2 or arr.shape[1] != 2:
-        raise ValueError(f"{name} must be vertex pairs as rows, shape (m, 2), got shape "
-                         f"{arr.shape}")
+        raise ValueError(
+            f"{name} must be vertex pairs as rows, shape (m, 2), got shape {arr.shape}"
+        )
     out = (arr < 0) | (arr >= n)
     if out.any():
         i = int(np.flatnonzero(out.any(axis=1))[0])
-        raise ValueError(f"{name}[{i}] = {arr[i].tolist()} refers to a missing vertex: indices "
-                         f"must lie in 0..{n - 1}")
+        raise ValueError(
+            f"{name}[{i}] = {arr[i].tolist()} refers to a missing vertex: indices "
+            f"must lie in 0..{n - 1}"
+        )
     lo, hi = arr.min(axis=1), arr.max(axis=1)
     keys = lo * n + hi
     edge_keys = E[:, 0] * n + E[:, 1]  # sorted: E is in lexicographic order
@@ -139,8 +149,10 @@ def _as_creases(creases, E, n, name="creases"):
     missing = edge_keys[pos] != keys
     if missing.any():
         i = int(np.flatnonzero(missing)[0])
-        raise ValueError(f"{name}[{i}] = {arr[i].tolist()} is not an edge of F: a crease must "
-                         f"join two vertices of one triangle")
+        raise ValueError(
+            f"{name}[{i}] = {arr[i].tolist()} is not an edge of F: a crease must "
+            f"join two vertices of one triangle"
+        )
     return pos
 
 
@@ -199,8 +211,12 @@ def _checked_faces(F, n_vertices):
     return topology.F, topology.n_vertices, topology
 
 
-def loop_matrix(F: ArrayLike, n_vertices: int, rule: Literal["warren", "loop"] = "warren",
-                creases: ArrayLike | None = None) -> tuple[csr_matrix, NDArray[np.int64]]:
+def loop_matrix(
+    F: ArrayLike,
+    n_vertices: int,
+    rule: Literal["warren", "loop"] = "warren",
+    creases: ArrayLike | None = None,
+) -> tuple[csr_matrix, NDArray[np.int64]]:
     r"""The sparse subdivision matrix of one Loop step, and the new faces.
 
     Parameters
@@ -295,9 +311,13 @@ def _step(V, F, n, topology, rule, crease_ids):
     return np.concatenate([old, new]), _split_faces(F, topology.face_edges, n)
 
 
-def loop_subdivide(V: ArrayLike, F: ArrayLike, steps: int = 1,
-                   rule: Literal["warren", "loop"] = "warren", creases: ArrayLike | None = None
-                  ) -> tuple[NDArray[np.float64], NDArray[np.int64]]:
+def loop_subdivide(
+    V: ArrayLike,
+    F: ArrayLike,
+    steps: int = 1,
+    rule: Literal["warren", "loop"] = "warren",
+    creases: ArrayLike | None = None,
+) -> tuple[NDArray[np.float64], NDArray[np.int64]]:
     r"""Loop subdivision, ``steps`` times: each step splits every triangle into four.
 
     After each step the mesh has #V + #E vertices, 4·#F faces and 2#E + 3#F edges; the Euler
@@ -391,8 +411,9 @@ def loop_subdivided_creases(creases: ArrayLike, F: ArrayLike, n_vertices: int) -
     return _next_creases(pairs, crease_ids, n)
 
 
-def loop_limit_positions(V: ArrayLike, F: ArrayLike, rule: Literal["warren", "loop"] = "warren"
-                        ) -> NDArray[np.float64]:
+def loop_limit_positions(
+    V: ArrayLike, F: ArrayLike, rule: Literal["warren", "loop"] = "warren"
+) -> NDArray[np.float64]:
     r"""Every vertex of the control mesh pushed to the limit surface of Loop subdivision.
 
     An interior vertex of valence n goes to

@@ -44,8 +44,15 @@ from .loop import loop_matrix
 if TYPE_CHECKING:
     from numpy.typing import ArrayLike, NDArray
 
-__all__ = ["extraordinary_patch", "loop_local_matrix", "loop_eigenvalues", "loop_limit_mask",
-           "loop_tangent_masks", "loop_limit_tangents", "loop_limit_normals"]
+__all__ = [
+    "extraordinary_patch",
+    "loop_local_matrix",
+    "loop_eigenvalues",
+    "loop_limit_mask",
+    "loop_tangent_masks",
+    "loop_limit_tangents",
+    "loop_limit_normals",
+]
 
 _RULES: tuple[Literal["warren", "loop"], ...] = ("warren", "loop")
 
@@ -55,8 +62,9 @@ def _valence(n):
     return n
 
 
-def extraordinary_patch(n: int, rings: int = 3
-                       ) -> tuple[NDArray[np.float64], NDArray[np.int64], NDArray[np.int64]]:
+def extraordinary_patch(
+    n: int, rings: int = 3
+) -> tuple[NDArray[np.float64], NDArray[np.int64], NDArray[np.int64]]:
     """A flat triangle patch: vertex 0 of valence n at the origin, regular (n = 6) elsewhere.
 
     The patch is n sectors of the triangular lattice, each a 60° wedge opened to 2π/n, glued
@@ -88,7 +96,7 @@ def extraordinary_patch(n: int, rings: int = 3
     n = _valence(n)
     R = as_int(rings, "rings", minimum=1)
     a, b = np.meshgrid(np.arange(R + 1), np.arange(R + 1), indexing="ij")
-    owned = (a >= 1) & (a + b <= R)                # (a, 0) on ray s and the wedge's inside
+    owned = (a >= 1) & (a + b <= R)  # (a, 0) on ray s and the wedge's inside
     per_sector = int(owned.sum())
     local = np.full((R + 1, R + 1), -1, dtype=np.int64)
     local[owned] = np.arange(per_sector)
@@ -99,14 +107,22 @@ def extraordinary_patch(n: int, rings: int = 3
         on_next = (a == 0) & (b > 0)
         s2 = np.where(on_next, (s + 1) % n, s)
         a2, b2 = np.where(on_next, b, a), np.where(on_next, 0, b)
-        return np.where((a2 == 0) & (b2 == 0), 0, 1 + s2 * per_sector + local[a2, np.maximum(b2, 0)])
+        return np.where(
+            (a2 == 0) & (b2 == 0), 0, 1 + s2 * per_sector + local[a2, np.maximum(b2, 0)]
+        )
 
     s = np.arange(n)[:, None]
     up_a, up_b = a[a + b < R], b[a + b < R]
     down_a, down_b = a[a + b < R - 1], b[a + b < R - 1]
     F_up = np.stack([index(s, up_a, up_b), index(s, up_a + 1, up_b), index(s, up_a, up_b + 1)], -1)
-    F_down = np.stack([index(s, down_a + 1, down_b), index(s, down_a + 1, down_b + 1),
-                       index(s, down_a, down_b + 1)], -1)
+    F_down = np.stack(
+        [
+            index(s, down_a + 1, down_b),
+            index(s, down_a + 1, down_b + 1),
+            index(s, down_a, down_b + 1),
+        ],
+        -1,
+    )
     F = np.concatenate([F_up.reshape(-1, 3), F_down.reshape(-1, 3)]).astype(np.int64)
 
     angle = 2.0 * np.pi * np.arange(n + 1) / n
@@ -128,19 +144,27 @@ def _local_order(points, ring, k):
 
 
 @overload
-def loop_local_matrix(n: int, rings: int = 1, rule: Literal["warren", "loop"] = "warren",
-                      return_points: Literal[False] = False) -> NDArray[np.float64]: ...
+def loop_local_matrix(
+    n: int,
+    rings: int = 1,
+    rule: Literal["warren", "loop"] = "warren",
+    return_points: Literal[False] = False,
+) -> NDArray[np.float64]: ...
 @overload
-def loop_local_matrix(n: int, rings: int = 1, rule: Literal["warren", "loop"] = "warren",
-                      *, return_points: Literal[True]
-                      ) -> tuple[NDArray[np.float64], NDArray[np.float64]]: ...
+def loop_local_matrix(
+    n: int,
+    rings: int = 1,
+    rule: Literal["warren", "loop"] = "warren",
+    *,
+    return_points: Literal[True],
+) -> tuple[NDArray[np.float64], NDArray[np.float64]]: ...
 @overload
-def loop_local_matrix(n: int, rings: int = 1, rule: Literal["warren", "loop"] = "warren",
-                      return_points: bool = False
-                     ) -> NDArray[np.float64] | tuple[NDArray[np.float64], NDArray[np.float64]]: ...
-def loop_local_matrix(n: int, rings: int = 1, rule: Literal["warren", "loop"] = "warren",
-                      return_points: bool = False
-                     ) -> NDArray[np.float64] | tuple[NDArray[np.float64], NDArray[np.float64]]:
+def loop_local_matrix(
+    n: int, rings: int = 1, rule: Literal["warren", "loop"] = "warren", return_points: bool = False
+) -> NDArray[np.float64] | tuple[NDArray[np.float64], NDArray[np.float64]]: ...
+def loop_local_matrix(
+    n: int, rings: int = 1, rule: Literal["warren", "loop"] = "warren", return_points: bool = False
+) -> NDArray[np.float64] | tuple[NDArray[np.float64], NDArray[np.float64]]:
     r"""The local subdivision matrix A of the k-ring around a vertex of valence n.
 
     Row r of A is the stencil of the r-th new vertex within ``rings`` edges of the centre, on
@@ -183,10 +207,10 @@ def loop_local_matrix(n: int, rings: int = 1, rule: Literal["warren", "loop"] = 
     n = _valence(n)
     k = as_int(rings, "rings", minimum=1)
     rule = as_choice(rule, "rule", _RULES)
-    V, F, ring = extraordinary_patch(n, rings=k + 1)   # the k-ring's stencils all interior
+    V, F, ring = extraordinary_patch(n, rings=k + 1)  # the k-ring's stencils all interior
     S, F1 = loop_matrix(F, len(V), rule=rule)
     S = S.tocsr()
-    V1 = np.vstack([V, V[edges(F)].mean(axis=1)])      # the split, where the new vertices sit
+    V1 = np.vstack([V, V[edges(F)].mean(axis=1)])  # the split, where the new vertices sit
     ring1 = shortest_path(adjacency_matrix(F1, len(V1)), indices=0, unweighted=True)
     old = _local_order(V, ring, k)
     new = _local_order(2.0 * V1, np.round(ring1).astype(np.int64), k)
@@ -199,8 +223,9 @@ def loop_local_matrix(n: int, rings: int = 1, rule: Literal["warren", "loop"] = 
     return A[:, old]
 
 
-def loop_eigenvalues(n: int, rings: int = 1, rule: Literal["warren", "loop"] = "warren"
-                    ) -> NDArray[np.float64]:
+def loop_eigenvalues(
+    n: int, rings: int = 1, rule: Literal["warren", "loop"] = "warren"
+) -> NDArray[np.float64]:
     """The eigenvalues of :func:`loop_local_matrix`, real, largest first.
 
     Examples
@@ -268,19 +293,20 @@ def _ordered_rings(F, n_vertices):
     order = np.argsort(key)
     key, centre, frm, to = key[order], centre[order], frm[order], to[order]
     valence = np.bincount(centre, minlength=n_vertices)
-    first = np.concatenate([[0], np.cumsum(valence)[:-1]])   # each vertex's first corner
+    first = np.concatenate([[0], np.cumsum(valence)[:-1]])  # each vertex's first corner
     place = np.full(len(key), -1, dtype=np.int64)
     current = first.copy()
     alive = valence > 0
-    for step in range(int(valence.max())):                    # the ring's length, not #V
+    for step in range(int(valence.max())):  # the ring's length, not #V
         walking = np.flatnonzero(alive & (step < valence))
         place[current[walking]] = step
         current[walking] = np.searchsorted(key, walking * n_vertices + to[current[walking]])
     return centre, frm, place, valence
 
 
-def loop_limit_tangents(V: ArrayLike, F: ArrayLike
-                       ) -> tuple[NDArray[np.float64], NDArray[np.float64]]:
+def loop_limit_tangents(
+    V: ArrayLike, F: ArrayLike
+) -> tuple[NDArray[np.float64], NDArray[np.float64]]:
     r"""The tangent masks applied at every vertex of a closed mesh: t₁, t₂, each (#V, 3).
 
     t₁ = Σ_j cos(2πj/n_i) v_j and t₂ = Σ_j sin(2πj/n_i) v_j over the one-ring, anticlockwise
@@ -302,9 +328,11 @@ def loop_limit_tangents(V: ArrayLike, F: ArrayLike
     """
     V, F = check_mesh(V, F)
     if len(boundary_edges(F)):
-        raise ValueError(f"F must be closed (every edge in two faces); it has "
-                         f"{len(boundary_edges(F))} boundary edges, where the tangent masks "
-                         f"differ (Hoppe et al. 1994)")
+        raise ValueError(
+            f"F must be closed (every edge in two faces); it has "
+            f"{len(boundary_edges(F))} boundary edges, where the tangent masks "
+            f"differ (Hoppe et al. 1994)"
+        )
     centre, frm, place, valence = _ordered_rings(F, len(V))
     angle = 2.0 * np.pi * place / valence[centre]
     T = np.zeros((2, len(V), 3))
@@ -332,6 +360,8 @@ def loop_limit_normals(V: ArrayLike, F: ArrayLike) -> NDArray[np.float64]:
     N = np.cross(t1, t2)
     length = np.linalg.norm(N, axis=1, keepdims=True)
     if np.any(length <= 1e-300):
-        raise ValueError("V has a vertex whose tangent masks are parallel (a degenerate ring); "
-                         "its limit normal is undefined")
+        raise ValueError(
+            "V has a vertex whose tangent masks are parallel (a degenerate ring); "
+            "its limit normal is undefined"
+        )
     return N / length

@@ -43,10 +43,11 @@ def tetrahedron() -> tuple[NDArray[np.float64], NDArray[np.int64]]:
 
 def octahedron() -> tuple[NDArray[np.float64], NDArray[np.int64]]:
     """The regular octahedron with vertices ±e_x, ±e_y, ±e_z: 6 vertices, 8 faces, valence 4."""
-    V = np.array([[1, 0, 0], [-1, 0, 0], [0, 1, 0], [0, -1, 0], [0, 0, 1], [0, 0, -1]],
-                 dtype=float)
-    F = np.array([[0, 2, 4], [2, 1, 4], [1, 3, 4], [3, 0, 4],
-                  [2, 0, 5], [1, 2, 5], [3, 1, 5], [0, 3, 5]], dtype=np.int64)
+    V = np.array([[1, 0, 0], [-1, 0, 0], [0, 1, 0], [0, -1, 0], [0, 0, 1], [0, 0, -1]], dtype=float)
+    F = np.array(
+        [[0, 2, 4], [2, 1, 4], [1, 3, 4], [3, 0, 4], [2, 0, 5], [1, 2, 5], [3, 1, 5], [0, 3, 5]],
+        dtype=np.int64,
+    )
     return V, F
 
 
@@ -57,14 +58,49 @@ def icosahedron() -> tuple[NDArray[np.float64], NDArray[np.int64]]:
     length.
     """
     phi = (1.0 + np.sqrt(5.0)) / 2.0
-    V = np.array([[-1, phi, 0], [1, phi, 0], [-1, -phi, 0], [1, -phi, 0],
-                  [0, -1, phi], [0, 1, phi], [0, -1, -phi], [0, 1, -phi],
-                  [phi, 0, -1], [phi, 0, 1], [-phi, 0, -1], [-phi, 0, 1]], dtype=float)
+    V = np.array(
+        [
+            [-1, phi, 0],
+            [1, phi, 0],
+            [-1, -phi, 0],
+            [1, -phi, 0],
+            [0, -1, phi],
+            [0, 1, phi],
+            [0, -1, -phi],
+            [0, 1, -phi],
+            [phi, 0, -1],
+            [phi, 0, 1],
+            [-phi, 0, -1],
+            [-phi, 0, 1],
+        ],
+        dtype=float,
+    )
     V /= np.linalg.norm(V, axis=1, keepdims=True)
-    F = np.array([[0, 11, 5], [0, 5, 1], [0, 1, 7], [0, 7, 10], [0, 10, 11],
-                  [1, 5, 9], [5, 11, 4], [11, 10, 2], [10, 7, 6], [7, 1, 8],
-                  [3, 9, 4], [3, 4, 2], [3, 2, 6], [3, 6, 8], [3, 8, 9],
-                  [4, 9, 5], [2, 4, 11], [6, 2, 10], [8, 6, 7], [9, 8, 1]], dtype=np.int64)
+    F = np.array(
+        [
+            [0, 11, 5],
+            [0, 5, 1],
+            [0, 1, 7],
+            [0, 7, 10],
+            [0, 10, 11],
+            [1, 5, 9],
+            [5, 11, 4],
+            [11, 10, 2],
+            [10, 7, 6],
+            [7, 1, 8],
+            [3, 9, 4],
+            [3, 4, 2],
+            [3, 2, 6],
+            [3, 6, 8],
+            [3, 8, 9],
+            [4, 9, 5],
+            [2, 4, 11],
+            [6, 2, 10],
+            [8, 6, 7],
+            [9, 8, 1],
+        ],
+        dtype=np.int64,
+    )
     return V, F
 
 
@@ -73,7 +109,7 @@ def _midpoint_split(V, F):
     from ..checks.topology import sort_edges
     from .connectivity import _split_faces
 
-    t = sort_edges(F, V.shape[0])   # the icosahedron's splits are valid meshes by construction
+    t = sort_edges(F, V.shape[0])  # the icosahedron's splits are valid meshes by construction
     V1 = np.concatenate([V, 0.5 * (V[t.E[:, 0]] + V[t.E[:, 1]])])
     return V1, _split_faces(F, t.face_edges, V.shape[0])
 
@@ -105,8 +141,9 @@ def icosphere(n: int = 2, radius: float = 1.0) -> tuple[NDArray[np.float64], NDA
     return radius * V, F
 
 
-def grid_patch(nx: int = 8, ny: int = 8, size: tuple[float, float] = (1.0, 1.0)
-              ) -> tuple[NDArray[np.float64], NDArray[np.int64]]:
+def grid_patch(
+    nx: int = 8, ny: int = 8, size: tuple[float, float] = (1.0, 1.0)
+) -> tuple[NDArray[np.float64], NDArray[np.int64]]:
     """A flat rectangular patch in the plane z = 0, split into 2·nx·ny triangles.
 
     Vertex ``r * (nx + 1) + s`` sits at ``(s / nx · size[0], r / ny · size[1], 0)``; every square
@@ -134,8 +171,9 @@ def grid_patch(nx: int = 8, ny: int = 8, size: tuple[float, float] = (1.0, 1.0)
     return V, F.astype(np.int64)
 
 
-def torus(R: float = 1.0, r: float = 0.35, nu: int = 32, nv: int = 16
-         ) -> tuple[NDArray[np.float64], NDArray[np.int64]]:
+def torus(
+    R: float = 1.0, r: float = 0.35, nu: int = 32, nv: int = 16
+) -> tuple[NDArray[np.float64], NDArray[np.int64]]:
     """A torus about the z axis, tube radius ``r`` around a circle of radius ``R``.
 
     Vertex ``a * nv + b`` sits at angle 2πa/nu around the axis and 2πb/nv around the tube:
@@ -145,8 +183,9 @@ def torus(R: float = 1.0, r: float = 0.35, nu: int = 32, nv: int = 16
     R = _positive(R, "R")
     r = _positive(r, "r")
     if not r < R:
-        raise ValueError(f"r must be smaller than R for a torus without self-intersection, "
-                         f"got r={r}, R={R}")
+        raise ValueError(
+            f"r must be smaller than R for a torus without self-intersection, got r={r}, R={R}"
+        )
     nu = as_int(nu, "nu", minimum=3)
     nv = as_int(nv, "nv", minimum=3)
     phi = 2 * np.pi * np.arange(nu) / nu
@@ -157,16 +196,21 @@ def torus(R: float = 1.0, r: float = 0.35, nu: int = 32, nv: int = 16
     a, b = np.meshgrid(np.arange(nu), np.arange(nv), indexing="ij")
     a1, b1 = (a + 1) % nu, (b + 1) % nv
     v00, v10, v01, v11 = a * nv + b, a1 * nv + b, a * nv + b1, a1 * nv + b1
-    F = np.concatenate([np.stack([v00, v10, v11], axis=-1).reshape(-1, 3),
-                        np.stack([v00, v11, v01], axis=-1).reshape(-1, 3)])
+    F = np.concatenate(
+        [
+            np.stack([v00, v10, v11], axis=-1).reshape(-1, 3),
+            np.stack([v00, v11, v01], axis=-1).reshape(-1, 3),
+        ]
+    )
     return V, F.astype(np.int64)
 
 
 __all__ += ["bar"]
 
 
-def bar(size: tuple[float, float, float] = (1.0, 1.0, 4.0), n: tuple[int, int, int] = (2, 2, 8)
-       ) -> tuple[NDArray[np.float64], NDArray[np.int64]]:
+def bar(
+    size: tuple[float, float, float] = (1.0, 1.0, 4.0), n: tuple[int, int, int] = (2, 2, 8)
+) -> tuple[NDArray[np.float64], NDArray[np.int64]]:
     """A closed box centred at the origin, its six sides split into grids of triangles.
 
     The box spans ``[-size[i]/2, size[i]/2]`` along axis i and is cut into ``n[i]`` equal steps
@@ -208,8 +252,9 @@ def bar(size: tuple[float, float, float] = (1.0, 1.0, 4.0), n: tuple[int, int, i
         side = np.moveaxis(lattice, (f, g, h), (0, 1, 2))  # side[i_f, i_g, i_h]
         for end, outward in ((0, False), (-1, True)):
             grid = side[end]
-            q = np.stack([grid[:-1, :-1], grid[1:, :-1], grid[1:, 1:], grid[:-1, 1:]],
-                         axis=-1).reshape(-1, 4)
+            q = np.stack(
+                [grid[:-1, :-1], grid[1:, :-1], grid[1:, 1:], grid[:-1, 1:]], axis=-1
+            ).reshape(-1, 4)
             quads.append(q if outward else q[:, ::-1])
     Q = np.concatenate(quads)
     T = np.concatenate([Q[:, [0, 1, 2]], Q[:, [0, 2, 3]]])

@@ -59,7 +59,7 @@ def rotation_about(axis: ArrayLike, angle: float) -> NDArray[np.float64]:
     return np.eye(3) + np.sin(float(theta)) * K + (1.0 - np.cos(float(theta))) * (K @ K)
 
 
-_POLAR_BLOCK = 8192   # matrices per block: the nine rows and their temporaries stay in cache
+_POLAR_BLOCK = 8192  # matrices per block: the nine rows and their temporaries stay in cache
 
 
 def _polar_rotations(C, tol=1e-13, max_iter=40):
@@ -82,19 +82,29 @@ def _polar_rotations(C, tol=1e-13, max_iter=40):
 
 
 def _polar_block(C, tol, max_iter):
-    X = C.reshape(-1, 9).T.copy()                  # the nine entries, each an array of length k
+    X = C.reshape(-1, 9).T.copy()  # the nine entries, each an array of length k
     norm = np.sqrt(np.einsum("ij,ij->j", X, X))
     a, b, c, d, e, f, g, h, i = X
     det0 = a * (e * i - f * h) - b * (d * i - f * g) + c * (d * h - e * g)
-    ok = det0 > 1e-10 * norm ** 3                   # well-conditioned, no reflection
+    ok = det0 > 1e-10 * norm**3  # well-conditioned, no reflection
     converged = ~ok
     cof = np.empty_like(X)
     tmp = np.empty(X.shape[1])
     for step in range(max_iter):
         a, b, c, d, e, f, g, h, i = X
-        for row, (p1, p2, m1, m2) in enumerate(((e, i, f, h), (f, g, d, i), (d, h, e, g),
-                                                (c, h, b, i), (a, i, c, g), (b, g, a, h),
-                                                (b, f, c, e), (c, d, a, f), (a, e, b, d))):
+        for row, (p1, p2, m1, m2) in enumerate(
+            (
+                (e, i, f, h),
+                (f, g, d, i),
+                (d, h, e, g),
+                (c, h, b, i),
+                (a, i, c, g),
+                (b, g, a, h),
+                (b, f, c, e),
+                (c, d, a, f),
+                (a, e, b, d),
+            )
+        ):
             np.multiply(p1, p2, out=cof[row])
             np.multiply(m1, m2, out=tmp)
             cof[row] -= tmp
@@ -104,8 +114,8 @@ def _polar_block(C, tol, max_iter):
         det[~ok] = 1.0
         gamma = np.abs(det) ** (-1.0 / 3.0)
         cof *= 0.5 / (gamma * det)
-        cof += (0.5 * gamma) * X                     # the new X: ½ (γ X + cof(X) / (γ det X))
-        if step >= 3:            # (a rotation is a fixed point: the first steps go unchecked)
+        cof += (0.5 * gamma) * X  # the new X: ½ (γ X + cof(X) / (γ det X))
+        if step >= 3:  # (a rotation is a fixed point: the first steps go unchecked)
             np.subtract(cof, X, out=X)
             converged |= np.abs(X).max(axis=0) < tol
         X, cof = cof, X

@@ -57,21 +57,24 @@ def as_index_set(indices: ArrayLike, n_vertices: int, name: str) -> NDArray[np.i
     arr = np.asarray(indices)
     if arr.dtype == bool:
         if arr.shape != (n_vertices,):
-            raise ValueError(f"{name} as a boolean mask must have shape ({n_vertices},), got "
-                             f"shape {arr.shape}")
+            raise ValueError(
+                f"{name} as a boolean mask must have shape ({n_vertices},), got shape {arr.shape}"
+            )
         arr = np.flatnonzero(arr)
     else:
         arr = arr.reshape(-1) if arr.ndim <= 1 else arr
         if arr.ndim != 1:
-            raise ValueError(f"{name} must be a 1-D array of vertex indices, got shape "
-                             f"{np.shape(indices)}")
+            raise ValueError(
+                f"{name} must be a 1-D array of vertex indices, got shape {np.shape(indices)}"
+            )
         arr = as_integer_array(arr, name)
     if arr.size == 0:
         raise ValueError(f"{name} is empty: it must hold at least one vertex index")
     bad = (arr < 0) | (arr >= n_vertices)
     if np.any(bad):
-        raise ValueError(f"{name} holds the vertex index {int(arr[bad][0])}, outside "
-                         f"0..{n_vertices - 1}")
+        raise ValueError(
+            f"{name} holds the vertex index {int(arr[bad][0])}, outside 0..{n_vertices - 1}"
+        )
     return np.unique(arr)
 
 
@@ -115,13 +118,21 @@ def select_sphere(V: ArrayLike, center: ArrayLike, radius: float) -> NDArray[np.
     dist = np.linalg.norm(V - c, axis=1)
     inside = np.flatnonzero(dist <= r + MESH_RTOL * mesh_scale(V))
     if inside.size == 0:
-        raise ValueError(f"radius = {r:g} around center = {c.tolist()} holds no vertex: the "
-                         f"nearest one is at distance {dist.min():.6g}")
+        raise ValueError(
+            f"radius = {r:g} around center = {c.tolist()} holds no vertex: the "
+            f"nearest one is at distance {dist.min():.6g}"
+        )
     return inside.astype(np.int64)
 
 
-def select_rings(F: ArrayLike, seeds: ArrayLike, rings: int, n_vertices: int | None = None, *,
-                 topology: MeshTopology | None = None) -> NDArray[np.int64]:
+def select_rings(
+    F: ArrayLike,
+    seeds: ArrayLike,
+    rings: int,
+    n_vertices: int | None = None,
+    *,
+    topology: MeshTopology | None = None,
+) -> NDArray[np.int64]:
     """The vertices within ``rings`` edges of the ``seeds`` (graph distance ≤ rings), sorted.
 
     ``rings = 0`` gives the seeds themselves, ``rings = 1`` adds their one-rings N_i, and so on.
@@ -163,8 +174,13 @@ def select_rings(F: ArrayLike, seeds: ArrayLike, rings: int, n_vertices: int | N
     return np.flatnonzero(inside).astype(np.int64)
 
 
-def region_boundary(F: ArrayLike, roi: ArrayLike, n_vertices: int | None = None, *,
-                    topology: MeshTopology | None = None) -> NDArray[np.int64]:
+def region_boundary(
+    F: ArrayLike,
+    roi: ArrayLike,
+    n_vertices: int | None = None,
+    *,
+    topology: MeshTopology | None = None,
+) -> NDArray[np.int64]:
     """The fixed ring of a region: the vertices outside ``roi`` with a neighbour inside, sorted.
 
     In Laplacian editing these are the vertices that stay put and anchor the region (the notes'

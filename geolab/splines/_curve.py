@@ -97,8 +97,7 @@ class Curve:
 
     def __repr__(self) -> str:
         return (
-            f"{type(self).__name__}(n_points={self._P.shape[0]}, p={self.p}, "
-            f"domain={self.domain})"
+            f"{type(self).__name__}(n_points={self._P.shape[0]}, p={self.p}, domain={self.domain})"
         )
 
     # -- structure ------------------------------------------------------------------------
@@ -316,15 +315,21 @@ class Curve:
         array([-1.,  0.])
         """
         if self.dimension < 2:
-            raise ValueError(f"principal_normal needs a curve with d >= 2, this one has d=1")
+            raise ValueError("principal_normal needs a curve with d >= 2, this one has d=1")
         x, flat = self._check(u)
         _, d1, d2 = self._derivatives(flat, 2)
         width = self._width()
-        T = _unit(d1, degeneracy_tolerance(self._P, (width,)),
-                  "C'(u) vanishes, so the principal normal is undefined")
+        T = _unit(
+            d1,
+            degeneracy_tolerance(self._P, (width,)),
+            "C'(u) vanishes, so the principal normal is undefined",
+        )
         perp = d2 - np.sum(d2 * T, axis=1, keepdims=True) * T
-        Nrm = _unit(perp, degeneracy_tolerance(self._P, (width, width)),
-                    "the curvature vanishes, so the principal normal is undefined")
+        Nrm = _unit(
+            perp,
+            degeneracy_tolerance(self._P, (width, width)),
+            "the curvature vanishes, so the principal normal is undefined",
+        )
         return Nrm.reshape(x.shape + (self.dimension,))
 
 

@@ -34,8 +34,7 @@ from typing import TYPE_CHECKING
 
 import numpy as np
 
-from ..checks import as_float_array, as_int, as_parameters, as_spline_knots
-from ..checks import degeneracy_tolerance
+from ..checks import as_float_array, as_int, as_parameters, as_spline_knots, degeneracy_tolerance
 from ._curve import _frozen
 from .basis import basis_matrix
 from .tessellation import grid_quads, quads_to_triangles, weld_vertices
@@ -90,8 +89,10 @@ class Surface:
     _P: NDArray[np.float64]
     _domain_u: tuple[float, float]
     _domain_v: tuple[float, float]
-    _derivatives: Callable[[NDArray[np.float64], NDArray[np.float64], int, int],
-                           dict[tuple[int, int], NDArray[np.float64]]]
+    _derivatives: Callable[
+        [NDArray[np.float64], NDArray[np.float64], int, int],
+        dict[tuple[int, int], NDArray[np.float64]],
+    ]
 
     # -- construction (for the subclasses) -----------------------------------------------
     def _set_knots(self, shape, p, q, knots_u, knots_v):
@@ -205,8 +206,9 @@ class Surface:
         """Reshape a (len(x), len(y), ...) grid to x.shape + y.shape + (...)."""
         return out.reshape(x.shape + y.shape + out.shape[2:])
 
-    def basis(self, u: ArrayLike, v: ArrayLike, derivative: tuple[int, int] = (0, 0)
-              ) -> tuple[NDArray[np.float64], NDArray[np.float64]]:
+    def basis(
+        self, u: ArrayLike, v: ArrayLike, derivative: tuple[int, int] = (0, 0)
+    ) -> tuple[NDArray[np.float64], NDArray[np.float64]]:
         """The basis matrices on the grid u × v: ``(Nu, Nv)``, dense.
 
         ``Nu[..., i] = N^(k)_{i,p}(u)`` of shape ``u.shape + (n+1,)`` and
@@ -248,8 +250,9 @@ class Surface:
         """S^(k,l) on the grid x × y, (len(x), len(y), d)."""
         return self._derivatives(x, y, k, l)[k, l]
 
-    def __call__(self, u: ArrayLike, v: ArrayLike,
-                 derivative: tuple[int, int] = (0, 0)) -> NDArray[np.float64]:
+    def __call__(
+        self, u: ArrayLike, v: ArrayLike, derivative: tuple[int, int] = (0, 0)
+    ) -> NDArray[np.float64]:
         """S(u, v), or the partial derivative ∂^{k+l} S / ∂u^k ∂v^l, on the grid u × v.
 
         Parameters
@@ -331,8 +334,9 @@ class Surface:
         nv = SURFACE_SAMPLES_PER_INTERVAL * max(self._n_intervals[1], 1) + 1 if nv is None else nv
         return as_int(nu, "nu", minimum=2), as_int(nv, "nv", minimum=2)
 
-    def sample(self, nu: int | None = None, nv: int | None = None
-               ) -> tuple[NDArray[np.float64], NDArray[np.float64], NDArray[np.float64]]:
+    def sample(
+        self, nu: int | None = None, nv: int | None = None
+    ) -> tuple[NDArray[np.float64], NDArray[np.float64], NDArray[np.float64]]:
         """An nu × nv grid of parameters over the domains, both ends included, and the points.
 
         By default :data:`SURFACE_SAMPLES_PER_INTERVAL` per non-empty knot interval, plus one,
@@ -357,10 +361,16 @@ class Surface:
         v = np.linspace(*self._domain_v, nv)
         return u, v, self(u, v)
 
-    def tessellate(self, nu: int | None = None, nv: int | None = None, normals: bool = False,
-                   weld: bool = False) -> (tuple[NDArray[np.float64], NDArray[np.int64]]
-                                           | tuple[NDArray[np.float64], NDArray[np.int64],
-                                                   NDArray[np.float64]]):
+    def tessellate(
+        self,
+        nu: int | None = None,
+        nv: int | None = None,
+        normals: bool = False,
+        weld: bool = False,
+    ) -> (
+        tuple[NDArray[np.float64], NDArray[np.int64]]
+        | tuple[NDArray[np.float64], NDArray[np.int64], NDArray[np.float64]]
+    ):
         """A triangle mesh of the surface from an nu × nv grid on the trimmed domain.
 
         The grid points S(u_i, v_j) (those of :meth:`sample`, with its defaults) become
@@ -389,8 +399,7 @@ class Surface:
         """
         if (normals or weld) and self.dimension != 3:
             name = "normals" if normals else "weld"
-            raise ValueError(f"{name}=True needs a surface in 3-D, this one has "
-                             f"d={self.dimension}")
+            raise ValueError(f"{name}=True needs a surface in 3-D, this one has d={self.dimension}")
         nu, nv = self._grid_counts(nu, nv)
         u, v, S = self.sample(nu, nv)
         V = S.reshape(-1, self.dimension)
@@ -403,4 +412,3 @@ class Surface:
                 keep[index[::-1]] = np.arange(index.size)[::-1]  # first old vertex of each
                 N = N[keep]
         return (V, F, N) if N is not None else (V, F)
-

@@ -34,10 +34,10 @@ On the right end of the knot range, the last non-empty interval is taken as clos
 
 from __future__ import annotations
 
+import numbers
 from collections import namedtuple
 from fractions import Fraction
 from functools import lru_cache
-import numbers
 from typing import TYPE_CHECKING, Any
 
 import numpy as np
@@ -50,8 +50,16 @@ if TYPE_CHECKING:
 
     from numpy.typing import ArrayLike, NDArray
 
-__all__ = ["basis_function", "basis_functions", "basis_pieces", "Piece", "nonzero_basis",
-           "span_basis", "basis_matrix", "dense_basis"]
+__all__ = [
+    "basis_function",
+    "basis_functions",
+    "basis_pieces",
+    "Piece",
+    "nonzero_basis",
+    "span_basis",
+    "basis_matrix",
+    "dense_basis",
+]
 
 
 def _check_basis_args(knots, p):
@@ -116,8 +124,13 @@ def basis_function(knots: ArrayLike, i: int, p: int, u: ArrayLike) -> NDArray[np
     return N(i, p)
 
 
-def nonzero_basis(knots: NDArray[np.float64], p: int, u: NDArray[np.float64],
-                  spans: NDArray[np.intp], derivative: int = 0) -> NDArray[np.float64]:
+def nonzero_basis(
+    knots: NDArray[np.float64],
+    p: int,
+    u: NDArray[np.float64],
+    spans: NDArray[np.intp],
+    derivative: int = 0,
+) -> NDArray[np.float64]:
     r"""The p+1 basis functions (or their derivatives) that are nonzero on each parameter's span.
 
     On a non-empty span ``u_j <= u < u_{j+1}`` only N_{j-p,p} ... N_{j,p} can be nonzero.
@@ -210,8 +223,9 @@ def nonzero_basis(knots: NDArray[np.float64], p: int, u: NDArray[np.float64],
     return B
 
 
-def basis_functions(knots: ArrayLike, p: int, u: ArrayLike,
-                    derivative: int = 0) -> NDArray[np.float64]:
+def basis_functions(
+    knots: ArrayLike, p: int, u: ArrayLike, derivative: int = 0
+) -> NDArray[np.float64]:
     r"""All basis functions N_{0,p} ... N_{k-p-1,p} (or a derivative of them) at many parameters.
 
     .. math:: N[a, i] = N^{(r)}_{i,p}(u_a), \qquad u_0 \le u_a \le u_k,
@@ -266,8 +280,13 @@ def basis_functions(knots: ArrayLike, p: int, u: ArrayLike,
     return out.reshape(x_in.shape + (t.size - p - 1,))
 
 
-def span_basis(knots: NDArray[np.float64], p: int, x: NDArray[np.float64], derivative: int = 0,
-               full: bool = False) -> tuple[NDArray[np.intp], NDArray[np.float64]]:
+def span_basis(
+    knots: NDArray[np.float64],
+    p: int,
+    x: NDArray[np.float64],
+    derivative: int = 0,
+    full: bool = False,
+) -> tuple[NDArray[np.intp], NDArray[np.float64]]:
     """Find each parameter's knot span, then the p+1 basis functions nonzero there: (spans, B).
 
     The one "spans, then nonzero basis" path of geolab: the curves, the surfaces and
@@ -289,8 +308,13 @@ def span_basis(knots: NDArray[np.float64], p: int, x: NDArray[np.float64], deriv
     return spans, nonzero_basis(knots, p, x, spans, derivative)
 
 
-def basis_matrix(knots: NDArray[np.float64], p: int, x: NDArray[np.float64], derivative: int = 0,
-                 full: bool = False) -> NDArray[np.float64]:
+def basis_matrix(
+    knots: NDArray[np.float64],
+    p: int,
+    x: NDArray[np.float64],
+    derivative: int = 0,
+    full: bool = False,
+) -> NDArray[np.float64]:
     """The dense matrix ``N[a, i] = N^(derivative)_{i,p}(x[a])``, shape (N, k-p).
 
     :func:`span_basis` scattered by :func:`dense_basis`; ``x`` as there (checked, 1-D).
@@ -299,8 +323,9 @@ def basis_matrix(knots: NDArray[np.float64], p: int, x: NDArray[np.float64], der
     return dense_basis(B, spans, p, knots.size - p - 1)
 
 
-def dense_basis(B: NDArray[np.float64], spans: NDArray[np.intp], p: int,
-                n_basis: int) -> NDArray[np.float64]:
+def dense_basis(
+    B: NDArray[np.float64], spans: NDArray[np.intp], p: int, n_basis: int
+) -> NDArray[np.float64]:
     """Scatter the nonzero basis values of :func:`nonzero_basis` into a dense matrix.
 
     Parameters

@@ -135,7 +135,6 @@ class _KnotTables:
                 [nonzero_basis(knots, p, end, self.spans[-1:], d)[:, 0] for d in range(p + 1)]
             )
 
-
     def derived(self, derivative):
         """The tables of the ``derivative``-th derivative's power form (cached).
 
@@ -150,23 +149,25 @@ class _KnotTables:
         if derivative not in self._derived:
             p = self.taylor.shape[1] - 1
             orders = np.arange(derivative, p + 1)
-            falling = np.array(
-                [factorial(m) // factorial(m - derivative) for m in orders], float
-            )
+            falling = np.array([factorial(m) // factorial(m - derivative) for m in orders], float)
             table = self.taylor[:, orders] * falling[None, :, None]
             with np.errstate(over="ignore", under="ignore", invalid="ignore"):
                 unfold = self.inverse_widths**derivative
                 fold = unfold[:, None] * self.inverse_widths[:, None] ** (orders - derivative)
             bound = np.abs(table).sum(axis=1)[:, None, :]
             gain = factorial(derivative) * np.abs(self.taylor[:, derivative])[:, None, :]
-            foldable = bool(np.all(np.isfinite(fold)) and np.all(fold >= _FOLD_RANGE[0])
-                            and np.all(fold <= _FOLD_RANGE[1]))
+            foldable = bool(
+                np.all(np.isfinite(fold))
+                and np.all(fold >= _FOLD_RANGE[0])
+                and np.all(fold <= _FOLD_RANGE[1])
+            )
             # bound <= Σ_r bound[s, r] * (the interval's largest value): if that sum stays
             # within POWER_FORM_KAPPA on every interval, no values can make one ill-conditioned
             never_direct = bool(np.all(bound.sum(axis=-1) <= POWER_FORM_KAPPA))
             bound_gain = np.concatenate([bound, gain], axis=1)
-            self._derived[derivative] = _Derived(table, fold, unfold, bound_gain, foldable,
-                                                 never_direct)
+            self._derived[derivative] = _Derived(
+                table, fold, unfold, bound_gain, foldable, never_direct
+            )
         return self._derived[derivative]
 
 
@@ -272,7 +273,6 @@ class BSplineCurve(Curve):
         if derivative > self._p:
             return None
         tables = self._knot_tables()
-        p = self._p
         with np.errstate(over="ignore", invalid="ignore"):
             end = tables.end_basis[derivative] @ values[tables.windows[-1]]
         window = values[tables.windows]  # (m, p+1, e)
@@ -344,8 +344,13 @@ class BSplineCurve(Curve):
                 if picked.size:
                     spans = tables.spans[intervals[picked]]
                     out[start + picked] = _bspline_form(
-                        self._knots, self._p, ub[picked], spans, power_form.values,
-                        power_form.derivative)
+                        self._knots,
+                        self._p,
+                        ub[picked],
+                        spans,
+                        power_form.values,
+                        power_form.derivative,
+                    )
             at_end = ub == b
             if at_end.any():
                 out[start:stop][at_end] = power_form.end

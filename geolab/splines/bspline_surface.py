@@ -70,8 +70,14 @@ class BSplineSurface(Surface):
     ((9, 3), (8, 3))
     """
 
-    def __init__(self, P: ArrayLike, p: int, q: int, knots_u: ArrayLike | None = None,
-                 knots_v: ArrayLike | None = None) -> None:
+    def __init__(
+        self,
+        P: ArrayLike,
+        p: int,
+        q: int,
+        knots_u: ArrayLike | None = None,
+        knots_v: ArrayLike | None = None,
+    ) -> None:
         p, q = as_degree(p, "p"), as_degree(q, "q")
         net = _as_net(P)
         self._set_knots(net.shape, p, q, knots_u, knots_v)

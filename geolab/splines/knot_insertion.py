@@ -207,8 +207,9 @@ def _apply(shape, direction, inserts):
     return BSplineSurface(Q, shape.p, shape.q, knots_u, knots_v)
 
 
-def insert_knot(shape: Shape, u: float, times: int = 1,
-                direction: Literal["u", "v"] | None = None) -> Shape:
+def insert_knot(
+    shape: Shape, u: float, times: int = 1, direction: Literal["u", "v"] | None = None
+) -> Shape:
     """Insert the knot u ``times`` times (Boehm); the shape stays exactly the same.
 
     Parameters
@@ -242,8 +243,9 @@ def insert_knot(shape: Shape, u: float, times: int = 1,
     return _apply(shape, direction, lambda t, p, Pw, name: _insert_array(t, p, Pw, x, times, name))
 
 
-def refine_knots(shape: Shape, new_knots: ArrayLike,
-                 direction: Literal["u", "v"] | None = None) -> Shape:
+def refine_knots(
+    shape: Shape, new_knots: ArrayLike, direction: Literal["u", "v"] | None = None
+) -> Shape:
     """Insert many knots at once (knot refinement), by repeated Boehm insertion.
 
     Parameters

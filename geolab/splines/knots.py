@@ -162,8 +162,9 @@ def overlap_counts(knots: ArrayLike, p: int) -> NDArray[np.int64]:
     return counts
 
 
-def find_spans(knots: NDArray[np.float64], u: NDArray[np.float64], lo: int,
-               hi: int) -> NDArray[np.intp]:
+def find_spans(
+    knots: NDArray[np.float64], u: NDArray[np.float64], lo: int, hi: int
+) -> NDArray[np.intp]:
     """The knot span index j of each parameter, with ``u_j <= u < u_{j+1}`` and ``u_j < u_{j+1}``.
 
     Spans are searched only among indices ``lo..hi`` (inclusive); a parameter equal to the right
@@ -188,8 +189,7 @@ def find_spans(knots: NDArray[np.float64], u: NDArray[np.float64], lo: int,
     return spans
 
 
-def nonempty_span_range(knots: NDArray[np.float64], lo_knot: int,
-                        hi_knot: int) -> tuple[int, int]:
+def nonempty_span_range(knots: NDArray[np.float64], lo_knot: int, hi_knot: int) -> tuple[int, int]:
     """The first and last non-empty span lying inside ``[knots[lo_knot], knots[hi_knot]]``."""
     steps = np.flatnonzero(np.diff(knots[lo_knot : hi_knot + 1]) > 0) + lo_knot
     return int(steps[0]), int(steps[-1])
@@ -271,8 +271,9 @@ class IntervalLocator:
         np.minimum(cells, self._last_cell, out=cells)
         return cells
 
-    def locate(self, u: NDArray[np.float64],
-               work: NDArray[np.float64] | None = None) -> NDArray[np.intp]:
+    def locate(
+        self, u: NDArray[np.float64], work: NDArray[np.float64] | None = None
+    ) -> NDArray[np.intp]:
         """Interval index of each parameter of the 1-D float array ``u`` (already checked to
         lie in ``[x_0, x_m]``); ``work``, if given, is a scratch float array like ``u``."""
         if not self._use_table:

@@ -82,8 +82,15 @@ class NurbsSurface(Surface):
     ((9, 3), (8, 3))
     """
 
-    def __init__(self, P: ArrayLike, w: ArrayLike, p: int, q: int,
-                 knots_u: ArrayLike | None = None, knots_v: ArrayLike | None = None) -> None:
+    def __init__(
+        self,
+        P: ArrayLike,
+        w: ArrayLike,
+        p: int,
+        q: int,
+        knots_u: ArrayLike | None = None,
+        knots_v: ArrayLike | None = None,
+    ) -> None:
         p, q = as_degree(p, "p"), as_degree(q, "q")
         net = _as_net(P)
         weights = as_weights(w, "w")
@@ -103,8 +110,14 @@ class NurbsSurface(Surface):
         self._combined = Pw
 
     @classmethod
-    def from_homogeneous(cls, Pw: ArrayLike, p: int, q: int, knots_u: ArrayLike | None = None,
-                         knots_v: ArrayLike | None = None) -> NurbsSurface:
+    def from_homogeneous(
+        cls,
+        Pw: ArrayLike,
+        p: int,
+        q: int,
+        knots_u: ArrayLike | None = None,
+        knots_v: ArrayLike | None = None,
+    ) -> NurbsSurface:
         """The surface whose weighted net (w P, w) is ``Pw``, shape (n+1, m+1, d+1)."""
         Pw = as_float_array(Pw, "Pw")
         if Pw.ndim != 3 or Pw.shape[2] < 2:

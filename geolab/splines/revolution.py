@@ -56,8 +56,9 @@ def _positive(value, name):
     return x
 
 
-def revolve(profile: NurbsCurve | BSplineCurve, axis: Literal["x", "y", "z"] = "z",
-            angle: float = 2 * np.pi) -> NurbsSurface:
+def revolve(
+    profile: NurbsCurve | BSplineCurve, axis: Literal["x", "y", "z"] = "z", angle: float = 2 * np.pi
+) -> NurbsSurface:
     """Revolve a profile curve about a coordinate axis into an exact NURBS surface.
 
     Parameters
@@ -113,10 +114,8 @@ def revolve(profile: NurbsCurve | BSplineCurve, axis: Literal["x", "y", "z"] = "
     cos, sin = np.cos(theta), np.sin(theta)
     if angle == 2 * np.pi:  # close the circle exactly: the last column repeats the first
         cos[-1], sin[-1] = 1.0, 0.0
-    net = (
-        foot[:, None, :]
-        + f[None, :, None]
-        * (cos[None, :, None] * radial[:, None, :] + sin[None, :, None] * turned[:, None, :])
+    net = foot[:, None, :] + f[None, :, None] * (
+        cos[None, :, None] * radial[:, None, :] + sin[None, :, None] * turned[:, None, :]
     )
     w = profile.w[:, None] * g[None, :]
     return NurbsSurface(net, w, profile.p, 2, profile.knots, knots_v)

@@ -128,14 +128,18 @@ def _check_scheme(scheme, n_points, closed, name):
     need_closed, need_open = _MIN_POINTS[scheme]
     kind = "a closed" if closed else "an open"
     check_enough_polygon_points(
-        n_points, need_closed if closed else need_open,
+        n_points,
+        need_closed if closed else need_open,
         f"{kind} polygon under the {scheme!r} scheme (closed: at least {need_closed}, "
-        f"open: at least {need_open})", name=name)
+        f"open: at least {need_open})",
+        name=name,
+    )
     return scheme, closed
 
 
-def subdivided_point_count(n_points: int, scheme: CurveScheme, steps: int = 1,
-                           closed: bool = True) -> int:
+def subdivided_point_count(
+    n_points: int, scheme: CurveScheme, steps: int = 1, closed: bool = True
+) -> int:
     """How many points ``steps`` steps of ``scheme`` make from ``n_points`` points.
 
     Closed: ``n_points * 2**steps``. Open, with n = n_points − 1 edges: ``"chaikin"`` gives
@@ -169,8 +173,7 @@ def _stencil(rows, base, stencil):
     return r, c, v
 
 
-def curve_subdivision_matrix(n_points: int, scheme: CurveScheme,
-                             closed: bool = True) -> csr_matrix:
+def curve_subdivision_matrix(n_points: int, scheme: CurveScheme, closed: bool = True) -> csr_matrix:
     """The sparse matrix S of one subdivision step: ``P1 = S @ P``.
 
     Parameters
@@ -246,8 +249,9 @@ def curve_subdivision_matrix(n_points: int, scheme: CurveScheme,
     return S
 
 
-def subdivide_curve(P: ArrayLike, scheme: CurveScheme, steps: int = 1,
-                    closed: bool = True) -> NDArray[np.float64]:
+def subdivide_curve(
+    P: ArrayLike, scheme: CurveScheme, steps: int = 1, closed: bool = True
+) -> NDArray[np.float64]:
     """Subdivide the polygon P ``steps`` times by ``scheme``.
 
     Parameters
@@ -289,8 +293,10 @@ def subdivide_curve(P: ArrayLike, scheme: CurveScheme, steps: int = 1,
     steps = as_int(steps, "steps", minimum=0)
     total = subdivided_point_count(pts.shape[0], scheme, steps, closed)
     if total > MAX_CURVE_POINTS:
-        raise ValueError(f"steps={steps} would make {total} points from {pts.shape[0]}, more "
-                         f"than MAX_CURVE_POINTS = {MAX_CURVE_POINTS}")
+        raise ValueError(
+            f"steps={steps} would make {total} points from {pts.shape[0]}, more "
+            f"than MAX_CURVE_POINTS = {MAX_CURVE_POINTS}"
+        )
     for _ in range(steps):
         pts = curve_subdivision_matrix(pts.shape[0], scheme, closed) @ pts
     return pts.copy() if steps == 0 else pts
@@ -299,13 +305,14 @@ def subdivide_curve(P: ArrayLike, scheme: CurveScheme, steps: int = 1,
 def _bspline_scheme(scheme):
     scheme = as_choice(scheme, "scheme", CURVE_SCHEMES)
     if scheme == "four_point":
-        raise ValueError("scheme 'four_point' interpolates its points and converges to no "
-                         "B-spline: use 'chaikin' or 'cubic'")
+        raise ValueError(
+            "scheme 'four_point' interpolates its points and converges to no "
+            "B-spline: use 'chaikin' or 'cubic'"
+        )
     return scheme
 
 
-def subdivision_limit_curve(P: ArrayLike, scheme: CurveScheme,
-                            closed: bool = True) -> BSplineCurve:
+def subdivision_limit_curve(P: ArrayLike, scheme: CurveScheme, closed: bool = True) -> BSplineCurve:
     """The B-spline that ``scheme``'s polygons converge to, as a :class:`BSplineCurve`.
 
     Closed: the uniform B-spline of degree 2 (``"chaikin"``) or 3 (``"cubic"``) of the points
@@ -338,8 +345,9 @@ def subdivision_limit_curve(P: ArrayLike, scheme: CurveScheme,
     return BSplineCurve(extended, 3)
 
 
-def subdivision_parameters(n_points: int, scheme: CurveScheme, steps: int = 1,
-                           closed: bool = True) -> NDArray[np.float64]:
+def subdivision_parameters(
+    n_points: int, scheme: CurveScheme, steps: int = 1, closed: bool = True
+) -> NDArray[np.float64]:
     """Where the points after ``steps`` steps sit on :func:`subdivision_limit_curve`.
 
     The points after k steps are the control points of the same B-spline on knots refined k

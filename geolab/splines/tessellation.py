@@ -89,22 +89,26 @@ def quads_to_triangles(Q: ArrayLike) -> NDArray[np.int64]:
 
 
 @overload
-def weld_vertices(V: ArrayLike, F: ArrayLike, tol: float | None = None,
-                  return_index: Literal[False] = False
-                  ) -> tuple[NDArray[np.float64], NDArray[np.int64]]: ...
+def weld_vertices(
+    V: ArrayLike, F: ArrayLike, tol: float | None = None, return_index: Literal[False] = False
+) -> tuple[NDArray[np.float64], NDArray[np.int64]]: ...
 @overload
-def weld_vertices(V: ArrayLike, F: ArrayLike, tol: float | None = None, *,
-                  return_index: Literal[True]
-                  ) -> tuple[NDArray[np.float64], NDArray[np.int64], NDArray[np.int64]]: ...
+def weld_vertices(
+    V: ArrayLike, F: ArrayLike, tol: float | None = None, *, return_index: Literal[True]
+) -> tuple[NDArray[np.float64], NDArray[np.int64], NDArray[np.int64]]: ...
 @overload
-def weld_vertices(V: ArrayLike, F: ArrayLike, tol: float | None = None,
-                  return_index: bool = False
-                  ) -> (tuple[NDArray[np.float64], NDArray[np.int64]]
-                        | tuple[NDArray[np.float64], NDArray[np.int64], NDArray[np.int64]]): ...
-def weld_vertices(V: ArrayLike, F: ArrayLike, tol: float | None = None,
-                  return_index: bool = False
-                  ) -> (tuple[NDArray[np.float64], NDArray[np.int64]]
-                        | tuple[NDArray[np.float64], NDArray[np.int64], NDArray[np.int64]]):
+def weld_vertices(
+    V: ArrayLike, F: ArrayLike, tol: float | None = None, return_index: bool = False
+) -> (
+    tuple[NDArray[np.float64], NDArray[np.int64]]
+    | tuple[NDArray[np.float64], NDArray[np.int64], NDArray[np.int64]]
+): ...
+def weld_vertices(
+    V: ArrayLike, F: ArrayLike, tol: float | None = None, return_index: bool = False
+) -> (
+    tuple[NDArray[np.float64], NDArray[np.int64]]
+    | tuple[NDArray[np.float64], NDArray[np.int64], NDArray[np.int64]]
+):
     """Merge vertices closer than ``tol`` and drop the triangles that collapse.
 
     Coincident vertices (a seam where a closed surface meets itself, all the vertices of a pole
@@ -152,6 +156,7 @@ def weld_vertices(V: ArrayLike, F: ArrayLike, tol: float | None = None,
     from scipy.sparse import coo_matrix
     from scipy.sparse.csgraph import connected_components
     from scipy.spatial import cKDTree
+
     pairs = cKDTree(V).query_pairs(tol, output_type="ndarray")
     graph = coo_matrix((np.ones(len(pairs)), (pairs[:, 0], pairs[:, 1])), shape=(n, n))
     _, labels = connected_components(graph, directed=False)

@@ -156,8 +156,11 @@ def wait_for_run(page, lesson):
     stable = 0
     while time.monotonic() < deadline:
         state = page.evaluate(JS_STATE)
-        done = (state["status"] == "idle" and state["busyPrompts"] == 0
-                and all(c["count"] is not None for c in state["cells"]))
+        done = (
+            state["status"] == "idle"
+            and state["busyPrompts"] == 0
+            and all(c["count"] is not None for c in state["cells"])
+        )
         errors = [o["text"] for c in state["cells"] for o in c["outputs"] if o["type"] == "error"]
         if errors:
             return state
@@ -212,8 +215,9 @@ def check_3d_views(page, lesson, rotate=True, limit=VIEWS_CHECKED):
             canvas.wait_for(state="visible", timeout=VIEW_LOAD_LIMIT * 1000)
         except Exception as exc:  # playwright's TimeoutError: say which view, from where
             src = frame.get_attribute("src") or "(srcdoc)"
-            raise AssertionError(f"{lesson}: 3D view {k} did not load in {VIEW_LOAD_LIMIT} s; its "
-                                 f"iframe shows {src}") from exc
+            raise AssertionError(
+                f"{lesson}: 3D view {k} did not load in {VIEW_LOAD_LIMIT} s; its iframe shows {src}"
+            ) from exc
         deadline = time.monotonic() + VIEW_DRAW_LIMIT
         while True:  # vtk.js draws once the scene has arrived over the websocket
             before = frame.screenshot()
@@ -226,13 +230,21 @@ def check_3d_views(page, lesson, rotate=True, limit=VIEWS_CHECKED):
         faults = picture_faults(before)
         assert not faults, f"{lesson}: 3D view {k} does not show its scene: {faults}"
         src = (frame.get_attribute("src") or "(srcdoc)").split("?")[0]
-        views.append({"view": k, "src": src, "spread": round(image_spread(before), 1),
-                      "seconds_to_draw": round(time.monotonic() - began, 1)})
+        views.append(
+            {
+                "view": k,
+                "src": src,
+                "spread": round(image_spread(before), 1),
+                "seconds_to_draw": round(time.monotonic() - began, 1),
+            }
+        )
         if rotate and k == 0:
             views[-1]["drags_to_rotate"] = _drag_rotates(page, frame, before)
             views[-1]["rotated"] = views[-1]["drags_to_rotate"] > 0
-            assert views[-1]["rotated"], (f"{lesson}: dragging the 3D view did not rotate it "
-                                          f"({ROTATE_TRIES} drags, {ROTATE_WAIT} s after each)")
+            assert views[-1]["rotated"], (
+                f"{lesson}: dragging the 3D view did not rotate it "
+                f"({ROTATE_TRIES} drags, {ROTATE_WAIT} s after each)"
+            )
     return views
 
 
@@ -296,8 +308,7 @@ def check_fit(page, lesson, folder, widths=FIT_WIDTHS):
         page.set_viewport_size({"width": width, "height": VIEWPORT["height"]})
         page.wait_for_timeout(600)  # JupyterLab lays the cells out again
         found = page.evaluate(JS_OVERFLOW)
-        records.append({"width": width, "widgets": found["widgets"],
-                        "problems": found["problems"]})
+        records.append({"width": width, "widgets": found["widgets"], "problems": found["problems"]})
         # the window as the student sees it at this width (the whole notebook is shot once, at
         # the default width, by the caller: a full-height picture costs seconds)
         page.screenshot(path=str(Path(folder) / f"{Path(lesson).stem}-{width}px.png"))
@@ -317,38 +328,54 @@ def run_lesson(page, lesson, theme):
     media = wait_for_media(page, lesson)
     rendered = time.monotonic() - start
     counts = [c["count"] for c in state["cells"]]
-    errors = [f"cell {c['index']}: {o['text']}" for c in state["cells"] for o in c["outputs"]
-              if o["type"] == "error"]
-    stderr = [f"cell {c['index']}: {o['text']}" for c in state["cells"] for o in c["outputs"]
-              if o["type"] == "stream" and o["name"] == "stderr"]
-    slowest = sorted((c for c in state["cells"] if c["seconds"] is not None),
-                     key=lambda c: -c["seconds"])[:3]
-    record = {"lesson": lesson, "theme": theme, "seconds_to_last_output": round(ran, 1),
-              "seconds_to_kernel_ready": round(opened, 1),
-              "seconds_to_rendered": round(rendered, 1),
-              "seconds_in_cells": round(sum(c["seconds"] or 0 for c in state["cells"]), 1),
-              "slowest_cells": [(c["index"], round(c["seconds"], 2)) for c in slowest],
-              "load_average": [round(x, 1) for x in os.getloadavg()],
-              "code_cells": len(counts),
-              "images": len(media["images"]), "iframes": media["iframes"],
-              "stderr": stderr}
+    errors = [
+        f"cell {c['index']}: {o['text']}"
+        for c in state["cells"]
+        for o in c["outputs"]
+        if o["type"] == "error"
+    ]
+    stderr = [
+        f"cell {c['index']}: {o['text']}"
+        for c in state["cells"]
+        for o in c["outputs"]
+        if o["type"] == "stream" and o["name"] == "stderr"
+    ]
+    slowest = sorted(
+        (c for c in state["cells"] if c["seconds"] is not None), key=lambda c: -c["seconds"]
+    )[:3]
+    record = {
+        "lesson": lesson,
+        "theme": theme,
+        "seconds_to_last_output": round(ran, 1),
+        "seconds_to_kernel_ready": round(opened, 1),
+        "seconds_to_rendered": round(rendered, 1),
+        "seconds_in_cells": round(sum(c["seconds"] or 0 for c in state["cells"]), 1),
+        "slowest_cells": [(c["index"], round(c["seconds"], 2)) for c in slowest],
+        "load_average": [round(x, 1) for x in os.getloadavg()],
+        "code_cells": len(counts),
+        "images": len(media["images"]),
+        "iframes": media["iframes"],
+        "stderr": stderr,
+    }
     assert not errors, f"{lesson}: error outputs:\n" + "\n".join(errors)
     assert not media["tracebacks"], f"{lesson}: tracebacks:\n" + "\n".join(media["tracebacks"])
     assert not media["widgetErrors"], f"{lesson}: widgets failed:\n{media['widgetErrors']}"
     assert counts == list(range(1, len(counts) + 1)), (
-        f"{lesson}: cells did not run once each, in order, in a fresh kernel: {counts}")
+        f"{lesson}: cells did not run once each, in order, in a fresh kernel: {counts}"
+    )
     broken = [i for i in media["images"] if not (i["complete"] and i["width"] > 0)]
     assert not broken, f"{lesson}: images that did not load: {broken}"
     return record
-
 
 
 def drag_weight_slider(page):
     """Drag a weight slider's handle to the right; the figure beside it must change."""
     sliders = page.locator(".jp-NotebookPanel:not(.lm-mod-hidden) .widget-slider")
     assert sliders.count() > 0, "the NURBS lesson shows no slider"
-    labels = [sliders.nth(k).locator(".widget-label").first.inner_text().strip()
-              for k in range(sliders.count())]
+    labels = [
+        sliders.nth(k).locator(".widget-label").first.inner_text().strip()
+        for k in range(sliders.count())
+    ]
     # a weight slider is labelled w_i (as text, or typeset by MathJax); else take the first
     k = next((k for k, text in enumerate(labels) if text.lower().startswith("w")), 0)
     slider = sliders.nth(k)
@@ -367,16 +394,20 @@ def drag_weight_slider(page):
     while time.monotonic() < deadline:
         images_after = [i["src"] for i in page.evaluate(JS_MEDIA)["images"]]
         if images_after != images_before and all(
-                i["complete"] and i["width"] > 0 for i in page.evaluate(JS_MEDIA)["images"]):
+            i["complete"] and i["width"] > 0 for i in page.evaluate(JS_MEDIA)["images"]
+        ):
             break
         time.sleep(0.2)
     value_after = readout.inner_text() if readout.count() else None
-    result = {"slider": labels[k], "value_before": value_before, "value_after": value_after,
-              "figure_changed": images_after != images_before}
+    result = {
+        "slider": labels[k],
+        "value_before": value_before,
+        "value_after": value_after,
+        "figure_changed": images_after != images_before,
+    }
     assert value_after != value_before, f"the slider did not move: {result}"
     assert result["figure_changed"], "dragging the weight slider left the figure as it was"
     return result
-
 
 
 # -- the picture is the scene -----------------------------------------------------------------
@@ -427,8 +458,11 @@ def drag_widget_sliders(page, lesson, folder):
 
     from .pictures import picture_faults, pictures_differ
 
-    outputs = (page.locator(".jp-NotebookPanel:not(.lm-mod-hidden) .jp-OutputArea-output")
-               .filter(has=page.locator(".widget-slider")).filter(has=page.locator("img")))
+    outputs = (
+        page.locator(".jp-NotebookPanel:not(.lm-mod-hidden) .jp-OutputArea-output")
+        .filter(has=page.locator(".widget-slider"))
+        .filter(has=page.locator("img"))
+    )
     records = []
     for k in range(outputs.count()):
         out = outputs.nth(k)
@@ -446,7 +480,7 @@ def drag_widget_sliders(page, lesson, folder):
         step = 70 if x < track["x"] + track["width"] / 2 else -70
         page.mouse.move(x, y)
         page.mouse.down()
-        page.mouse.move(x + step, y, steps=4)   # few steps: each is a redraw in the kernel
+        page.mouse.move(x + step, y, steps=4)  # few steps: each is a redraw in the kernel
         page.mouse.up()
         deadline = time.monotonic() + WIDGET_DRAG_WAIT
         while time.monotonic() < deadline and img.get_attribute("src") == src_before:
@@ -457,14 +491,21 @@ def drag_widget_sliders(page, lesson, folder):
         stem = Path(lesson).stem
         (Path(folder) / f"{stem}-widget{k}-before.png").write_bytes(before)
         (Path(folder) / f"{stem}-widget{k}-after.png").write_bytes(after)
-        record = {"widget": k, "slider": slider.locator(".widget-label").first.inner_text().strip(),
-                  "value_before": value_before,
-                  "value_after": readout.inner_text() if readout.count() else None,
-                  "faults_before": picture_faults(before), "faults_after": picture_faults(after),
-                  "changed": pictures_differ(before, after)}
+        record = {
+            "widget": k,
+            "slider": slider.locator(".widget-label").first.inner_text().strip(),
+            "value_before": value_before,
+            "value_after": readout.inner_text() if readout.count() else None,
+            "faults_before": picture_faults(before),
+            "faults_after": picture_faults(after),
+            "changed": pictures_differ(before, after),
+        }
         records.append(record)
         assert record["value_after"] != value_before, f"{lesson}: the slider did not move: {record}"
         assert not record["faults_before"] and not record["faults_after"], (
-            f"{lesson}: widget {k}'s picture does not show its scene: {record}")
-        assert record["changed"], f"{lesson}: dragging widget {k}'s slider left its picture as it was"
+            f"{lesson}: widget {k}'s picture does not show its scene: {record}"
+        )
+        assert record["changed"], (
+            f"{lesson}: dragging widget {k}'s slider left its picture as it was"
+        )
     return records

@@ -73,21 +73,26 @@ def picture_faults(png_bytes, min_spread=MIN_SPREAD):
     faults = []
     spread = float(a.reshape(-1, 3).std(axis=0).max())
     if spread < min_spread:
-        colour = tuple(int(round(c)) for c in a.reshape(-1, 3).mean(axis=0))
+        colour = tuple(round(c) for c in a.reshape(-1, 3).mean(axis=0))
         return [f"one colour {colour} (spread {spread:.1f} < {min_spread})"]
     total = float(a.var(axis=(0, 1)).sum())
     within_rows = float((a - a.mean(axis=1, keepdims=True)).var(axis=(0, 1)).sum())
     within_cols = float((a - a.mean(axis=0, keepdims=True)).var(axis=(0, 1)).sum())
     if within_rows < STRIPE_FRACTION * total:
-        faults.append(f"horizontal stripes: each row is one colour ({within_rows / total:.3f} of "
-                      f"the variance within rows, < {STRIPE_FRACTION})")
+        faults.append(
+            f"horizontal stripes: each row is one colour ({within_rows / total:.3f} of "
+            f"the variance within rows, < {STRIPE_FRACTION})"
+        )
     if within_cols < STRIPE_FRACTION * total:
-        faults.append(f"vertical stripes: each column is one colour ({within_cols / total:.3f} "
-                      f"of the variance within columns, < {STRIPE_FRACTION})")
+        faults.append(
+            f"vertical stripes: each column is one colour ({within_cols / total:.3f} "
+            f"of the variance within columns, < {STRIPE_FRACTION})"
+        )
     banded = _periodic_rows(a)
     if banded > BAND_SHARE:
-        faults.append(f"banded: {banded:.2f} of its rows repeat with a short period "
-                      f"(> {BAND_SHARE})")
+        faults.append(
+            f"banded: {banded:.2f} of its rows repeat with a short period (> {BAND_SHARE})"
+        )
     return faults
 
 

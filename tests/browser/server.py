@@ -28,16 +28,23 @@ SERVER_START_LIMIT = 240  # seconds, a guard against a hang; course.py may insta
 LAB_SETTINGS = {
     "@jupyterlab/docmanager-extension/plugin.jupyterlab-settings": {"autosave": False},
     "@jupyterlab/notebook-extension/tracker.jupyterlab-settings": {
-        "windowingMode": "none", "recordTiming": True},
+        "windowingMode": "none",
+        "recordTiming": True,
+    },
     "@jupyterlab/apputils-extension/notification.jupyterlab-settings": {
-        "fetchNews": "false", "checkForUpdates": False},
+        "fetchNews": "false",
+        "checkForUpdates": False,
+    },
     "@jupyterlab/apputils-extension/themes.jupyterlab-settings": {"theme": "JupyterLab Light"},
 }
 
 # Environment variables the test suite sets for headless runs; a person's kernel has none.
-SUITE_ONLY_ENV = ("PYVISTA_JUPYTER_BACKEND", "PYVISTA_OFF_SCREEN", "MPLBACKEND",
-                  "VTK_DEFAULT_OPENGL_WINDOW")
-
+SUITE_ONLY_ENV = (
+    "PYVISTA_JUPYTER_BACKEND",
+    "PYVISTA_OFF_SCREEN",
+    "MPLBACKEND",
+    "VTK_DEFAULT_OPENGL_WINDOW",
+)
 
 
 def free_port():
@@ -76,9 +83,16 @@ class Lab:
             JUPYTERHUB_SERVICE_PREFIX=HUB_PREFIX,
         )
         self.cmd = [
-            sys.executable, str(ROOT / "course.py"), "lab",
-            "--no-browser", "--ip", "127.0.0.1", "--port", str(self.port),
-            "--ServerApp.port_retries=0", f"--ServerApp.base_url={HUB_PREFIX}",
+            sys.executable,
+            str(ROOT / "course.py"),
+            "lab",
+            "--no-browser",
+            "--ip",
+            "127.0.0.1",
+            "--port",
+            str(self.port),
+            "--ServerApp.port_retries=0",
+            f"--ServerApp.base_url={HUB_PREFIX}",
             f"--IdentityProvider.token={self.token}",
             f"--LabApp.user_settings_dir={settings}",
             f"--LabApp.workspaces_dir={tmp / 'workspaces'}",
@@ -86,16 +100,24 @@ class Lab:
             "--LabApp.expose_app_in_browser=True",  # window.jupyterapp, to drive commands
         ]
         self.log = open(self.log_path, "w")
-        self.process = subprocess.Popen(self.cmd, cwd=ROOT, env=env, stdout=self.log,
-                                        stderr=subprocess.STDOUT, start_new_session=True)
+        self.process = subprocess.Popen(
+            self.cmd,
+            cwd=ROOT,
+            env=env,
+            stdout=self.log,
+            stderr=subprocess.STDOUT,
+            start_new_session=True,
+        )
 
     def wait_until_up(self):
         deadline = time.monotonic() + SERVER_START_LIMIT
         status = f"{self.url}/api/status?token={self.token}"
         while time.monotonic() < deadline:
             if self.process.poll() is not None:
-                raise RuntimeError(f"course.py lab exited with {self.process.returncode}; see "
-                                   f"{self.log_path}:\n{self.log_path.read_text()[-3000:]}")
+                raise RuntimeError(
+                    f"course.py lab exited with {self.process.returncode}; see "
+                    f"{self.log_path}:\n{self.log_path.read_text()[-3000:]}"
+                )
             try:
                 with urllib.request.urlopen(status, timeout=2) as response:
                     if response.status == 200:
@@ -103,13 +125,14 @@ class Lab:
             except OSError:
                 pass
             time.sleep(0.3)
-        raise RuntimeError(f"JupyterLab did not answer within {SERVER_START_LIMIT} s; see "
-                           f"{self.log_path}")
+        raise RuntimeError(
+            f"JupyterLab did not answer within {SERVER_START_LIMIT} s; see {self.log_path}"
+        )
 
     def memory_mb(self):
         """Resident memory of JupyterLab and its kernels: what one student costs a hub."""
         try:
-            import psutil  # noqa: PLC0415 (comes with ipykernel)
+            import psutil
         except ImportError:
             return None
         try:
@@ -128,5 +151,3 @@ class Lab:
                 os.killpg(self.process.pid, signal.SIGKILL)
                 self.process.wait()
         self.log.close()
-
-

@@ -16,16 +16,31 @@ from pathlib import Path
 import pytest
 
 from .page import (
-    JS_FACES, JS_OPEN, JS_CLOSE, VIEWPORT, check_3d_views, check_fit, check_pictures,
-    drag_weight_slider, drag_widget_sliders,
-    run_lesson, screenshot_notebook, wait_for_media,
+    JS_CLOSE,
+    JS_FACES,
+    JS_OPEN,
+    VIEWPORT,
+    check_3d_views,
+    check_fit,
+    check_pictures,
+    drag_weight_slider,
+    drag_widget_sliders,
+    run_lesson,
+    screenshot_notebook,
+    wait_for_media,
 )
 from .server import ARTIFACTS, ROOT, Lab
 
 NURBS_LESSON = "notebooks/03_nurbs_curves.ipynb"
 
-CHROMIUM_ARGS = ["--no-sandbox", "--disable-gpu", "--disable-background-networking",
-                 "--disable-component-update", "--disable-sync", "--no-first-run"]
+CHROMIUM_ARGS = [
+    "--no-sandbox",
+    "--disable-gpu",
+    "--disable-background-networking",
+    "--disable-component-update",
+    "--disable-sync",
+    "--no-first-run",
+]
 LESSON_BUDGET = 30  # seconds; the design's limit for one lesson: reported against, not asserted
 
 
@@ -33,8 +48,13 @@ def lessons_of_part(first, last):
     """The lessons numbered first..last that are present (or that GEOLAB_BROWSER_NOTEBOOKS names:
     paths from the repository's root, separated by commas, e.g. a notebook being written)."""
     chosen = os.environ.get("GEOLAB_BROWSER_NOTEBOOKS")
-    paths = (chosen.split(",") if chosen else
-             (p.relative_to(ROOT).as_posix() for p in (ROOT / "notebooks").glob("[0-9][0-9]_*.ipynb")))
+    paths = (
+        chosen.split(",")
+        if chosen
+        else (
+            p.relative_to(ROOT).as_posix() for p in (ROOT / "notebooks").glob("[0-9][0-9]_*.ipynb")
+        )
+    )
     return sorted(p for p in paths if first <= int(Path(p).name[:2]) <= last)
 
 
@@ -45,10 +65,13 @@ def browser_tests(LESSONS, part):
     def lab(tmp_path_factory):
         chromium = shutil.which("chromium")
         if chromium is None:
-            pytest.skip("no system Chromium: install Debian's package (apt-get install chromium); "
-                        ".ci/run does this before the tests. No browser is ever downloaded.")
-        sync_api = pytest.importorskip("playwright.sync_api",
-                                       reason="the playwright package is in the test extra")
+            pytest.skip(
+                "no system Chromium: install Debian's package (apt-get install chromium); "
+                ".ci/run does this before the tests. No browser is ever downloaded."
+            )
+        sync_api = pytest.importorskip(
+            "playwright.sync_api", reason="the playwright package is in the test extra"
+        )
         ARTIFACTS.mkdir(parents=True, exist_ok=True)
         began = time.monotonic()
         server = Lab(tmp_path_factory.mktemp("lab"))
@@ -60,19 +83,26 @@ def browser_tests(LESSONS, part):
                 page = browser.new_page(viewport=VIEWPORT)
                 page.set_default_timeout(60_000)
                 page.goto(f"{server.url}/lab?token={server.token}")
-                page.wait_for_function("window.jupyterapp && window.jupyterapp.shell", timeout=60_000)
+                page.wait_for_function(
+                    "window.jupyterapp && window.jupyterapp.shell", timeout=60_000
+                )
                 page.evaluate("async () => { await window.jupyterapp.restored; }")
-                report = {"chromium": browser.version, "cpus": os.cpu_count(),
-                          "seconds_server_start": round(up, 1),
-                          "seconds_lab_loaded": round(time.monotonic() - began, 1),
-                          "opened": [], "runs": [], "slider": None, "dark": []}
+                report = {
+                    "chromium": browser.version,
+                    "cpus": os.cpu_count(),
+                    "seconds_server_start": round(up, 1),
+                    "seconds_lab_loaded": round(time.monotonic() - began, 1),
+                    "opened": [],
+                    "runs": [],
+                    "slider": None,
+                    "dark": [],
+                }
                 yield page, report, server
                 report["seconds_total"] = round(time.monotonic() - began, 1)
                 (ARTIFACTS / f"report-{part}.json").write_text(json.dumps(report, indent=2))
                 browser.close()
         finally:
             server.stop()
-
 
     @pytest.mark.parametrize("lesson", LESSONS)
     def test_lesson_runs_in_the_browser(lab, lesson):
@@ -91,9 +121,11 @@ def browser_tests(LESSONS, part):
         screenshot_notebook(page, ARTIFACTS / f"{Path(lesson).stem}.png")
         # at the narrowest and the widest window: screenshots, and nothing overflows its cell
         record["fit"] = check_fit(page, lesson, ARTIFACTS)
-        record["seconds_of_checks"] = {"run": round(ran - began, 1),
-                                       "views_3d": round(viewed - ran, 1),
-                                       "screenshots_and_fit": round(time.monotonic() - viewed, 1)}
+        record["seconds_of_checks"] = {
+            "run": round(ran - began, 1),
+            "views_3d": round(viewed - ran, 1),
+            "screenshots_and_fit": round(time.monotonic() - viewed, 1),
+        }
         if lesson == NURBS_LESSON:
             report["slider"] = drag_weight_slider(page)
             screenshot_notebook(page, ARTIFACTS / f"{Path(lesson).stem}-after-drag.png")
@@ -104,16 +136,15 @@ def browser_tests(LESSONS, part):
         record["seconds_of_checks"]["widget_drags"] = round(time.monotonic() - dragged, 1)
         # the lesson stays open, its kernel alive, for the dark-theme test
 
-
-
     def test_nurbs_weight_slider_was_dragged(lab):
-        page, report, _ = lab
+        _page, report, _ = lab
         if NURBS_LESSON not in LESSONS:
-            pytest.skip(f"{NURBS_LESSON} is not among the lessons run (not written yet, or "
-                        f"GEOLAB_BROWSER_NOTEBOOKS left it out): no slider to drag")
+            pytest.skip(
+                f"{NURBS_LESSON} is not among the lessons run (not written yet, or "
+                f"GEOLAB_BROWSER_NOTEBOOKS left it out): no slider to drag"
+            )
         assert report["slider"], "the slider drag did not run: see the failure of the lesson's test"
         assert report["slider"]["figure_changed"]
-
 
     def test_dark_theme_keeps_figures_readable(lab):
         """Switch the open lessons to the dark theme; every figure must keep its white face."""
@@ -131,20 +162,30 @@ def browser_tests(LESSONS, part):
             media = wait_for_media(page, lesson)
             faces = page.evaluate(JS_FACES)
             # the 3D views were checked in the light pass; here only the figures' faces count
-            record = {"lesson": lesson, "theme": "dark", "images": len(media["images"]),
-                      "corner_pixels": [f["corners"] for f in faces]}
+            record = {
+                "lesson": lesson,
+                "theme": "dark",
+                "images": len(media["images"]),
+                "corner_pixels": [f["corners"] for f in faces],
+            }
             report["dark"].append(record)
             # the window only: the whole-notebook picture (a viewport as tall as the lesson, laid
             # out again) costs seconds a lesson, and the light pass has one of every lesson
             page.screenshot(path=str(ARTIFACTS / f"{Path(lesson).stem}-dark.png"))
             page.evaluate(JS_CLOSE)
-            dark = [f for f in faces
-                    if any(px[3] < 250 or min(px[:3]) < 230 for px in f["corners"])]
-            assert not dark, (f"{lesson}: figures without an opaque white face, unreadable on a "
-                              f"dark page (corner RGBA): {[f['corners'] for f in dark]}")
+            dark = [
+                f for f in faces if any(px[3] < 250 or min(px[:3]) < 230 for px in f["corners"])
+            ]
+            assert not dark, (
+                f"{lesson}: figures without an opaque white face, unreadable on a "
+                f"dark page (corner RGBA): {[f['corners'] for f in dark]}"
+            )
 
-    found = {"lab": lab, "test_lesson_runs_in_the_browser": test_lesson_runs_in_the_browser,
-             "test_dark_theme_keeps_figures_readable": test_dark_theme_keeps_figures_readable}
+    found = {
+        "lab": lab,
+        "test_lesson_runs_in_the_browser": test_lesson_runs_in_the_browser,
+        "test_dark_theme_keeps_figures_readable": test_dark_theme_keeps_figures_readable,
+    }
     if part == "lessons01-05":
         found["test_nurbs_weight_slider_was_dragged"] = test_nurbs_weight_slider_was_dragged
     return found

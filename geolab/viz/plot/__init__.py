@@ -32,8 +32,6 @@ from ..._optional import require as _require
 
 _require("matplotlib", "plot", "geolab.viz.plot")  # a clear message when the extra is missing
 
-from .style import (SAMPLES_PER_INTERVAL, STYLE, basis_label, color, legend_outside, new_figure,
-                    point_label, ring, sample_count, shade_interval, style_axes)
 from .curves import (
     draw_local_control,
     highlight_parameter_interval,
@@ -43,6 +41,7 @@ from .curves import (
     plot_local_control,
     update_local_control,
 )
+from .insertion import label_polygons, plot_insertion_detail
 from .nurbs import (
     NURBS_CURVE_FORMULA,
     plot_knot_insertion,
@@ -52,11 +51,28 @@ from .nurbs import (
     rational_label,
     weight_label,
 )
-from .surfaces import limits3d, plot_control_net, plot_mesh3d, plot_parameter_grid
-from .insertion import label_polygons, plot_insertion_detail
-from .pieces import (plot_basis_pieces, plot_counting, plot_indicator_basis,
-                     plot_untrimmed_curve, untrimmed_points)
+from .pieces import (
+    plot_basis_pieces,
+    plot_counting,
+    plot_indicator_basis,
+    plot_untrimmed_curve,
+    untrimmed_points,
+)
+from .style import (
+    SAMPLES_PER_INTERVAL,
+    STYLE,
+    basis_label,
+    color,
+    legend_outside,
+    new_figure,
+    point_label,
+    ring,
+    sample_count,
+    shade_interval,
+    style_axes,
+)
 from .subdivision import plot_subdivision_levels, plot_subdivision_matrix, plot_subdivision_step
+from .surfaces import limits3d, plot_control_net, plot_mesh3d, plot_parameter_grid
 
 __all__ = [
     "STYLE",

@@ -15,11 +15,22 @@ from typing import TYPE_CHECKING, Any
 
 import numpy as np
 
+from ...checks import as_degree, as_index, as_knots, check_knots_for_degree
 from ...splines.basis import basis_functions
 from ...splines.knots import valid_domain
-from ...checks import as_degree, as_index, as_knots, check_knots_for_degree
-from .style import (STYLE, sample_count, _figure_for, _legend, basis_label, color,
-                    new_figure, point_label, ring, shade_interval, style_axes)
+from .style import (
+    STYLE,
+    _figure_for,
+    _legend,
+    basis_label,
+    color,
+    new_figure,
+    point_label,
+    ring,
+    sample_count,
+    shade_interval,
+    style_axes,
+)
 
 if TYPE_CHECKING:
     from collections.abc import Iterable, Sequence
@@ -51,9 +62,15 @@ def _interval_samples(knots, n):
     return u, np.isfinite(u)
 
 
-def plot_basis(knots: ArrayLike, p: int, ax: Axes | None = None, domain: bool = True,
-               indices: Iterable[int] | None = None, legend: bool = True, n: int | None = None
-              ) -> tuple[Figure, Axes]:
+def plot_basis(
+    knots: ArrayLike,
+    p: int,
+    ax: Axes | None = None,
+    domain: bool = True,
+    indices: Iterable[int] | None = None,
+    legend: bool = True,
+    n: int | None = None,
+) -> tuple[Figure, Axes]:
     r"""Draw the basis functions N_{i,p} over the whole knot range, each on its support.
 
     Parameters
@@ -118,7 +135,7 @@ def plot_basis(knots: ArrayLike, p: int, ax: Axes | None = None, domain: bool = 
     style_axes(
         ax,
         xlabel=r"$u$",
-        ylabel=r"$N_{i,%d}(u)$" % p,
+        ylabel=rf"$N_{{i,{p}}}(u)$",
         title=rf"basis functions $N_{{i,{p}}}(u)$ of degree $p={p}$",
     )
     if legend:
@@ -128,12 +145,19 @@ def plot_basis(knots: ArrayLike, p: int, ax: Axes | None = None, domain: bool = 
 
 def _planar(P, what):
     if P.shape[1] != 2:
-        raise ValueError(f"{what} must be planar (points of dimension 2) to be plotted, got "
-                         f"dimension {P.shape[1]}")
+        raise ValueError(
+            f"{what} must be planar (points of dimension 2) to be plotted, got "
+            f"dimension {P.shape[1]}"
+        )
 
 
-def plot_control_polygon(P: ArrayLike, ax: Axes | None = None, labels: bool = True,
-                         color: str | None = None, **kwargs: Any) -> tuple[Figure, Axes]:
+def plot_control_polygon(
+    P: ArrayLike,
+    ax: Axes | None = None,
+    labels: bool = True,
+    color: str | None = None,
+    **kwargs: Any,
+) -> tuple[Figure, Axes]:
     """Draw the control polygon P_0 P_1 ... P_n, each vertex labelled ``$P_i$``.
 
     Parameters
@@ -163,14 +187,26 @@ def plot_control_polygon(P: ArrayLike, ax: Axes | None = None, labels: bool = Tr
     ax.plot(P[:, 0], P[:, 1], **style)
     if labels:
         for i, (x, y) in enumerate(P):
-            ax.annotate(point_label(i), (x, y), xytext=(6, 6), textcoords="offset points",
-                        color=STYLE["textcolor"], fontsize=11)
+            ax.annotate(
+                point_label(i),
+                (x, y),
+                xytext=(6, 6),
+                textcoords="offset points",
+                color=STYLE["textcolor"],
+                fontsize=11,
+            )
     return fig, ax
 
 
-def plot_curve(curve: Curve, ax: Axes | None = None, control_polygon: bool = True,
-               segments: bool = False, n: int | None = None, label: str | None = None, **kwargs: Any
-              ) -> tuple[Figure, Axes]:
+def plot_curve(
+    curve: Curve,
+    ax: Axes | None = None,
+    control_polygon: bool = True,
+    segments: bool = False,
+    n: int | None = None,
+    label: str | None = None,
+    **kwargs: Any,
+) -> tuple[Figure, Axes]:
     r"""Draw a planar curve C(u) on its domain, optionally its control polygon and segments.
 
     Parameters
@@ -214,12 +250,21 @@ def plot_curve(curve: Curve, ax: Axes | None = None, control_polygon: bool = Tru
             (a, b), _ = curve.segment(j)
             # the samples on s_j, and its two ends, so that the segments meet
             C = curve(np.unique(np.concatenate([[a], u[(u >= a) & (u <= b)], [b]])))
-            ax.plot(C[:, 0], C[:, 1], color=color(j), lw=STYLE["linewidth"] + 0.5,
-                    label=rf"$s_{{{j}}}$: $u \in [{a:g}, {b:g}]$", **kwargs)
+            ax.plot(
+                C[:, 0],
+                C[:, 1],
+                color=color(j),
+                lw=STYLE["linewidth"] + 0.5,
+                label=rf"$s_{{{j}}}$: $u \in [{a:g}, {b:g}]$",
+                **kwargs,
+            )
     else:
         C = curve(u)
-        style = dict(color=STYLE["curve_color"], lw=STYLE["linewidth"],
-                     label=r"$C(u)$" if label is None else label)
+        style = dict(
+            color=STYLE["curve_color"],
+            lw=STYLE["linewidth"],
+            label=r"$C(u)$" if label is None else label,
+        )
         style.update(kwargs)
         ax.plot(C[:, 0], C[:, 1], **style)
     ax.set_aspect("equal", adjustable="datalim")
@@ -234,18 +279,32 @@ def plot_curve(curve: Curve, ax: Axes | None = None, control_polygon: bool = Tru
     return fig, ax
 
 
-def highlight_parameter_interval(curve: Curve, a: float, b: float, ax: Axes | None = None,
-                                 label: str | None = None, n: int = 200) -> tuple[Figure, Axes]:
+def highlight_parameter_interval(
+    curve: Curve, a: float, b: float, ax: Axes | None = None, label: str | None = None, n: int = 200
+) -> tuple[Figure, Axes]:
     """Draw the part of a planar curve with ``a <= u <= b`` as a wide translucent band."""
     fig, ax = _figure_for(ax)
     C = curve(np.linspace(a, b, n))
-    ax.plot(C[:, 0], C[:, 1], color=STYLE["highlight_color"], alpha=STYLE["highlight_alpha"],
-            lw=4 * STYLE["linewidth"], solid_capstyle="round", label=label, zorder=1)
+    ax.plot(
+        C[:, 0],
+        C[:, 1],
+        color=STYLE["highlight_color"],
+        alpha=STYLE["highlight_alpha"],
+        lw=4 * STYLE["linewidth"],
+        solid_capstyle="round",
+        label=label,
+        zorder=1,
+    )
     return fig, ax
 
 
-def plot_local_control(before: Curve, after: Curve, i: int, axes: Sequence[Axes] | None = None,
-                       fig: Figure | None = None) -> tuple[Figure | SubFigure, tuple[Axes, Axes]]:
+def plot_local_control(
+    before: Curve,
+    after: Curve,
+    i: int,
+    axes: Sequence[Axes] | None = None,
+    fig: Figure | None = None,
+) -> tuple[Figure | SubFigure, tuple[Axes, Axes]]:
     r"""Local control: the curve before and after moving P_i, and the support of N_{i,p}.
 
     Left: both curves, with the part of the new curve on ``u in [u_i, u_{i+p+1}]`` highlighted
@@ -282,9 +341,13 @@ def plot_local_control(before: Curve, after: Curve, i: int, axes: Sequence[Axes]
     return fig, axes
 
 
-def draw_local_control(before: Curve, after: Curve, i: int, axes: Sequence[Axes] | None = None,
-                       fig: Figure | None = None
-                      ) -> tuple[Figure | SubFigure, tuple[Axes, Axes], dict[str, Any]]:
+def draw_local_control(
+    before: Curve,
+    after: Curve,
+    i: int,
+    axes: Sequence[Axes] | None = None,
+    fig: Figure | None = None,
+) -> tuple[Figure | SubFigure, tuple[Axes, Axes], dict[str, Any]]:
     """:func:`plot_local_control`, also returning the artists that depend on ``after.P``.
 
     Returns
@@ -307,39 +370,65 @@ def draw_local_control(before: Curve, after: Curve, i: int, axes: Sequence[Axes]
     a, b = after.support_interval(i)
     u = _local_samples(after)
     C0 = before(u)
-    ax_c.plot(C0[:, 0], C0[:, 1], color=STYLE["reference_color"], lw=STYLE["linewidth"],
-              ls=":", label="before")
-    plot_control_polygon(before.P, ax=ax_c, labels=False, color=STYLE["reference_color"],
-                         alpha=0.6, label=None)
+    ax_c.plot(
+        C0[:, 0],
+        C0[:, 1],
+        color=STYLE["reference_color"],
+        lw=STYLE["linewidth"],
+        ls=":",
+        label="before",
+    )
+    plot_control_polygon(
+        before.P, ax=ax_c, labels=False, color=STYLE["reference_color"], alpha=0.6, label=None
+    )
     _, ax_c = highlight_parameter_interval(
-        after, a, b, ax=ax_c,
+        after,
+        a,
+        b,
+        ax=ax_c,
         label=rf"$u\in[u_{{{i}}},u_{{{i + p + 1}}}]\cap$domain = [{a:g}, {b:g}]",
     )
     artists: dict[str, Any] = {"highlight": ax_c.lines[-1]}
     C1 = after(u)
-    (artists["curve"],) = ax_c.plot(C1[:, 0], C1[:, 1], color=STYLE["curve_color"],
-                                    lw=STYLE["linewidth"], label="after")
+    (artists["curve"],) = ax_c.plot(
+        C1[:, 0], C1[:, 1], color=STYLE["curve_color"], lw=STYLE["linewidth"], label="after"
+    )
     plot_control_polygon(after.P, ax=ax_c)
     artists["polygon"] = ax_c.lines[-1]
-    artists["labels"] = list(ax_c.texts[-after.P.shape[0]:])
+    artists["labels"] = list(ax_c.texts[-after.P.shape[0] :])
     (artists["ring"],) = ax_c.plot(*after.P[i], **ring())
     ax_c.set_aspect("equal", adjustable="datalim")
-    style_axes(ax_c, xlabel=r"$x$", ylabel=r"$y$",
-               title=rf"moving {point_label(i)} changes $C(u)$ only on the support")
+    style_axes(
+        ax_c,
+        xlabel=r"$x$",
+        ylabel=r"$y$",
+        title=rf"moving {point_label(i)} changes $C(u)$ only on the support",
+    )
     # A fixed place (where "best" lands for the lessons' curves): "best" is searched again on
     # every draw, slowly, and matplotlib may then warn on stderr.
     ax_c.legend(loc="upper right", fontsize=8, framealpha=0.9)
 
     plot_basis(t, p, ax=ax_b, domain=False, legend=False)
-    band = shade_interval(ax_b, a, b, color=STYLE["highlight_color"], alpha=0.2,
-                          label=rf"support of {basis_label(i, p)}")
+    band = shade_interval(
+        ax_b,
+        a,
+        b,
+        color=STYLE["highlight_color"],
+        alpha=0.2,
+        label=rf"support of {basis_label(i, p)}",
+    )
     lo, hi = after.domain
     uu = np.linspace(lo, hi, 400)
-    (line,) = ax_b.plot(uu, basis_functions(t, p, uu)[:, i], color="black", lw=3,
-                        label=basis_label(i, p))
+    (line,) = ax_b.plot(
+        uu, basis_functions(t, p, uu)[:, i], color="black", lw=3, label=basis_label(i, p)
+    )
     ax_b.set_xlim(lo, hi)
-    style_axes(ax_b, xlabel=r"$u$", ylabel=r"$N_{j,%d}(u)$" % p,
-               title=rf"{basis_label(i, p)} is zero outside $[u_{{{i}}},u_{{{i + p + 1}}}]$")
+    style_axes(
+        ax_b,
+        xlabel=r"$u$",
+        ylabel=rf"$N_{{j,{p}}}(u)$",
+        title=rf"{basis_label(i, p)} is zero outside $[u_{{{i}}},u_{{{i + p + 1}}}]$",
+    )
     ax_b.legend(handles=[line, band], loc="upper right", fontsize=9, framealpha=0.9)
     return fig, (ax_c, ax_b), artists
 

@@ -38,12 +38,25 @@ def label_polygons(ax, before, after, fontsize=10):
     kept_old = {i for i, _ in kept}
     for i, (x, y) in enumerate(np.asarray(before, float)):
         if i not in kept_old:
-            ax.annotate(rf"$P_{{{i}}}$", (x, y), xytext=(-6, 8), textcoords="offset points",
-                        ha="right", color=STYLE["reference_color"], fontsize=fontsize)
+            ax.annotate(
+                rf"$P_{{{i}}}$",
+                (x, y),
+                xytext=(-6, 8),
+                textcoords="offset points",
+                ha="right",
+                color=STYLE["reference_color"],
+                fontsize=fontsize,
+            )
     for j, (x, y) in enumerate(np.asarray(after, float)):
         text = rf"$P_{{{match[j]}}} = Q_{{{j}}}$" if match[j] >= 0 else rf"$Q_{{{j}}}$"
-        ax.annotate(text, (x, y), xytext=(6, -16), textcoords="offset points",
-                    color=STYLE["highlight_color"], fontsize=fontsize)
+        ax.annotate(
+            text,
+            (x, y),
+            xytext=(6, -16),
+            textcoords="offset points",
+            color=STYLE["highlight_color"],
+            fontsize=fontsize,
+        )
     return kept
 
 
@@ -55,20 +68,42 @@ def _draw_step(ax, before, after, u_bar, fontsize):
     kept_old = set(int(i) for i in match if i >= 0)
     removed = [i for i in range(len(P)) if i not in kept_old]
     new = [j for j in range(len(Q)) if match[j] < 0]
-    ax.plot(P[:, 0], P[:, 1], "--", color=STYLE["reference_color"], lw=1.2,
-            label=r"old polygon $P_i$")
-    ax.plot(Q[:, 0], Q[:, 1], "-", color=STYLE["highlight_color"], lw=1.2,
-            label=r"new polygon $Q_j$")
+    ax.plot(
+        P[:, 0], P[:, 1], "--", color=STYLE["reference_color"], lw=1.2, label=r"old polygon $P_i$"
+    )
+    ax.plot(
+        Q[:, 0], Q[:, 1], "-", color=STYLE["highlight_color"], lw=1.2, label=r"new polygon $Q_j$"
+    )
     keep = sorted(kept_old)
-    ax.plot(P[keep, 0], P[keep, 1], "o", color=STYLE["polygon_color"], ms=6,
-            label=r"kept: $P_i = Q_j$")
-    ax.plot(P[removed, 0], P[removed, 1], "X", color="black", ms=10,
-            label=f"removed: {len(removed)} old points")
-    ax.plot(Q[new, 0], Q[new, 1], "D", color=STYLE["highlight_color"], ms=7,
-            label=f"new: {len(new)} points $Q_j$")
+    ax.plot(
+        P[keep, 0], P[keep, 1], "o", color=STYLE["polygon_color"], ms=6, label=r"kept: $P_i = Q_j$"
+    )
+    ax.plot(
+        P[removed, 0],
+        P[removed, 1],
+        "X",
+        color="black",
+        ms=10,
+        label=f"removed: {len(removed)} old points",
+    )
+    ax.plot(
+        Q[new, 0],
+        Q[new, 1],
+        "D",
+        color=STYLE["highlight_color"],
+        ms=7,
+        label=f"new: {len(new)} points $Q_j$",
+    )
     plot_curve(after, ax=ax, control_polygon=False, label=r"$C(u)$ (unchanged)")
-    ax.plot(*after(u_bar), "s", ms=8, color="black", mfc="white", mew=1.5,
-            label=rf"$C(\bar u)$, $\bar u={u_bar:g}$")
+    ax.plot(
+        *after(u_bar),
+        "s",
+        ms=8,
+        color="black",
+        mfc="white",
+        mew=1.5,
+        label=rf"$C(\bar u)$, $\bar u={u_bar:g}$",
+    )
     label_polygons(ax, P, Q, fontsize=fontsize)
     return removed, new
 
@@ -103,15 +138,21 @@ def plot_insertion_detail(before, after, u_bar, axes=None, margin=0.35):
     'close-up: 2 old points replaced by 3 new ones'
     """
     if axes is None:
-        fig, axes = new_figure(1, 2, figsize=STYLE["wide_figsize"], gridspec_kw={"width_ratios": [1, 1.2]})
+        fig, axes = new_figure(
+            1, 2, figsize=STYLE["wide_figsize"], gridspec_kw={"width_ratios": [1, 1.2]}
+        )
     else:
         fig, _ = _figure_for(axes[0])
     ax_whole, ax_zoom = axes
     removed, new = _draw_step(ax_whole, before, after, u_bar, fontsize=9)
     ax_whole.set_aspect("equal", adjustable="datalim")
-    style_axes(ax_whole, xlabel=r"$x$", ylabel=r"$y$",
-               title=rf"knot $\bar u = {u_bar:g}$ inserted: {len(before.P)} $\to$ "
-                     rf"{len(after.P)} control points")
+    style_axes(
+        ax_whole,
+        xlabel=r"$x$",
+        ylabel=r"$y$",
+        title=rf"knot $\bar u = {u_bar:g}$ inserted: {len(before.P)} $\to$ "
+        rf"{len(after.P)} control points",
+    )
     if ax_whole.get_legend() is not None:  # one legend, beside the close-up
         ax_whole.get_legend().remove()
     _draw_step(ax_zoom, before, after, u_bar, fontsize=11)
@@ -123,8 +164,12 @@ def plot_insertion_detail(before, after, u_bar, axes=None, margin=0.35):
     ax_zoom.set_aspect("auto")
     # no equal aspect here: the close-up is stretched to fill its axes (an affine stretch
     # keeps the new points on the legs of the old polygon)
-    style_axes(ax_zoom, xlabel=r"$x$", ylabel=r"$y$",
-               title=f"close-up: {len(removed)} old points replaced by {len(new)} new ones")
+    style_axes(
+        ax_zoom,
+        xlabel=r"$x$",
+        ylabel=r"$y$",
+        title=f"close-up: {len(removed)} old points replaced by {len(new)} new ones",
+    )
     ax_zoom.legend(loc="upper left", bbox_to_anchor=(1.01, 1.0), frameon=False, fontsize=9)
     return fig, axes
 

@@ -12,12 +12,12 @@ from __future__ import annotations
 
 from typing import TYPE_CHECKING, Any
 
-import numpy as np
 import matplotlib
+import numpy as np
 
 from ...checks import as_index
-from .style import STYLE, _figure_for, _legend, color, ring, sample_count, style_axes
 from .curves import plot_control_polygon, plot_curve
+from .style import STYLE, _figure_for, _legend, color, ring, sample_count, style_axes
 
 if TYPE_CHECKING:
     from collections.abc import Sequence
@@ -41,7 +41,9 @@ def rational_label(i: int, p: int) -> str:
 
 
 #: The rational formula of a NURBS curve, in mathtext, for titles.
-NURBS_CURVE_FORMULA = r"$C(u)=\sum_i \frac{w_i\,N_{i,%d}(u)}{\sum_\ell w_\ell\,N_{\ell,%d}(u)}\,P_i$"
+NURBS_CURVE_FORMULA = (
+    r"$C(u)=\sum_i \frac{w_i\,N_{i,%d}(u)}{\sum_\ell w_\ell\,N_{\ell,%d}(u)}\,P_i$"
+)
 
 
 def _annotate_weights(ax, P, w, skip=()):
@@ -49,13 +51,25 @@ def _annotate_weights(ax, P, w, skip=()):
     for i, ((x, y), wi) in enumerate(zip(P, w)):
         if i in skip:
             continue
-        ax.annotate(rf"$w_{{{i}}}={wi:.3g}$", (x, y), xytext=(6, -14), textcoords="offset points",
-                    color=STYLE["polygon_color"], fontsize=9)
+        ax.annotate(
+            rf"$w_{{{i}}}={wi:.3g}$",
+            (x, y),
+            xytext=(6, -14),
+            textcoords="offset points",
+            color=STYLE["polygon_color"],
+            fontsize=9,
+        )
 
 
-def plot_nurbs_curve(curve: NurbsCurve, ax: Axes | None = None, control_polygon: bool = True,
-                     weights: bool = True, n: int | None = None, label: str | None = None,
-                     **kwargs: Any) -> tuple[Figure, Axes]:
+def plot_nurbs_curve(
+    curve: NurbsCurve,
+    ax: Axes | None = None,
+    control_polygon: bool = True,
+    weights: bool = True,
+    n: int | None = None,
+    label: str | None = None,
+    **kwargs: Any,
+) -> tuple[Figure, Axes]:
     r"""Draw a planar NURBS curve with its control polygon and the weight w_i of each P_i.
 
     Parameters
@@ -88,16 +102,20 @@ def plot_nurbs_curve(curve: NurbsCurve, ax: Axes | None = None, control_polygon:
     >>> ax.get_xlabel(), ax.get_ylabel()
     ('$x$', '$y$')
     """
-    fig, ax = plot_curve(curve, ax=ax, control_polygon=control_polygon, n=n, label=label,
-                         **kwargs)
+    fig, ax = plot_curve(curve, ax=ax, control_polygon=control_polygon, n=n, label=label, **kwargs)
     if control_polygon and weights:
         _annotate_weights(ax, curve.P, curve.w)
     style_axes(ax, title=NURBS_CURVE_FORMULA % (curve.p, curve.p))
     return fig, ax
 
 
-def plot_rational_basis(curve: NurbsCurve, ax: Axes | None = None, n: int | None = None,
-                        legend: bool = True, highlight: int | None = None) -> tuple[Figure, Axes]:
+def plot_rational_basis(
+    curve: NurbsCurve,
+    ax: Axes | None = None,
+    n: int | None = None,
+    legend: bool = True,
+    highlight: int | None = None,
+) -> tuple[Figure, Axes]:
     r"""Draw the rational basis functions R_{i,p}(u) = w_i N_{i,p}(u) / Σ_l w_l N_{l,p}(u).
 
     They are drawn on the curve's trimmed domain, where they sum to one.
@@ -124,20 +142,34 @@ def plot_rational_basis(curve: NurbsCurve, ax: Axes | None = None, n: int | None
     p = curve.p
     for i in range(R.shape[1]):
         bold = highlight is not None and i == highlight
-        ax.plot(u, R[:, i], color=color(i), lw=STYLE["linewidth"] * (2 if bold else 1),
-                label=rational_label(i, p) + (rf" ($w_{{{i}}}={curve.w[i]:.3g}$)" if bold else ""))
+        ax.plot(
+            u,
+            R[:, i],
+            color=color(i),
+            lw=STYLE["linewidth"] * (2 if bold else 1),
+            label=rational_label(i, p) + (rf" ($w_{{{i}}}={curve.w[i]:.3g}$)" if bold else ""),
+        )
     ax.set_xlim(*curve.domain)
     ax.set_ylim(-0.05, 1.05)
-    style_axes(ax, xlabel=r"$u$", ylabel=rf"$R_{{i,{p}}}(u)$",
-               title=rf"$R_{{i,{p}}}(u)=w_i N_{{i,{p}}}(u)\,/\,\sum_\ell w_\ell N_{{\ell,{p}}}(u)$")
+    style_axes(
+        ax,
+        xlabel=r"$u$",
+        ylabel=rf"$R_{{i,{p}}}(u)$",
+        title=rf"$R_{{i,{p}}}(u)=w_i N_{{i,{p}}}(u)\,/\,\sum_\ell w_\ell N_{{\ell,{p}}}(u)$",
+    )
     if legend:
         _legend(ax)
     return fig, ax
 
 
-def plot_weight_family(curve: NurbsCurve, i: int, weights: Sequence[float],
-                       ax: Axes | None = None, n: int | None = None,
-                       cmap: str = "viridis") -> tuple[Figure, Axes]:
+def plot_weight_family(
+    curve: NurbsCurve,
+    i: int,
+    weights: Sequence[float],
+    ax: Axes | None = None,
+    n: int | None = None,
+    cmap: str = "viridis",
+) -> tuple[Figure, Axes]:
     r"""The same curve drawn for several values of one weight w_i, with P_i marked.
 
     Parameters
@@ -167,18 +199,29 @@ def plot_weight_family(curve: NurbsCurve, i: int, weights: Sequence[float],
     for k, wi in enumerate(values):
         w = np.array(curve.w, dtype=float)
         w[i] = wi
-        plot_curve(curve.with_weights(w), ax=ax, control_polygon=False, n=n,
-                   color=cm(k / max(len(values) - 1, 1)), label=rf"$w_{{{i}}}={wi:g}$")
+        plot_curve(
+            curve.with_weights(w),
+            ax=ax,
+            control_polygon=False,
+            n=n,
+            color=cm(k / max(len(values) - 1, 1)),
+            label=rf"$w_{{{i}}}={wi:g}$",
+        )
     ax.plot(*curve.P[i], **ring())
     style_axes(ax, title=rf"raising $w_{{{i}}}$ pulls $C(u)$ towards $P_{{{i}}}$")
     _legend(ax)
     return fig, ax
 
 
-def plot_knot_insertion(before: Curve, after: Curve, u_new: float | None = None,
-                        ax: Axes | None = None, moved: int | None = None,
-                        reference: Curve | None = None, title: str | None = None
-                       ) -> tuple[Figure, Axes]:
+def plot_knot_insertion(
+    before: Curve,
+    after: Curve,
+    u_new: float | None = None,
+    ax: Axes | None = None,
+    moved: int | None = None,
+    reference: Curve | None = None,
+    title: str | None = None,
+) -> tuple[Figure, Axes]:
     r"""A curve before and after knot insertion: both control polygons, the curve, the new knot.
 
     The old points are labelled ``$P_i$`` (grey), the new ones ``$Q_i$``, a point in both
@@ -208,14 +251,32 @@ def plot_knot_insertion(before: Curve, after: Curve, u_new: float | None = None,
     fig, ax = _figure_for(ax)
     from .insertion import label_polygons
 
-    plot_control_polygon(before.P, ax=ax, labels=False, color=STYLE["reference_color"],
-                         label=r"original polygon $P_i$")
-    plot_control_polygon(after.P, ax=ax, labels=False, color=STYLE["highlight_color"], ls="-",
-                         lw=1.0, label=r"new polygon $Q_i$")
+    plot_control_polygon(
+        before.P,
+        ax=ax,
+        labels=False,
+        color=STYLE["reference_color"],
+        label=r"original polygon $P_i$",
+    )
+    plot_control_polygon(
+        after.P,
+        ax=ax,
+        labels=False,
+        color=STYLE["highlight_color"],
+        ls="-",
+        lw=1.0,
+        label=r"new polygon $Q_i$",
+    )
     label_polygons(ax, before.P, after.P)  # one label per spot: a kept point reads P_i = Q_j
     if reference is not None:
-        plot_curve(reference, ax=ax, control_polygon=False, color=STYLE["reference_color"],
-                   ls=":", label="before moving")
+        plot_curve(
+            reference,
+            ax=ax,
+            control_polygon=False,
+            color=STYLE["reference_color"],
+            ls=":",
+            label="before moving",
+        )
     plot_curve(after, ax=ax, control_polygon=False, label=r"$C(u)$")
     if u_new is not None:
         ax.plot(*after(u_new), "s", ms=8, color="black", label=rf"$C(\bar u)$, $\bar u={u_new:g}$")

@@ -16,11 +16,19 @@ from typing import TYPE_CHECKING, Any
 
 import numpy as np
 
+from ...checks import as_degree, as_int, as_knots, check_knots_for_degree
 from ...splines.basis import basis_functions, basis_pieces
 from ...splines.knots import valid_domain
-from ...checks import as_degree, as_int, as_knots, check_knots_for_degree
-from .style import (SAMPLES_PER_INTERVAL, STYLE, _figure_for, _legend, basis_label, color,
-                    sample_count, style_axes)
+from .style import (
+    SAMPLES_PER_INTERVAL,
+    STYLE,
+    _figure_for,
+    _legend,
+    basis_label,
+    color,
+    sample_count,
+    style_axes,
+)
 
 if TYPE_CHECKING:
     from matplotlib.axes import Axes
@@ -33,8 +41,9 @@ def _last_nonempty(t):
     return int(np.nonzero(np.diff(t) > 0)[0][-1])
 
 
-def plot_indicator_basis(knots: ArrayLike, ax: Axes | None = None, legend: bool = True
-                        ) -> tuple[Figure, Axes]:
+def plot_indicator_basis(
+    knots: ArrayLike, ax: Axes | None = None, legend: bool = True
+) -> tuple[Figure, Axes]:
     r"""The degree-0 functions N_{i,0}: each is 1 on ``[u_i, u_{i+1})`` and 0 elsewhere.
 
     Each non-empty N_{i,0} gets its own row (stacked, so that no marker hides another), drawn
@@ -83,8 +92,15 @@ def plot_indicator_basis(knots: ArrayLike, ax: Axes | None = None, legend: bool 
         ax.plot([b], [y0 + 1], "o", ms=ms, color=c, mfc=c if closed else "white", mew=1.5)
         if not closed:
             ax.plot([b], [y0], "o", ms=ms, color=c)
-        ax.annotate(basis_label(i, 0), (t[-1], y0 + 0.5), xytext=(10, 0),
-                    textcoords="offset points", va="center", color=c, fontsize=11)
+        ax.annotate(
+            basis_label(i, 0),
+            (t[-1], y0 + 0.5),
+            xytext=(10, 0),
+            textcoords="offset points",
+            va="center",
+            color=c,
+            fontsize=11,
+        )
         ticks += [y0, y0 + 1]
         labels += ["0", "1"]
     order = np.argsort(ticks)
@@ -93,14 +109,18 @@ def plot_indicator_basis(knots: ArrayLike, ax: Axes | None = None, legend: bool 
     ax.set_xlim(t[0] - 0.03 * span, t[-1] + 0.15 * span)
     ax.set_ylim(-0.4, (len(rows) - 1) * gap + 1.4)
     ax.set_xticks(np.unique(t))
-    style_axes(ax, xlabel=r"$u$",
-               title=r"$N_{i,0}=1$ on $[u_i, u_{i+1})$: $\bullet$ value taken, "
-                     r"$\circ$ value not taken")
+    style_axes(
+        ax,
+        xlabel=r"$u$",
+        title=r"$N_{i,0}=1$ on $[u_i, u_{i+1})$: $\bullet$ value taken, "
+        r"$\circ$ value not taken",
+    )
     return fig, ax
 
 
-def plot_basis_pieces(knots: ArrayLike, i: int, p: int, ax: Axes | None = None, n: int | None = None
-                     ) -> tuple[Figure, Axes]:
+def plot_basis_pieces(
+    knots: ArrayLike, i: int, p: int, ax: Axes | None = None, n: int | None = None
+) -> tuple[Figure, Axes]:
     r"""One basis function N_{i,p}, coloured by its polynomial pieces.
 
     Each piece (from :func:`geolab.basis_pieces`, exact) is drawn solid on its own knot
@@ -143,12 +163,21 @@ def plot_basis_pieces(knots: ArrayLike, i: int, p: int, ax: Axes | None = None, 
         ax.plot(u_all, np.broadcast_to(f(u_all), u_all.shape), ":", color=c, lw=1, alpha=0.6)
         u = np.linspace(a, b, per_piece)
         text = sympy.sstr(piece.poly).replace("**2", "²").replace("**3", "³").replace("*", "")
-        ax.plot(u, np.broadcast_to(f(u), u.shape), color=c, lw=STYLE["linewidth"] + 1,
-                label=rf"on $[{piece.start}, {piece.end}]$: {text.replace('-', '−')}")
+        ax.plot(
+            u,
+            np.broadcast_to(f(u), u.shape),
+            color=c,
+            lw=STYLE["linewidth"] + 1,
+            label=rf"on $[{piece.start}, {piece.end}]$: {text.replace('-', '−')}",
+        )
     ax.set_xlim(lo, hi)
     ax.set_ylim(-0.1, 1.05)
-    style_axes(ax, xlabel=r"$u$", ylabel=basis_label(i, p),
-               title=rf"{basis_label(i, p)}: one polynomial piece per knot interval")
+    style_axes(
+        ax,
+        xlabel=r"$u$",
+        ylabel=basis_label(i, p),
+        title=rf"{basis_label(i, p)}: one polynomial piece per knot interval",
+    )
     ax.legend(loc="upper right", fontsize=9, framealpha=0.9)
     return fig, ax
 
@@ -189,21 +218,31 @@ def plot_counting(k: int, p: int, ax: Axes | None = None) -> tuple[Figure, Axes]
     N = basis_functions(t, p, u)
     for i in range(k - p):
         inside = (u >= t[i]) & (u <= t[i + p + 1])
-        ax.plot(u[inside], N[inside, i], color=color(i), lw=STYLE["linewidth"],
-                label=basis_label(i, p))
+        ax.plot(
+            u[inside], N[inside, i], color=color(i), lw=STYLE["linewidth"], label=basis_label(i, p)
+        )
         y = -0.2 - 0.16 * i
         ax.plot([t[i], t[i + p + 1]], [y, y], color=color(i), lw=6, solid_capstyle="butt")
-        ax.annotate(rf"support of $N_{{{i},{p}}}$: $[u_{{{i}}}, u_{{{i + p + 1}}}]$",
-                    (t[i], y), xytext=(2, 5), textcoords="offset points", fontsize=9,
-                    color=color(i))
+        ax.annotate(
+            rf"support of $N_{{{i},{p}}}$: $[u_{{{i}}}, u_{{{i + p + 1}}}]$",
+            (t[i], y),
+            xytext=(2, 5),
+            textcoords="offset points",
+            fontsize=9,
+            color=color(i),
+        )
     bottom = -0.2 - 0.16 * (k - p - 1) - 0.07
     ax.add_patch(Rectangle((0, bottom), k, -0.08 - bottom, fill=False, ec=STYLE["box_color"], lw=2))
     ax.set_xlim(-0.2, k + 0.2)
     ax.set_ylim(bottom - 0.05, 1.0)
     ax.set_xticks(t)
-    style_axes(ax, xlabel=r"$u$", ylabel=rf"$N_{{i,{p}}}(u)$",
-               title=rf"$k={k}$ intervals, degree $p={p}$: $k-p={k - p}$ functions "
-                     rf"$N_{{i,{p}}}$")
+    style_axes(
+        ax,
+        xlabel=r"$u$",
+        ylabel=rf"$N_{{i,{p}}}(u)$",
+        title=rf"$k={k}$ intervals, degree $p={p}$: $k-p={k - p}$ functions "
+        rf"$N_{{i,{p}}}$",
+    )
     ax.legend(loc="upper right", fontsize=9, framealpha=0.9)
     return fig, ax
 
@@ -223,9 +262,16 @@ def untrimmed_points(P: ArrayLike, p: int, knots: ArrayLike, u: ArrayLike) -> ND
     return basis_functions(knots, p, u) @ P
 
 
-def plot_untrimmed_curve(P: ArrayLike, p: int, knots: ArrayLike, ax: Axes | None = None,
-                         n: int | None = None, label: str | None = r"$\sum_i N_{i,p}(u)\,P_i$",
-                         polygon: bool = True, **kwargs: Any) -> tuple[Figure, Axes]:
+def plot_untrimmed_curve(
+    P: ArrayLike,
+    p: int,
+    knots: ArrayLike,
+    ax: Axes | None = None,
+    n: int | None = None,
+    label: str | None = r"$\sum_i N_{i,p}(u)\,P_i$",
+    polygon: bool = True,
+    **kwargs: Any,
+) -> tuple[Figure, Axes]:
     r"""Σ_i N_{i,p}(u) P_i over the whole knot range: solid on the trimmed domain, dashed off it.
 
     Parameters
@@ -270,16 +316,31 @@ def plot_untrimmed_curve(P: ArrayLike, p: int, knots: ArrayLike, ax: Axes | None
     style = dict(color=STYLE["curve_color"], lw=STYLE["linewidth"])
     style.update(kwargs)
     inside = (u >= a) & (u <= b)
-    ax.plot(*np.where(inside[:, None], C, np.nan).T, label=rf"{label}, $u\in[u_{{{p}}}, "
-            rf"u_{{{k - p}}}]$", **style)
-    ax.plot(*np.where(inside[:, None], np.nan, C).T, ls="--", alpha=0.8,
-            label=rf"{label}, outside: trimmed", **style)
+    ax.plot(
+        *np.where(inside[:, None], C, np.nan).T,
+        label=rf"{label}, $u\in[u_{{{p}}}, "
+        rf"u_{{{k - p}}}]$",
+        **style,
+    )
+    ax.plot(
+        *np.where(inside[:, None], np.nan, C).T,
+        ls="--",
+        alpha=0.8,
+        label=rf"{label}, outside: trimmed",
+        **style,
+    )
     ax.set_aspect("equal", adjustable="datalim")
-    style_axes(ax, xlabel=r"$x$", ylabel=r"$y$",
-               title=rf"untrimmed sum on $[u_0, u_{{{k}}}]$, $p={p}$")
+    style_axes(
+        ax, xlabel=r"$x$", ylabel=r"$y$", title=rf"untrimmed sum on $[u_0, u_{{{k}}}]$, $p={p}$"
+    )
     _legend(ax)
     return fig, ax
 
 
-__all__ = ["plot_indicator_basis", "plot_basis_pieces", "plot_counting", "untrimmed_points",
-           "plot_untrimmed_curve"]
+__all__ = [
+    "plot_indicator_basis",
+    "plot_basis_pieces",
+    "plot_counting",
+    "untrimmed_points",
+    "plot_untrimmed_curve",
+]

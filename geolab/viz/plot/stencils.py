@@ -47,14 +47,30 @@ def weight_text(w, exact=True):
 
 
 def _dot(ax, xy, color, size=90, zorder=3, **kwargs):
-    ax.scatter([xy[0]], [xy[1]], s=size, color=color, zorder=zorder, edgecolors="black",
-               linewidths=0.6, **kwargs)
+    ax.scatter(
+        [xy[0]],
+        [xy[1]],
+        s=size,
+        color=color,
+        zorder=zorder,
+        edgecolors="black",
+        linewidths=0.6,
+        **kwargs,
+    )
 
 
 def _label(ax, xy, text, offset, color="black", fontsize=12):
-    ax.annotate(text, xy, xytext=offset, textcoords="offset points", ha="center", va="center",
-                fontsize=fontsize, color=color,
-                bbox=dict(boxstyle="round,pad=0.2", facecolor="white", edgecolor="0.8"))
+    ax.annotate(
+        text,
+        xy,
+        xytext=offset,
+        textcoords="offset points",
+        ha="center",
+        va="center",
+        fontsize=fontsize,
+        color=color,
+        bbox=dict(boxstyle="round,pad=0.2", facecolor="white", edgecolor="0.8"),
+    )
 
 
 def plot_loop_stencil(kind, n=6, rule="warren", ax=None, title=None):
@@ -99,16 +115,35 @@ def plot_loop_stencil(kind, n=6, rule="warren", ax=None, title=None):
         a, b, c, d = np.array([[-1.0, 0], [1, 0], [0, 1.2], [0, -1.2]])
         for p, q in ((a, b), (a, c), (b, c), (a, d), (b, d)):
             ax.plot(*np.stack([p, q]).T, **line)
-        for xy, w, off, name in ((a, 3 / 8, (-22, 12), "a"), (b, 3 / 8, (22, 12), "b"),
-                                 (c, 1 / 8, (0, 16), "o_1"), (d, 1 / 8, (0, -16), "o_2")):
+        for xy, w, off, name in (
+            (a, 3 / 8, (-22, 12), "a"),
+            (b, 3 / 8, (22, 12), "b"),
+            (c, 1 / 8, (0, 16), "o_1"),
+            (d, 1 / 8, (0, -16), "o_2"),
+        ):
             _dot(ax, xy, OLD_COLOR)
             _label(ax, xy, weight_text(w), off)
-            ax.annotate(f"${name}$", xy, xytext=(-off[0] * 0.8, -off[1] * 0.9),
-                        textcoords="offset points", ha="center", va="center", fontsize=12,
-                        color=STYLE["textcolor"])
+            ax.annotate(
+                f"${name}$",
+                xy,
+                xytext=(-off[0] * 0.8, -off[1] * 0.9),
+                textcoords="offset points",
+                ha="center",
+                va="center",
+                fontsize=12,
+                color=STYLE["textcolor"],
+            )
         _dot(ax, (0, 0), NEW_COLOR, size=70)
-        ax.annotate("$v_e'$", (0, 0), xytext=(0, 12), textcoords="offset points", ha="center",
-                    va="center", fontsize=12, color=STYLE["textcolor"])
+        ax.annotate(
+            "$v_e'$",
+            (0, 0),
+            xytext=(0, 12),
+            textcoords="offset points",
+            ha="center",
+            va="center",
+            fontsize=12,
+            color=STYLE["textcolor"],
+        )
         default = "new vertex $v_e'$ on an interior edge $e = (a, b)$"
     elif kind == "vertex":
         beta = float(loop_beta(n, rule))
@@ -123,15 +158,24 @@ def plot_loop_stencil(kind, n=6, rule="warren", ax=None, title=None):
         _dot(ax, (0, 0), NEW_COLOR, size=110)
         _label(ax, (0, 0), weight_text(1 - n * beta, exact), (0, -20))
         which = "regular" if n == 6 else "extraordinary"
-        default = (rf"{which} old vertex, $n = {n}$" "\n" rf"$\beta_{{{n}}}$ = "
-                   rf"{weight_text(beta, exact)}, $1 - {n}\beta_{{{n}}}$ = "
-                   rf"{weight_text(1 - n * beta, exact)}")
+        default = (
+            rf"{which} old vertex, $n = {n}$"
+            "\n"
+            rf"$\beta_{{{n}}}$ = "
+            rf"{weight_text(beta, exact)}, $1 - {n}\beta_{{{n}}}$ = "
+            rf"{weight_text(1 - n * beta, exact)}"
+        )
     else:
         a, i, b = np.array([[-1.2, 0], [0, 0], [1.2, 0]])
         inside = np.array([[-0.6, 1.0], [0.6, 1.0]])
         faint = dict(color="0.8", linewidth=1.0, zorder=0)
-        for p, q in ((a, inside[0]), (i, inside[0]), (i, inside[1]), (b, inside[1]),
-                     (inside[0], inside[1])):
+        for p, q in (
+            (a, inside[0]),
+            (i, inside[0]),
+            (i, inside[1]),
+            (b, inside[1]),
+            (inside[0], inside[1]),
+        ):
             ax.plot(*np.stack([p, q]).T, **faint)
         ax.plot(*np.stack([a, b]).T, color="black", linewidth=2.4, zorder=1)
         ax.fill_between([-1.5, 1.5], -0.5, 0, color="0.93", zorder=0)

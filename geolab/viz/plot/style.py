@@ -14,8 +14,8 @@ from __future__ import annotations
 
 from typing import TYPE_CHECKING, Any
 
-import numpy as np
 import matplotlib
+import numpy as np
 
 from ...checks import as_int
 
@@ -91,8 +91,13 @@ def point_label(i: int) -> str:
     return rf"$P_{{{i}}}$"
 
 
-def style_axes(ax: Axes, xlabel: str | None = None, ylabel: str | None = None,
-               title: str | None = None, grid: bool = True) -> Axes:
+def style_axes(
+    ax: Axes,
+    xlabel: str | None = None,
+    ylabel: str | None = None,
+    title: str | None = None,
+    grid: bool = True,
+) -> Axes:
     """Apply the shared style to ``ax``: white face, black text, labels, title, light grid."""
     ax.set_facecolor(STYLE["facecolor"])
     tc = STYLE["textcolor"]
@@ -110,8 +115,13 @@ def style_axes(ax: Axes, xlabel: str | None = None, ylabel: str | None = None,
     return ax
 
 
-def new_figure(nrows: int = 1, ncols: int = 1, figsize: tuple[float, float] | None = None,
-               managed: bool = True, **subplot_kw: Any) -> tuple[Figure, Any]:
+def new_figure(
+    nrows: int = 1,
+    ncols: int = 1,
+    figsize: tuple[float, float] | None = None,
+    managed: bool = True,
+    **subplot_kw: Any,
+) -> tuple[Figure, Any]:
     """A figure in the shared style and its axes, like ``plt.subplots``.
 
     Parameters
@@ -171,8 +181,15 @@ def _figure_for(ax, **kwargs):
     return ax.figure, ax
 
 
-def shade_interval(ax: Axes, a: float, b: float, label: str | None = None, color: str | None = None,
-                   alpha: float | None = None, **kwargs: Any) -> Any:
+def shade_interval(
+    ax: Axes,
+    a: float,
+    b: float,
+    label: str | None = None,
+    color: str | None = None,
+    alpha: float | None = None,
+    **kwargs: Any,
+) -> Any:
     """Shade the parameter interval ``a <= u <= b`` of ``ax`` (a vertical band)."""
     return ax.axvspan(
         a,
@@ -187,7 +204,7 @@ def shade_interval(ax: Axes, a: float, b: float, label: str | None = None, color
 
 def legend_outside(ax: Axes) -> Legend:
     """A legend outside the axes on the right, in columns when there are many entries."""
-    handles, labels = ax.get_legend_handles_labels()
+    _handles, labels = ax.get_legend_handles_labels()
     ncol = 1 + (len(labels) - 1) // 12 if labels else 1
     return ax.legend(loc="upper left", bbox_to_anchor=(1.01, 1.0), ncol=ncol, frameon=False)
 

@@ -26,8 +26,10 @@ __all__ = ["plot_subdivision_step", "plot_subdivision_levels", "plot_subdivision
 def _planar(P, name):
     pts = as_points(P, name)
     if pts.shape[1] != 2:
-        raise ValueError(f"{name} must be planar (points of dimension 2) to be plotted, got "
-                         f"dimension {pts.shape[1]}")
+        raise ValueError(
+            f"{name} must be planar (points of dimension 2) to be plotted, got "
+            f"dimension {pts.shape[1]}"
+        )
     return pts
 
 
@@ -55,7 +57,7 @@ def _outward(P, closed):
     away = P - (prv + nxt) / 2
     along = nxt - prv
     length = np.linalg.norm(away, axis=1)
-    flat = length < 1e-9 * (1 + np.abs(P).max())   # a straight corner: turn off the line
+    flat = length < 1e-9 * (1 + np.abs(P).max())  # a straight corner: turn off the line
     away[flat] = np.stack([-along[flat, 1], along[flat, 0]], axis=1)
     return away / np.maximum(np.linalg.norm(away, axis=1, keepdims=True), 1e-300)
 
@@ -103,32 +105,71 @@ def plot_subdivision_step(P, Q, closed=True, ax=None, title=None, labels=True, s
     closed = as_bool(closed, "closed")
     fig, ax = _figure_for(ax)
     old = _ring(P, closed)
-    ax.plot(old[:, 0], old[:, 1], ls="--", marker="o", ms=7, lw=1.2,
-            color=STYLE["polygon_color"], label=r"control polygon $P_i$", zorder=2)
+    ax.plot(
+        old[:, 0],
+        old[:, 1],
+        ls="--",
+        marker="o",
+        ms=7,
+        lw=1.2,
+        color=STYLE["polygon_color"],
+        label=r"control polygon $P_i$",
+        zorder=2,
+    )
     if labels:
         for i, ((x, y), (dx, dy)) in enumerate(zip(P, _outward(P, closed))):
             # away from the corner's two neighbours: where the cut-off curve does not go
-            ax.annotate(point_label(i), (x, y), xytext=(13 * dx, 13 * dy),
-                        textcoords="offset points", ha="center", va="center",
-                        color=STYLE["textcolor"], fontsize=11)
+            ax.annotate(
+                point_label(i),
+                (x, y),
+                xytext=(13 * dx, 13 * dy),
+                textcoords="offset points",
+                ha="center",
+                va="center",
+                color=STYLE["textcolor"],
+                fontsize=11,
+            )
     if split:
         S = _split(P, closed)
-        ax.plot(S[1::2, 0], S[1::2, 1], ls="none", marker="s", ms=6, mfc="white",
-                color=STYLE["curve_color"], label=r"split: edge midpoints $P_{i+1/2}$", zorder=3)
+        ax.plot(
+            S[1::2, 0],
+            S[1::2, 1],
+            ls="none",
+            marker="s",
+            ms=6,
+            mfc="white",
+            color=STYLE["curve_color"],
+            label=r"split: edge midpoints $P_{i+1/2}$",
+            zorder=3,
+        )
         if len(S) == len(Q):
             moved = np.linalg.norm(Q - S, axis=1) > 1e-12 * (1 + np.abs(S).max())
             for start, end in zip(S[moved], Q[moved]):
-                ax.annotate("", end, start, arrowprops=dict(arrowstyle="->", lw=1.0,
-                                                            color=STYLE["highlight_color"]))
+                ax.annotate(
+                    "",
+                    end,
+                    start,
+                    arrowprops=dict(arrowstyle="->", lw=1.0, color=STYLE["highlight_color"]),
+                )
     new = _ring(Q, closed)
-    ax.plot(new[:, 0], new[:, 1], ls="-", marker="o", ms=4, lw=1.6,
-            color=STYLE["highlight_color"], label=r"after the step: $Q_j$", zorder=4)
+    ax.plot(
+        new[:, 0],
+        new[:, 1],
+        ls="-",
+        marker="o",
+        ms=4,
+        lw=1.6,
+        color=STYLE["highlight_color"],
+        label=r"after the step: $Q_j$",
+        zorder=4,
+    )
     _finish_plane(ax, title, outside=True)
     return fig, ax
 
 
-def plot_subdivision_levels(levels, closed=True, limit=None, ax=None, title=None,
-                            limit_label="limit curve", steps=None):
+def plot_subdivision_levels(
+    levels, closed=True, limit=None, ax=None, title=None, limit_label="limit curve", steps=None
+):
     """The polygons of several subdivision steps, coarse to fine, over the limit curve.
 
     Parameters
@@ -154,23 +195,30 @@ def plot_subdivision_levels(levels, closed=True, limit=None, ax=None, title=None
         steps = range(count)
     steps = [int(s) for s in steps]
     if len(steps) != count or any(s < 0 for s in steps):
-        raise ValueError(f"steps must give one level >= 0 per polygon of levels ({count}), "
-                         f"got {steps}")
+        raise ValueError(
+            f"steps must give one level >= 0 per polygon of levels ({count}), got {steps}"
+        )
     fig, ax = _figure_for(ax)
     if limit is not None:
         C = _planar(limit, "limit")
-        ax.plot(C[:, 0], C[:, 1], color="black", lw=3.0, alpha=0.25, label=limit_label,
-                zorder=1)
+        ax.plot(C[:, 0], C[:, 1], color="black", lw=3.0, alpha=0.25, label=limit_label, zorder=1)
     for k, (Pk, step) in enumerate(zip(levels, steps)):
         pts = _ring(_planar(Pk, f"levels[{k}]"), closed)
         shade = k / max(count - 1, 1)
-        ax.plot(pts[:, 0], pts[:, 1], marker="o", ms=max(6 - 1.2 * step, 1.5),
-                lw=1.0 + 0.3 * min(step, 3),
-                color=STYLE["colors"][k % len(STYLE["colors"])], alpha=0.5 + 0.5 * shade,
-                ls="--" if k == 0 else "-",
-                label=(rf"$\ell = {step}$: {len(Pk)} points" if step or k
-                       else rf"$P_i$: {len(Pk)} points"),
-                zorder=2 + k)
+        ax.plot(
+            pts[:, 0],
+            pts[:, 1],
+            marker="o",
+            ms=max(6 - 1.2 * step, 1.5),
+            lw=1.0 + 0.3 * min(step, 3),
+            color=STYLE["colors"][k % len(STYLE["colors"])],
+            alpha=0.5 + 0.5 * shade,
+            ls="--" if k == 0 else "-",
+            label=(
+                rf"$\ell = {step}$: {len(Pk)} points" if step or k else rf"$P_i$: {len(Pk)} points"
+            ),
+            zorder=2 + k,
+        )
     _finish_plane(ax, title)
     return fig, ax
 
@@ -197,13 +245,19 @@ def plot_subdivision_matrix(S, ax=None, title=None, fractions=True):
     m, n = A.shape
     fig, ax = _figure_for(ax, figsize=(1.0 + 0.55 * n, 0.8 + 0.32 * m))
     bound = max(np.abs(A).max(), 1e-300)
-    ax.imshow(A, cmap="RdBu_r", vmin=-bound, vmax=bound, aspect="auto",
-              interpolation="nearest")
+    ax.imshow(A, cmap="RdBu_r", vmin=-bound, vmax=bound, aspect="auto", interpolation="nearest")
     if fractions:
         for j, i in zip(*np.nonzero(A)):
             text = str(Fraction(float(A[j, i])).limit_denominator(1 << 20))
-            ax.text(i, j, text, ha="center", va="center", fontsize=8,
-                    color="white" if abs(A[j, i]) > 0.6 * bound else "black")
+            ax.text(
+                i,
+                j,
+                text,
+                ha="center",
+                va="center",
+                fontsize=8,
+                color="white" if abs(A[j, i]) > 0.6 * bound else "black",
+            )
     ax.set_xticks(range(n))
     ax.set_xticklabels([point_label(i) for i in range(n)])
     ax.set_yticks(range(m))

@@ -43,13 +43,22 @@ def plot_parameter_grid(u, v, ax=None, faces=None, title=None):
     X = _grid_points(u, v)
     if faces is not None:
         faces = np.asarray(faces, dtype=int)
-        polys = PolyCollection(X[faces], facecolors=STYLE["domain_color"],
-                               edgecolors=STYLE["curve_color"], linewidths=1.0, alpha=0.6)
+        polys = PolyCollection(
+            X[faces],
+            facecolors=STYLE["domain_color"],
+            edgecolors=STYLE["curve_color"],
+            linewidths=1.0,
+            alpha=0.6,
+        )
         ax.add_collection(polys)
     ax.plot(X[:, 0], X[:, 1], "o", ms=4, color="black", label=r"$(u_r, v_s)$")
     ax.set_aspect("equal", adjustable="datalim")
-    style_axes(ax, xlabel=r"$u$", ylabel=r"$v$",
-               title=title or rf"parameter grid: {len(u)} $\times$ {len(v)} points $(u_r, v_s)$")
+    style_axes(
+        ax,
+        xlabel=r"$u$",
+        ylabel=r"$v$",
+        title=title or rf"parameter grid: {len(u)} $\times$ {len(v)} points $(u_r, v_s)$",
+    )
     return fig, ax
 
 
@@ -101,13 +110,20 @@ def plot_control_net(P, ax=None, labels=False, highlight=None):
                 ax.text(*P[i, j], rf"$P_{{{i},{j}}}$", fontsize=7, color=STYLE["textcolor"])
     if highlight is not None:
         i, j = highlight
-        ax.scatter(*P[i, j], s=120, facecolors="none", edgecolors=STYLE["highlight_color"],
-                   linewidths=2, label=rf"$P_{{{i},{j}}}$")
+        ax.scatter(
+            *P[i, j],
+            s=120,
+            facecolors="none",
+            edgecolors=STYLE["highlight_color"],
+            linewidths=2,
+            label=rf"$P_{{{i},{j}}}$",
+        )
     return fig, ax
 
 
-def plot_mesh3d(V, faces, ax=None, title=None, facecolor=None, edgecolor=None, alpha=0.85,
-                figsize=None):
+def plot_mesh3d(
+    V, faces, ax=None, title=None, facecolor=None, edgecolor=None, alpha=0.85, figsize=None
+):
     r"""Draw quads (#Q, 4) or triangles (#F, 3) on the vertices V (#V, 3) with matplotlib 3D.
 
     Parameters
@@ -129,9 +145,13 @@ def plot_mesh3d(V, faces, ax=None, title=None, facecolor=None, edgecolor=None, a
     V = np.asarray(V, dtype=float)
     faces = np.asarray(faces, dtype=int)
     fig, ax = _axes3d(ax, figsize=figsize)
-    polys = Poly3DCollection(V[faces], facecolors=facecolor or STYLE["surface_color"],
-                             edgecolors=edgecolor or STYLE["curve_color"], linewidths=0.6,
-                             alpha=alpha)
+    polys = Poly3DCollection(
+        V[faces],
+        facecolors=facecolor or STYLE["surface_color"],
+        edgecolors=edgecolor or STYLE["curve_color"],
+        linewidths=0.6,
+        alpha=alpha,
+    )
     ax.add_collection3d(polys)
     limits3d(ax, V)
     if title:

@@ -33,20 +33,21 @@ def _prefer_egl_without_display():
     Without this VTK first tries X, and prints a warning on stderr when there is no X server;
     strict notebook tests would see that warning. An explicit choice by the user wins.
     """
-    if (sys.platform.startswith("linux")
-            and not os.environ.get("DISPLAY")
-            and not os.environ.get("WAYLAND_DISPLAY")
-            and ctypes.util.find_library("EGL")):
+    if (
+        sys.platform.startswith("linux")
+        and not os.environ.get("DISPLAY")
+        and not os.environ.get("WAYLAND_DISPLAY")
+        and ctypes.util.find_library("EGL")
+    ):
         os.environ.setdefault("VTK_DEFAULT_OPENGL_WINDOW", "vtkEGLRenderWindow")
 
 
 _prefer_egl_without_display()
 
-import numpy as np  # noqa: E402
+import numpy as np
 
-from ...checks import as_faces, as_float_array, as_vertices  # noqa: E402
-from ..._optional import require as _require  # noqa: E402
-
+from ..._optional import require as _require
+from ...checks import as_faces, as_float_array, as_vertices
 
 
 @contextlib.contextmanager
@@ -171,9 +172,19 @@ def control_net(P):
     return pv.PolyData(P.reshape(-1, 3), lines=lines)
 
 
-def surface_plotter(V, F, normals=None, control_points=None, scalars=None, title=None,
-                    show_edges=True, color=SURFACE_COLOR, axes=True, window_size=WINDOW_SIZE,
-                    off_screen=None):
+def surface_plotter(
+    V,
+    F,
+    normals=None,
+    control_points=None,
+    scalars=None,
+    title=None,
+    show_edges=True,
+    color=SURFACE_COLOR,
+    axes=True,
+    window_size=WINDOW_SIZE,
+    off_screen=None,
+):
     """A pyvista Plotter showing a triangle mesh on a white background with labelled axes.
 
     Parameters
@@ -220,26 +231,48 @@ def surface_plotter(V, F, normals=None, control_points=None, scalars=None, title
     mesh = to_polydata(V, F, normals=normals)
     plotter = pv.Plotter(window_size=list(window_size), off_screen=off_screen)
     plotter.set_background(BACKGROUND)
-    mesh_kwargs = dict(show_edges=show_edges, edge_color=EDGE_COLOR,
-                       smooth_shading=normals is not None, name="surface")
+    mesh_kwargs = dict(
+        show_edges=show_edges,
+        edge_color=EDGE_COLOR,
+        smooth_shading=normals is not None,
+        name="surface",
+    )
     if scalars is not None:
         values = as_float_array(scalars, "scalars", ndim=1)
         if len(values) != mesh.n_points:
-            raise ValueError(f"scalars must hold one value per vertex, {mesh.n_points}, got "
-                             f"{len(values)}")
+            raise ValueError(
+                f"scalars must hold one value per vertex, {mesh.n_points}, got {len(values)}"
+            )
         mesh.point_data["value"] = values
-        plotter.add_mesh(mesh, scalars="value", cmap="viridis",
-                         scalar_bar_args=dict(color="black"), **mesh_kwargs)
+        plotter.add_mesh(
+            mesh,
+            scalars="value",
+            cmap="viridis",
+            scalar_bar_args=dict(color="black"),
+            **mesh_kwargs,
+        )
     else:
         plotter.add_mesh(mesh, color=color, **mesh_kwargs)
     if control_points is not None:
         net = control_net(control_points)
         plotter.add_mesh(net, color=NET_COLOR, line_width=2, name="control net")
-        plotter.add_points(net.points, color=NET_COLOR, point_size=9,
-                           render_points_as_spheres=True, name="control points")
+        plotter.add_points(
+            net.points,
+            color=NET_COLOR,
+            point_size=9,
+            render_points_as_spheres=True,
+            name="control points",
+        )
     if axes:
-        plotter.show_bounds(xtitle="x", ytitle="y", ztitle="z", color="black", font_size=10,
-                            grid=False, location="outer")
+        plotter.show_bounds(
+            xtitle="x",
+            ytitle="y",
+            ztitle="z",
+            color="black",
+            font_size=10,
+            grid=False,
+            location="outer",
+        )
         plotter.add_axes(xlabel="x", ylabel="y", zlabel="z", color="black")
     if title:
         plotter.add_text(title, position="upper_left", font_size=11, color="black")
@@ -425,7 +458,7 @@ def _without_wasm_views():
     """
     name = "trame.widgets.vtklocal"
     try:
-        import trame.widgets as trame_widgets  # noqa: PLC0415
+        import trame.widgets as trame_widgets
     except ImportError:  # no trame at all: pyvista falls back to static images itself
         yield
         return
@@ -529,4 +562,4 @@ def load_example_mesh(name):
 
 
 # the tessellation steps of lesson 5, one view each (their module imports this one)
-from .views import grid_points_view, quads_view, triangles_view  # noqa: E402
+from .views import grid_points_view, quads_view, triangles_view

@@ -12,8 +12,8 @@ from __future__ import annotations
 import numpy as np
 import pyvista as pv
 
-from .. import scene
 from ...checks import as_faces, as_vertices
+from .. import scene
 
 #: Colours of the selection, after the notes' picture: a yellow handle, a red fixed boundary.
 HANDLE_COLOR = "#f1c40f"
@@ -40,8 +40,14 @@ def _font_file():
 
 def _add_title(plotter, text, font_size=10):
     """A title at the upper left, at a fixed size (not scaled to its length), Greek included."""
-    return plotter.add_text(text, position=(0.02, 0.93), viewport=True, font_size=font_size,
-                            color="black", font_file=_font_file())
+    return plotter.add_text(
+        text,
+        position=(0.02, 0.93),
+        viewport=True,
+        font_size=font_size,
+        color="black",
+        font_file=_font_file(),
+    )
 
 
 def _add_key(plotter, entries, font_size=9):
@@ -55,14 +61,27 @@ def _add_key(plotter, entries, font_size=9):
     font = _font_file()
     width = plotter.window_size[0]
     # about 0.98 font_size pixels a character in DejaVu Sans, plus the dot: keep it all inside
-    left = max(0.35, 1.0 - (0.98 * font_size * max(len(label) for _, label in entries) + 40)
-               / width)
+    left = max(
+        0.35, 1.0 - (0.98 * font_size * max(len(label) for _, label in entries) + 40) / width
+    )
     for k, (colour, label) in enumerate(entries):
         y = 0.14 + 0.05 * (len(entries) - 1 - k)
-        plotter.add_text("\u25cf", position=(left, y), viewport=True, font_size=font_size,
-                         color=colour, font_file=font)
-        plotter.add_text(label, position=(left + 20 / width, y), viewport=True,
-                         font_size=font_size, color="black", font_file=font)
+        plotter.add_text(
+            "\u25cf",
+            position=(left, y),
+            viewport=True,
+            font_size=font_size,
+            color=colour,
+            font_file=font,
+        )
+        plotter.add_text(
+            label,
+            position=(left + 20 / width, y),
+            viewport=True,
+            font_size=font_size,
+            color="black",
+            font_file=font,
+        )
 
 
 def _faces_within(F, vertices):
@@ -78,30 +97,69 @@ def _add_selection(plotter, V, F, handles=None, roi=None, ring=None, sphere=None
         region = np.union1d(roi, ring) if ring is not None else np.asarray(roi)
         faces = _faces_within(F, region)
         if len(faces):
-            plotter.add_mesh(scene.to_polydata(V, faces), color=REGION_COLOR, show_edges=True,
-                             edge_color=scene.EDGE_COLOR, label="region of influence Ω")
+            plotter.add_mesh(
+                scene.to_polydata(V, faces),
+                color=REGION_COLOR,
+                show_edges=True,
+                edge_color=scene.EDGE_COLOR,
+                label="region of influence Ω",
+            )
     if ring is not None and len(ring):
-        plotter.add_points(V[np.asarray(ring)], color=RING_COLOR, point_size=POINT_SIZE,
-                           render_points_as_spheres=True, label="fixed ring ∂Ω")
+        plotter.add_points(
+            V[np.asarray(ring)],
+            color=RING_COLOR,
+            point_size=POINT_SIZE,
+            render_points_as_spheres=True,
+            label="fixed ring ∂Ω",
+        )
     if handles is not None:
-        plotter.add_points(V[np.asarray(handles)], color=HANDLE_COLOR, point_size=POINT_SIZE,
-                           render_points_as_spheres=True, label="handle x_c")
+        plotter.add_points(
+            V[np.asarray(handles)],
+            color=HANDLE_COLOR,
+            point_size=POINT_SIZE,
+            render_points_as_spheres=True,
+            label="handle x_c",
+        )
     if sphere is not None:
         centre, radius = sphere
-        plotter.add_mesh(pv.Sphere(radius=float(radius), center=np.asarray(centre, dtype=float),
-                                   theta_resolution=32, phi_resolution=32),
-                         color=HANDLE_COLOR, opacity=SPHERE_OPACITY, smooth_shading=True)
+        plotter.add_mesh(
+            pv.Sphere(
+                radius=float(radius),
+                center=np.asarray(centre, dtype=float),
+                theta_resolution=32,
+                phi_resolution=32,
+            ),
+            color=HANDLE_COLOR,
+            opacity=SPHERE_OPACITY,
+            smooth_shading=True,
+        )
 
 
 def _label_axes(plotter):
-    plotter.show_bounds(xtitle="x", ytitle="y", ztitle="z", color="black", font_size=10,
-                        grid=False, location="outer")
+    plotter.show_bounds(
+        xtitle="x",
+        ytitle="y",
+        ztitle="z",
+        color="black",
+        font_size=10,
+        grid=False,
+        location="outer",
+    )
     plotter.add_axes(xlabel="x", ylabel="y", zlabel="z", color="black")
 
 
-def selection_plotter(V, F, handles=None, roi=None, ring=None, title=None,
-                      window_size=scene.WINDOW_SIZE, off_screen=None, sphere=None,
-                      camera_position=None):
+def selection_plotter(
+    V,
+    F,
+    handles=None,
+    roi=None,
+    ring=None,
+    title=None,
+    window_size=scene.WINDOW_SIZE,
+    off_screen=None,
+    sphere=None,
+    camera_position=None,
+):
     """A mesh with its handle (yellow points), region Ω (orange faces) and fixed ring (red).
 
     Parameters
@@ -142,9 +200,20 @@ def selection_plotter(V, F, handles=None, roi=None, ring=None, title=None,
     return plotter
 
 
-def side_by_side(V_list, F, titles, handles=None, roi=None, ring=None, scalars=None,
-                 scalar_name=None, clim=None, window_size=(1100, 460), off_screen=None,
-                 camera_position=None):
+def side_by_side(
+    V_list,
+    F,
+    titles,
+    handles=None,
+    roi=None,
+    ring=None,
+    scalars=None,
+    scalar_name=None,
+    clim=None,
+    window_size=(1100, 460),
+    off_screen=None,
+    camera_position=None,
+):
     """Several versions of one mesh (same F) next to each other, with linked cameras.
 
     Parameters
@@ -166,10 +235,10 @@ def side_by_side(V_list, F, titles, handles=None, roi=None, ring=None, scalars=N
     pyvista.Plotter
     """
     if len(V_list) != len(titles):
-        raise ValueError(f"titles must name every mesh: {len(V_list)} meshes, "
-                         f"{len(titles)} titles")
-    plotter = pv.Plotter(shape=(1, len(V_list)), window_size=list(window_size),
-                         off_screen=off_screen, border=False)
+        raise ValueError(f"titles must name every mesh: {len(V_list)} meshes, {len(titles)} titles")
+    plotter = pv.Plotter(
+        shape=(1, len(V_list)), window_size=list(window_size), off_screen=off_screen, border=False
+    )
     plotter.set_background(scene.BACKGROUND)
     for k, (V, title) in enumerate(zip(V_list, titles)):
         V = as_vertices(V, f"V_list[{k}]")
@@ -178,22 +247,40 @@ def side_by_side(V_list, F, titles, handles=None, roi=None, ring=None, scalars=N
         mesh = scene.to_polydata(V, F)
         if scalars is not None:
             mesh.point_data[scalar_name or "value"] = np.asarray(scalars[k], dtype=float)
-            actor = plotter.add_mesh(mesh, scalars=scalar_name or "value", cmap="viridis",
-                                     clim=clim, show_edges=True, edge_color=scene.EDGE_COLOR,
-                                     show_scalar_bar=False)
+            actor = plotter.add_mesh(
+                mesh,
+                scalars=scalar_name or "value",
+                cmap="viridis",
+                clim=clim,
+                show_edges=True,
+                edge_color=scene.EDGE_COLOR,
+                show_scalar_bar=False,
+            )
         else:
-            plotter.add_mesh(mesh, color=scene.SURFACE_COLOR, show_edges=True,
-                             edge_color=scene.EDGE_COLOR)
+            plotter.add_mesh(
+                mesh, color=scene.SURFACE_COLOR, show_edges=True, edge_color=scene.EDGE_COLOR
+            )
         _add_selection(plotter, V, F, handles, roi, ring)
         _label_axes(plotter)
         _add_title(plotter, title, font_size=9)
         if camera_position is not None:
             plotter.camera_position = camera_position
         plotter.camera.zoom(0.85)
-    if scalars is not None:   # one bar for the shared scale, at the right of the last view
-        plotter.add_scalar_bar(title=scalar_name or "value", mapper=actor.mapper, color="black",
-                               vertical=True, position_x=0.86, position_y=0.25, height=0.5, width=0.07,
-                               title_font_size=14, label_font_size=12, n_labels=5, fmt="%.2f")
+    if scalars is not None:  # one bar for the shared scale, at the right of the last view
+        plotter.add_scalar_bar(
+            title=scalar_name or "value",
+            mapper=actor.mapper,
+            color="black",
+            vertical=True,
+            position_x=0.86,
+            position_y=0.25,
+            height=0.5,
+            width=0.07,
+            title_font_size=14,
+            label_font_size=12,
+            n_labels=5,
+            fmt="%.2f",
+        )
     plotter.link_views()
     return plotter
 
@@ -208,4 +295,3 @@ def png_bytes(plotter):
     buffer = io.BytesIO()
     Image.fromarray(image).save(buffer, format="png", compress_level=1)
     return buffer.getvalue()
-

@@ -17,8 +17,8 @@ from __future__ import annotations
 
 import numpy as np
 
-from .. import scene
 from ...checks import as_int
+from .. import scene
 
 __all__ = ["stencil_plotter", "valence_plotter", "points_plotter", "SubdivisionSteps"]
 
@@ -29,16 +29,25 @@ EXTRA_COLOR = "#d62728"
 STENCIL_COLOR = "#1f5fbf"
 
 
-def _labels(plotter, points, labels, color, size=14, font_size=14, name=None,
-            text_color="black"):
-    plotter.add_point_labels(np.asarray(points, dtype=float), list(labels), font_size=font_size,
-                             point_color=color, point_size=size, text_color=text_color,
-                             shape_color="white", shape_opacity=0.85,
-                             render_points_as_spheres=True, always_visible=True, name=name)
+def _labels(plotter, points, labels, color, size=14, font_size=14, name=None, text_color="black"):
+    plotter.add_point_labels(
+        np.asarray(points, dtype=float),
+        list(labels),
+        font_size=font_size,
+        point_color=color,
+        point_size=size,
+        text_color=text_color,
+        shape_color="white",
+        shape_opacity=0.85,
+        render_points_as_spheres=True,
+        always_visible=True,
+        name=name,
+    )
 
 
-def points_plotter(V, F, groups=(), moves=None, title=None, focus=None, legend=None,
-                   opacity=1.0, **kwargs):
+def points_plotter(
+    V, F, groups=(), moves=None, title=None, focus=None, legend=None, opacity=1.0, **kwargs
+):
     """A mesh with groups of points, each with a colour, size and optional text labels.
 
     Parameters
@@ -76,12 +85,23 @@ def points_plotter(V, F, groups=(), moves=None, title=None, focus=None, legend=N
         pts = np.asarray(group["points"], dtype=float).reshape(-1, 3)
         labels = group.get("labels")
         if labels is None:
-            plotter.add_points(pts, color=group.get("color", NEW_COLOR),
-                               point_size=group.get("size", 10), render_points_as_spheres=True,
-                               name=f"points {k}")
+            plotter.add_points(
+                pts,
+                color=group.get("color", NEW_COLOR),
+                point_size=group.get("size", 10),
+                render_points_as_spheres=True,
+                name=f"points {k}",
+            )
         else:
-            _labels(plotter, pts, labels, group.get("color", NEW_COLOR), group.get("size", 14),
-                    name=f"labels {k}", text_color=group.get("text_color", "black"))
+            _labels(
+                plotter,
+                pts,
+                labels,
+                group.get("color", NEW_COLOR),
+                group.get("size", 14),
+                name=f"labels {k}",
+                text_color=group.get("text_color", "black"),
+            )
     if moves is not None:
         start, end = (np.asarray(m, dtype=float).reshape(-1, 3) for m in moves)
         if len(start):
@@ -92,8 +112,13 @@ def points_plotter(V, F, groups=(), moves=None, title=None, focus=None, legend=N
     if legend:  # one line of text per entry, in its colour, in the upper right corner
         width, height = plotter.window_size
         for k, (text, color) in enumerate(legend):
-            actor = plotter.add_text(text, position=(width - 10, height - 60 - 20 * k),
-                                     font_size=9, color=color, name=f"legend {k}")
+            actor = plotter.add_text(
+                text,
+                position=(width - 10, height - 60 - 20 * k),
+                font_size=9,
+                color=color,
+                name=f"legend {k}",
+            )
             actor.GetTextProperty().SetJustificationToRight()  # ends at the right edge
     if focus is not None:
         _look_at(plotter, np.asarray(V, dtype=float), np.asarray(focus, dtype=float))
@@ -129,8 +154,18 @@ def _look_at(plotter, V, point):
     plotter.camera.up = tuple(up)
 
 
-def stencil_plotter(V, F, target, stencil, new_point=None, title=None, weight_labels=None,
-                    start_label="the midpoint", new_label="v'", **kwargs):
+def stencil_plotter(
+    V,
+    F,
+    target,
+    stencil,
+    new_point=None,
+    title=None,
+    weight_labels=None,
+    start_label="the midpoint",
+    new_label="v'",
+    **kwargs,
+):
     """A mesh with one stencil drawn on it: the old vertices labelled with their weights.
 
     Parameters
@@ -176,27 +211,42 @@ def stencil_plotter(V, F, target, stencil, new_point=None, title=None, weight_la
     at_start = np.all(V[idx] == target, axis=1)
     if at_start.any():
         start_label += f", its own weight {weight_labels[int(idx[at_start][0])]}"
-    groups = [dict(points=V[idx[~at_start]], color=OLD_COLOR, size=16,
-                   labels=[weight_labels[int(i)] for i in idx[~at_start]]),
-              dict(points=target, color=NEW_COLOR, size=14)]
+    groups = [
+        dict(
+            points=V[idx[~at_start]],
+            color=OLD_COLOR,
+            size=16,
+            labels=[weight_labels[int(i)] for i in idx[~at_start]],
+        ),
+        dict(points=target, color=NEW_COLOR, size=14),
+    ]
     moves = None
     if new_point is not None:
         groups.append(dict(points=np.asarray(new_point, dtype=float), color=MOVE_COLOR, size=16))
         moves = (np.asarray(target)[None], np.asarray(new_point)[None])
     kwargs.setdefault("focus", np.asarray(target, dtype=float))
     kwargs.setdefault("opacity", 0.5)
-    kwargs.setdefault("legend", [("grey: old vertices, with their weights", "#555555"),
-                                 ("black: " + start_label, NEW_COLOR)]
-                      + ([(f"orange: the new position {new_label} (line: its move)", MOVE_COLOR)]
-                         if new_point is not None else []))
+    kwargs.setdefault(
+        "legend",
+        [
+            ("grey: old vertices, with their weights", "#555555"),
+            ("black: " + start_label, NEW_COLOR),
+        ]
+        + (
+            [(f"orange: the new position {new_label} (line: its move)", MOVE_COLOR)]
+            if new_point is not None
+            else []
+        ),
+    )
     plotter = points_plotter(V, F, groups=groups, moves=moves, title=title, **kwargs)
     # the stencil's own edges (those of F between two of its vertices), drawn thick
     E = edges(F)
     inside = np.isin(E, idx).all(axis=1)
     if inside.any():
         P = np.asarray(V, dtype=float)[E[inside]].reshape(-1, 3)
-        plotter.add_mesh(pv.line_segments_from_points(P), color=STENCIL_COLOR, line_width=5,
-                         name="stencil")
+        plotter.add_mesh(
+            pv.line_segments_from_points(P), color=STENCIL_COLOR, line_width=5, name="stencil"
+        )
     return plotter
 
 
@@ -211,8 +261,11 @@ def valence_plotter(V, F, title=None, **kwargs):
     n = valence(F, len(V))
     regular = np.where(boundary_vertices(F, len(V)), 4, 6)
     extra = np.flatnonzero(n != regular)
-    groups = [dict(points=V[extra], color=EXTRA_COLOR, size=18,
-                   labels=[f"n={k}" for k in n[extra]])] if extra.size else []
+    groups = (
+        [dict(points=V[extra], color=EXTRA_COLOR, size=18, labels=[f"n={k}" for k in n[extra]])]
+        if extra.size
+        else []
+    )
     return points_plotter(V, F, groups=groups, title=title, **kwargs)
 
 
@@ -241,8 +294,16 @@ class SubdivisionSteps:
     [8, 32, 128]
     """
 
-    def __init__(self, V, F, max_steps=4, rule="warren", creases=None,
-                 window_size=(720, 540), title="Loop subdivision"):
+    def __init__(
+        self,
+        V,
+        F,
+        max_steps=4,
+        rule="warren",
+        creases=None,
+        window_size=(720, 540),
+        title="Loop subdivision",
+    ):
         from ... import loop_matrix, loop_subdivided_creases
         from ...checks import check_mesh
 
@@ -284,11 +345,14 @@ class SubdivisionSteps:
             from PIL import Image
 
             nV, nF = self.counts(level)
-            plotter = scene.surface_plotter(self.levels[level], self.faces[level],
-                                            show_edges=level <= 3,
-                                            title=f"{self.title}: {level} steps, {nV} vertices, "
-                                                  f"{nF} faces",
-                                            window_size=self.window_size, off_screen=True)
+            plotter = scene.surface_plotter(
+                self.levels[level],
+                self.faces[level],
+                show_edges=level <= 3,
+                title=f"{self.title}: {level} steps, {nV} vertices, {nF} faces",
+                window_size=self.window_size,
+                off_screen=True,
+            )
             plotter.camera_position = "iso"
             plotter.camera.zoom(0.85)  # the axes' labels clear of the title
             image = plotter.screenshot(return_img=True)
@@ -304,16 +368,19 @@ class SubdivisionSteps:
         import ipywidgets as widgets
 
         if self._slider is None:
-            self._slider = widgets.IntSlider(value=0, min=0, max=len(self.matrices),
-                                             description="steps", continuous_update=False)
-            width, height = self.window_size
+            self._slider = widgets.IntSlider(
+                value=0, min=0, max=len(self.matrices), description="steps", continuous_update=False
+            )
+            width, _height = self.window_size
             # shown at its own size and never stretched: as wide as the rendering at most,
             # narrower (keeping its proportions) only in a narrower cell
-            self._image = widgets.Image(value=self.render(0), format="png",
-                                        layout=widgets.Layout(width="100%",
-                                                              max_width=f"{width}px",
-                                                              height="auto",
-                                                              object_fit="contain"))
+            self._image = widgets.Image(
+                value=self.render(0),
+                format="png",
+                layout=widgets.Layout(
+                    width="100%", max_width=f"{width}px", height="auto", object_fit="contain"
+                ),
+            )
             self._slider.observe(self._on_slider, names="value")
         return widgets.VBox([self._slider, self._image])
 

@@ -11,14 +11,22 @@ from __future__ import annotations
 
 import numpy as np
 
-from .. import scene
 from ...checks import as_int
+from .. import scene
 
 __all__ = ["panels_plotter"]
 
 
-def panels_plotter(meshes, titles=None, shape=None, show_edges=True, panel_size=(360, 400),
-                   link_views=True, camera=None, off_screen=None):
+def panels_plotter(
+    meshes,
+    titles=None,
+    shape=None,
+    show_edges=True,
+    panel_size=(360, 400),
+    link_views=True,
+    camera=None,
+    off_screen=None,
+):
     """A pyvista Plotter with one panel per mesh ``(V, F)``, each titled and with labelled axes.
 
     Parameters
@@ -67,8 +75,9 @@ def panels_plotter(meshes, titles=None, shape=None, show_edges=True, panel_size=
     if titles is not None:
         titles = list(titles)
         if len(titles) != len(meshes):
-            raise ValueError(f"titles must hold one title per mesh ({len(meshes)}), got "
-                             f"{len(titles)}")
+            raise ValueError(
+                f"titles must hold one title per mesh ({len(meshes)}), got {len(titles)}"
+            )
     if shape is None:
         shape = (1, len(meshes))
     rows, cols = (as_int(n, "shape", minimum=1) for n in shape)
@@ -76,8 +85,12 @@ def panels_plotter(meshes, titles=None, shape=None, show_edges=True, panel_size=
         raise ValueError(f"shape {rows} x {cols} has fewer panels than the {len(meshes)} meshes")
     polys = [scene.to_polydata(V, F) for V, F in meshes]
     width, height = (as_int(n, "panel_size", minimum=16) for n in panel_size)
-    plotter = pv.Plotter(shape=(rows, cols), window_size=[cols * width, rows * height],
-                         off_screen=off_screen, border=False)
+    plotter = pv.Plotter(
+        shape=(rows, cols),
+        window_size=[cols * width, rows * height],
+        off_screen=off_screen,
+        border=False,
+    )
     plotter.set_background(scene.BACKGROUND)
     # one camera for every panel, framing the union of the meshes, so that sizes compare
     bounds = np.array([m.bounds for m in polys]).reshape(-1, 3, 2)
@@ -87,18 +100,35 @@ def panels_plotter(meshes, titles=None, shape=None, show_edges=True, panel_size=
     view = np.array([1.0, 1.0, 0.8]) if camera is None else None
     for i, mesh in enumerate(polys):
         plotter.subplot(i // cols, i % cols)
-        plotter.add_mesh(mesh, color=scene.SURFACE_COLOR, show_edges=show_edges,
-                         edge_color=scene.EDGE_COLOR, line_width=0.5, name=f"mesh {i}")
+        plotter.add_mesh(
+            mesh,
+            color=scene.SURFACE_COLOR,
+            show_edges=show_edges,
+            edge_color=scene.EDGE_COLOR,
+            line_width=0.5,
+            name=f"mesh {i}",
+        )
         # three labels an axis, one decimal: a narrow panel's ticks must not run together
-        plotter.show_bounds(xtitle="x", ytitle="y", ztitle="z", color="black", font_size=9,
-                            grid=False, location="outer", n_xlabels=3, n_ylabels=3,
-                            n_zlabels=3, fmt="%.1f")
+        plotter.show_bounds(
+            xtitle="x",
+            ytitle="y",
+            ztitle="z",
+            color="black",
+            font_size=9,
+            grid=False,
+            location="outer",
+            n_xlabels=3,
+            n_ylabels=3,
+            n_zlabels=3,
+            fmt="%.1f",
+        )
         plotter.add_axes(xlabel="x", ylabel="y", zlabel="z", color="black")
         if titles is not None:
             # a fixed size at the upper left (the "upper_left" corner annotation scales each
             # title to its length, so that short titles would come out larger than long ones)
-            plotter.add_text(titles[i], position=(0.02, 0.94), viewport=True, font_size=8,
-                             color="black")
+            plotter.add_text(
+                titles[i], position=(0.02, 0.94), viewport=True, font_size=8, color="black"
+            )
         if view is not None:
             # 30 degree view angle: the bounding sphere fits at radius / sin(15 degrees)
             # (and 30 % further back, to leave the top of the panel to the title)

@@ -38,8 +38,9 @@ def grid_points_view(V, F, P=None, title=None):
 
     V = as_float_array(V, "V")
     plotter = scene.surface_plotter(V, F, control_points=P, show_edges=False, title=title)
-    plotter.add_points(V, color="black", point_size=10, render_points_as_spheres=True,
-                       name="samples")
+    plotter.add_points(
+        V, color="black", point_size=10, render_points_as_spheres=True, name="samples"
+    )
     return plotter
 
 
@@ -69,8 +70,14 @@ def quads_view(V, quads, F, title=None):
     # (no lines fighting the faces for depth).
     plotter.remove_actor("surface")
     cells = np.hstack([np.full((len(quads), 1), 4, dtype=np.int64), quads]).ravel()
-    plotter.add_mesh(pv.PolyData(V, faces=cells), color=scene.SURFACE_COLOR, show_edges=True,
-                     edge_color="black", line_width=2, name="quads")
+    plotter.add_mesh(
+        pv.PolyData(V, faces=cells),
+        color=scene.SURFACE_COLOR,
+        show_edges=True,
+        edge_color="black",
+        line_width=2,
+        name="quads",
+    )
     return plotter
 
 

@@ -12,12 +12,11 @@ from __future__ import annotations
 
 import io
 
-import numpy as np
 import ipywidgets
+import numpy as np
 
 from ...checks import as_int
 from .. import plot
-
 
 #: Number of slider steps across a slider's range.
 SLIDER_STEPS = 400
@@ -44,12 +43,19 @@ class FigureView:
 
     def __init__(self, nrows=1, ncols=1, **kwargs):
         self.figure, self.axes = plot.new_figure(nrows, ncols, managed=False, **kwargs)
-        width = int(round(self.figure.get_figwidth() * self.figure.dpi))
+        width = round(self.figure.get_figwidth() * self.figure.dpi)
         # Never wider than the cell: the picture shrinks (keeping its proportions) in a narrow
         # notebook and is shown at its own size, no larger, in a wide one.
-        self.image = ipywidgets.Image(format="png", layout=ipywidgets.Layout(
-            width="100%", max_width=f"{width}px", height="auto", object_fit="contain",
-            margin="0"))  # (a widget's default margin would push a full-width image out)
+        self.image = ipywidgets.Image(
+            format="png",
+            layout=ipywidgets.Layout(
+                width="100%",
+                max_width=f"{width}px",
+                height="auto",
+                object_fit="contain",
+                margin="0",
+            ),
+        )  # (a widget's default margin would push a full-width image out)
 
     def render(self):
         """Draw the figure into ``self.image`` and return the PNG bytes.
@@ -60,8 +66,12 @@ class FigureView:
         buf = io.BytesIO()
         # Light compression: the PNG is encoded on every slider step, and speed matters more
         # than a few kilobytes on the wire.
-        self.figure.savefig(buf, format="png", facecolor=self.figure.get_facecolor(),
-                            pil_kwargs={"compress_level": 1})
+        self.figure.savefig(
+            buf,
+            format="png",
+            facecolor=self.figure.get_facecolor(),
+            pil_kwargs={"compress_level": 1},
+        )
         if self.figure.get_layout_engine() is not None:
             # None (not "none", whose placeholder engine still makes savefig draw twice)
             self.figure.set_layout_engine(None)
@@ -80,8 +90,12 @@ def slider_look():
 
 def controls_box(children):
     """A row of controls that wraps onto further rows when the cell is too narrow for it."""
-    return ipywidgets.HBox(list(children), layout=ipywidgets.Layout(
-        flex_flow="row wrap", align_items="center", width="100%", max_width="100%"))
+    return ipywidgets.HBox(
+        list(children),
+        layout=ipywidgets.Layout(
+            flex_flow="row wrap", align_items="center", width="100%", max_width="100%"
+        ),
+    )
 
 
 def grid_step(lo, hi, steps=SLIDER_STEPS):
@@ -113,14 +127,16 @@ def grid_range(lo, hi, step, anchor=0.0):
     >>> grid_range(-1.5708, 1.5708, 0.005)
     (-1.57, 1.57)
     """
+
     def on_grid(x):  # anchor + k step, rounded so that 0.3 prints as 0.3
         return float(np.round(x, max(0, int(-np.floor(np.log10(step))) + 8)))
 
     k_lo = np.ceil((lo - anchor) / step - 1e-9)
     k_hi = np.floor((hi - anchor) / step + 1e-9)
     if not k_hi > k_lo:
-        raise ValueError(f"the range [{lo}, {hi}] holds no two points of the grid "
-                         f"{anchor} + k * {step}")
+        raise ValueError(
+            f"the range [{lo}, {hi}] holds no two points of the grid {anchor} + k * {step}"
+        )
     return on_grid(anchor + k_lo * step), on_grid(anchor + k_hi * step)
 
 
@@ -185,6 +201,7 @@ class RefusalGuard:
 
     def _guarded(self, callback):
         """``callback`` wrapped by the rule above (for ``observe`` and ``on_click``)."""
+
         def guarded(change=None):
             if self._reverting:
                 return None
@@ -216,7 +233,8 @@ class RefusalGuard:
                 self._reverting = False
         self.message.value = (
             f'<span style="color:#b00020">{what}{html.escape(str(error))} '
-            f"(the picture shows the last accepted values)</span>")
+            f"(the picture shows the last accepted values)</span>"
+        )
 
 
 def _short(value):

@@ -8,13 +8,12 @@ also measures how far the curve moved outside that interval (zero: local control
 
 from __future__ import annotations
 
-import numpy as np
 import ipywidgets
+import numpy as np
 
 from ...checks import as_index
 from .. import plot
 from .base import CurveControl, FigureView, float_slider
-
 
 #: Parameters per segment at which local control is measured (the max change outside the
 #: support reported by :meth:`ControlPointMover.max_change_outside`).
@@ -62,8 +61,15 @@ class ControlPointMover(CurveControl):
         margin = float(slider_margin)
         if not np.isfinite(margin) or margin < 0:
             raise ValueError(f"slider_margin must be a finite number >= 0, got {slider_margin!r}")
-        super().__init__(curve, FigureView(1, 2, figsize=figsize or plot.STYLE["widget_figsize"],
-                                           gridspec_kw={"width_ratios": [1.25, 1]}))
+        super().__init__(
+            curve,
+            FigureView(
+                1,
+                2,
+                figsize=figsize or plot.STYLE["widget_figsize"],
+                gridspec_kw={"width_ratios": [1.25, 1]},
+            ),
+        )
         self._reference = curve
         lo, hi = curve.P.min(axis=0), curve.P.max(axis=0)
         # Each slider reaches past the points' box by a fraction of that side (a flat side

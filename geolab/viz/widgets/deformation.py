@@ -18,10 +18,10 @@ browser) follows the course-wide rule of :class:`~geolab.viz.widgets.base.Refusa
 
 from __future__ import annotations
 
-import numpy as np
 import ipywidgets
-from mpl_toolkits.mplot3d.art3d import Poly3DCollection
+import numpy as np
 from matplotlib.ticker import MaxNLocator
+from mpl_toolkits.mplot3d.art3d import Poly3DCollection
 
 from ...checks import as_choice, as_faces, as_float_array, as_vertices
 from ...meshes import deformation
@@ -103,8 +103,11 @@ class DeformationSliders(RefusalGuard):
         self.F = as_faces(F, len(self.original))
         self.axis = as_choice(axis, "axis", tuple(deformation.AXES))
         a = deformation.AXES[self.axis][0]
-        self.center = (0.5 * (self.original.min(axis=0) + self.original.max(axis=0))
-                       if center is None else as_float_array(center, "center", ndim=1))
+        self.center = (
+            0.5 * (self.original.min(axis=0) + self.original.max(axis=0))
+            if center is None
+            else as_float_array(center, "center", ndim=1)
+        )
         if self.center.shape != (3,):
             raise ValueError(f"center must be one 3-D point, shape (3,), got {self.center.shape}")
         lo, hi = float(self.original[:, a].min()), float(self.original[:, a].max())
@@ -115,25 +118,37 @@ class DeformationSliders(RefusalGuard):
         if ranges is not None:
             unknown = set(ranges) - set(chosen)
             if unknown:
-                raise ValueError(f"ranges has unknown deformations {sorted(unknown)}; expected "
-                                 f"some of {list(DEFORMATION_ORDER)}")
+                raise ValueError(
+                    f"ranges has unknown deformations {sorted(unknown)}; expected "
+                    f"some of {list(DEFORMATION_ORDER)}"
+                )
             chosen.update({name: tuple(float(x) for x in r) for name, r in ranges.items()})
         self.ranges = chosen
         self.title = title
         self._init_refusals()
         for name, (r_lo, r_hi) in chosen.items():
             if not (np.isfinite(r_lo) and np.isfinite(r_hi) and r_lo < 0.0 < r_hi):
-                raise ValueError(f"ranges[{name!r}] must be finite (lo, hi) with lo < 0 < hi "
-                                 f"(0 is the rest pose), got {(r_lo, r_hi)}")
-        self.sliders = {name: float_slider(name, 0.0, *chosen[name], anchor=0.0,
-                                           readout_format=".4g")
-                        for name in DEFORMATION_ORDER}
+                raise ValueError(
+                    f"ranges[{name!r}] must be finite (lo, hi) with lo < 0 < hi "
+                    f"(0 is the rest pose), got {(r_lo, r_hi)}"
+                )
+        self.sliders = {
+            name: float_slider(name, 0.0, *chosen[name], anchor=0.0, readout_format=".4g")
+            for name in DEFORMATION_ORDER
+        }
         self.region = ipywidgets.FloatRangeSlider(
-            description="bend region", value=(lo, hi), min=lo, max=hi,
-            step=self.length / 200, readout=False, **slider_look())
+            description="bend region",
+            value=(lo, hi),
+            min=lo,
+            max=hi,
+            step=self.length / 200,
+            readout=False,
+            **slider_look(),
+        )
         self.region_readout = ipywidgets.HTML()
-        self.preserve_volume = ipywidgets.Checkbox(value=False, description="preserve volume",
-                                                   indent=False)
+        self.preserve_volume = ipywidgets.Checkbox(
+            value=False, description="preserve volume", indent=False
+        )
         self.reset = ipywidgets.Button(description="reset", layout=ipywidgets.Layout(width="80px"))
         self.status = ipywidgets.HTML()
         self.view = FigureView(figsize=figsize or (6.5, 5.5), subplot_kw={"projection": "3d"})
@@ -162,8 +177,11 @@ class DeformationSliders(RefusalGuard):
         ``region=None`` takes the region slider's value, or the whole mesh when the slider
         spans its full range.
         """
-        amounts = self.amounts if amounts is None else {**dict.fromkeys(DEFORMATION_ORDER, 0.0),
-                                                        **amounts}
+        amounts = (
+            self.amounts
+            if amounts is None
+            else {**dict.fromkeys(DEFORMATION_ORDER, 0.0), **amounts}
+        )
         if region is None:
             region = tuple(self.region.value)
             if region == (self.region.min, self.region.max):
@@ -185,8 +203,10 @@ class DeformationSliders(RefusalGuard):
         """
         unknown = set(amounts) - set(DEFORMATION_ORDER)
         if unknown:
-            raise ValueError(f"unknown deformations {sorted(unknown)}; expected some of "
-                             f"{list(DEFORMATION_ORDER)}")
+            raise ValueError(
+                f"unknown deformations {sorted(unknown)}; expected some of "
+                f"{list(DEFORMATION_ORDER)}"
+            )
         target = {**self.amounts, **{name: float(value) for name, value in amounts.items()}}
         self.deformed(target)  # refuses before any slider moves
         self._syncing = True
@@ -218,14 +238,19 @@ class DeformationSliders(RefusalGuard):
         ``after`` (a name) fits only the sliders applied after it.
         """
         o, keep = self.center, self.preserve_volume.value
-        later = DEFORMATION_ORDER[DEFORMATION_ORDER.index(after) + 1:] if after else DEFORMATION_ORDER
+        later = (
+            DEFORMATION_ORDER[DEFORMATION_ORDER.index(after) + 1 :] if after else DEFORMATION_ORDER
+        )
         syncing, self._syncing = self._syncing, True
         try:
-            X = deformation.stretch(self.original, self.sliders["stretch"].value, self.axis, o,
-                                    keep)
+            X = deformation.stretch(
+                self.original, self.sliders["stretch"].value, self.axis, o, keep
+            )
             if "taper" in later and self.sliders["taper"] is not skip:
-                set_slider_range(self.sliders["taper"],
-                                 *self._safe(deformation.taper_limits(X, self.axis, o), "taper"))
+                set_slider_range(
+                    self.sliders["taper"],
+                    *self._safe(deformation.taper_limits(X, self.axis, o), "taper"),
+                )
             X = deformation.taper(X, self.sliders["taper"].value, self.axis, o)
             X = deformation.twist(X, self.sliders["twist"].value, self.axis, o)
             if "bend" in later and self.sliders["bend"] is not skip:
@@ -272,12 +297,12 @@ class DeformationSliders(RefusalGuard):
         a = deformation.AXES[self.axis][0]
         parts = [f"{name} = {value:.3f}" for name, value in amounts.items()]
         length = float(np.ptp(self.V[:, a]))
-        self.status.value = (", ".join(parts) + f"; extent along {self.axis}: {length:.3f} "
-                             f"(was {self.length:.3f})")
+        self.status.value = (
+            ", ".join(parts) + f"; extent along {self.axis}: {length:.3f} (was {self.length:.3f})"
+        )
         r_lo, r_hi = self.region.value
         whole = " (the whole mesh)" if self._region_or_none() is None else ""
-        self.region_readout.value = (f"bend region: {self.axis} from {r_lo:.4g} "
-                                     f"to {r_hi:.4g}{whole}")
+        self.region_readout.value = f"bend region: {self.axis} from {r_lo:.4g} to {r_hi:.4g}{whole}"
         title = self.title or "procedural deformation"
         return self.V[self.F], shaded_colors(self.V, self.F), title
 
@@ -286,8 +311,9 @@ class DeformationSliders(RefusalGuard):
         ax = self.view.axes
         ax.clear()
         plot.surfaces._axes3d(ax)
-        mesh = Poly3DCollection(polys, facecolors=colors, edgecolors=plot.STYLE["curve_color"],
-                                linewidths=0.15)
+        mesh = Poly3DCollection(
+            polys, facecolors=colors, edgecolors=plot.STYLE["curve_color"], linewidths=0.15
+        )
         ax.add_collection3d(mesh)
         plot.limits3d(ax, self._limits)
         # A low eye (15 degrees, matplotlib's default is 30): the top of a tall mesh in the
@@ -323,10 +349,18 @@ class DeformationSliders(RefusalGuard):
     @property
     def widget(self):
         if self._widget is None:
-            controls = ipywidgets.VBox([*self.sliders.values(), self.region,
-                                        self.region_readout, self.preserve_volume, self.reset])
+            controls = ipywidgets.VBox(
+                [
+                    *self.sliders.values(),
+                    self.region,
+                    self.region_readout,
+                    self.preserve_volume,
+                    self.reset,
+                ]
+            )
             self._widget = ipywidgets.HBox(
-                [controls, ipywidgets.VBox([self.view.image, self.status, self.message])])
+                [controls, ipywidgets.VBox([self.view.image, self.status, self.message])]
+            )
         return self._widget
 
     def _repr_mimebundle_(self, **kwargs):
@@ -336,8 +370,10 @@ class DeformationSliders(RefusalGuard):
 
     def __repr__(self):
         amounts = ", ".join(f"{k}={v:.3g}" for k, v in self.amounts.items())
-        return (f"DeformationSliders({len(self.original)} vertices, {len(self.F)} faces, "
-                f"axis={self.axis!r}: {amounts})")
+        return (
+            f"DeformationSliders({len(self.original)} vertices, {len(self.F)} faces, "
+            f"axis={self.axis!r}: {amounts})"
+        )
 
 
 def deformation_sliders(V, F, axis="z", center=None, ranges=None, title=None, figsize=None):
@@ -371,5 +407,6 @@ def deformation_sliders(V, F, axis="z", center=None, ranges=None, title=None, fi
     >>> bool(np.allclose(d.V, twist(V, 0.5)))
     True
     """
-    return DeformationSliders(V, F, axis=axis, center=center, ranges=ranges, title=title,
-                              figsize=figsize)
+    return DeformationSliders(
+        V, F, axis=axis, center=center, ranges=ranges, title=title, figsize=figsize
+    )

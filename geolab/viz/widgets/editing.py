@@ -19,9 +19,11 @@ import html
 import ipywidgets
 import numpy as np
 
+from ...meshes.rotations import (
+    rotation_about,  # kept importable from here, where lesson 9 first found it
+)
 from ..scene import editing as scene_editing
 from ..scene import release_memory
-from ...meshes.rotations import rotation_about  # kept importable from here, where lesson 9 first found it
 from .base import float_slider
 
 #: The picture's size in pixels: the widget is never shown wider than this (no stretching), and
@@ -90,8 +92,16 @@ class HandleDragControl:
     axes_bounds : the labelled axes' bounds in the last picture (they follow the edited mesh)
     """
 
-    def __init__(self, editor, axis, path=None, max_angle=90.0, title="Laplacian edit",
-                 measure=None, window_size=WINDOW_SIZE):
+    def __init__(
+        self,
+        editor,
+        axis,
+        path=None,
+        max_angle=90.0,
+        title="Laplacian edit",
+        measure=None,
+        window_size=WINDOW_SIZE,
+    ):
         self.editor = editor
         self.axis = np.asarray(axis, dtype=float)
         self.centre = editor.V[editor.handles].mean(axis=0)
@@ -100,9 +110,16 @@ class HandleDragControl:
         self.title = title
         self.window_size = (int(window_size[0]), int(window_size[1]))
         self.slider = float_slider("θ (degrees)", 0.0, 0.0, float(max_angle), steps=90)
-        self.image = ipywidgets.Image(format="png", layout=ipywidgets.Layout(
-            width="100%", max_width=f"{self.window_size[0]}px", height="auto",
-            object_fit="contain", margin="0"))
+        self.image = ipywidgets.Image(
+            format="png",
+            layout=ipywidgets.Layout(
+                width="100%",
+                max_width=f"{self.window_size[0]}px",
+                height="auto",
+                object_fit="contain",
+                margin="0",
+            ),
+        )
         self.status = ipywidgets.HTML()
         self.V = np.array(editor.V)
         self.target = np.array(self.centre)
@@ -110,8 +127,10 @@ class HandleDragControl:
         self.error = None
         self.renders = 0
         self._pairs = interior_edge_faces(editor.F)
-        self.widget = ipywidgets.VBox([self.slider, self.image, self.status],
-                                      layout=ipywidgets.Layout(width="100%", max_width="100%"))
+        self.widget = ipywidgets.VBox(
+            [self.slider, self.image, self.status],
+            layout=ipywidgets.Layout(width="100%", max_width="100%"),
+        )
         self.slider.observe(lambda change: self.update(), names="value")
         self.update()
 
@@ -124,18 +143,27 @@ class HandleDragControl:
     def render(self, V):
         """PNG bytes of V with its handle and fixed ring, from a plotter made and closed here."""
         editor = self.editor
-        plotter = scene_editing.selection_plotter(V, editor.F, handles=editor.handles,
-                                                  ring=editor.ring, title=self.title,
-                                                  window_size=self.window_size, off_screen=True)
+        plotter = scene_editing.selection_plotter(
+            V,
+            editor.F,
+            handles=editor.handles,
+            ring=editor.ring,
+            title=self.title,
+            window_size=self.window_size,
+            off_screen=True,
+        )
         try:
             plotter.camera_position = "xz"
             plotter.update_bounds_axes()
             plotter.reset_camera()
-            plotter.camera.zoom(0.85)      # room for the axes' labels and the key
-            self.axes_bounds = tuple(plotter.renderer.cube_axes_actor.bounds) \
-                if getattr(plotter.renderer, "cube_axes_actor", None) is not None else None
+            plotter.camera.zoom(0.85)  # room for the axes' labels and the key
+            self.axes_bounds = (
+                tuple(plotter.renderer.cube_axes_actor.bounds)
+                if getattr(plotter.renderer, "cube_axes_actor", None) is not None
+                else None
+            )
             return scene_editing.png_bytes(plotter)
-        finally:   # closed, its VTK objects freed, the heap handed back to the system
+        finally:  # closed, its VTK objects freed, the heap handed back to the system
             plotter.close()
             plotter.deep_clean()
             release_memory()
@@ -149,11 +177,13 @@ class HandleDragControl:
             if not np.all(np.isfinite(V)):
                 raise ValueError("the edit gave non-finite positions")
             png = self.render(V)
-        except ValueError as error:     # a refused value: say so, keep the last valid state
+        except ValueError as error:  # a refused value: say so, keep the last valid state
             self.error = str(error)
-            self.status.value = (f"<span style='color:#c0392b'>θ = {degrees:.0f}° refused: "
-                                 f"{html.escape(self.error)}</span> (the picture shows the last "
-                                 f"valid position)")
+            self.status.value = (
+                f"<span style='color:#c0392b'>θ = {degrees:.0f}° refused: "
+                f"{html.escape(self.error)}</span> (the picture shows the last "
+                f"valid position)"
+            )
             return
         self.error = None
         self.V = V
@@ -163,13 +193,18 @@ class HandleDragControl:
         handle_targets = self.editor.V[self.editor.handles] @ A.T + t
         miss = np.linalg.norm(V[self.editor.handles] - handle_targets, axis=1).max()
         folds = fold_angles(V, self.editor.F, self._pairs)
-        self.report = {"angle": degrees, "handle_miss": float(miss),
-                       "largest_fold": float(folds.max()),
-                       "inverted": int(np.count_nonzero(folds > 90.0))}
+        self.report = {
+            "angle": degrees,
+            "handle_miss": float(miss),
+            "largest_fold": float(folds.max()),
+            "inverted": int(np.count_nonzero(folds > 90.0)),
+        }
         extra = f"; {self.measure(V)}" if self.measure is not None else ""
-        self.status.value = (f"θ = {degrees:.0f}°: handle vertices at most "
-                             f"{self.report['handle_miss']:.1e} from their targets; largest fold {self.report['largest_fold']:.1f}°, "
-                             f"{self.report['inverted']} inverted triangles (fold > 90°){extra}")
+        self.status.value = (
+            f"θ = {degrees:.0f}°: handle vertices at most "
+            f"{self.report['handle_miss']:.1e} from their targets; largest fold {self.report['largest_fold']:.1f}°, "
+            f"{self.report['inverted']} inverted triangles (fold > 90°){extra}"
+        )
 
     def close(self):
         """Nothing to free: every picture's plotter is closed as soon as it is taken."""
@@ -178,8 +213,6 @@ class HandleDragControl:
         bundle = self.widget._repr_mimebundle_(**kwargs)
         bundle["text/plain"] = f"HandleDragControl(θ = {self.slider.value:.0f}°)"
         return bundle
-
-
 
 
 def arc_path(start, length, up=(0.0, 0.0, 1.0), towards=(1.0, 0.0, 0.0)):
@@ -205,13 +238,12 @@ def arc_path(start, length, up=(0.0, 0.0, 1.0), towards=(1.0, 0.0, 0.0)):
 
     def path(angle):
         angle = float(angle)
-        half = np.sinc(angle / (2.0 * np.pi))             # sin(θ/2) / (θ/2)
-        sideways = length * 0.5 * angle * half ** 2       # ρ (1 − cos θ) = (2/θ) sin²(θ/2) length
-        forward = length * np.sinc(angle / np.pi)         # ρ sin θ
+        half = np.sinc(angle / (2.0 * np.pi))  # sin(θ/2) / (θ/2)
+        sideways = length * 0.5 * angle * half**2  # ρ (1 − cos θ) = (2/θ) sin²(θ/2) length
+        forward = length * np.sinc(angle / np.pi)  # ρ sin θ
         return start + sideways * towards + forward * up
 
     return path
 
 
-__all__ = ["HandleDragControl", "arc_path", "fold_angles", "interior_edge_faces",
-           "rotation_about"]
+__all__ = ["HandleDragControl", "arc_path", "fold_angles", "interior_edge_faces", "rotation_about"]

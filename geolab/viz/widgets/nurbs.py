@@ -9,14 +9,13 @@ logarithmic (:data:`WEIGHT_RANGE`): a weight is a ratio, and it must never reach
 
 from __future__ import annotations
 
-import numpy as np
 import ipywidgets
+import numpy as np
 from mpl_toolkits.mplot3d.art3d import Poly3DCollection
 
 from ...checks import as_index, as_int
 from .. import plot
 from .base import SLIDER_STEPS, CurveControl, FigureView, slider_look
-
 
 #: Weight sliders are logarithmic, from WEIGHT_RANGE[0] to WEIGHT_RANGE[1]: equal steps
 #: multiply w_i by the same factor, 1 sits in the middle, and the slider can never reach 0
@@ -59,13 +58,15 @@ def weight_slider(description, value, weight_range=WEIGHT_RANGE, **kwargs):
 
 def _exponents(value, lo, hi):
     """The exponents (base 10) of a log range [lo, hi] widened to powers of ten around value."""
-    return (min(np.log10(lo), np.floor(np.log10(value))),
-            max(np.log10(hi), np.ceil(np.log10(value))))
+    return (
+        min(np.log10(lo), np.floor(np.log10(value))),
+        max(np.log10(hi), np.ceil(np.log10(value))),
+    )
 
 
 def _widen_to(slider, value):
     """Widen a ``FloatLogSlider``'s range (min, max are exponents) to contain ``value``."""
-    exp_lo, exp_hi = _exponents(value, slider.base ** slider.min, slider.base ** slider.max)
+    exp_lo, exp_hi = _exponents(value, slider.base**slider.min, slider.base**slider.max)
     if exp_lo < slider.min or exp_hi > slider.max:
         steps = round((slider.max - slider.min) / slider.step)
         slider.min, slider.max = float(exp_lo), float(exp_hi)
@@ -109,8 +110,15 @@ class WeightSliders(CurveControl):
             )
         n_points = curve.P.shape[0]
         self._index = as_index(index, "index", n_points)
-        super().__init__(curve, FigureView(1, 2, figsize=figsize or plot.STYLE["widget_figsize"],
-                                           gridspec_kw={"width_ratios": [1.25, 1]}))
+        super().__init__(
+            curve,
+            FigureView(
+                1,
+                2,
+                figsize=figsize or plot.STYLE["widget_figsize"],
+                gridspec_kw={"width_ratios": [1.25, 1]},
+            ),
+        )
         self.sliders = [weight_slider(f"w_{i}", wi, weight_range) for i, wi in enumerate(curve.w)]
         self.reset = ipywidgets.Button(description="reset", layout=ipywidgets.Layout(width="80px"))
         lo, hi = curve.P.min(axis=0), curve.P.max(axis=0)
@@ -185,15 +193,17 @@ class WeightSliders(CurveControl):
             f"w_{i} = {self.curve.w[i]:.3g}: closest distance from C(u) to P_{i} = {d:.3f} "
             f"(with the original weights: {self._original_distance(i):.3f})"
         )
-        title = (rf"$w_{{{i}}}={self.curve.w[i]:.3g}$: closest distance from $C(u)$ to "
-                 rf"$P_{{{i}}}$ = {d:.3f}")
+        title = (
+            rf"$w_{{{i}}}={self.curve.w[i]:.3g}$: closest distance from $C(u)$ to "
+            rf"$P_{{{i}}}$ = {d:.3f}"
+        )
         return u, self.curve(u), self.curve.rational_basis(u), title
 
     def _draw_moved(self):
         # Only move what changed (no new axes, ticks or text layout): a drag stays fluid.
         if self._artists is None:
             return self.draw()
-        u, C, R, title = self._frame()
+        _u, C, R, title = self._frame()
         i, art = self.index, self._artists
         art["curve"].set_data(C[:, 0], C[:, 1])
         for j, line in enumerate(art["basis"]):
@@ -211,18 +221,34 @@ class WeightSliders(CurveControl):
         ax_c.clear()
         ax_b.clear()
         C0 = self.original(u)
-        ax_c.plot(C0[:, 0], C0[:, 1], ls=":", color=plot.STYLE["reference_color"],
-                  lw=plot.STYLE["linewidth"], label="original weights")
+        ax_c.plot(
+            C0[:, 0],
+            C0[:, 1],
+            ls=":",
+            color=plot.STYLE["reference_color"],
+            lw=plot.STYLE["linewidth"],
+            label="original weights",
+        )
         plot.plot_control_polygon(P, ax=ax_c)
-        curve, = ax_c.plot(C[:, 0], C[:, 1], color=plot.STYLE["curve_color"],
-                           lw=plot.STYLE["linewidth"], label=r"$C(u)$")
+        (curve,) = ax_c.plot(
+            C[:, 0],
+            C[:, 1],
+            color=plot.STYLE["curve_color"],
+            lw=plot.STYLE["linewidth"],
+            label=r"$C(u)$",
+        )
         weights = [
-            ax_c.annotate(rf"$w_{{{j}}}={wj:.3g}$", (x, y), xytext=(6, -14),
-                          textcoords="offset points", color=plot.STYLE["polygon_color"],
-                          fontsize=9)
+            ax_c.annotate(
+                rf"$w_{{{j}}}={wj:.3g}$",
+                (x, y),
+                xytext=(6, -14),
+                textcoords="offset points",
+                color=plot.STYLE["polygon_color"],
+                fontsize=9,
+            )
             for j, ((x, y), wj) in enumerate(zip(P, self.curve.w))
         ]
-        circle, = ax_c.plot([P[i, 0]], [P[i, 1]], **plot.ring())
+        (circle,) = ax_c.plot([P[i, 0]], [P[i, 1]], **plot.ring())
         ax_c.set_xlim(self._lo[0], self._hi[0])
         ax_c.set_ylim(self._lo[1], self._hi[1])
         ax_c.set_aspect("equal", adjustable="box")
@@ -230,20 +256,29 @@ class WeightSliders(CurveControl):
         # A fixed place: "best" would be searched again on every redraw.
         ax_c.legend(loc="upper right", fontsize=8, framealpha=0.9)
         basis = [
-            ax_b.plot(u, R[:, j], color=plot.color(j),
-                      lw=plot.STYLE["linewidth"] * (2.0 if j == i else 1.0),
-                      label=plot.rational_label(j, p))[0]
+            ax_b.plot(
+                u,
+                R[:, j],
+                color=plot.color(j),
+                lw=plot.STYLE["linewidth"] * (2.0 if j == i else 1.0),
+                label=plot.rational_label(j, p),
+            )[0]
             for j in range(R.shape[1])
         ]
         ax_b.set_xlim(*self.curve.domain)
         ax_b.set_ylim(-0.05, 1.05)
-        plot.style_axes(ax_b, xlabel=r"$u$", ylabel=rf"$R_{{j,{p}}}(u)$",
-                        title=rf"$R_{{j,{p}}}=w_j N_{{j,{p}}}\,/\,\sum_\ell w_\ell N_{{\ell,{p}}}$")
+        plot.style_axes(
+            ax_b,
+            xlabel=r"$u$",
+            ylabel=rf"$R_{{j,{p}}}(u)$",
+            title=rf"$R_{{j,{p}}}=w_j N_{{j,{p}}}\,/\,\sum_\ell w_\ell N_{{\ell,{p}}}$",
+        )
         legend = ax_b.legend(loc="upper right", fontsize=7, ncol=2, framealpha=0.9)
         for line in legend.get_lines():  # the bold line changes with the slider; not its key
             line.set_linewidth(plot.STYLE["linewidth"])
-        self._artists = dict(curve=curve, basis=basis, weights=weights, circle=circle,
-                             title=ax_c.title)
+        self._artists = dict(
+            curve=curve, basis=basis, weights=weights, circle=circle, title=ax_c.title
+        )
 
     def _dynamic_artists(self):
         art = self._artists
@@ -318,16 +353,21 @@ class SurfaceWeightSlider(CurveControl):
         The last figure drawn; ``view.image.value`` is its PNG.
     """
 
-    def __init__(self, surface, i, j, weight_range=WEIGHT_RANGE, samples=(16, 16),
-                 figsize=None):
+    def __init__(self, surface, i, j, weight_range=WEIGHT_RANGE, samples=(16, 16), figsize=None):
         n, m = surface.w.shape
         self._index = (as_index(i, "i", n), as_index(j, "j", m))
         if surface.P.shape[2] != 3:
-            raise ValueError(f"surface must lie in 3-D space (points of dimension 3), got "
-                             f"dimension {surface.P.shape[2]}")
+            raise ValueError(
+                f"surface must lie in 3-D space (points of dimension 3), got "
+                f"dimension {surface.P.shape[2]}"
+            )
         self._samples = tuple(as_int(s, "samples", minimum=2) for s in samples)
-        super().__init__(surface, FigureView(figsize=figsize or plot.STYLE["widget_figsize_3d"],
-                                             subplot_kw={"projection": "3d"}))
+        super().__init__(
+            surface,
+            FigureView(
+                figsize=figsize or plot.STYLE["widget_figsize_3d"], subplot_kw={"projection": "3d"}
+            ),
+        )
         i, j = self.index
         self.slider = weight_slider(f"w_{i},{j}", surface.w[i, j], weight_range)
         self.reset = ipywidgets.Button(description="reset", layout=ipywidgets.Layout(width="80px"))
@@ -384,8 +424,13 @@ class SurfaceWeightSlider(CurveControl):
         ax.clear()
         plot.plot_control_net(self.curve.P, ax=ax, highlight=self.index)
         plot.limits3d(ax, self.curve.P)
-        mesh = Poly3DCollection(polys, facecolors=plot.STYLE["surface_color"], edgecolors=plot.STYLE["curve_color"],
-                                linewidths=0.3, alpha=0.8)
+        mesh = Poly3DCollection(
+            polys,
+            facecolors=plot.STYLE["surface_color"],
+            edgecolors=plot.STYLE["curve_color"],
+            linewidths=0.3,
+            alpha=0.8,
+        )
         ax.add_collection3d(mesh)
         ax.set_title(title, color=plot.STYLE["textcolor"])
         ax.legend(loc="upper left", fontsize=8)
@@ -403,13 +448,14 @@ class SurfaceWeightSlider(CurveControl):
 
     def __repr__(self):
         i, j = self.index
-        return (f"SurfaceWeightSlider(w_{i},{j} = {self.curve.w[i, j]:.3g} of a "
-                f"{self.curve.w.shape[0]} x {self.curve.w.shape[1]} net, "
-                f"degrees p={self.curve.p}, q={self.curve.q})")
+        return (
+            f"SurfaceWeightSlider(w_{i},{j} = {self.curve.w[i, j]:.3g} of a "
+            f"{self.curve.w.shape[0]} x {self.curve.w.shape[1]} net, "
+            f"degrees p={self.curve.p}, q={self.curve.q})"
+        )
 
 
-def surface_weight_slider(surface, i, j, weight_range=WEIGHT_RANGE, samples=(16, 16),
-                          figsize=None):
+def surface_weight_slider(surface, i, j, weight_range=WEIGHT_RANGE, samples=(16, 16), figsize=None):
     r"""A slider for the weight w_{i,j} of one control point P_{i,j} of a NURBS surface.
 
     Parameters
@@ -444,5 +490,6 @@ def surface_weight_slider(surface, i, j, weight_range=WEIGHT_RANGE, samples=(16,
     >>> bool(s.distance() < before), float(s.surface.w[1, 2])
     (True, 4.0)
     """
-    return SurfaceWeightSlider(surface, i, j, weight_range=weight_range, samples=samples,
-                               figsize=figsize)
+    return SurfaceWeightSlider(
+        surface, i, j, weight_range=weight_range, samples=samples, figsize=figsize
+    )

@@ -47,24 +47,30 @@ class CurveSubdivisionSteps:
     (24, '$\\\\ell = 3$: 24 points')
     """
 
-    def __init__(self, closed_polygon, open_polygon, max_steps=6, scheme="cubic", steps=2,
-                 figsize=(7.5, 4.4)):
-        self._polygons = {False: as_points(closed_polygon, "closed_polygon"),
-                          True: as_points(open_polygon, "open_polygon")}
+    def __init__(
+        self, closed_polygon, open_polygon, max_steps=6, scheme="cubic", steps=2, figsize=(7.5, 4.4)
+    ):
+        self._polygons = {
+            False: as_points(closed_polygon, "closed_polygon"),
+            True: as_points(open_polygon, "open_polygon"),
+        }
         max_steps = as_int(max_steps, "max_steps", minimum=1)
         steps = as_int(steps, "steps", minimum=0)
         if steps > max_steps:
             raise ValueError(f"steps must be at most max_steps = {max_steps}, got {steps}")
         self.view = FigureView(figsize=figsize)
-        self.scheme = ipywidgets.Dropdown(options=list(CURVE_SCHEMES), value=scheme,
-                                          description="scheme")
-        self.steps = ipywidgets.IntSlider(value=steps, min=0, max=max_steps,
-                                          description="steps ℓ", continuous_update=True)
+        self.scheme = ipywidgets.Dropdown(
+            options=list(CURVE_SCHEMES), value=scheme, description="scheme"
+        )
+        self.steps = ipywidgets.IntSlider(
+            value=steps, min=0, max=max_steps, description="steps ℓ", continuous_update=True
+        )
         self.open = ipywidgets.Checkbox(value=False, description="open polygon")
         for control in (self.scheme, self.steps, self.open):
             control.observe(self.redraw, names="value")
-        self.widget = ipywidgets.VBox([controls_box([self.scheme, self.steps, self.open]),
-                                       self.view.image])
+        self.widget = ipywidgets.VBox(
+            [controls_box([self.scheme, self.steps, self.open]), self.view.image]
+        )
         self.redraw()
 
     def redraw(self, change=None):
@@ -75,10 +81,14 @@ class CurveSubdivisionSteps:
         self.result = subdivide_curve(self.polygon, self.scheme.value, ell, closed=not opened)
         ax = self.view.axes
         ax.clear()
-        plot.plot_subdivision_levels([self.polygon, self.result], closed=not opened, ax=ax,
-                                     steps=[0, ell],
-                                     title=f"{self.scheme.value}, {'open' if opened else 'closed'}"
-                                           f": {ell} steps, {len(self.result)} points")
+        plot.plot_subdivision_levels(
+            [self.polygon, self.result],
+            closed=not opened,
+            ax=ax,
+            steps=[0, ell],
+            title=f"{self.scheme.value}, {'open' if opened else 'closed'}"
+            f": {ell} steps, {len(self.result)} points",
+        )
         ax.legend(loc="upper left", bbox_to_anchor=(1.01, 1.0), fontsize=9)
         # lay the axes out again for every picture: the open polygon's ticks and the legend
         # take other widths than the closed one's, and a fixed layout would cut them off
