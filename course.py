@@ -2,6 +2,7 @@
 """Set up the geolab course from nothing but Python, then open it or test it.
 
     python3 course.py lab      # install everything, open the lessons in JupyterLab
+    python3 course.py lab --instructor   # the same with nbgrader's instructor tools
     python3 course.py test     # install everything, run every test (unit, property,
                                # cross-check, browser, and every notebook under strict nbval)
     python3 course.py test --quick   # the quick tier: no browser, no nbval, no kernels (< 1 min)
@@ -285,26 +286,55 @@ def freeze(args):
 
 
 # -- the commands ----------------------------------------------------------------------------
-def lab(args):
-    ensure_venv()
-    ensure_installed("course")
-    cmd = [bin_dir() / "jupyter", "lab", "--ServerApp.root_dir={}".format(ROOT),
+#: The students' Jupyter configuration (nbgrader's instructor tools off, no news prompt or
+#: update check, a file browser that shows the lesson names in full, a quiet server log):
+#: put first on JUPYTER_CONFIG_PATH by `course.py lab`, and by the hub for every student.
+STUDENT_CONFIG = ROOT / "hub" / "student"
+
+
+def lab_command(args, environ=None, root=None):
+    """The command and environment of `course.py lab [--instructor] [JupyterLab arguments]`.
+
+    Students (the default) get the configuration of ``STUDENT_CONFIG``; ``--instructor``
+    leaves it out, so nbgrader's menu, sidebar and "Create Assignment" are there.
+    """
+    args = list(args)
+    instructor = "--instructor" in args
+    if instructor:
+        args.remove("--instructor")
+    root = Path(ROOT if root is None else root)
+    cmd = [bin_dir() / "jupyter", "lab", "--ServerApp.root_dir={}".format(root),
            "--LabApp.default_url=/lab/tree/notebooks"]
     if hasattr(os, "geteuid") and os.geteuid() == 0:
         cmd.append("--allow-root")  # JupyterLab refuses root otherwise
     # 3D views reach the browser through JupyterLab's own address (jupyter-server-proxy), so
     # they work wherever the page does: through an ssh tunnel, in a container, on a hub
-    env = dict(os.environ)
+    env = dict(os.environ if environ is None else environ)
     env.setdefault("PYVISTA_TRAME_SERVER_PROXY_PREFIX", "/proxy/")
-    say("JupyterLab prints the address with its token below; open it in a browser")
-    run(cmd + list(args), cwd=ROOT, env=env)
+    if not instructor:
+        student = str(root / STUDENT_CONFIG.relative_to(ROOT))
+        paths = [p for p in env.get("JUPYTER_CONFIG_PATH", "").split(os.pathsep) if p]
+        env["JUPYTER_CONFIG_PATH"] = os.pathsep.join([student] + [p for p in paths
+                                                                  if p != student])
+    return cmd + args, env
+
+
+def lab(args):
+    ensure_venv()
+    ensure_installed("course")
+    cmd, env = lab_command(args)
+    mode = "instructor" if "--instructor" in args else "student"
+    say("JupyterLab ({} mode) prints the address with its token below "
+        "(for example http://localhost:8888/lab/tree/notebooks?token=...); open it in a browser".format(mode))
+    run(cmd, cwd=ROOT, env=env)
 
 
 #: What `course.py test` gives pytest: the whole suite, two workers, strict nbval.
 FULL_TIER = ["-n", "2", "--dist", "loadscope", "--nbval",
              "--nbval-sanitize-with", "tests/nbval_sanitize.cfg"]
-#: What `course.py test --quick` gives pytest: no browser, no notebooks, no kernels, nothing slow.
-QUICK_TIER = ["tests", "-n", "2", "-m", "not browser and not kernel and not slow"]
+#: What `course.py test --quick` gives pytest: no browser, no notebooks, no kernels, no hub,
+#: nothing slow.
+QUICK_TIER = ["tests", "-n", "2", "-m", "not browser and not kernel and not slow and not hub"]
 
 
 def pytest_command(args):

@@ -1,0 +1,30 @@
+# The students' JupyterLab (README, "Opening the course"): `python3 course.py lab` and each
+# student's server on the hub (hub/jupyterhub_config.py) put this folder first on
+# JUPYTER_CONFIG_PATH; `python3 course.py lab --instructor` leaves it out.
+#
+# * nbgrader is the instructor's tool: its JupyterLab extension (menu, sidebar, "Create
+#   Assignment") is disabled in settings/page_config.json, and its server extensions here,
+#   which also stops its warnings about a missing nbgrader_config.py;
+# * JupyterLab's settings come from settings/overrides.json: no "Jupyter news?" prompt and no
+#   update check (no request to jupyter.org), and a file browser with the name column only,
+#   so that the lesson names are read in full;
+# * jupyter_lsp is off: no language server is installed, and its start-up line listing the
+#   nineteen it skipped is gone;
+# * kernels get CurveZMQ keys from the server ("auto": ipykernel's kernel spec declares
+#   support), so their messages are encrypted even on 127.0.0.1, and ipykernel no longer warns
+#   "Kernel is running over TCP without encryption" at every kernel start.
+from pathlib import Path
+
+c = get_config()  # noqa: F821 (Jupyter's config loader defines it)
+
+HERE = Path(__file__).resolve().parent
+
+c.LabApp.app_settings_dir = str(HERE / "settings")
+c.ServerApp.jpserver_extensions = {
+    "nbgrader.server_extensions.formgrader": False,
+    "nbgrader.server_extensions.validate_assignment": False,
+    "nbgrader.server_extensions.assignment_list": False,
+    "nbgrader.server_extensions.course_list": False,
+    "jupyter_lsp": False,
+}
+c.KernelManager.transport_encryption = "auto"
