@@ -52,10 +52,11 @@ c.JupyterHub.port = 8000
 c.Spawner.mem_guarantee = MEM_GUARANTEE
 c.Spawner.mem_limit = MEM_LIMIT
 c.Spawner.default_url = "/lab"
-# the single-user settings (kernel culling, student-mode JupyterLab) travel as a config
-# folder on the spawned server's JUPYTER_CONFIG_PATH; the culling times go with them
+# the single-user settings travel as config folders on the spawned server's
+# JUPYTER_CONFIG_PATH: hub/singleuser (kernel culling, resource display) and hub/student (the
+# students' JupyterLab, as `python3 course.py lab` opens it); the culling times go with them
 c.Spawner.environment = {
-    "JUPYTER_CONFIG_PATH": str(HERE / "singleuser"),
+    "JUPYTER_CONFIG_PATH": os.pathsep.join([str(HERE / "singleuser"), str(HERE / "student")]),
     "GEOLAB_KERNEL_CULL_IDLE_TIMEOUT": str(KERNEL_CULL_IDLE_TIMEOUT),
     "GEOLAB_KERNEL_CULL_INTERVAL": str(KERNEL_CULL_INTERVAL),
 }

@@ -162,7 +162,7 @@ def test_the_full_and_the_quick_tier(course):
     quick = [str(c) for c in course.pytest_command(["--quick", "-x"])]
     assert "--nbval" not in quick and "--quick" not in quick and quick[-1] == "-x"
     marker = quick[quick.index("-m", 3) + 1]
-    assert marker == "not browser and not kernel and not slow"
+    assert marker == "not browser and not kernel and not slow and not hub"
 
 
 def test_every_marker_the_quick_tier_leaves_out_is_declared(course):
@@ -188,3 +188,145 @@ def test_lint_runs_ruff_and_mypy_and_reports_failures(course, monkeypatch):
     with pytest.raises(course.SetupError, match="ruff format"):
         course.lint([])
     assert ran == [["ruff", "check"], ["ruff", "format", "--check"], ["mypy"]]
+
+
+# -- the students' JupyterLab (`course.py lab`, issue 19) --------------------------------------
+def test_the_lab_command_for_students_and_for_instructors(course, monkeypatch):
+    monkeypatch.setattr(course.os, "geteuid", lambda: 0)
+    cmd, env = course.lab_command(["--no-browser", "--port", "8888"],
+                                  environ={"JUPYTER_CONFIG_PATH": "/elsewhere"})
+    words = [str(c) for c in cmd]
+    assert words[0].endswith("jupyter") and words[1] == "lab"
+    assert "--allow-root" in words and words[-3:] == ["--no-browser", "--port", "8888"]
+    assert "--LabApp.default_url=/lab/tree/notebooks" in words
+    student = str(ROOT / "hub" / "student")
+    assert env["JUPYTER_CONFIG_PATH"].split(course.os.pathsep) == [student, "/elsewhere"]
+    assert env["PYVISTA_TRAME_SERVER_PROXY_PREFIX"] == "/proxy/"
+    # the instructor's lab: no student configuration, and the flag is not passed on
+    monkeypatch.setattr(course.os, "geteuid", lambda: 1000)
+    cmd, env = course.lab_command(["--instructor"], environ={})
+    words = [str(c) for c in cmd]
+    assert "--instructor" not in words and "--allow-root" not in words
+    assert "JUPYTER_CONFIG_PATH" not in env
+
+
+def test_the_student_configuration_hides_the_instructor_tools():
+    """page_config disables nbgrader's whole JupyterLab extension (its menu, its sidebars and
+    "Create Assignment": the plugin ids are read from the installed extension, so a renamed
+    plugin is noticed), and the settings turn off the news prompt and the update check."""
+    import json
+
+    settings = ROOT / "hub" / "student" / "settings"
+    page = json.loads((settings / "page_config.json").read_text())
+    assert page["disabledExtensions"] == {"@jupyter/nbgrader": True}
+    overrides = json.loads((settings / "overrides.json").read_text())
+    notification = overrides["@jupyterlab/apputils-extension:notification"]
+    assert notification == {"fetchNews": "false", "checkForUpdates": False}
+    browser = overrides["@jupyterlab/filebrowser-extension:browser"]
+    assert browser["showLastModifiedColumn"] is False and browser["showFileSizeColumn"] is False
+    # every key is one the installed JupyterLab declares (a misspelt key is silently ignored)
+    schemas = Path(sys.prefix) / "share" / "jupyter" / "lab" / "schemas"
+    if not schemas.exists():
+        pytest.skip("JupyterLab is not installed here")
+    for plugin, values in overrides.items():
+        package, name = plugin.split(":")
+        schema = json.loads((schemas / package / (name + ".json")).read_text())
+        assert set(values) <= set(schema["properties"]), plugin
+    ext = Path(sys.prefix) / "share" / "jupyter" / "labextensions" / "@jupyter" / "nbgrader"
+    if ext.exists():
+        plugins = set()
+        for js in (ext / "static").glob("*.js"):
+            plugins |= set(__import__("re").findall(r'id:"(@jupyter/nbgrader:[\w-]+)"',
+                                                    js.read_text(errors="replace")))
+        assert {"@jupyter/nbgrader:menu", "@jupyter/nbgrader:create-assignment"} <= plugins
+
+
+def _start_lab(tmp_path, args, port):
+    """`course.py lab` itself, in this test's environment (no install), on 127.0.0.1."""
+    import os
+
+    env = dict(os.environ, GEOLAB_VENV=sys.prefix, GEOLAB_NO_INSTALL="1",
+               JUPYTER_RUNTIME_DIR=str(tmp_path / "runtime"))
+    log = open(tmp_path / "lab.log", "w")
+    proc = subprocess.Popen(
+        [sys.executable, str(ROOT / "course.py"), "lab", "--no-browser", "--ip", "127.0.0.1",
+         "--port", str(port), *args], stdout=log, stderr=subprocess.STDOUT, env=env,
+        start_new_session=True)
+    return proc, log
+
+
+def _stop_lab(proc, log):
+    import os
+    import signal
+
+    for sig in (signal.SIGTERM, signal.SIGKILL):
+        try:
+            os.killpg(proc.pid, sig)
+            proc.wait(20)
+            break
+        except (ProcessLookupError, subprocess.TimeoutExpired):
+            continue
+    log.close()
+
+
+@pytest.mark.slow
+@pytest.mark.kernel
+@pytest.mark.parametrize("mode", ["student", "instructor"])
+def test_a_lesson_run_leaves_a_clean_log(course, tmp_path, mode):
+    """Start `course.py lab` on 127.0.0.1, open lesson 1 and run its first cells through the
+    kernel API, stop, and read the log: the address printed is the README's, and nothing is
+    a warning or an error (students' mode); the instructor's lab has nbgrader."""
+    import json
+    import re
+    import socket
+    import time
+    import urllib.request
+
+    from tests._jupyter_api import Server, code_cells
+
+    with socket.socket() as sock:
+        sock.bind(("127.0.0.1", 0))
+        port = sock.getsockname()[1]
+    args = ["--instructor"] if mode == "instructor" else []
+    proc, log = _start_lab(tmp_path, args, port)
+    try:
+        deadline = time.monotonic() + 120
+        address = None
+        while address is None and time.monotonic() < deadline:
+            assert proc.poll() is None, (tmp_path / "lab.log").read_text()
+            found = re.findall(r"http://127\.0\.0\.1:\d+/lab/tree/notebooks\?token=(\w+)",
+                               (tmp_path / "lab.log").read_text())
+            address = found[0] if found else None
+            time.sleep(1)
+        assert address, (tmp_path / "lab.log").read_text()
+        server = Server("http://127.0.0.1:{}/".format(port), address)
+        page = urllib.request.urlopen(server.url + "lab?token=" + address, timeout=60).read()
+        config = json.loads(re.search(rb'id="jupyter-config-data"[^>]*>(.*?)</script>', page,
+                                      re.S).group(1))
+        disabled = config.get("disabledExtensions", [])
+        if mode == "student":
+            lesson = "notebooks/01_basis_functions.ipynb"
+            kernel = server.start_kernel(lesson)
+            replies = server.run(kernel, code_cells(server.read_notebook(lesson), 3))
+            assert [r[0] for r in replies] == ["ok"] * 3
+            assert "@jupyter/nbgrader" in disabled
+            news = server.request(
+                "GET", "lab/api/settings/@jupyterlab/apputils-extension:notification")
+            assert news["settings"]["fetchNews"] == "false"
+            assert news["settings"]["checkForUpdates"] is False
+            server.request("DELETE", "api/kernels/" + kernel)
+        else:
+            assert "@jupyter/nbgrader" not in disabled
+    finally:
+        _stop_lab(proc, log)
+    text = (tmp_path / "lab.log").read_text()
+    if mode == "student":
+        noisy = [line for line in text.splitlines()
+                 if re.match(r"\[[WEC] ", line) and "To access the server" not in line
+                 or "WARNING" in line or "Skipped non-installed" in line
+                 or "without encryption" in line]
+        # the one [C] block is the server's "To access the server, open ..." banner
+        noisy = [line for line in noisy if not line.startswith("[C ")]
+        assert not noisy, text
+    else:
+        assert "nbgrader" in text
