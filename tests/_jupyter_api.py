@@ -68,10 +68,11 @@ class Server:
         return ioloop.IOLoop().run_sync(lambda: self._run(kernel_id, sources), timeout=timeout)
 
     async def _run(self, kernel_id, sources):
-        ws_url = self.url.replace("http", "ws", 1) + "api/kernels/{}/channels".format(kernel_id)
+        session = uuid.uuid4().hex
+        ws_url = self.url.replace("http", "ws", 1) + "api/kernels/{}/channels?session_id={}".format(
+            kernel_id, session)
         conn = await websocket_connect(HTTPRequest(
             ws_url, headers={"Authorization": "token " + self.token}))
-        session = uuid.uuid4().hex
         results = []
         try:
             for source in sources:
