@@ -319,10 +319,25 @@ def lab_command(args, environ=None, root=None):
     return cmd + args, env
 
 
+def trust_command(root=None):
+    """`jupyter trust` on the course's notebooks (lessons and exercises).
+
+    The notebooks are committed with their outputs, which Jupyter shows only from notebooks
+    it has signed itself; unsigned, each one logs "Notebook ... is not trusted" when it is
+    opened. Signing them (in the student's own signature database) says: these outputs are
+    the course's, the same code ``course.py`` has just installed and runs.
+    """
+    root = Path(ROOT if root is None else root)
+    notebooks = sorted(root.glob("notebooks/*.ipynb")) + sorted(root.glob("exercises/*/*.ipynb"))
+    return [bin_dir() / "jupyter", "trust"] + notebooks
+
+
 def lab(args):
     ensure_venv()
     ensure_installed("course")
     cmd, env = lab_command(args)
+    subprocess.run([str(c) for c in trust_command()], cwd=ROOT, env=env, check=True,
+                   stdout=subprocess.DEVNULL)
     mode = "instructor" if "--instructor" in args else "student"
     say("JupyterLab ({} mode) prints the address with its token below "
         "(for example http://localhost:8888/lab/tree/notebooks?token=...); open it in a browser".format(mode))

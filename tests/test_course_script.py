@@ -246,7 +246,8 @@ def _start_lab(tmp_path, args, port):
     import os
 
     env = dict(os.environ, GEOLAB_VENV=sys.prefix, GEOLAB_NO_INSTALL="1",
-               JUPYTER_RUNTIME_DIR=str(tmp_path / "runtime"))
+               JUPYTER_RUNTIME_DIR=str(tmp_path / "runtime"),
+               JUPYTER_DATA_DIR=str(tmp_path / "data"))  # the notebooks' signatures
     log = open(tmp_path / "lab.log", "w")
     proc = subprocess.Popen(
         [sys.executable, str(ROOT / "course.py"), "lab", "--no-browser", "--ip", "127.0.0.1",
@@ -312,8 +313,9 @@ def test_a_lesson_run_leaves_a_clean_log(course, tmp_path, mode):
             assert "@jupyter/nbgrader" in disabled
             news = server.request(
                 "GET", "lab/api/settings/@jupyterlab/apputils-extension:notification")
-            assert news["settings"]["fetchNews"] == "false"
-            assert news["settings"]["checkForUpdates"] is False
+            # the overrides become the defaults JupyterLab is given (a student may change them)
+            defaults = {k: v.get("default") for k, v in news["schema"]["properties"].items()}
+            assert defaults["fetchNews"] == "false" and defaults["checkForUpdates"] is False
             server.request("DELETE", "api/kernels/" + kernel)
         else:
             assert "@jupyter/nbgrader" not in disabled
@@ -325,8 +327,14 @@ def test_a_lesson_run_leaves_a_clean_log(course, tmp_path, mode):
                  if re.match(r"\[[WEC] ", line) and "To access the server" not in line
                  or "WARNING" in line or "Skipped non-installed" in line
                  or "without encryption" in line]
-        # the one [C] block is the server's "To access the server, open ..." banner
-        noisy = [line for line in noisy if not line.startswith("[C ")]
+        # the one [C] block is the server's "To access the server, open ..." banner (and its
+        # "received signal 15, stopping" at the end). Left: tornado 6.6 warns once that
+        # jupyter_server 2.21's websocket ping timeout (90 s, in ms) is longer than its ping
+        # interval (30 s): the two disagree on units, and no setting of jupyter_server's
+        # makes the timeout shorter than the interval without dropping live connections on
+        # a slow machine; the warning is the libraries', named here so that any other fails.
+        upstream = "The websocket_ping_timeout (90000) cannot be longer than the"
+        noisy = [line for line in noisy if not line.startswith("[C ") and upstream not in line]
         assert not noisy, text
     else:
         assert "nbgrader" in text

@@ -493,16 +493,25 @@ def test_an_edited_lesson_is_kept_through_an_update(rehearsal):
 
 
 def test_kernels_then_servers_are_culled_as_configured(rehearsal):
+    """Each kernel goes after its idle time (and a check interval), each server after its own,
+    and the students' servers say so in the hub's log: "Culling 'idle' kernel ..." for every
+    kernel, which a server stopped with its kernels still running would not write."""
     kernel_timeout = KERNEL_CULL["GEOLAB_KERNEL_CULL_IDLE_TIMEOUT"]
+    kernel_every = KERNEL_CULL["GEOLAB_KERNEL_CULL_INTERVAL"]
     server_timeout = SERVER_CULL["GEOLAB_SERVER_CULL_TIMEOUT"]
+    server_every = SERVER_CULL["GEOLAB_SERVER_CULL_EVERY"]
+    slack = 15  # a loaded machine: polling every 2 s, activity reported every 5 s
     assert sorted(rehearsal.kernel_culled) == sorted(STUDENTS), rehearsal.kernel_culled
     assert sorted(rehearsal.server_culled) == sorted(STUDENTS), rehearsal.server_culled
     for name in STUDENTS:
-        # not before the idle time has passed (the last use is measured a little after the
-        # kernel's last reply, so a kernel may go up to a few seconds "early")
-        assert rehearsal.kernel_culled[name] >= kernel_timeout - 5, name
-        assert rehearsal.server_culled[name] >= server_timeout - 5, name
-        assert rehearsal.server_culled[name] > rehearsal.kernel_culled[name], name
+        # the last use is read a moment after the kernel's last reply, so a kernel may go a
+        # few seconds "early" by this clock
+        kernel, server = rehearsal.kernel_culled[name], rehearsal.server_culled[name]
+        assert kernel_timeout - 5 <= kernel <= kernel_timeout + kernel_every + slack, name
+        assert server_timeout - 5 <= server <= server_timeout + server_every + slack, name
+        assert server > kernel, name
+    culled = rehearsal.log.read_text().count("Culling 'idle' kernel")
+    assert culled == len(STUDENTS) * len(LESSONS), culled
 
 
 def test_every_exercise_is_collected_and_graded(rehearsal):
