@@ -312,7 +312,11 @@ def _student(rehearsal, remote, instructor, name):
     # what the student's status bar shows (jupyter-resource-usage), against the limit
     metrics = user.request("GET", "api/metrics/v1")
     rehearsal.last_use[name] = time.monotonic()
-    rehearsal.memory[name] = _memory_mb(_server_processes(name, rehearsal.base))
+    procs = _server_processes(name, rehearsal.base)
+    rehearsal.memory[name] = _memory_mb(procs)
+    kernels = _kernels_of(name, rehearsal.base)
+    rehearsal.memory[name + ":server"] = _memory_mb([p for p in procs
+                                                     if p.pid not in {k.pid for k in kernels}])
     rehearsal.memory[name + ":metrics"] = metrics
     rehearsal.memory[name + ":kernels"] = len(_kernels_of(name, rehearsal.base))
     rehearsal.times[name] = time.monotonic() - t0
@@ -455,10 +459,12 @@ def _report(r):
         total_rss, total_uss = total_rss + rss, total_uss + uss
         metrics = r.memory[name + ":metrics"]
         lines.append(
-            "  {:7s} server + {} kernels: RSS {:6.0f} MB, USS {:6.0f} MB (resource-usage: "
+            "  {:7s} server + {} kernels: RSS {:6.0f} MB, USS {:6.0f} MB (the server alone "
+            "{:.0f} MB RSS; resource-usage: "
             "{:.0f} MB of {:.0f} MB); session {:5.1f} s; kernels culled {:5.1f} s, server "
             "culled {:5.1f} s after last use; exercise 1: {:g}/{:g}".format(
-                name, r.memory[name + ":kernels"], rss, uss, metrics["rss"] / 2**20,
+                name, r.memory[name + ":kernels"], rss, uss, r.memory[name + ":server"][0],
+                metrics["rss"] / 2**20,
                 metrics["limits"]["memory"]["rss"] / 2**20, r.times[name],
                 r.kernel_culled.get(name, float("nan")), r.server_culled.get(name, float("nan")),
                 *r.marks[name]))
@@ -522,3 +528,42 @@ def test_every_exercise_is_collected_and_graded(rehearsal):
             assert score == total, (name, rehearsal.grading_output)
         else:
             assert score < total, name
+
+
+def _configuration():
+    """hub/jupyterhub_config.py's module-level names, read with a stand-in config object."""
+    from traitlets.config import Config
+
+    config = Config()
+    names = {"get_config": lambda: config, "__file__": str(HUB_DIR / "jupyterhub_config.py")}
+    clean = {k: v for k, v in os.environ.items() if not k.startswith("GEOLAB_")}
+    saved = dict(os.environ)
+    try:
+        os.environ.clear()
+        os.environ.update(clean)
+        exec(compile((HUB_DIR / "jupyterhub_config.py").read_text(), "jupyterhub_config.py",
+                     "exec"), names)
+    finally:
+        os.environ.clear()
+        os.environ.update(saved)
+    return names, config
+
+
+def test_the_readme_quotes_the_hub_configuration():
+    """The README's memory and culling figures are the configuration's (no drift)."""
+    import re
+
+    names, config = _configuration()
+    readme = (ROOT / "README.md").read_text()
+    memory = re.search(r"memory: \{guarantee: (\w+), limit: (\w+)\}", readme).groups()
+    assert memory == (names["MEM_GUARANTEE"], names["MEM_LIMIT"])
+    assert config.Spawner.mem_limit == names["MEM_LIMIT"]
+    cull = re.search(r"cull: \{enabled: true, timeout: (\d+), every: (\d+)\}", readme).groups()
+    assert tuple(map(int, cull)) == (names["SERVER_CULL_TIMEOUT"], names["SERVER_CULL_EVERY"])
+    command = " ".join(config.JupyterHub.services[0]["command"])
+    assert "--timeout={}".format(names["SERVER_CULL_TIMEOUT"]) in command
+    minutes = names["KERNEL_CULL_IDLE_TIMEOUT"] // 60
+    assert "idle for\n   {} minutes".format(minutes) in readme or \
+        "idle for {} minutes".format(minutes) in readme
+    env = config.Spawner.environment
+    assert env["GEOLAB_KERNEL_CULL_IDLE_TIMEOUT"] == str(names["KERNEL_CULL_IDLE_TIMEOUT"])
