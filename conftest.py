@@ -33,7 +33,8 @@ else:
 
 
 #: Test files whose every test gets a marker, so that the quick tier (`python3 course.py test
-#: --quick`: ``-m "not browser and not kernel and not slow and not hub"``, no nbval) leaves them out.
+#: --quick`: ``-m "not browser and not kernel and not slow and not hub"``, no nbval) leaves
+#: them out.
 FILE_MARKERS = (
     ("tests/test_browser", "browser"),
     ("tests/test_grader", "kernel"),

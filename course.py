@@ -340,7 +340,8 @@ def lab(args):
                    stdout=subprocess.DEVNULL)
     mode = "instructor" if "--instructor" in args else "student"
     say("JupyterLab ({} mode) prints the address with its token below "
-        "(for example http://localhost:8888/lab/tree/notebooks?token=...); open it in a browser".format(mode))
+        "(for example http://localhost:8888/lab/tree/notebooks?token=...); open it in a "
+        "browser".format(mode))
     run(cmd, cwd=ROOT, env=env)
 
 
@@ -349,7 +350,8 @@ FULL_TIER = ["-n", "2", "--dist", "loadscope", "--nbval",
              "--nbval-sanitize-with", "tests/nbval_sanitize.cfg"]
 #: What `course.py test --quick` gives pytest: no browser, no notebooks, no kernels, no hub,
 #: nothing slow.
-QUICK_TIER = ["tests", "-n", "2", "-m", "not browser and not kernel and not slow and not hub"]
+QUICK_TIER = ["tests", "-n", "2", "-m",
+              "not browser and not kernel and not slow and not hub"]
 
 
 def pytest_command(args):

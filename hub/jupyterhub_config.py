@@ -4,8 +4,9 @@
 #
 # tests/test_hub.py runs a class rehearsal on this very file: it loads it first, then changes
 # only what a test must (ports, folders, a dummy login, and short timeouts so that culling
-# happens within the test, through the GEOLAB_*_CULL_* variables read below: see that file). A Zero to JupyterHub deployment sets
-# the same values in its chart (README); the numbers below are the ones to copy.
+# happens within the test, through the GEOLAB_*_CULL_* variables read below: see that
+# file). A Zero to JupyterHub deployment sets the same values in its chart (README); the
+# numbers below are the ones to copy.
 #
 # What it sets:
 # * memory: a guarantee and a limit per student, from the measured figures (README, "Memory");
@@ -73,8 +74,8 @@ c.JupyterHub.services = [
         "name": "idle-culler",
         "command": [
             sys.executable, "-m", "jupyterhub_idle_culler",
-            "--timeout={}".format(SERVER_CULL_TIMEOUT),
-            "--cull-every={}".format(SERVER_CULL_EVERY),
+            f"--timeout={SERVER_CULL_TIMEOUT}",
+            f"--cull-every={SERVER_CULL_EVERY}",
         ],
     }
 ]

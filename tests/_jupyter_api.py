@@ -69,8 +69,8 @@ class Server:
 
     async def _run(self, kernel_id, sources):
         session = uuid.uuid4().hex
-        ws_url = self.url.replace("http", "ws", 1) + "api/kernels/{}/channels?session_id={}".format(
-            kernel_id, session)
+        ws_url = (self.url.replace("http", "ws", 1)
+                  + f"api/kernels/{kernel_id}/channels?session_id={session}")
         conn = await websocket_connect(HTTPRequest(
             ws_url, headers={"Authorization": "token " + self.token}))
         results = []

@@ -300,7 +300,7 @@ def test_a_lesson_run_leaves_a_clean_log(course, tmp_path, mode):
             address = found[0] if found else None
             time.sleep(1)
         assert address, (tmp_path / "lab.log").read_text()
-        server = Server("http://127.0.0.1:{}/".format(port), address)
+        server = Server(f"http://127.0.0.1:{port}/", address)
         page = urllib.request.urlopen(server.url + "lab?token=" + address, timeout=60).read()
         config = json.loads(re.search(rb'id="jupyter-config-data"[^>]*>(.*?)</script>', page,
                                       re.S).group(1))
@@ -324,9 +324,8 @@ def test_a_lesson_run_leaves_a_clean_log(course, tmp_path, mode):
     text = (tmp_path / "lab.log").read_text()
     if mode == "student":
         noisy = [line for line in text.splitlines()
-                 if re.match(r"\[[WEC] ", line) and "To access the server" not in line
-                 or "WARNING" in line or "Skipped non-installed" in line
-                 or "without encryption" in line]
+                 if re.match(r"\[[WEC] ", line) or "WARNING" in line
+                 or "Skipped non-installed" in line or "without encryption" in line]
         # the one [C] block is the server's "To access the server, open ..." banner (and its
         # "received signal 15, stopping" at the end). Left: tornado 6.6 warns once that
         # jupyter_server 2.21's websocket ping timeout (90 s, in ms) is longer than its ping

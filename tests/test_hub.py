@@ -293,8 +293,25 @@ def _stop_hub(rehearsal):
             pass
 
 
+def _spawn(rehearsal, name):
+    """Start the student's server through the hub's API and wait until it is ready."""
+    t0 = time.monotonic()
+    rehearsal.hub(f"users/{name}/server", "POST")
+    while time.monotonic() - t0 < 240:
+        if rehearsal.hub("users/" + name)["servers"].get("", {}).get("ready"):
+            rehearsal.times[name + ":spawn"] = time.monotonic() - t0
+            return
+        time.sleep(1)
+    tail = rehearsal.log.read_text()[-3000:]
+    raise AssertionError(f"{name}'s server was not ready in 240 s:\n{tail}")
+
+
 def _student(rehearsal, remote, instructor, name):
-    """One student's session: server, the course by link, the exercise, two lessons."""
+    """One student's session: server, the course by link, the exercise, two lessons.
+
+    Each student starts as soon as their own server is ready (as in a class), so that no
+    server sits idle long enough for the rehearsal's short server culling to take it."""
+    _spawn(rehearsal, name)
     t0 = time.monotonic()
     user = rehearsal.user(name)
     _pull(user, remote)
@@ -320,7 +337,7 @@ def _student(rehearsal, remote, instructor, name):
     rehearsal.memory[name + ":metrics"] = metrics
     rehearsal.memory[name + ":kernels"] = len(_kernels_of(name, rehearsal.base))
     rehearsal.times[name] = time.monotonic() - t0
-    print("  {}: session done at {:.0f} s".format(name, time.monotonic() - rehearsal.t0),
+    print(f"  {name}: session done at {time.monotonic() - rehearsal.t0:.0f} s",
           flush=True)
 
 
@@ -400,21 +417,7 @@ def rehearsal(tmp_path_factory):
         rehearsal.times["hub start"] = time.monotonic() - t0
         for name in STUDENTS:
             rehearsal.hub("users/" + name, "POST")
-        t1 = time.monotonic()
-        for name in STUDENTS:
-            rehearsal.hub("users/{}/server".format(name), "POST")
-        waiting = set(STUDENTS)
-        while waiting and time.monotonic() - t1 < 240:
-            for name in sorted(waiting):
-                server = rehearsal.hub("users/" + name)["servers"].get("", {})
-                if server.get("ready"):
-                    waiting.discard(name)
-            time.sleep(1)
-        assert not waiting, "servers not ready: {}\n{}".format(
-            waiting, rehearsal.log.read_text()[-3000:])
-        rehearsal.times["servers ready"] = time.monotonic() - t1
-        print("\n  hub up in {:.0f} s, five servers ready {:.0f} s later".format(
-            rehearsal.times["hub start"], rehearsal.times["servers ready"]), flush=True)
+        print("\n  hub up in {:.0f} s".format(rehearsal.times["hub start"]), flush=True)
         with ThreadPoolExecutor(len(STUDENTS)) as pool:
             for future in [pool.submit(_student, rehearsal, remote, instructor, name)
                            for name in STUDENTS]:
@@ -468,12 +471,13 @@ def _report(r):
                 metrics["limits"]["memory"]["rss"] / 2**20, r.times[name],
                 r.kernel_culled.get(name, float("nan")), r.server_culled.get(name, float("nan")),
                 *r.marks[name]))
-    hub_rss, hub_uss = r.memory["hub"]
-    lines.append("  students together: RSS {:.0f} MB, USS {:.0f} MB; hub, proxy and culler: RSS "
-                 "{:.0f} MB".format(total_rss, total_uss, hub_rss))
-    lines.append("  times: hub start {:.1f} s, five servers ready {:.1f} s, whole rehearsal "
-                 "{:.1f} s".format(r.times["hub start"], r.times["servers ready"],
-                                   r.times["total"]))
+    hub_rss = r.memory["hub"][0]
+    lines.append(f"  students together: RSS {total_rss:.0f} MB, USS {total_uss:.0f} MB; hub, "
+                 f"proxy and culler: RSS {hub_rss:.0f} MB")
+    lines.append("  times: hub start {:.1f} s, servers started in {:.0f}-{:.0f} s (five at "
+                 "once), whole rehearsal {:.1f} s".format(
+                     r.times["hub start"], min(r.times[n + ":spawn"] for n in STUDENTS),
+                     max(r.times[n + ":spawn"] for n in STUDENTS), r.times["total"]))
     print("\n".join(lines))
     (r.base / "report.txt").write_text("\n".join(lines) + "\n")
     artifacts = ROOT / "artifacts" / "hub"
@@ -563,7 +567,7 @@ def test_the_readme_quotes_the_hub_configuration():
     command = " ".join(config.JupyterHub.services[0]["command"])
     assert "--timeout={}".format(names["SERVER_CULL_TIMEOUT"]) in command
     minutes = names["KERNEL_CULL_IDLE_TIMEOUT"] // 60
-    assert "idle for\n   {} minutes".format(minutes) in readme or \
-        "idle for {} minutes".format(minutes) in readme
+    assert f"idle for\n   {minutes} minutes" in readme or \
+        f"idle for {minutes} minutes" in readme
     env = config.Spawner.environment
     assert env["GEOLAB_KERNEL_CULL_IDLE_TIMEOUT"] == str(names["KERNEL_CULL_IDLE_TIMEOUT"])
