@@ -311,7 +311,10 @@ def lab_command(args, environ=None, root=None):
     # they work wherever the page does: through an ssh tunnel, in a container, on a hub
     env = dict(os.environ if environ is None else environ)
     env.setdefault("PYVISTA_TRAME_SERVER_PROXY_PREFIX", "/proxy/")
-    if not instructor:
+    if instructor:
+        # the default settings without the student configuration: no news prompt either
+        cmd.append("--LabApp.app_settings_dir={}".format(root / "hub" / "settings"))
+    else:
         student = str(root / STUDENT_CONFIG.relative_to(ROOT))
         paths = [p for p in env.get("JUPYTER_CONFIG_PATH", "").split(os.pathsep) if p]
         env["JUPYTER_CONFIG_PATH"] = os.pathsep.join([student] + [p for p in paths

@@ -208,6 +208,7 @@ def test_the_lab_command_for_students_and_for_instructors(course, monkeypatch):
     words = [str(c) for c in cmd]
     assert "--instructor" not in words and "--allow-root" not in words
     assert "JUPYTER_CONFIG_PATH" not in env
+    assert "--LabApp.app_settings_dir={}".format(ROOT / "hub" / "settings") in words
 
 
 def test_the_student_configuration_hides_the_instructor_tools():
@@ -216,8 +217,8 @@ def test_the_student_configuration_hides_the_instructor_tools():
     plugin is noticed), and the settings turn off the news prompt and the update check."""
     import json
 
-    settings = ROOT / "hub" / "student" / "settings"
-    page = json.loads((settings / "page_config.json").read_text())
+    settings = ROOT / "hub" / "settings"
+    page = json.loads((ROOT / "hub" / "student" / "labconfig" / "page_config.json").read_text())
     assert page["disabledExtensions"] == {"@jupyter/nbgrader": True}
     overrides = json.loads((settings / "overrides.json").read_text())
     notification = overrides["@jupyterlab/apputils-extension:notification"]
@@ -311,14 +312,14 @@ def test_a_lesson_run_leaves_a_clean_log(course, tmp_path, mode):
             replies = server.run(kernel, code_cells(server.read_notebook(lesson), 3))
             assert [r[0] for r in replies] == ["ok"] * 3
             assert "@jupyter/nbgrader" in disabled
-            news = server.request(
-                "GET", "lab/api/settings/@jupyterlab/apputils-extension:notification")
-            # the overrides become the defaults JupyterLab is given (a student may change them)
-            defaults = {k: v.get("default") for k, v in news["schema"]["properties"].items()}
-            assert defaults["fetchNews"] == "false" and defaults["checkForUpdates"] is False
             server.request("DELETE", "api/kernels/" + kernel)
         else:
             assert "@jupyter/nbgrader" not in disabled
+        # both labs: no news prompt, no update check
+        news = server.request("GET",
+                              "lab/api/settings/@jupyterlab/apputils-extension:notification")
+        defaults = {k: v.get("default") for k, v in news["schema"]["properties"].items()}
+        assert defaults["fetchNews"] == "false" and defaults["checkForUpdates"] is False
     finally:
         _stop_lab(proc, log)
     text = (tmp_path / "lab.log").read_text()

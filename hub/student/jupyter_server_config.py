@@ -3,11 +3,12 @@
 # JUPYTER_CONFIG_PATH; `python3 course.py lab --instructor` leaves it out.
 #
 # * nbgrader is the instructor's tool: its JupyterLab extension (menu, sidebar, "Create
-#   Assignment") is disabled in settings/page_config.json, and its server extensions here,
+#   Assignment") is disabled in labconfig/page_config.json, and its server extensions here,
 #   which also stops its warnings about a missing nbgrader_config.py;
-# * JupyterLab's settings come from settings/overrides.json: no "Jupyter news?" prompt and no
-#   update check (no request to jupyter.org), and a file browser with the name column only,
-#   so that the lesson names are read in full;
+# * JupyterLab's default settings come from hub/settings/overrides.json (the instructor's lab
+#   uses them too): no "Jupyter news?" prompt and no update check (no request to
+#   jupyter.org), and a file browser with the name column only, so that the lesson names are
+#   read in full;
 # * jupyter_lsp is off: no language server is installed, and its start-up line listing the
 #   nineteen it skipped is gone;
 # * kernels get CurveZMQ keys from the server ("auto": ipykernel's kernel spec declares
@@ -19,7 +20,7 @@ c = get_config()  # noqa: F821 (Jupyter's config loader defines it)
 
 HERE = Path(__file__).resolve().parent
 
-c.LabApp.app_settings_dir = str(HERE / "settings")
+c.LabApp.app_settings_dir = str(HERE.parent / "settings")
 c.ServerApp.jpserver_extensions = {
     "nbgrader.server_extensions.formgrader": False,
     "nbgrader.server_extensions.validate_assignment": False,
