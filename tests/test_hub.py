@@ -571,3 +571,14 @@ def test_the_readme_quotes_the_hub_configuration():
         f"idle for {minutes} minutes" in readme
     env = config.Spawner.environment
     assert env["GEOLAB_KERNEL_CULL_IDLE_TIMEOUT"] == str(names["KERNEL_CULL_IDLE_TIMEOUT"])
+
+
+def test_the_students_servers_run_the_student_lab(rehearsal):
+    """Each student's server loads hub/student (as `course.py lab` does): nbgrader's server
+    extensions and jupyter_lsp are off, kernels get Curve keys, so none of their start-up
+    lines is in the hub's log (which collects the servers' logs)."""
+    log = rehearsal.log.read_text()
+    assert log.count("Culling kernels with idle durations > 20 seconds") >= len(STUDENTS)
+    for noise in ("Skipped non-installed server", "without encryption",
+                  "No nbgrader_config.py file found", "nbgrader.server_extensions"):
+        assert noise not in log, noise
