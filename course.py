@@ -339,7 +339,8 @@ def lab(args):
     ensure_venv()
     ensure_installed("course")
     cmd, env = lab_command(args)
-    subprocess.run([str(c) for c in trust_command()], cwd=ROOT, env=env, check=True,
+    # not fatal: unsigned notebooks open all the same, with a warning each in the log
+    subprocess.run([str(c) for c in trust_command()], cwd=ROOT, env=env,
                    stdout=subprocess.DEVNULL)
     mode = "instructor" if "--instructor" in args else "student"
     say("JupyterLab ({} mode) prints the address with its token below "

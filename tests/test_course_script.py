@@ -338,3 +338,13 @@ def test_a_lesson_run_leaves_a_clean_log(course, tmp_path, mode):
         assert not noisy, text
     else:
         assert "nbgrader" in text
+
+
+def test_the_lab_signs_every_lesson_and_exercise(course):
+    words = [str(c) for c in course.trust_command()]
+    assert words[0].endswith("jupyter") and words[1] == "trust"
+    signed = {Path(w).relative_to(ROOT).as_posix() for w in words[2:]}
+    assert "notebooks/01_basis_functions.ipynb" in signed
+    assert "exercises/lesson01/01_cox_de_boor.ipynb" in signed
+    assert len(signed) == len(list(ROOT.glob("notebooks/*.ipynb"))) + len(
+        list(ROOT.glob("exercises/*/*.ipynb")))
