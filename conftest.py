@@ -37,6 +37,7 @@ else:
 #: them out.
 FILE_MARKERS = (
     ("tests/test_browser", "browser"),
+    ("tests/test_site", "browser"),
     ("tests/test_grader", "kernel"),
     ("tests/test_grading_sandbox", "kernel"),
     ("tests/test_grading_fairness", "kernel"),

@@ -27,9 +27,14 @@ A. H. Barr, "Global and local deformations of solid primitives", Computer Graphi
 
 from __future__ import annotations
 
+from typing import TYPE_CHECKING, Literal
+
 import numpy as np
 
 from ..checks import as_bool, as_choice, as_float_array, as_vertices, checked_mesh
+
+if TYPE_CHECKING:
+    from numpy.typing import ArrayLike, NDArray
 
 __all__ = ["twist", "bend", "taper", "stretch", "signed_volume", "AXES", "taper_limits",
            "bend_limits", "twist_jacobian", "taper_jacobian", "stretch_jacobian",
@@ -73,7 +78,8 @@ def _setup(V, amount, axis, center):
     return V, amount, abc, _center(V, center)
 
 
-def twist(V, amount, axis="z", center=None):
+def twist(V: ArrayLike, amount: float, axis: Literal["x", "y", "z"] = "z",
+          center: ArrayLike | None = None) -> NDArray[np.float64]:
     r"""Twist V about an axis: each cross-section turns by an angle proportional to its height.
 
     With t the coordinate along the axis and (s_b, s_c) across it, both measured from
@@ -126,7 +132,8 @@ def twist(V, amount, axis="z", center=None):
     return out + center
 
 
-def stretch(V, amount, axis="z", center=None, preserve_volume=False):
+def stretch(V: ArrayLike, amount: float, axis: Literal["x", "y", "z"] = "z",
+            center: ArrayLike | None = None, preserve_volume: bool = False) -> NDArray[np.float64]:
     r"""Stretch V along an axis by the relative change in length ``amount``.
 
     With t along the axis and (s_b, s_c) across it, measured from ``center``,
@@ -184,7 +191,8 @@ def stretch(V, amount, axis="z", center=None, preserve_volume=False):
     return S + center
 
 
-def taper(V, amount, axis="z", center=None):
+def taper(V: ArrayLike, amount: float, axis: Literal["x", "y", "z"] = "z",
+          center: ArrayLike | None = None) -> NDArray[np.float64]:
     r"""Taper V: scale each cross-section by a factor that changes linearly along the axis.
 
     With t along the axis and (s_b, s_c) across it, measured from ``center``,
@@ -247,7 +255,9 @@ def _region(region, V, a, name="region"):
     return lo, hi
 
 
-def bend(V, amount, axis="z", center=None, direction=None, region=None):
+def bend(V: ArrayLike, amount: float, axis: Literal["x", "y", "z"] = "z",
+         center: ArrayLike | None = None, direction: Literal["x", "y", "z"] | None = None,
+         region: tuple[float, float] | None = None) -> NDArray[np.float64]:
     r"""Bend V: the part of it in a region along the axis is bent around a circle (Barr 1984).
 
     Coordinates are measured from ``center``: t along ``axis``, u along ``direction`` (the way
@@ -346,7 +356,7 @@ def bend(V, amount, axis="z", center=None, direction=None, region=None):
     return out + center
 
 
-def signed_volume(V, F):
+def signed_volume(V: ArrayLike, F: ArrayLike) -> float:
     r"""The signed volume enclosed by a closed, consistently oriented triangle mesh.
 
     By the divergence theorem it is a sum over the faces of the tetrahedra they span with the
@@ -386,7 +396,8 @@ def _open_interval(values):
     return float(lo), float(hi)
 
 
-def taper_limits(V, axis="z", center=None):
+def taper_limits(V: ArrayLike, axis: Literal["x", "y", "z"] = "z", center: ArrayLike | None = None
+                ) -> tuple[float, float]:
     r"""The open interval (lo, hi) of taper rates α that :func:`taper` accepts on V.
 
     The cross-section at height t is scaled by 1 + α t, which must be positive at every vertex:
@@ -417,7 +428,9 @@ def _bend_frame(V, amount, axis, center, direction, region):
     return V, kappa, a, d, S, t_hat
 
 
-def bend_limits(V, axis="z", center=None, direction=None, region=None):
+def bend_limits(V: ArrayLike, axis: Literal["x", "y", "z"] = "z", center: ArrayLike | None = None,
+                direction: Literal["x", "y", "z"] | None = None,
+                region: tuple[float, float] | None = None) -> tuple[float, float]:
     r"""The open interval (lo, hi) of bending rates κ that :func:`bend` accepts on V.
 
     Inside the region the Jacobian determinant of the bend is 1 - κu (u measured from
@@ -444,7 +457,8 @@ def _jacobian_frame(V, amount, axis, center):
     return V - center, amount, (a, b, c), J
 
 
-def twist_jacobian(V, amount, axis="z", center=None):
+def twist_jacobian(V: ArrayLike, amount: float, axis: Literal["x", "y", "z"] = "z",
+                   center: ArrayLike | None = None) -> NDArray[np.float64]:
     r"""The Jacobian J = ∂v'/∂v of :func:`twist` at each point, shape (#V, 3, 3).
 
     With θ = τt and (s_b', s_c') the turned point, the rows of (s_b', s_c', t') are
@@ -474,7 +488,8 @@ def twist_jacobian(V, amount, axis="z", center=None):
     return J
 
 
-def taper_jacobian(V, amount, axis="z", center=None):
+def taper_jacobian(V: ArrayLike, amount: float, axis: Literal["x", "y", "z"] = "z",
+                   center: ArrayLike | None = None) -> NDArray[np.float64]:
     r"""The Jacobian of :func:`taper`, shape (#V, 3, 3): with ρ = 1 + αt,
 
     .. math::
@@ -495,7 +510,9 @@ def taper_jacobian(V, amount, axis="z", center=None):
     return J
 
 
-def stretch_jacobian(V, amount, axis="z", center=None, preserve_volume=False):
+def stretch_jacobian(V: ArrayLike, amount: float, axis: Literal["x", "y", "z"] = "z",
+                     center: ArrayLike | None = None, preserve_volume: bool = False
+                    ) -> NDArray[np.float64]:
     r"""The Jacobian of :func:`stretch`, shape (#V, 3, 3): the constant diag(σ, σ, 1 + e) in
     (b, c, a), with det J = (1 + e)σ² (1 with ``preserve_volume=True``).
 
@@ -506,7 +523,7 @@ def stretch_jacobian(V, amount, axis="z", center=None, preserve_volume=False):
     [[0.5, 0.0, 0.0], [0.0, 0.5, 0.0], [0.0, 0.0, 4.0]]
     """
     S, e, (a, b, c), J = _jacobian_frame(V, amount, axis, center)
-    sigma = 1.0 / np.sqrt(1.0 + e) if _as_bool(preserve_volume, "preserve_volume") else 1.0
+    sigma = 1.0 / np.sqrt(1.0 + e) if as_bool(preserve_volume, "preserve_volume") else 1.0
     if not e > -1.0:
         raise ValueError(f"amount must be greater than -1, got {e!r}")
     J[:, a, a] = 1.0 + e
@@ -514,7 +531,9 @@ def stretch_jacobian(V, amount, axis="z", center=None, preserve_volume=False):
     return J
 
 
-def bend_jacobian(V, amount, axis="z", center=None, direction=None, region=None):
+def bend_jacobian(V: ArrayLike, amount: float, axis: Literal["x", "y", "z"] = "z",
+                  center: ArrayLike | None = None, direction: Literal["x", "y", "z"] | None = None,
+                  region: tuple[float, float] | None = None) -> NDArray[np.float64]:
     r"""The Jacobian of :func:`bend`, shape (#V, 3, 3), arguments as for :func:`bend`.
 
     Inside the region (θ = κt), in the coordinates (u, t) of the bend's plane (w is kept):
@@ -548,7 +567,7 @@ def bend_jacobian(V, amount, axis="z", center=None, direction=None, region=None)
     return J
 
 
-def transform_normals(J, N):
+def transform_normals(J: ArrayLike, N: ArrayLike) -> NDArray[np.float64]:
     r"""Barr's transformation of normals: n' ∝ det(J) J^{-T} n, the cofactor matrix applied.
 
     A tangent vector t goes to J t; a normal must stay perpendicular to every J t, and
