@@ -1,0 +1,449 @@
+// The browser half of geolab.viz.view3d.View3D: a three.js scene driven by an anywidget model.
+//
+// What the kernel sends (traits, binary where they are arrays):
+//   positions  float32 (#V*3)     faces   uint32 (#F*3)     colors  float32 (#V*3) or empty
+//   points     float32 (#P*3)     net     uint32 (#E*2): the control net's edges, into points
+//   handle, region: vertex indices drawn as red dots / tinted;  labels: [{text, at | vertex | point}]
+//   title, pick ("vertices", "points", "both" or "none"), width (0: fit the cell), height
+// What travels while dragging (custom messages):
+//   browser -> kernel  {type: "drag", target, index, position: [x, y, z], seq}, {type: "release"}
+//   kernel -> browser  {type: "update", target, seq} + buffers [indices uint32, positions float32]
+//                      (no indices: every position), or {type: "ack", seq} when nothing changed.
+// Pacing: at most MAX_IN_FLIGHT drag requests wait for an answer; mouse moves in between only
+// replace the one pending request, so a slow kernel gets the latest position, never a queue.
+// Normals are computed here, after every update; the kernel never sends them.
+import * as THREE from "three";
+import { OrbitControls } from "three/examples/jsm/controls/OrbitControls.js";
+
+const MAX_IN_FLIGHT = 1;
+const ANSWER_TIMEOUT_MS = 10000; // a lost answer (kernel restarted) must not freeze the drag
+const PICK_RADIUS_PX = 14;
+const BASE_COLOR = [0.72, 0.78, 0.88];
+const REGION_COLOR = [0.98, 0.85, 0.45];
+
+function typed(view, Kind) {
+  // A trait's or a message's bytes (DataView, ArrayBuffer or null) as a fresh typed array.
+  if (!view) return new Kind(0);
+  const buffer = view.buffer !== undefined ? view.buffer : view;
+  const offset = view.byteOffset || 0;
+  const length = view.byteLength;
+  return new Kind(buffer.slice(offset, offset + length));
+}
+
+function el_(tag, style, parent) {
+  const node = document.createElement(tag);
+  Object.assign(node.style, style);
+  if (parent) parent.appendChild(node);
+  return node;
+}
+
+function render({ model, el }) {
+  const root = el_("div", { position: "relative", width: "100%", overflow: "hidden",
+    background: "#ffffff", border: "1px solid #d0d0d0", boxSizing: "border-box" }, el);
+  root.className = "geolab-view3d";
+  const titleBox = el_("div", { position: "absolute", top: "4px", left: "0", right: "0",
+    textAlign: "center", font: "600 14px sans-serif", color: "#222", pointerEvents: "none",
+    zIndex: 2 }, root);
+  titleBox.className = "geolab-view3d-title";
+  const labelLayer = el_("div", { position: "absolute", inset: "0", pointerEvents: "none",
+    overflow: "hidden", zIndex: 1 }, root);
+
+  const stats = { updates: 0, sent: 0, frames: 0, picked: null, latencies: [], dropped: 0 };
+  root.geolabStats = stats; // read by the browser test and the benchmark
+
+  const renderer = new THREE.WebGLRenderer({ antialias: true, preserveDrawingBuffer: true });
+  renderer.setPixelRatio(1);
+  renderer.setClearColor(0xffffff, 1);
+  root.appendChild(renderer.domElement);
+  renderer.domElement.style.display = "block";
+
+  const scene = new THREE.Scene();
+  const camera = new THREE.PerspectiveCamera(35, 1, 0.01, 1000);
+  camera.up.set(0, 0, 1);
+  scene.add(camera);
+  scene.add(new THREE.HemisphereLight(0xffffff, 0x8090a0, 1.6));
+  const headlight = new THREE.DirectionalLight(0xffffff, 1.6);
+  headlight.position.set(0.3, 0.6, 1);
+  camera.add(headlight);
+
+  // the mesh, its handle dots, the control points and their net, the dragged point's marker
+  const geometry = new THREE.BufferGeometry();
+  const mesh = new THREE.Mesh(geometry, new THREE.MeshPhongMaterial({
+    vertexColors: true, side: THREE.DoubleSide, shininess: 20,
+    polygonOffset: true, polygonOffsetFactor: 1, polygonOffsetUnits: 1 }));
+  scene.add(mesh);
+  const handleGeometry = new THREE.BufferGeometry();
+  const handleDots = new THREE.Points(handleGeometry, new THREE.PointsMaterial({
+    color: 0xd62728, size: 7, sizeAttenuation: false }));
+  scene.add(handleDots);
+  const pointGeometry = new THREE.BufferGeometry();
+  const pointDots = new THREE.Points(pointGeometry, new THREE.PointsMaterial({
+    color: 0x1f77b4, size: 10, sizeAttenuation: false }));
+  const netLines = new THREE.LineSegments(pointGeometry, new THREE.LineBasicMaterial({
+    color: 0x1f77b4 }));
+  scene.add(pointDots, netLines);
+  const markerGeometry = new THREE.BufferGeometry();
+  markerGeometry.setAttribute("position", new THREE.Float32BufferAttribute([0, 0, 0], 3));
+  const marker = new THREE.Points(markerGeometry, new THREE.PointsMaterial({
+    color: 0x2ca02c, size: 11, sizeAttenuation: false }));
+  marker.visible = false;
+  scene.add(marker);
+
+  let positions = new Float32Array(0);
+  let points = new Float32Array(0);
+  let handle = new Uint32Array(0);
+  let labels = [];
+  let labelNodes = [];
+
+  // ---- drawing on demand ----------------------------------------------------------------
+  let frameRequested = false;
+  const afterFrame = []; // callbacks run once the next picture is drawn (latency measurement)
+  function requestRender() {
+    if (frameRequested) return;
+    frameRequested = true;
+    requestAnimationFrame(draw);
+  }
+  function draw() {
+    frameRequested = false;
+    renderer.render(scene, camera);
+    stats.frames += 1;
+    placeLabels();
+    const now = performance.now();
+    while (afterFrame.length) afterFrame.shift()(now);
+  }
+
+  function size() {
+    const width = model.get("width") || root.clientWidth || 600;
+    const height = model.get("height") || 420;
+    return [width, height];
+  }
+  function resize() {
+    const [w, h] = size();
+    root.style.height = `${h}px`;
+    if (model.get("width")) root.style.width = `${w}px`;
+    renderer.setSize(w, h);
+    camera.aspect = w / h;
+    camera.updateProjectionMatrix();
+    requestRender();
+  }
+
+  // ---- labels: HTML over the canvas, placed where their 3D point projects --------------------
+  const scratch = new THREE.Vector3();
+  function labelPoint(label) {
+    if (label.vertex !== undefined && 3 * label.vertex + 2 < positions.length) {
+      const i = 3 * label.vertex;
+      return scratch.set(positions[i], positions[i + 1], positions[i + 2]);
+    }
+    if (label.point !== undefined && 3 * label.point + 2 < points.length) {
+      const i = 3 * label.point;
+      return scratch.set(points[i], points[i + 1], points[i + 2]);
+    }
+    const at = label.at || [0, 0, 0];
+    return scratch.set(at[0], at[1], at[2]);
+  }
+  function placeLabels() {
+    const [w, h] = [renderer.domElement.width, renderer.domElement.height];
+    labels.forEach((label, k) => {
+      const p = labelPoint(label).project(camera);
+      const node = labelNodes[k];
+      const visible = p.z < 1 && p.z > -1;
+      node.style.display = visible ? "block" : "none";
+      node.style.left = `${((p.x + 1) / 2) * w + 6}px`;
+      node.style.top = `${((1 - p.y) / 2) * h - 8}px`;
+    });
+  }
+  function setLabels() {
+    labels = model.get("labels") || [];
+    labelLayer.replaceChildren();
+    labelNodes = labels.map((label) => {
+      const node = el_("div", { position: "absolute", font: "12px sans-serif", color: "#111",
+        background: "rgba(255,255,255,0.75)", padding: "0 2px", whiteSpace: "nowrap" },
+        labelLayer);
+      node.className = "geolab-view3d-label";
+      node.textContent = String(label.text);
+      return node;
+    });
+    requestRender();
+  }
+  function setTitle() {
+    titleBox.textContent = model.get("title") || "";
+  }
+
+  // ---- geometry from the traits ------------------------------------------------------------
+  function refreshHandle() {
+    const dots = new Float32Array(3 * handle.length);
+    for (let k = 0; k < handle.length; k++) {
+      const i = 3 * handle[k];
+      dots[3 * k] = positions[i]; dots[3 * k + 1] = positions[i + 1]; dots[3 * k + 2] = positions[i + 2];
+    }
+    handleGeometry.setAttribute("position", new THREE.BufferAttribute(dots, 3));
+    handleGeometry.computeBoundingSphere();
+  }
+  function setColors() {
+    const n = positions.length / 3;
+    let colors = typed(model.get("colors"), Float32Array);
+    if (colors.length !== 3 * n) {
+      colors = new Float32Array(3 * n);
+      for (let i = 0; i < n; i++) colors.set(BASE_COLOR, 3 * i);
+    }
+    for (const i of model.get("region") || []) {
+      if (i < n) colors.set(REGION_COLOR, 3 * i);
+    }
+    geometry.setAttribute("color", new THREE.BufferAttribute(colors, 3));
+    handle = Uint32Array.from((model.get("handle") || []).filter((i) => i < n));
+    refreshHandle();
+    requestRender();
+  }
+  function setMesh() {
+    positions = typed(model.get("positions"), Float32Array);
+    const faces = typed(model.get("faces"), Uint32Array);
+    geometry.setAttribute("position", new THREE.BufferAttribute(positions, 3));
+    geometry.setIndex(new THREE.BufferAttribute(faces, 1));
+    geometry.computeVertexNormals();
+    geometry.computeBoundingSphere();
+    mesh.visible = faces.length > 0;
+    setColors();
+  }
+  function setPoints() {
+    points = typed(model.get("points"), Float32Array);
+    const net = typed(model.get("net"), Uint32Array);
+    pointGeometry.setAttribute("position", new THREE.BufferAttribute(points, 3));
+    pointGeometry.setIndex(net.length ? new THREE.BufferAttribute(net, 1) : null);
+    pointGeometry.computeBoundingSphere();
+    pointDots.visible = points.length > 0;
+    netLines.visible = net.length > 0;
+    requestRender();
+  }
+
+  const controls = { target: new THREE.Vector3() }; // replaced by OrbitControls below
+  function frameCamera() {
+    const box = new THREE.Box3();
+    if (positions.length) box.expandByObject(mesh);
+    if (points.length) box.expandByObject(pointDots);
+    if (box.isEmpty()) box.set(new THREE.Vector3(-1, -1, -1), new THREE.Vector3(1, 1, 1));
+    const sphere = box.getBoundingSphere(new THREE.Sphere());
+    const radius = Math.max(sphere.radius, 1e-6);
+    const distance = (1.15 * radius) / Math.sin(THREE.MathUtils.degToRad(camera.fov / 2));
+    const direction = new THREE.Vector3(1.0, -1.6, 1.1).normalize();
+    camera.position.copy(sphere.center).addScaledVector(direction, distance);
+    camera.near = distance / 100;
+    camera.far = distance * 100;
+    camera.updateProjectionMatrix();
+    controls.target.copy(sphere.center);
+    if (controls.update) controls.update();
+    requestRender();
+  }
+
+  // ---- the kernel's answers ----------------------------------------------------------------
+  let inFlight = 0;
+  let pending = null;
+  let drag = null;
+  const sentAt = new Map();
+
+  function applyUpdate(msg, buffers) {
+    const target = msg.target === "points" ? "points" : "mesh";
+    const array = target === "points" ? points : positions;
+    const indices = typed(buffers[0], Uint32Array);
+    const values = typed(buffers[1], Float32Array);
+    if (indices.length === 0 && values.length === array.length) {
+      array.set(values);
+    } else if (values.length === 3 * indices.length) {
+      for (let k = 0; k < indices.length; k++) {
+        const i = 3 * indices[k];
+        if (i + 2 >= array.length) continue;
+        array[i] = values[3 * k]; array[i + 1] = values[3 * k + 1]; array[i + 2] = values[3 * k + 2];
+      }
+    } else {
+      console.warn("geolab View3D: update with", indices.length, "indices and", values.length,
+                   "values ignored");
+      return;
+    }
+    if (target === "points") {
+      pointGeometry.attributes.position.needsUpdate = true;
+      pointGeometry.computeBoundingSphere();
+    } else {
+      geometry.attributes.position.needsUpdate = true;
+      geometry.computeVertexNormals();
+      geometry.computeBoundingSphere();
+      refreshHandle();
+    }
+    stats.updates += 1;
+    const began = msg.seq !== undefined ? sentAt.get(msg.seq) : undefined;
+    if (began !== undefined) {
+      afterFrame.push((now) => {
+        stats.latencies.push(now - began);
+        if (stats.latencies.length > 1000) stats.latencies.shift();
+      });
+    }
+    root.dataset.updates = String(stats.updates);
+    requestRender();
+  }
+
+  function answered(msg) {
+    if (msg.seq !== undefined && sentAt.has(msg.seq)) {
+      sentAt.delete(msg.seq);
+      inFlight = Math.max(0, inFlight - 1);
+    }
+    pump();
+  }
+
+  function pump() {
+    while (inFlight < MAX_IN_FLIGHT && pending) {
+      const request = pending;
+      pending = null;
+      const seq = ++stats.sent;
+      sentAt.set(seq, request.time);
+      inFlight += 1;
+      model.send({ type: "drag", target: request.target, index: request.index,
+                   position: request.position, seq });
+      setTimeout(() => {
+        if (sentAt.has(seq)) { sentAt.delete(seq); inFlight = Math.max(0, inFlight - 1); pump(); }
+      }, ANSWER_TIMEOUT_MS);
+    }
+  }
+
+  model.on("msg:custom", (msg, buffers) => {
+    if (!msg || typeof msg !== "object") return;
+    if (msg.type === "update") applyUpdate(msg, buffers || []);
+    if (msg.type === "update" || msg.type === "ack") answered(msg);
+  });
+
+  // ---- picking and dragging (registered before OrbitControls, so a pick stops the orbit) -------
+  const raycaster = new THREE.Raycaster();
+  const ndc = new THREE.Vector2();
+  const plane = new THREE.Plane();
+  const hit = new THREE.Vector3();
+  const canvas = renderer.domElement;
+
+  function mouseRay(event) {
+    const r = canvas.getBoundingClientRect();
+    ndc.set(((event.clientX - r.left) / r.width) * 2 - 1, -((event.clientY - r.top) / r.height) * 2 + 1);
+    raycaster.setFromCamera(ndc, camera);
+    return r;
+  }
+  function nearestPoint(event, r) {
+    // the control point nearest the mouse on screen, within PICK_RADIUS_PX
+    let best = -1, bestD = PICK_RADIUS_PX * PICK_RADIUS_PX;
+    const v = new THREE.Vector3();
+    for (let i = 0; i < points.length / 3; i++) {
+      v.set(points[3 * i], points[3 * i + 1], points[3 * i + 2]).project(camera);
+      const dx = ((v.x + 1) / 2) * r.width - (event.clientX - r.left);
+      const dy = ((1 - v.y) / 2) * r.height - (event.clientY - r.top);
+      if (dx * dx + dy * dy < bestD && v.z < 1) { bestD = dx * dx + dy * dy; best = i; }
+    }
+    return best;
+  }
+  function nearestVertex() {
+    // the corner, nearest the hit, of the first face the ray meets
+    if (!mesh.visible) return -1;
+    const hits = raycaster.intersectObject(mesh, false);
+    if (!hits.length || !hits[0].face) return -1;
+    const { a, b, c } = hits[0].face;
+    let best = -1, bestD = Infinity;
+    for (const i of [a, b, c]) {
+      const d = hit.set(positions[3 * i], positions[3 * i + 1], positions[3 * i + 2])
+        .distanceToSquared(hits[0].point);
+      if (d < bestD) { bestD = d; best = i; }
+    }
+    return best;
+  }
+
+  canvas.addEventListener("pointerdown", (event) => {
+    const pick = model.get("pick");
+    if (event.button !== 0 || pick === "none" || event.shiftKey || event.ctrlKey) return;
+    const r = mouseRay(event);
+    let target = null, index = -1;
+    if (pick === "points" || pick === "both") {
+      index = nearestPoint(event, r);
+      if (index >= 0) target = "points";
+    }
+    if (target === null && (pick === "vertices" || pick === "both")) {
+      index = nearestVertex();
+      if (index >= 0) target = "mesh";
+    }
+    if (target === null) return; // nothing under the mouse: orbit
+    event.stopImmediatePropagation();
+    event.preventDefault();
+    canvas.setPointerCapture(event.pointerId);
+    const array = target === "points" ? points : positions;
+    const start = new THREE.Vector3(array[3 * index], array[3 * index + 1], array[3 * index + 2]);
+    const normal = camera.getWorldDirection(new THREE.Vector3());
+    plane.setFromNormalAndCoplanarPoint(normal, start);
+    // the offset keeps the picked item where it was under the mouse, however off-centre the click
+    const offset = raycaster.ray.intersectPlane(plane, hit) ? start.clone().sub(hit) : new THREE.Vector3();
+    drag = { target, index, offset, pointerId: event.pointerId };
+    stats.picked = { target, index };
+    root.dataset.picked = `${target}:${index}`;
+    markerGeometry.attributes.position.setXYZ(0, start.x, start.y, start.z);
+    markerGeometry.attributes.position.needsUpdate = true;
+    marker.visible = true;
+    model.send({ type: "pick", target, index });
+    requestRender();
+  });
+  canvas.addEventListener("pointermove", (event) => {
+    if (!drag || event.pointerId !== drag.pointerId) return;
+    event.stopImmediatePropagation();
+    mouseRay(event);
+    if (!raycaster.ray.intersectPlane(plane, hit)) return;
+    hit.add(drag.offset);
+    markerGeometry.attributes.position.setXYZ(0, hit.x, hit.y, hit.z); // follows the mouse now
+    markerGeometry.attributes.position.needsUpdate = true;
+    if (pending) stats.dropped += 1; // replaced before it was sent: no queue builds up
+    pending = { target: drag.target, index: drag.index, position: [hit.x, hit.y, hit.z],
+                time: performance.now() };
+    pump();
+    requestRender();
+  });
+  function release(event) {
+    if (!drag || event.pointerId !== drag.pointerId) return;
+    event.stopImmediatePropagation();
+    model.send({ type: "release", target: drag.target, index: drag.index });
+    drag = null;
+    marker.visible = false;
+    requestRender();
+  }
+  canvas.addEventListener("pointerup", release);
+  canvas.addEventListener("pointercancel", release);
+
+  const orbit = new OrbitControls(camera, canvas);
+  orbit.enableDamping = false;
+  orbit.addEventListener("change", requestRender);
+  controls.target = orbit.target;
+  controls.update = () => orbit.update();
+
+  // ---- traits --------------------------------------------------------------------------------
+  model.on("change:positions", setMesh);
+  model.on("change:faces", setMesh);
+  model.on("change:colors", setColors);
+  model.on("change:region", setColors);
+  model.on("change:handle", setColors);
+  model.on("change:points", setPoints);
+  model.on("change:net", setPoints);
+  model.on("change:labels", setLabels);
+  model.on("change:title", setTitle);
+  model.on("change:width", resize);
+  model.on("change:height", resize);
+  model.on("change:camera_reset", frameCamera);
+
+  setTitle();
+  setMesh();
+  setPoints();
+  setLabels();
+  let observer = null;
+  if (typeof ResizeObserver !== "undefined") {
+    observer = new ResizeObserver(() => { if (!model.get("width")) resize(); });
+    observer.observe(el);
+  }
+  // the cell's width is known once the output is attached: size and frame then
+  requestAnimationFrame(() => { resize(); frameCamera(); root.dataset.ready = "1"; });
+
+  return () => {
+    if (observer) observer.disconnect();
+    orbit.dispose();
+    geometry.dispose(); handleGeometry.dispose(); pointGeometry.dispose(); markerGeometry.dispose();
+    renderer.dispose();
+    renderer.forceContextLoss(); // give the WebGL context back: the browser allows only a few
+  };
+}
+
+export default { render };
