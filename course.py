@@ -289,6 +289,7 @@ def lab(args):
     ensure_venv()
     ensure_installed("course")
     cmd = [bin_dir() / "jupyter", "lab", "--ServerApp.root_dir={}".format(ROOT),
+           "--ServerApp.jpserver_extensions=geolab.viz.view3d.nodelay=True",  # TCP_NODELAY
            "--LabApp.default_url=/lab/tree/notebooks"]
     if hasattr(os, "geteuid") and os.geteuid() == 0:
         cmd.append("--allow-root")  # JupyterLab refuses root otherwise

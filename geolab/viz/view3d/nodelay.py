@@ -1,0 +1,62 @@
+"""A Jupyter server extension: TCP_NODELAY on kernel websockets.
+
+jupyter_server never sets TCP_NODELAY on the kernel's websocket, so Nagle's algorithm holds a
+small message back until the previous one is acknowledged, and with delayed ACKs that is tens of
+milliseconds (issue 18 measured a slider's round trip at 48 ms without it, 5.6 ms with it). A drag
+in :class:`geolab.viz.view3d.View3D` is a stream of small messages, so it feels that delay on
+every update. Tornado's ``WebSocketHandler.set_nodelay(True)`` turns the algorithm off for one
+connection; this extension calls it as each kernel websocket opens.
+
+Enable it with ``--ServerApp.jpserver_extensions geolab.viz.view3d.nodelay=True`` (``course.py
+lab`` does), or in a server's configuration::
+
+    c.ServerApp.jpserver_extensions = {"geolab.viz.view3d.nodelay": True}
+"""
+
+from __future__ import annotations
+
+import functools
+import logging
+
+__all__ = ["patch_handler", "set_nodelay"]
+
+_MARK = "_geolab_nodelay"
+log = logging.getLogger(__name__)
+
+
+def set_nodelay(handler):
+    """Turn Nagle's algorithm off on one websocket handler's connection; True if it was done."""
+    try:
+        handler.set_nodelay(True)
+    except Exception as exc:  # no stream yet, or a transport without the option: carry on
+        log.debug("TCP_NODELAY not set on %r: %s", handler, exc)
+        return False
+    return True
+
+
+def patch_handler(handler_class):
+    """Wrap ``handler_class.open`` so that it sets TCP_NODELAY first; False if already done."""
+    original = handler_class.open
+    if getattr(original, _MARK, False):
+        return False
+
+    @functools.wraps(original)
+    def open(self, *args, **kwargs):  # noqa: A001 (tornado's name)
+        set_nodelay(self)
+        return original(self, *args, **kwargs)
+
+    setattr(open, _MARK, True)
+    handler_class.open = open
+    return True
+
+
+def _jupyter_server_extension_points():
+    return [{"module": "geolab.viz.view3d.nodelay"}]
+
+
+def _load_jupyter_server_extension(serverapp):
+    from jupyter_server.services.kernels.websocket import KernelWebsocketHandler
+
+    patched = patch_handler(KernelWebsocketHandler)
+    serverapp.log.info("geolab: TCP_NODELAY on kernel websockets (%s)",
+                       "enabled" if patched else "already enabled")
