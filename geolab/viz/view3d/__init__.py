@@ -28,19 +28,16 @@ Drag the handle of a mesh editor; the region follows through the prefactored sol
 >>> from geolab.viz.view3d import _example_plate
 >>> V, F = _example_plate()                     # a 12 x 12 plate, z = 0
 >>> handle = [int(np.argmin(np.linalg.norm(V - [0.5, 0.5, 0], axis=1)))]
->>> fixed = np.flatnonzero((V[:, 0] < 0.05) | (V[:, 0] > 0.95))
->>> editor = geolab.LaplacianEditor(V, F, handles=list(fixed) + handle)
->>> rest = V[editor.handles]
+>>> roi = np.flatnonzero(np.linalg.norm(V - V[handle[0]], axis=1) < 0.3)
+>>> editor = geolab.LaplacianEditor(V, F, handles=handle, roi=roi)
 >>> def follow(index, position):
-...     targets = rest.copy()
-...     targets[-1] = position                  # the dragged handle; the fixed ones stay
-...     return editor.deform(targets)           # all positions: the view sends what changed
+...     return editor.deform([position])        # all positions: the view sends what changed
 >>> view = View3D(V, F, handle=handle, on_drag=follow, title="drag the red vertex",
 ...               picture=False)
 >>> sent = view.simulate_drag(handle[0], [0.5, 0.5, 0.2])   # what a mouse move does
 >>> round(float(view.vertices[handle[0], 2]), 2)   # held softly (w = 1): short of 0.2
-0.18
->>> 0 < sent["changed"] < len(V)                # the fixed border did not travel
+0.17
+>>> sent["changed"] <= len(roi) < len(V)        # only the region travelled
 True
 """
 
