@@ -19,9 +19,9 @@ from pathlib import Path
 import pytest
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))  # the helpers in tests/browser/
-from browser.page import JS_CLEAR_AND_RUN, JS_OPEN, VIEWPORT, wait_for_run  # noqa: E402
-from browser.server import ARTIFACTS, ROOT, Lab  # noqa: E402
-from browser.suite import CHROMIUM_ARGS  # noqa: E402
+from browser.page import JS_CLEAR_AND_RUN, JS_OPEN, VIEWPORT, wait_for_run
+from browser.server import ARTIFACTS, ROOT, Lab
+from browser.suite import CHROMIUM_ARGS
 
 pytestmark = pytest.mark.xdist_group("browser-view3d")
 
@@ -73,7 +73,8 @@ JS_VIEW = """() => {
     const box = root.querySelector('canvas').getBoundingClientRect();
     const labels = [...root.querySelectorAll('.geolab-view3d-label')].map(n => {
         const r = n.getBoundingClientRect();
-        return {text: n.textContent, x: r.left - 6, y: r.top + 8, shown: n.style.display !== 'none'};
+        return {text: n.textContent, x: r.left - 6, y: r.top + 8,
+                shown: n.style.display !== 'none'};
     });
     const s = root.geolabStats;
     return {canvas: {x: box.left, y: box.top, width: box.width, height: box.height},
@@ -95,7 +96,7 @@ def _changed(before, after, box):
 
     a = np.asarray(Image.open(io.BytesIO(before)).convert("RGB"), dtype=int)
     b = np.asarray(Image.open(io.BytesIO(after)).convert("RGB"), dtype=int)
-    x0, y0, x1, y1 = (int(round(v)) for v in box)
+    x0, y0, x1, y1 = (round(v) for v in box)
     diff = np.abs(a - b).max(axis=2)[max(y0, 0):y1, max(x0, 0):x1] > 24
     return float(diff.mean()) if diff.size else 0.0
 

@@ -20,7 +20,7 @@ import pytest
 
 pytest.importorskip("anywidget", reason="anywidget is in the plot extra")
 
-from geolab.viz.view3d import View3D, _example_plate, nodelay  # noqa: E402
+from geolab.viz.view3d import View3D, _example_plate, nodelay
 
 ROOT = Path(__file__).resolve().parents[1]
 JS = ROOT / "js"
@@ -181,7 +181,7 @@ def test_point_drag_moves_the_point_and_a_callback_may_move_the_mesh_too(wire):
                             "position": [2.0, 0, 1], "seq": 1}, [])
     assert sent[-1][0] == {"type": "update", "target": "points", "seq": 1}
     np.testing.assert_array_equal(view.control_points[1], [2, 0, 1])
-    lifted = np.array(view.vertices) + [0, 0, 1]
+    lifted = np.array(view.vertices) + np.array([0.0, 0, 1])
     view.on_drag_point = lambda index, position: {
         "points": ([index], position[None]), "mesh": lifted}
     view._on_message(view, {"type": "drag", "target": "points", "index": 0,
@@ -305,7 +305,7 @@ def test_extension_points_and_loading_patch_the_kernel_websocket(monkeypatch):
     messages = []
 
     class App:
-        class log:  # noqa: N801
+        class log:
             info = staticmethod(lambda *args: messages.append(args[0] % args[1:]))
 
     nodelay._load_jupyter_server_extension(App)

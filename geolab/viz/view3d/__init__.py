@@ -324,9 +324,10 @@ class View3D(anywidget.AnyWidget):
 
     def _send_result(self, result, seq):
         todo = [(k, v) for k, v in result.items() if v is not None]
-        for k in todo:
-            if k[0] not in ("mesh", "points"):
-                raise ValueError(f"a drag callback's dict may hold 'mesh' and 'points', got {k[0]!r}")
+        for key, _ in todo:
+            if key not in ("mesh", "points"):
+                raise ValueError(f"a drag callback's dict may hold 'mesh' and 'points', got "
+                                 f"{key!r}")
         if not todo:
             self.send({"type": "ack", "seq": seq})
         for j, (target, update) in enumerate(todo):

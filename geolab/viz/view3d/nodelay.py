@@ -41,7 +41,7 @@ def patch_handler(handler_class):
         return False
 
     @functools.wraps(original)
-    def open(self, *args, **kwargs):  # noqa: A001 (tornado's name)
+    def open(self, *args, **kwargs):
         set_nodelay(self)
         return original(self, *args, **kwargs)
 
