@@ -80,7 +80,18 @@ JS_VIEW = """() => {
     return {canvas: {x: box.left, y: box.top, width: box.width, height: box.height},
             title: root.querySelector('.geolab-view3d-title').textContent, labels,
             picked: root.dataset.picked || null, updates: s.updates, sent: s.sent,
-            frames: s.frames, latencies: s.latencies.slice(), dropped: s.dropped};
+            frames: s.frames, latencies: s.latencies.slice(), dropped: s.dropped,
+            answered: s.answered, maxInFlight: s.maxInFlight};
+}"""
+
+
+JS_RUN = """async (code) => {
+    const k = window.jupyterapp.shell.currentWidget.sessionContext.session.kernel;
+    const f = k.requestExecute({code});
+    let out = '';
+    f.onIOPub = m => { if (m.header.msg_type === 'stream') out += m.content.text; };
+    await f.done;
+    return out;
 }"""
 
 
@@ -126,7 +137,7 @@ def lab(tmp_path_factory):
 
 
 def test_drag_picks_the_handle_and_moves_the_mesh_there(lab):
-    page, server = lab
+    page = lab[0]
     path = _write_notebook()
     page.evaluate(JS_OPEN, path)
     page.evaluate(JS_CLEAR_AND_RUN)
@@ -158,14 +169,7 @@ def test_drag_picks_the_handle_and_moves_the_mesh_there(lab):
     page.mouse.up()
     picked = _poll(page, "() => (document.querySelector('.geolab-view3d') || {dataset: {}})"
                          ".dataset.picked || null", limit=10)
-    handle = json.loads(page.evaluate("""async () => {
-        const k = window.jupyterapp.shell.currentWidget.sessionContext.session.kernel;
-        const f = k.requestExecute({code: 'print(handle)'});
-        let out = '';
-        f.onIOPub = m => { if (m.header.msg_type === 'stream') out += m.content.text; };
-        await f.done;
-        return out;
-    }""").strip())
+    handle = json.loads(page.evaluate(JS_RUN, "print(handle)").strip())
     assert picked == f"mesh:{handle}", f"the mouse picked {picked}, the handle is {handle}"
     # the kernel answered (the last answer arrives after the mouse is released)
     assert _poll(page, "() => { const r = document.querySelector('.geolab-view3d');"
@@ -191,5 +195,55 @@ def test_drag_picks_the_handle_and_moves_the_mesh_there(lab):
     (ARTIFACTS / "view3d-after.png").write_bytes(after)
     assert near > 0.05, f"the mesh did not move where the handle is: {report}"
     assert far < 0.01, f"the mesh moved far from the handle: {report}"
+    # the kernel saw the handle's index in every request
+    assert json.loads(page.evaluate(JS_RUN, "print(sorted(set(moves)))")) == [handle]
+
+
+def test_a_slow_kernel_gets_the_latest_position_not_a_queue(lab):
+    """With a callback taking 0.3 s, 20 mouse moves in about 1 s: one request at a time, the
+    moves in between replace the pending one, and the last answer is for the last position."""
+    page = lab[0]
+    view = page.evaluate(JS_VIEW)
+    if not view:
+        pytest.skip("the widget is not shown: see the drag test's failure")
+    page.evaluate(JS_RUN, "import time\n"
+                          "def slow(index, position):\n"
+                          "    time.sleep(0.3)\n"
+                          "    return follow(index, position)\n"
+                          "view.on_drag = slow\n"
+                          "n_moves = len(moves)")
+    hx, hy = view["labels"][0]["x"], view["labels"][0]["y"]  # the handle, wherever it is now
+    sent0, answered0 = view["sent"], view["answered"]
+    page.mouse.move(hx, hy)
+    page.mouse.down()
+    # the moves are dispatched in the page, 50 ms apart: playwright's own mouse.move waits for
+    # Chromium to draw a frame, which on a loaded machine can take longer than the slow kernel
+    page.evaluate("""async ([x, y]) => {
+        const canvas = document.querySelector('.geolab-view3d canvas');
+        for (let k = 1; k <= 20; k++) {
+            canvas.dispatchEvent(new PointerEvent('pointermove', {clientX: x, clientY: y + 2 * k,
+                pointerId: 1, pointerType: 'mouse', isPrimary: true, bubbles: true}));
+            await new Promise(r => setTimeout(r, 50));
+        }
+    }""", [hx, hy])
+    page.mouse.up()
+    settled = _poll(page, """() => { const s = document.querySelector('.geolab-view3d').geolabStats;
+        return s.answered === s.sent ? s.sent : 0; }""", limit=WAIT)
+    view = page.evaluate(JS_VIEW)
+    calls = int(page.evaluate(JS_RUN, "print(len(moves) - n_moves)"))
+    sent = settled - sent0
+    record = {"moves": 20, "requests": sent, "answered": view["answered"] - answered0,
+              "kernel_calls": calls, "max_in_flight": view["maxInFlight"]}
+    (ARTIFACTS / "report-view3d-slow.json").write_text(json.dumps(record, indent=2))
+    assert view["maxInFlight"] == 1, record
+    assert 1 <= sent < 12, f"a request per mouse move queued up on the slow kernel: {record}"
+    assert calls == sent, record
+    # the last request carried the last mouse position: the handle sits under the mouse's end
+    end = page.evaluate(JS_VIEW)["labels"][0]
+    assert abs(end["y"] - (hy + 40)) < 6 and abs(end["x"] - hx) < 6, (end, hx, hy + 40)
+
+
+def test_the_server_loaded_the_nodelay_extension(lab):
+    _, server = lab
     log = server.log_path.read_text()
     assert "geolab: TCP_NODELAY on kernel websockets (enabled)" in log

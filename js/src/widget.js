@@ -48,7 +48,8 @@ function render({ model, el }) {
   const labelLayer = el_("div", { position: "absolute", inset: "0", pointerEvents: "none",
     overflow: "hidden", zIndex: 1 }, root);
 
-  const stats = { updates: 0, sent: 0, frames: 0, picked: null, latencies: [], dropped: 0 };
+  const stats = { updates: 0, sent: 0, answered: 0, frames: 0, picked: null, latencies: [],
+    dropped: 0, maxInFlight: 0 };
   root.geolabStats = stats; // read by the browser test and the benchmark
 
   const renderer = new THREE.WebGLRenderer({ antialias: true, preserveDrawingBuffer: true });
@@ -283,6 +284,7 @@ function render({ model, el }) {
     if (msg.seq !== undefined && sentAt.has(msg.seq)) {
       sentAt.delete(msg.seq);
       inFlight = Math.max(0, inFlight - 1);
+      stats.answered += 1;
     }
     pump();
   }
@@ -294,6 +296,7 @@ function render({ model, el }) {
       const seq = ++stats.sent;
       sentAt.set(seq, request.time);
       inFlight += 1;
+      stats.maxInFlight = Math.max(stats.maxInFlight, inFlight);
       model.send({ type: "drag", target: request.target, index: request.index,
                    position: request.position, seq });
       setTimeout(() => {
