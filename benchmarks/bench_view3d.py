@@ -10,15 +10,25 @@ with the shown positions, packed as uint32 indices and float32 positions and han
 comm). Printed per size and path: the kernel time per update (best of several, and median), the
 payload bytes per update, and those bytes against a full frame (every position as float32).
 
-What is not measured here: the websocket and the browser (updates applied per second, latency
-from mouse to picture, drawing rate); tests/test_browser_view3d.py records those for its small
-mesh in artifacts/browser/report-view3d.json.
+With ``--browser`` the same drags run in JupyterLab in Chromium (software WebGL; the server
+started by course.py lab, as in tests/test_browser_view3d.py): the handle is grabbed with the
+mouse, then moves are dispatched in the page at 60 per second for a few seconds, and printed are
+the updates applied per second in the browser, the latency from a mouse move to the picture
+drawn with its answer (median and 90th percentile), the frames drawn per second, and how many
+moves were replaced before they were sent (the pacing at work).
 
-Run with ``python benchmarks/bench_view3d.py`` (about a minute on one core).
+Run with ``python benchmarks/bench_view3d.py [--browser]`` (seconds; a few minutes with
+``--browser``).
 """
 
+import argparse
+import json
+import shutil
 import statistics
+import sys
+import tempfile
 import time
+from pathlib import Path
 
 import numpy as np
 
@@ -70,5 +80,132 @@ def main():
         print(f"{'':>8} {'':>7}  (editor set-up, factorisation: {setup:.2f} s)")
 
 
+NOTEBOOK_SETUP = """\
+import numpy as np
+from geolab import LaplacianEditor, select_sphere, torus
+from geolab.viz.view3d import View3D
+views = {}
+def make(nu, nv):
+    V, F = torus(R=1.0, r=0.35, nu=nu, nv=nv)
+    c = np.array([1.35, 0.0, 0.0])
+    handle = select_sphere(V, c, 0.2)
+    roi = select_sphere(V, c, 0.8)
+    editor = LaplacianEditor(V, F, handles=handle, roi=roi)
+    centre = int(handle[np.argmin(np.linalg.norm(V[handle] - c, axis=1))])
+    rest = V[handle]
+    paths = {"affine": lambda i, p: editor.deform_affine(np.eye(3), p - V[i]),
+             "solve": lambda i, p: editor.deform(rest + (p - V[i]))}
+    view = View3D(V, F, handle=[centre], region=roi, width=720, height=480, picture=False,
+                  labels=[("handle", ("vertex", centre))], title=f"{len(V)} vertices")
+    view.paths = paths
+    view.on_drag = paths["affine"]
+    return view
+"""
+
+JS_STATS = """() => { const r = document.querySelector('.geolab-view3d');
+    if (!r || r.dataset.ready !== '1') return null;
+    const l = r.querySelector('.geolab-view3d-label').getBoundingClientRect();
+    const s = r.geolabStats;
+    return {x: l.left - 6, y: l.top + 8, updates: s.updates, sent: s.sent, answered: s.answered,
+            frames: s.frames, dropped: s.dropped, latencies: s.latencies.slice()}; }"""
+
+JS_MOVES = """async ([x, y, seconds]) => {
+    const canvas = document.querySelector('.geolab-view3d canvas');
+    const s = document.querySelector('.geolab-view3d').geolabStats;
+    s.latencies.length = 0;
+    const began = performance.now();
+    let k = 0;
+    while (performance.now() - began < 1000 * seconds) {
+        k += 1;  // up and down along a line, 60 moves a second
+        const dy = 60 * Math.sin(k / 20);
+        canvas.dispatchEvent(new PointerEvent('pointermove', {clientX: x, clientY: y - dy,
+            pointerId: 1, pointerType: 'mouse', isPrimary: true, bubbles: true}));
+        await new Promise(r => setTimeout(r, 1000 / 60));
+    }
+    return k;
+}"""
+
+
+def browser(seconds=4.0):
+    root = Path(__file__).resolve().parents[1]
+    sys.path.insert(0, str(root / "tests"))
+    import nbformat
+    from browser.page import JS_CLEAR_AND_RUN, JS_OPEN, VIEWPORT, wait_for_run
+    from browser.server import ARTIFACTS, Lab
+    from browser.suite import CHROMIUM_ARGS
+    from playwright.sync_api import sync_playwright
+
+    run_js = """async (code) => {
+        const k = window.jupyterapp.shell.currentWidget.sessionContext.session.kernel;
+        const f = k.requestExecute({code}); await f.done; }"""
+    ARTIFACTS.mkdir(parents=True, exist_ok=True)
+    path = ARTIFACTS / "bench_view3d.ipynb"
+    nb = nbformat.v4.new_notebook()
+    nb.cells = [nbformat.v4.new_code_cell(NOTEBOOK_SETUP)]
+    nb.metadata["kernelspec"] = {"name": "python3", "display_name": "Python 3",
+                                 "language": "python"}
+    nbformat.write(nb, path)
+    results = []
+    with tempfile.TemporaryDirectory() as tmp:
+        server = Lab(Path(tmp))
+        try:
+            server.wait_until_up()
+            with sync_playwright() as p:
+                chromium = p.chromium.launch(executable_path=shutil.which("chromium"),
+                                             args=CHROMIUM_ARGS)
+                page = chromium.new_page(viewport=VIEWPORT)
+                page.set_default_timeout(120_000)
+                page.goto(f"{server.url}/lab?token={server.token}")
+                page.wait_for_function("window.jupyterapp && window.jupyterapp.shell")
+                page.evaluate("async () => { await window.jupyterapp.restored; }")
+                page.evaluate(JS_OPEN, path.relative_to(root).as_posix())
+                page.evaluate(JS_CLEAR_AND_RUN)
+                wait_for_run(page, path.name)
+                for n, (nu, nv) in SIZES.items():
+                    page.evaluate(run_js, "from IPython.display import display, clear_output\n"
+                                  "clear_output()\n"
+                                  f"view = make({nu}, {nv}); display(view)")
+                    deadline = time.monotonic() + 120
+                    while not page.evaluate(JS_STATS) and time.monotonic() < deadline:
+                        time.sleep(0.3)
+                    for name in ("affine", "solve"):
+                        page.evaluate(run_js, f"view.on_drag = view.paths[{name!r}]")
+                        s0 = page.evaluate(JS_STATS)
+                        page.mouse.move(s0["x"], s0["y"])
+                        page.mouse.down()
+                        t0 = time.monotonic()
+                        moves = page.evaluate(JS_MOVES, [s0["x"], s0["y"], seconds])
+                        elapsed = time.monotonic() - t0
+                        page.mouse.up()
+                        s1 = page.evaluate(JS_STATS)
+                        lat = sorted(s1["latencies"])
+                        results.append({
+                            "vertices": n, "path": name, "moves": moves,
+                            "updates_per_s": (s1["updates"] - s0["updates"]) / elapsed,
+                            "frames_per_s": (s1["frames"] - s0["frames"]) / elapsed,
+                            "latency_ms_median": lat[len(lat) // 2] if lat else None,
+                            "latency_ms_p90": lat[int(0.9 * len(lat))] if lat else None,
+                            "replaced": s1["dropped"] - s0["dropped"]})
+                        time.sleep(1.0)  # the last answer lands before the next run
+                chromium.close()
+        finally:
+            server.stop()
+    (ARTIFACTS / "bench-view3d-browser.json").write_text(json.dumps(results, indent=2))
+    print(f"\nIn Chromium (software WebGL, headless), moves at 60/s for {seconds:.0f} s:")
+    print(f"{'#V':>8}  {'path':<8} {'updates/s':>10} {'frames/s':>9} {'latency ms':>11} "
+          f"{'p90 ms':>7} {'moves':>6} {'replaced':>9}")
+    for r in results:
+        med = "-" if r["latency_ms_median"] is None else f"{r['latency_ms_median']:.0f}"
+        p90 = "-" if r["latency_ms_p90"] is None else f"{r['latency_ms_p90']:.0f}"
+        print(f"{r['vertices']:>8}  {r['path']:<8} {r['updates_per_s']:>10.1f} "
+              f"{r['frames_per_s']:>9.1f} {med:>11} {p90:>7} {r['moves']:>6} {r['replaced']:>9}")
+
+
 if __name__ == "__main__":
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--browser", action="store_true",
+                        help="also drag in JupyterLab in Chromium and measure there")
+    args = parser.parse_args()
     main()
+    if args.browser:
+        browser()

@@ -46,11 +46,15 @@ from __future__ import annotations
 import base64
 from pathlib import Path
 
-import anywidget
 import numpy as np
-import traitlets
 
 from geolab.checks import as_faces, as_float_array, as_integer_array, as_vertices
+
+from ..._optional import require as _require
+
+_require("anywidget", "plot", "geolab.viz.view3d")  # a clear message when it is missing
+import anywidget  # noqa: E402
+import traitlets  # noqa: E402 (comes with ipywidgets, which anywidget needs)
 
 __all__ = ["View3D"]
 
