@@ -99,30 +99,32 @@ def make(nu, nv):
                   labels=[("handle", ("vertex", centre))], title=f"{len(V)} vertices")
     view.paths = paths
     view.on_drag = paths["affine"]
+    views[len(V)] = view
     return view
 """
 
-JS_STATS = """() => { const r = document.querySelector('.geolab-view3d');
+JS_STATS = """(k) => { const r = document.querySelectorAll('.geolab-view3d')[k];
     if (!r || r.dataset.ready !== '1') return null;
     const l = r.querySelector('.geolab-view3d-label').getBoundingClientRect();
     const s = r.geolabStats;
     return {x: l.left - 6, y: l.top + 8, updates: s.updates, sent: s.sent, answered: s.answered,
             frames: s.frames, dropped: s.dropped, latencies: s.latencies.slice()}; }"""
 
-JS_MOVES = """async ([x, y, seconds]) => {
-    const canvas = document.querySelector('.geolab-view3d canvas');
-    const s = document.querySelector('.geolab-view3d').geolabStats;
+JS_MOVES = """async ([k, x, y, seconds]) => {
+    const root = document.querySelectorAll('.geolab-view3d')[k];
+    const canvas = root.querySelector('canvas');
+    const s = root.geolabStats;
     s.latencies.length = 0;
     const began = performance.now();
-    let k = 0;
+    let m = 0;
     while (performance.now() - began < 1000 * seconds) {
-        k += 1;  // up and down along a line, 60 moves a second
-        const dy = 60 * Math.sin(k / 20);
+        m += 1;  // up and down along a line, 60 moves a second
+        const dy = 60 * Math.sin(m / 20);
         canvas.dispatchEvent(new PointerEvent('pointermove', {clientX: x, clientY: y - dy,
             pointerId: 1, pointerType: 'mouse', isPrimary: true, bubbles: true}));
         await new Promise(r => setTimeout(r, 1000 / 60));
     }
-    return k;
+    return m;
 }"""
 
 
@@ -141,7 +143,8 @@ def browser(seconds=4.0):
     ARTIFACTS.mkdir(parents=True, exist_ok=True)
     path = ARTIFACTS / "bench_view3d.ipynb"
     nb = nbformat.v4.new_notebook()
-    nb.cells = [nbformat.v4.new_code_cell(NOTEBOOK_SETUP)]
+    nb.cells = [nbformat.v4.new_code_cell(NOTEBOOK_SETUP)] + [
+        nbformat.v4.new_code_cell(f"make({nu}, {nv})") for nu, nv in SIZES.values()]
     nb.metadata["kernelspec"] = {"name": "python3", "display_name": "Python 3",
                                  "language": "python"}
     nbformat.write(nb, path)
@@ -161,23 +164,22 @@ def browser(seconds=4.0):
                 page.evaluate(JS_OPEN, path.relative_to(root).as_posix())
                 page.evaluate(JS_CLEAR_AND_RUN)
                 wait_for_run(page, path.name)
-                for n, (nu, nv) in SIZES.items():
-                    page.evaluate(run_js, "from IPython.display import display, clear_output\n"
-                                  "clear_output()\n"
-                                  f"view = make({nu}, {nv}); display(view)")
+                for k, n in enumerate(SIZES):
                     deadline = time.monotonic() + 120
-                    while not page.evaluate(JS_STATS) and time.monotonic() < deadline:
+                    while not page.evaluate(JS_STATS, k) and time.monotonic() < deadline:
                         time.sleep(0.3)
+                    page.locator(".geolab-view3d canvas").nth(k).scroll_into_view_if_needed()
+                    time.sleep(0.5)
                     for name in ("affine", "solve"):
-                        page.evaluate(run_js, f"view.on_drag = view.paths[{name!r}]")
-                        s0 = page.evaluate(JS_STATS)
+                        page.evaluate(run_js, f"views[{n}].on_drag = views[{n}].paths[{name!r}]")
+                        s0 = page.evaluate(JS_STATS, k)
                         page.mouse.move(s0["x"], s0["y"])
                         page.mouse.down()
                         t0 = time.monotonic()
-                        moves = page.evaluate(JS_MOVES, [s0["x"], s0["y"], seconds])
+                        moves = page.evaluate(JS_MOVES, [k, s0["x"], s0["y"], seconds])
                         elapsed = time.monotonic() - t0
                         page.mouse.up()
-                        s1 = page.evaluate(JS_STATS)
+                        s1 = page.evaluate(JS_STATS, k)
                         lat = sorted(s1["latencies"])
                         results.append({
                             "vertices": n, "path": name, "moves": moves,
