@@ -352,3 +352,30 @@ def test_extension_sets_the_socket_option_on_a_real_websocket(patched):
 
     asyncio.run(run())
     assert seen == [1 if patched else 0]
+
+
+def test_kernel_memory_does_not_grow_over_1000_updates(plate):
+    """1,000 drag updates (callback, diff, packing, send) leave the Python heap where 100 did:
+    nothing is kept per update (the browser's side is for the next session's browser test)."""
+    import tracemalloc
+
+    V, F = plate
+    view = View3D(V, F, picture=False,
+                  on_drag=lambda i, p: (np.arange(len(V)), V + p[None, :]))
+
+    def drag(count, start):
+        for k in range(start, start + count):
+            view.simulate_drag(0, [0.0, 0.0, 1e-3 * k])
+
+    drag(100, 0)  # warm up: caches, first allocations
+    tracemalloc.start()
+    try:
+        drag(100, 100)
+        first = tracemalloc.take_snapshot()
+        drag(1000, 200)
+        second = tracemalloc.take_snapshot()
+    finally:
+        tracemalloc.stop()
+    growth = sum(s.size_diff for s in second.compare_to(first, "filename"))
+    assert growth < 64 * 1024, f"the heap grew by {growth} bytes over 1,000 updates"
+    assert view.sent_bytes == 1200 * 16 * len(V)
