@@ -52,7 +52,10 @@ function render({ model, el }) {
     dropped: 0, maxInFlight: 0 };
   root.geolabStats = stats; // read by the browser test and the benchmark
 
-  const renderer = new THREE.WebGLRenderer({ antialias: true, preserveDrawingBuffer: true });
+  // no multisampling and no preserved buffer: both cost a lot in software WebGL (SwiftShader),
+  // which is what a CPU-only hub's browsers and the headless test use
+  const renderer = new THREE.WebGLRenderer({ antialias: false, preserveDrawingBuffer: false,
+    powerPreference: "high-performance" });
   renderer.setPixelRatio(1);
   renderer.setClearColor(0xffffff, 1);
   root.appendChild(renderer.domElement);
