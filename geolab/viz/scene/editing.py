@@ -208,3 +208,4 @@ def png_bytes(plotter):
     buffer = io.BytesIO()
     Image.fromarray(image).save(buffer, format="png", compress_level=1)
     return buffer.getvalue()
+
