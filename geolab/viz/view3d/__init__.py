@@ -53,8 +53,8 @@ from geolab.checks import as_faces, as_float_array, as_integer_array, as_vertice
 from ..._optional import require as _require
 
 _require("anywidget", "plot", "geolab.viz.view3d")  # a clear message when it is missing
-import anywidget  # noqa: E402
-import traitlets  # noqa: E402 (comes with ipywidgets, which anywidget needs)
+import anywidget
+import traitlets  # comes with ipywidgets, which anywidget needs
 
 __all__ = ["View3D"]
 
@@ -351,7 +351,11 @@ class View3D(anywidget.AnyWidget):
     # ---- the static picture ---------------------------------------------------------------
     def picture_png(self, size=PICTURE_SIZE):
         """The scene rendered off screen by pyvista, as PNG bytes (same camera direction)."""
-        import pyvista as pv
+        # geolab.viz.scene makes VTK render through EGL where there is no display (else VTK
+        # tries X first and warns on stderr, which the strict notebook tests would see)
+        from geolab.viz import scene as _scene
+
+        pv = _scene.pv
 
         plotter = pv.Plotter(off_screen=True, window_size=list(size))
         try:
