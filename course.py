@@ -306,6 +306,9 @@ def lab_command(args, environ=None, root=None):
         args.remove("--instructor")
     root = Path(ROOT if root is None else root)
     cmd = [bin_dir() / "jupyter", "lab", "--ServerApp.root_dir={}".format(root),
+           # TCP_NODELAY on kernel websockets: a small message (a slider, a drag) is sent at
+           # once instead of waiting ~40 ms for more data (geolab/viz/view3d/nodelay.py)
+           "--ServerApp.jpserver_extensions=geolab.viz.view3d.nodelay=True",
            "--LabApp.default_url=/lab/tree/notebooks"]
     if hasattr(os, "geteuid") and os.geteuid() == 0:
         cmd.append("--allow-root")  # JupyterLab refuses root otherwise
