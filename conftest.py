@@ -14,7 +14,8 @@ import importlib.util
 from pathlib import Path
 
 _spec = importlib.util.spec_from_file_location(
-    "_geolab_headless", Path(__file__).resolve().parent / "geolab" / "_headless.py")
+    "_geolab_headless", Path(__file__).resolve().parent / "geolab" / "_headless.py"
+)
 _headless = importlib.util.module_from_spec(_spec)
 _spec.loader.exec_module(_headless)
 _headless.apply_headless()

@@ -62,8 +62,7 @@ def check_python(version_info=None):
             "geolab needs Python {}.{} or newer; this is Python {}.{}.{} ({}). Install a newer "
             "Python (python.org, or your system's package manager, e.g. "
             "'sudo apt-get install python3.11 python3.11-venv') and run this script with it, "
-            "e.g. 'python3.11 course.py lab'.".format(
-                *MIN_PYTHON, *version[:3], sys.executable)
+            "e.g. 'python3.11 course.py lab'.".format(*MIN_PYTHON, *version[:3], sys.executable)
         )
 
 
@@ -73,8 +72,9 @@ def _headless_settings():
     ``import geolab`` would need numpy, which this script installs, so the file is loaded on
     its own: it is the one place where these variables are written down.
     """
-    spec = importlib.util.spec_from_file_location("_geolab_headless",
-                                                  ROOT / "geolab" / "_headless.py")
+    spec = importlib.util.spec_from_file_location(
+        "_geolab_headless", ROOT / "geolab" / "_headless.py"
+    )
     module = importlib.util.module_from_spec(spec)
     spec.loader.exec_module(module)
     return module
@@ -96,8 +96,7 @@ def venv_is_healthy(path=None):
     if not python.exists():
         return False
     try:
-        result = subprocess.run([str(python), "-c", "import pip"], capture_output=True,
-                                timeout=120)
+        result = subprocess.run([str(python), "-c", "import pip"], capture_output=True, timeout=120)
     except (OSError, subprocess.TimeoutExpired):
         return False
     return result.returncode == 0
@@ -114,11 +113,13 @@ def ensurepip_available():
 
 def venv_advice():
     minor = "python3.{}-venv".format(sys.version_info[1])
-    return ("This Python cannot create a virtual environment with pip in it: its 'venv' or "
-            "'ensurepip' module is missing. On Debian or Ubuntu install it with "
-            "'sudo apt-get install python3-venv' (or '{}' for this Python 3.{}), then run "
-            "this script again. Elsewhere, install Python from python.org, whose installers "
-            "include both.".format(minor, sys.version_info[1]))
+    return (
+        "This Python cannot create a virtual environment with pip in it: its 'venv' or "
+        "'ensurepip' module is missing. On Debian or Ubuntu install it with "
+        "'sudo apt-get install python3-venv' (or '{}' for this Python 3.{}), then run "
+        "this script again. Elsewhere, install Python from python.org, whose installers "
+        "include both.".format(minor, sys.version_info[1])
+    )
 
 
 def _create_venv(path):
@@ -137,10 +138,14 @@ def ensure_venv(path=None):
         if venv_is_healthy(path):
             return
         if not (path / "pyvenv.cfg").exists() and any(path.iterdir()):
-            raise SetupError("{} exists but is not a virtual environment; move it away, or set "
-                             "GEOLAB_VENV to another folder".format(path))
-        say("{} is incomplete (no working Python or pip in it): removing it and making it "
-            "again".format(path))
+            raise SetupError(
+                "{} exists but is not a virtual environment; move it away, or set "
+                "GEOLAB_VENV to another folder".format(path)
+            )
+        say(
+            "{} is incomplete (no working Python or pip in it): removing it and making it "
+            "again".format(path)
+        )
         shutil.rmtree(str(path))
     if not ensurepip_available():
         raise SetupError(venv_advice())
@@ -149,7 +154,7 @@ def ensure_venv(path=None):
         _create_venv(path)
     except (subprocess.CalledProcessError, OSError) as exc:
         shutil.rmtree(str(path), ignore_errors=True)
-        raise SetupError("creating {} failed ({}). {}".format(path, exc, venv_advice()))
+        raise SetupError("creating {} failed ({}). {}".format(path, exc, venv_advice())) from exc
     if not venv_is_healthy(path):
         shutil.rmtree(str(path), ignore_errors=True)
         raise SetupError("{} was created without a working pip. {}".format(path, venv_advice()))
@@ -205,8 +210,10 @@ def check_system_libraries():
         run(["apt-get", "update", "-qq"])
         run(["apt-get", "install", "-y", "-qq", "libegl1", "libgl1-mesa-dri"])
     else:
-        say("warning: no libEGL found; 3D views need it (Debian/Ubuntu: "
-            "sudo apt-get install libegl1 libgl1-mesa-dri)")
+        say(
+            "warning: no libEGL found; 3D views need it (Debian/Ubuntu: "
+            "sudo apt-get install libegl1 libgl1-mesa-dri)"
+        )
 
 
 # -- constraints.txt -------------------------------------------------------------------------
@@ -265,9 +272,11 @@ def constraints_note():
     made_with = constraints_python()
     here = "{}.{}".format(*sys.version_info[:2])
     if made_with and made_with != here:
-        return ("note: constraints.txt pins the versions of Python {}; this is Python {}, so "
-                "pip chooses versions within pyproject.toml's bounds (the notebooks' saved "
-                "outputs were made with Python {})".format(made_with, here, made_with))
+        return (
+            "note: constraints.txt pins the versions of Python {}; this is Python {}, so "
+            "pip chooses versions within pyproject.toml's bounds (the notebooks' saved "
+            "outputs were made with Python {})".format(made_with, here, made_with)
+        )
     return None
 
 
@@ -275,12 +284,22 @@ def freeze(args):
     """Rewrite constraints.txt from the packages installed in the virtual environment."""
     python = venv_python()
     if not python.exists():
-        raise SetupError("no virtual environment at {}: run 'python3 course.py test' first, or "
-                         "set GEOLAB_VENV to the environment to freeze".format(VENV))
-    listing = subprocess.run([str(python), "-m", "pip", "freeze", "--exclude-editable"],
-                             check=True, capture_output=True, text=True).stdout
-    version = subprocess.run([str(python), "-c", "import sys; print('%d.%d' % sys.version_info[:2])"],
-                             check=True, capture_output=True, text=True).stdout.strip()
+        raise SetupError(
+            "no virtual environment at {}: run 'python3 course.py test' first, or "
+            "set GEOLAB_VENV to the environment to freeze".format(VENV)
+        )
+    listing = subprocess.run(
+        [str(python), "-m", "pip", "freeze", "--exclude-editable"],
+        check=True,
+        capture_output=True,
+        text=True,
+    ).stdout
+    version = subprocess.run(
+        [str(python), "-c", "import sys; print('%d.%d' % sys.version_info[:2])"],
+        check=True,
+        capture_output=True,
+        text=True,
+    ).stdout.strip()
     output = Path(args[0]) if args else CONSTRAINTS
     output.write_text(format_constraints(listing.splitlines(), version))
     count = sum(1 for line in output.read_text().splitlines() if line and line[0] != "#")
@@ -305,11 +324,12 @@ def lab_command(args, environ=None, root=None):
     if instructor:
         args.remove("--instructor")
     root = Path(ROOT if root is None else root)
-    cmd = [bin_dir() / "jupyter", "lab", "--ServerApp.root_dir={}".format(root),
-           # TCP_NODELAY on kernel websockets: a small message (a slider, a drag) is sent at
-           # once instead of waiting ~40 ms for more data (geolab/viz/view3d/nodelay.py)
-           "--ServerApp.jpserver_extensions=geolab.viz.view3d.nodelay=True",
-           "--LabApp.default_url=/lab/tree/notebooks"]
+    cmd = [
+        bin_dir() / "jupyter",
+        "lab",
+        "--ServerApp.root_dir={}".format(root),
+        "--LabApp.default_url=/lab/tree/notebooks",
+    ]
     if hasattr(os, "geteuid") and os.geteuid() == 0:
         cmd.append("--allow-root")  # JupyterLab refuses root otherwise
     # 3D views reach the browser through JupyterLab's own address (jupyter-server-proxy), so
@@ -322,8 +342,7 @@ def lab_command(args, environ=None, root=None):
     else:
         student = str(root / STUDENT_CONFIG.relative_to(ROOT))
         paths = [p for p in env.get("JUPYTER_CONFIG_PATH", "").split(os.pathsep) if p]
-        env["JUPYTER_CONFIG_PATH"] = os.pathsep.join([student] + [p for p in paths
-                                                                  if p != student])
+        env["JUPYTER_CONFIG_PATH"] = os.pathsep.join([student] + [p for p in paths if p != student])
     return cmd + args, env
 
 
@@ -345,22 +364,29 @@ def lab(args):
     ensure_installed("course")
     cmd, env = lab_command(args)
     # not fatal: unsigned notebooks open all the same, with a warning each in the log
-    subprocess.run([str(c) for c in trust_command()], cwd=ROOT, env=env,
-                   stdout=subprocess.DEVNULL)
+    subprocess.run([str(c) for c in trust_command()], cwd=ROOT, env=env, stdout=subprocess.DEVNULL)
     mode = "instructor" if "--instructor" in args else "student"
-    say("JupyterLab ({} mode) prints the address with its token below "
+    say(
+        "JupyterLab ({} mode) prints the address with its token below "
         "(for example http://localhost:8888/lab/tree/notebooks?token=...); open it in a "
-        "browser".format(mode))
+        "browser".format(mode)
+    )
     run(cmd, cwd=ROOT, env=env)
 
 
 #: What `course.py test` gives pytest: the whole suite, two workers, strict nbval.
-FULL_TIER = ["-n", "2", "--dist", "loadscope", "--nbval",
-             "--nbval-sanitize-with", "tests/nbval_sanitize.cfg"]
+FULL_TIER = [
+    "-n",
+    "2",
+    "--dist",
+    "loadscope",
+    "--nbval",
+    "--nbval-sanitize-with",
+    "tests/nbval_sanitize.cfg",
+]
 #: What `course.py test --quick` gives pytest: no browser, no notebooks, no kernels, no hub,
 #: nothing slow.
-QUICK_TIER = ["tests", "-n", "2", "-m",
-              "not browser and not kernel and not slow and not hub"]
+QUICK_TIER = ["tests", "-n", "2", "-m", "not browser and not kernel and not slow and not hub"]
 
 
 def pytest_command(args):
@@ -424,8 +450,12 @@ def setting(name, text=None):
 def git_remote(root=None):
     """The URL of the ``origin`` remote of the repository, or None."""
     try:
-        result = subprocess.run(["git", "-C", str(ROOT if root is None else root), "remote",
-                                 "get-url", "origin"], capture_output=True, text=True, timeout=30)
+        result = subprocess.run(
+            ["git", "-C", str(ROOT if root is None else root), "remote", "get-url", "origin"],
+            capture_output=True,
+            text=True,
+            timeout=30,
+        )
     except (OSError, subprocess.TimeoutExpired):
         return None
     url = result.stdout.strip()
@@ -435,9 +465,11 @@ def git_remote(root=None):
 def parse_repository(url):
     """(host, owner, name) of a GitHub-style https or ssh URL, or None."""
     url = url.strip()
-    match = (re.match(r"^(?:https?|git|ssh)://(?:[^@/]+@)?([^/:]+)(?::\d+)?/([^/]+)/([^/]+?)"
-                      r"(?:\.git)?/?$", url)
-             or re.match(r"^[^@/]+@([^:/]+):([^/]+)/([^/]+?)(?:\.git)?/?$", url))
+    match = re.match(
+        r"^(?:https?|git|ssh)://(?:[^@/]+@)?([^/:]+)(?::\d+)?/([^/]+)/([^/]+?)"
+        r"(?:\.git)?/?$",
+        url,
+    ) or re.match(r"^[^@/]+@([^:/]+):([^/]+)/([^/]+?)(?:\.git)?/?$", url)
     if not match:
         return None
     return match.group(1).lower(), match.group(2), match.group(3)
@@ -464,19 +496,29 @@ def course_links(remote=None, configured=None, branch="main", hub="https://HUB")
     repository = "https://{}/{}/{}".format(host, owner, name)
     if host == "github.com":
         binder = "https://mybinder.org/v2/gh/{}/{}/HEAD?urlpath=lab/tree/notebooks".format(
-            owner, name)
+            owner, name
+        )
     elif host.startswith("gitlab"):
         binder = "https://mybinder.org/v2/gl/{}/HEAD?urlpath=lab/tree/notebooks".format(
-            quote(owner + "/" + name, safe=""))
+            quote(owner + "/" + name, safe="")
+        )
     else:
         binder = "https://mybinder.org/v2/git/{}/HEAD?urlpath=lab/tree/notebooks".format(
-            quote(repository + ".git", safe=""))
+            quote(repository + ".git", safe="")
+        )
     puller = "{}/hub/user-redirect/git-pull?repo={}&branch={}&urlpath={}".format(
-        hub.rstrip("/"), quote(repository, safe=""), quote(branch, safe=""),
-        quote("lab/tree/{}/notebooks".format(name), safe=""))
-    return {"repository": repository, "source": source, "binder": binder,
-            "nbgitpuller": puller, "published": source != "placeholder" and
-            repository != PLACEHOLDER}
+        hub.rstrip("/"),
+        quote(repository, safe=""),
+        quote(branch, safe=""),
+        quote("lab/tree/{}/notebooks".format(name), safe=""),
+    )
+    return {
+        "repository": repository,
+        "source": source,
+        "binder": binder,
+        "nbgitpuller": puller,
+        "published": source != "placeholder" and repository != PLACEHOLDER,
+    }
 
 
 def current_links(hub="https://HUB"):
@@ -493,19 +535,25 @@ def links(args):
     print("Binder:      {}".format(found["binder"]))
     print("nbgitpuller: {}".format(found["nbgitpuller"]))
     if not found["published"]:
-        say("no git remote 'origin' and no repository in pyproject.toml's [tool.geolab]: set "
+        say(
+            "no git remote 'origin' and no repository in pyproject.toml's [tool.geolab]: set "
             "'repository = \"https://github.com/you/geolab\"' there (or add the remote) once "
-            "the course is published")
+            "the course is published"
+        )
     if hub == "https://HUB":
-        say("HUB is your JupyterHub's address: python3 course.py links --hub https://hub.example.org")
+        say(
+            "HUB is your JupyterHub's address: python3 course.py links --hub https://hub.example.org"
+        )
 
 
 def ensure_mathjax():
     """``npm ci`` in site/ (MathJax, at the version of package-lock.json), unless done already."""
     npm = shutil.which("npm")
     if not npm:
-        raise SetupError("the website bundles MathJax from npm, and npm is missing: install "
-                         "Node.js with npm (Debian/Ubuntu: sudo apt-get install npm)")
+        raise SetupError(
+            "the website bundles MathJax from npm, and npm is missing: install "
+            "Node.js with npm (Debian/Ubuntu: sudo apt-get install npm)"
+        )
     lock = SITE_DIR / "package-lock.json"
     stamp = SITE_DIR / "node_modules" / ".geolab-lock.sha256"
     digest = hashlib.sha256(lock.read_bytes()).hexdigest()
@@ -526,15 +574,31 @@ def site(args):
     out = Path(args[0]).resolve() if args else SITE_OUT
     found = current_links()
     env = _headless_settings().headless_environ(override=True)
-    run([venv_python(), SITE_DIR / "build.py", out,
-         "--links-json", json.dumps(found if found["published"] else {})], cwd=ROOT, env=env)
-    say("site built in {:.0f} s (with npm); open {}".format(time.time() - start,
-                                                            out / "index.html"))
+    run(
+        [
+            venv_python(),
+            SITE_DIR / "build.py",
+            out,
+            "--links-json",
+            json.dumps(found if found["published"] else {}),
+        ],
+        cwd=ROOT,
+        env=env,
+    )
+    say(
+        "site built in {:.0f} s (with npm); open {}".format(time.time() - start, out / "index.html")
+    )
 
 
 def main(argv):
-    commands = {"lab": lab, "test": test, "lint": lint, "freeze": freeze, "site": site,
-                "links": links}
+    commands = {
+        "lab": lab,
+        "test": test,
+        "lint": lint,
+        "freeze": freeze,
+        "site": site,
+        "links": links,
+    }
     try:
         check_python()
         if not argv or argv[0] not in commands:

@@ -63,20 +63,31 @@ def bench(n, shape):
             changed.append(view.update(step(t)))
             times.append(time.perf_counter() - start)
             sizes.append(view.sent_bytes - before)
-        rows.append((name, min(times), statistics.median(times), statistics.median(sizes),
-                     statistics.median(changed)))
+        rows.append(
+            (
+                name,
+                min(times),
+                statistics.median(times),
+                statistics.median(sizes),
+                statistics.median(changed),
+            )
+        )
     return len(V), len(roi), setup, rows
 
 
 def main():
     print("View3D, the kernel's side of one drag update (a shared, loaded machine: times vary)")
-    print(f"{'#V':>8} {'|roi|':>7}  {'path':<30} {'best ms':>8} {'median ms':>10} "
-          f"{'bytes/update':>13} {'rows':>7} {'vs full frame':>14}")
+    print(
+        f"{'#V':>8} {'|roi|':>7}  {'path':<30} {'best ms':>8} {'median ms':>10} "
+        f"{'bytes/update':>13} {'rows':>7} {'vs full frame':>14}"
+    )
     for n, shape in SIZES.items():
         nv, nroi, setup, rows = bench(n, shape)
         for name, best, median, size, changed in rows:
-            print(f"{nv:>8} {nroi:>7}  {name:<30} {1e3 * best:>8.2f} {1e3 * median:>10.2f} "
-                  f"{int(size):>13,} {int(changed):>7} {size / (12 * nv):>13.1%}")
+            print(
+                f"{nv:>8} {nroi:>7}  {name:<30} {1e3 * best:>8.2f} {1e3 * median:>10.2f} "
+                f"{int(size):>13,} {int(changed):>7} {size / (12 * nv):>13.1%}"
+            )
         print(f"{'':>8} {'':>7}  (editor set-up, factorisation: {setup:.2f} s)")
 
 
@@ -144,9 +155,13 @@ def browser(seconds=4.0):
     path = ARTIFACTS / "bench_view3d.ipynb"
     nb = nbformat.v4.new_notebook()
     nb.cells = [nbformat.v4.new_code_cell(NOTEBOOK_SETUP)] + [
-        nbformat.v4.new_code_cell(f"make({nu}, {nv})") for nu, nv in SIZES.values()]
-    nb.metadata["kernelspec"] = {"name": "python3", "display_name": "Python 3",
-                                 "language": "python"}
+        nbformat.v4.new_code_cell(f"make({nu}, {nv})") for nu, nv in SIZES.values()
+    ]
+    nb.metadata["kernelspec"] = {
+        "name": "python3",
+        "display_name": "Python 3",
+        "language": "python",
+    }
     nbformat.write(nb, path)
     results = []
     with tempfile.TemporaryDirectory() as tmp:
@@ -154,8 +169,9 @@ def browser(seconds=4.0):
         try:
             server.wait_until_up()
             with sync_playwright() as p:
-                chromium = p.chromium.launch(executable_path=shutil.which("chromium"),
-                                             args=CHROMIUM_ARGS)
+                chromium = p.chromium.launch(
+                    executable_path=shutil.which("chromium"), args=CHROMIUM_ARGS
+                )
                 page = chromium.new_page(viewport=VIEWPORT)
                 page.set_default_timeout(120_000)
                 page.goto(f"{server.url}/lab?token={server.token}")
@@ -181,32 +197,44 @@ def browser(seconds=4.0):
                         page.mouse.up()
                         s1 = page.evaluate(JS_STATS, k)
                         lat = sorted(s1["latencies"])
-                        results.append({
-                            "vertices": n, "path": name, "moves": moves,
-                            "updates_per_s": (s1["updates"] - s0["updates"]) / elapsed,
-                            "frames_per_s": (s1["frames"] - s0["frames"]) / elapsed,
-                            "latency_ms_median": lat[len(lat) // 2] if lat else None,
-                            "latency_ms_p90": lat[int(0.9 * len(lat))] if lat else None,
-                            "replaced": s1["dropped"] - s0["dropped"]})
+                        results.append(
+                            {
+                                "vertices": n,
+                                "path": name,
+                                "moves": moves,
+                                "updates_per_s": (s1["updates"] - s0["updates"]) / elapsed,
+                                "frames_per_s": (s1["frames"] - s0["frames"]) / elapsed,
+                                "latency_ms_median": lat[len(lat) // 2] if lat else None,
+                                "latency_ms_p90": lat[int(0.9 * len(lat))] if lat else None,
+                                "replaced": s1["dropped"] - s0["dropped"],
+                            }
+                        )
                         time.sleep(1.0)  # the last answer lands before the next run
                 chromium.close()
         finally:
             server.stop()
     (ARTIFACTS / "bench-view3d-browser.json").write_text(json.dumps(results, indent=2))
     print(f"\nIn Chromium (software WebGL, headless), moves at 60/s for {seconds:.0f} s:")
-    print(f"{'#V':>8}  {'path':<8} {'updates/s':>10} {'frames/s':>9} {'latency ms':>11} "
-          f"{'p90 ms':>7} {'moves':>6} {'replaced':>9}")
+    print(
+        f"{'#V':>8}  {'path':<8} {'updates/s':>10} {'frames/s':>9} {'latency ms':>11} "
+        f"{'p90 ms':>7} {'moves':>6} {'replaced':>9}"
+    )
     for r in results:
         med = "-" if r["latency_ms_median"] is None else f"{r['latency_ms_median']:.0f}"
         p90 = "-" if r["latency_ms_p90"] is None else f"{r['latency_ms_p90']:.0f}"
-        print(f"{r['vertices']:>8}  {r['path']:<8} {r['updates_per_s']:>10.1f} "
-              f"{r['frames_per_s']:>9.1f} {med:>11} {p90:>7} {r['moves']:>6} {r['replaced']:>9}")
+        print(
+            f"{r['vertices']:>8}  {r['path']:<8} {r['updates_per_s']:>10.1f} "
+            f"{r['frames_per_s']:>9.1f} {med:>11} {p90:>7} {r['moves']:>6} {r['replaced']:>9}"
+        )
 
 
 if __name__ == "__main__":
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    parser.add_argument("--browser", action="store_true",
-                        help="also drag in JupyterLab in Chromium and measure there")
+    parser.add_argument(
+        "--browser",
+        action="store_true",
+        help="also drag in JupyterLab in Chromium and measure there",
+    )
     args = parser.parse_args()
     main()
     if args.browser:

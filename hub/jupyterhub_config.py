@@ -32,7 +32,6 @@ MEM_GUARANTEE = "1G"
 MEM_LIMIT = "3G"
 
 
-
 def _seconds(name, default):
     """A culling time in seconds: ``default``, unless the environment variable says otherwise
     (the rehearsal shortens them all so that culling happens within the test)."""
@@ -73,7 +72,9 @@ c.JupyterHub.services = [
     {
         "name": "idle-culler",
         "command": [
-            sys.executable, "-m", "jupyterhub_idle_culler",
+            sys.executable,
+            "-m",
+            "jupyterhub_idle_culler",
             f"--timeout={SERVER_CULL_TIMEOUT}",
             f"--cull-every={SERVER_CULL_EVERY}",
         ],

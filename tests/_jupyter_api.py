@@ -27,16 +27,20 @@ class Server:
     def request(self, method, path, body=None, timeout=None):
         """``method path`` with a JSON body; the decoded JSON reply (None if empty)."""
         data = None if body is None else json.dumps(body).encode()
-        req = urllib.request.Request(self.url + path, data=data, method=method,
-                                     headers={"Authorization": "token " + self.token,
-                                              "Content-Type": "application/json"})
+        req = urllib.request.Request(
+            self.url + path,
+            data=data,
+            method=method,
+            headers={"Authorization": "token " + self.token, "Content-Type": "application/json"},
+        )
         with urllib.request.urlopen(req, timeout=timeout or self.timeout) as reply:
             text = reply.read().decode()
         return json.loads(text) if text.strip() else None
 
     def get_text(self, path, timeout=None):
-        req = urllib.request.Request(self.url + path,
-                                     headers={"Authorization": "token " + self.token})
+        req = urllib.request.Request(
+            self.url + path, headers={"Authorization": "token " + self.token}
+        )
         with urllib.request.urlopen(req, timeout=timeout or self.timeout) as reply:
             return reply.status, reply.read().decode()
 
@@ -45,8 +49,9 @@ class Server:
         return self.request("GET", "api/contents/" + path + "?content=1")["content"]
 
     def write_notebook(self, path, nb):
-        self.request("PUT", "api/contents/" + path,
-                     {"type": "notebook", "format": "json", "content": nb})
+        self.request(
+            "PUT", "api/contents/" + path, {"type": "notebook", "format": "json", "content": nb}
+        )
 
     # -- kernels ---------------------------------------------------------------------------
     def kernels(self):
@@ -54,9 +59,16 @@ class Server:
 
     def start_kernel(self, path=""):
         """A new python3 kernel (through a session on ``path``, as JupyterLab opens one)."""
-        session = self.request("POST", "api/sessions",
-                               {"path": path, "name": path.rsplit("/", 1)[-1], "type": "notebook",
-                                "kernel": {"name": "python3"}})
+        session = self.request(
+            "POST",
+            "api/sessions",
+            {
+                "path": path,
+                "name": path.rsplit("/", 1)[-1],
+                "type": "notebook",
+                "kernel": {"name": "python3"},
+            },
+        )
         return session["kernel"]["id"]
 
     def run(self, kernel_id, sources, timeout=180):
@@ -69,23 +81,42 @@ class Server:
 
     async def _run(self, kernel_id, sources):
         session = uuid.uuid4().hex
-        ws_url = (self.url.replace("http", "ws", 1)
-                  + f"api/kernels/{kernel_id}/channels?session_id={session}")
-        conn = await websocket_connect(HTTPRequest(
-            ws_url, headers={"Authorization": "token " + self.token}))
+        ws_url = (
+            self.url.replace("http", "ws", 1)
+            + f"api/kernels/{kernel_id}/channels?session_id={session}"
+        )
+        conn = await websocket_connect(
+            HTTPRequest(ws_url, headers={"Authorization": "token " + self.token})
+        )
         results = []
         try:
             for source in sources:
                 msg_id = uuid.uuid4().hex
-                conn.write_message(json.dumps({
-                    "header": {"msg_id": msg_id, "msg_type": "execute_request",
-                               "username": "rehearsal", "session": session, "version": "5.3",
-                               "date": ""},
-                    "parent_header": {}, "metadata": {}, "channel": "shell",
-                    "content": {"code": source, "silent": False, "store_history": True,
-                                "user_expressions": {}, "allow_stdin": False,
-                                "stop_on_error": True},
-                }))
+                conn.write_message(
+                    json.dumps(
+                        {
+                            "header": {
+                                "msg_id": msg_id,
+                                "msg_type": "execute_request",
+                                "username": "rehearsal",
+                                "session": session,
+                                "version": "5.3",
+                                "date": "",
+                            },
+                            "parent_header": {},
+                            "metadata": {},
+                            "channel": "shell",
+                            "content": {
+                                "code": source,
+                                "silent": False,
+                                "store_history": True,
+                                "user_expressions": {},
+                                "allow_stdin": False,
+                                "stop_on_error": True,
+                            },
+                        }
+                    )
+                )
                 text, status, idle = [], None, False
                 while status is None or not idle:
                     raw = await conn.read_message()
@@ -114,6 +145,7 @@ class Server:
 def code_cells(nb, count):
     """The sources of the first ``count`` code cells of a notebook (a JSON dict)."""
     cells = [c for c in nb["cells"] if c["cell_type"] == "code"]
-    return ["".join(c["source"]) if isinstance(c["source"], list) else c["source"]
-            for c in cells[:count]]
-
+    return [
+        "".join(c["source"]) if isinstance(c["source"], list) else c["source"]
+        for c in cells[:count]
+    ]

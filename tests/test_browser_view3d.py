@@ -28,7 +28,7 @@ pytestmark = pytest.mark.xdist_group("browser-view3d")
 NOTEBOOK = ARTIFACTS / "view3d_drag.ipynb"
 WAIT = 60  # seconds for anything to appear on a loaded 2-core machine (polled, not slept)
 
-SETUP = '''\
+SETUP = """\
 import numpy as np
 import geolab
 from geolab.viz.view3d import View3D, _example_plate
@@ -43,7 +43,7 @@ def follow(index, position):
 view = View3D(V, F, handle=[handle], region=roi, on_drag=follow, width=640, height=420,
               title="drag the red handle",
               labels=[("handle", ("vertex", handle)), ("P_0", ("vertex", 0))], picture=False)
-view'''
+view"""
 
 
 def _write_notebook():
@@ -51,8 +51,11 @@ def _write_notebook():
 
     nb = nbformat.v4.new_notebook()
     nb.cells = [nbformat.v4.new_code_cell(SETUP)]
-    nb.metadata["kernelspec"] = {"name": "python3", "display_name": "Python 3",
-                                 "language": "python"}
+    nb.metadata["kernelspec"] = {
+        "name": "python3",
+        "display_name": "Python 3",
+        "language": "python",
+    }
     NOTEBOOK.parent.mkdir(parents=True, exist_ok=True)
     nbformat.write(nb, NOTEBOOK)
     return NOTEBOOK.relative_to(ROOT).as_posix()
@@ -108,7 +111,7 @@ def _changed(before, after, box):
     a = np.asarray(Image.open(io.BytesIO(before)).convert("RGB"), dtype=int)
     b = np.asarray(Image.open(io.BytesIO(after)).convert("RGB"), dtype=int)
     x0, y0, x1, y1 = (round(v) for v in box)
-    diff = np.abs(a - b).max(axis=2)[max(y0, 0):y1, max(x0, 0):x1] > 24
+    diff = np.abs(a - b).max(axis=2)[max(y0, 0) : y1, max(x0, 0) : x1] > 24
     return float(diff.mean()) if diff.size else 0.0
 
 
@@ -117,8 +120,9 @@ def lab(tmp_path_factory):
     chromium = shutil.which("chromium")
     if chromium is None:
         pytest.skip("no system Chromium (Debian's chromium package); no browser is downloaded")
-    sync_api = pytest.importorskip("playwright.sync_api",
-                                   reason="the playwright package is in the test extra")
+    sync_api = pytest.importorskip(
+        "playwright.sync_api", reason="the playwright package is in the test extra"
+    )
     ARTIFACTS.mkdir(parents=True, exist_ok=True)
     server = Lab(tmp_path_factory.mktemp("lab-view3d"))
     try:
@@ -167,29 +171,50 @@ def test_drag_picks_the_handle_and_moves_the_mesh_there(lab):
         page.mouse.move(hx, hy - 5 * k)
         page.wait_for_timeout(40)
     page.mouse.up()
-    picked = _poll(page, "() => (document.querySelector('.geolab-view3d') || {dataset: {}})"
-                         ".dataset.picked || null", limit=10)
+    picked = _poll(
+        page,
+        "() => (document.querySelector('.geolab-view3d') || {dataset: {}}).dataset.picked || null",
+        limit=10,
+    )
     handle = json.loads(page.evaluate(JS_RUN, "print(handle)").strip())
     assert picked == f"mesh:{handle}", f"the mouse picked {picked}, the handle is {handle}"
     # the kernel answered (the last answer arrives after the mouse is released)
-    assert _poll(page, "() => { const r = document.querySelector('.geolab-view3d');"
-                       " return r.geolabStats.updates > 0 && r.geolabStats.updates >= "
-                       "r.geolabStats.sent - 1; }", limit=WAIT)
+    assert _poll(
+        page,
+        "() => { const r = document.querySelector('.geolab-view3d');"
+        " return r.geolabStats.updates > 0 && r.geolabStats.updates >= "
+        "r.geolabStats.sent - 1; }",
+        limit=WAIT,
+    )
     time.sleep(0.5)
     after = _canvas_png(page, canvas)
     seconds = time.monotonic() - began
     view = page.evaluate(JS_VIEW)
     x, y = hx - canvas["x"], hy - canvas["y"]
     near = _changed(before, after, (x - 40, y - 70, x + 40, y + 10))
-    far = _changed(before, after, (cx - canvas["x"] - 15, cy - canvas["y"] - 15,
-                                   cx - canvas["x"] + 15, cy - canvas["y"] + 15))
+    far = _changed(
+        before,
+        after,
+        (
+            cx - canvas["x"] - 15,
+            cy - canvas["y"] - 15,
+            cx - canvas["x"] + 15,
+            cy - canvas["y"] + 15,
+        ),
+    )
     lat = sorted(view["latencies"])
-    report = {"picked": picked, "updates_applied": view["updates"], "requests_sent": view["sent"],
-              "moves_replaced_before_sending": view["dropped"], "frames": view["frames"],
-              "seconds_drag_to_settled": round(seconds, 2),
-              "latency_ms_median": round(lat[len(lat) // 2], 1) if lat else None,
-              "latency_ms_max": round(lat[-1], 1) if lat else None,
-              "changed_near_handle": round(near, 3), "changed_far_corner": round(far, 3)}
+    report = {
+        "picked": picked,
+        "updates_applied": view["updates"],
+        "requests_sent": view["sent"],
+        "moves_replaced_before_sending": view["dropped"],
+        "frames": view["frames"],
+        "seconds_drag_to_settled": round(seconds, 2),
+        "latency_ms_median": round(lat[len(lat) // 2], 1) if lat else None,
+        "latency_ms_max": round(lat[-1], 1) if lat else None,
+        "changed_near_handle": round(near, 3),
+        "changed_far_corner": round(far, 3),
+    }
     (ARTIFACTS / "report-view3d.json").write_text(json.dumps(report, indent=2))
     (ARTIFACTS / "view3d-before.png").write_bytes(before)
     (ARTIFACTS / "view3d-after.png").write_bytes(after)
@@ -206,34 +231,49 @@ def test_a_slow_kernel_gets_the_latest_position_not_a_queue(lab):
     view = page.evaluate(JS_VIEW)
     if not view:
         pytest.skip("the widget is not shown: see the drag test's failure")
-    page.evaluate(JS_RUN, "import time\n"
-                          "def slow(index, position):\n"
-                          "    time.sleep(0.3)\n"
-                          "    return follow(index, position)\n"
-                          "view.on_drag = slow\n"
-                          "n_moves = len(moves)")
+    page.evaluate(
+        JS_RUN,
+        "import time\n"
+        "def slow(index, position):\n"
+        "    time.sleep(0.3)\n"
+        "    return follow(index, position)\n"
+        "view.on_drag = slow\n"
+        "n_moves = len(moves)",
+    )
     hx, hy = view["labels"][0]["x"], view["labels"][0]["y"]  # the handle, wherever it is now
     sent0, answered0 = view["sent"], view["answered"]
     page.mouse.move(hx, hy)
     page.mouse.down()
     # the moves are dispatched in the page, 50 ms apart: playwright's own mouse.move waits for
     # Chromium to draw a frame, which on a loaded machine can take longer than the slow kernel
-    page.evaluate("""async ([x, y]) => {
+    page.evaluate(
+        """async ([x, y]) => {
         const canvas = document.querySelector('.geolab-view3d canvas');
         for (let k = 1; k <= 20; k++) {
             canvas.dispatchEvent(new PointerEvent('pointermove', {clientX: x, clientY: y + 2 * k,
                 pointerId: 1, pointerType: 'mouse', isPrimary: true, bubbles: true}));
             await new Promise(r => setTimeout(r, 50));
         }
-    }""", [hx, hy])
+    }""",
+        [hx, hy],
+    )
     page.mouse.up()
-    settled = _poll(page, """() => { const s = document.querySelector('.geolab-view3d').geolabStats;
-        return s.answered === s.sent ? s.sent : 0; }""", limit=WAIT)
+    settled = _poll(
+        page,
+        """() => { const s = document.querySelector('.geolab-view3d').geolabStats;
+        return s.answered === s.sent ? s.sent : 0; }""",
+        limit=WAIT,
+    )
     view = page.evaluate(JS_VIEW)
     calls = int(page.evaluate(JS_RUN, "print(len(moves) - n_moves)"))
     sent = settled - sent0
-    record = {"moves": 20, "requests": sent, "answered": view["answered"] - answered0,
-              "kernel_calls": calls, "max_in_flight": view["maxInFlight"]}
+    record = {
+        "moves": 20,
+        "requests": sent,
+        "answered": view["answered"] - answered0,
+        "kernel_calls": calls,
+        "max_in_flight": view["maxInFlight"],
+    }
     (ARTIFACTS / "report-view3d-slow.json").write_text(json.dumps(record, indent=2))
     assert view["maxInFlight"] == 1, record
     assert 1 <= sent < 12, f"a request per mouse move queued up on the slow kernel: {record}"
@@ -263,19 +303,27 @@ def test_a_saved_view_without_its_model_shows_its_picture(lab):
     cell = nbformat.v4.new_code_cell("view")
     cell.outputs = [nbformat.v4.new_output("display_data", data=data)]
     nb.cells = [cell]
-    nb.metadata["kernelspec"] = {"name": "python3", "display_name": "Python 3",
-                                 "language": "python"}
+    nb.metadata["kernelspec"] = {
+        "name": "python3",
+        "display_name": "Python 3",
+        "language": "python",
+    }
     path = ARTIFACTS / "view3d_saved.ipynb"
     nbformat.write(nb, path)
-    page.evaluate("""async (path) => { const app = window.jupyterapp;
+    page.evaluate(
+        """async (path) => { const app = window.jupyterapp;
         const w = await app.commands.execute('docmanager:open', {path});
         await w.context.ready; app.shell.activateById(w.id); }""",
-                  path.relative_to(ROOT).as_posix())
-    shown = _poll(page, """() => { const n = window.jupyterapp.shell.currentWidget.node;
+        path.relative_to(ROOT).as_posix(),
+    )
+    shown = _poll(
+        page,
+        """() => { const n = window.jupyterapp.shell.currentWidget.node;
         const imgs = [...n.querySelectorAll('.jp-OutputArea-output img')]
             .filter(i => i.complete && i.naturalWidth > 0);
         return imgs.length ? {width: imgs[0].naturalWidth, text: [...n.querySelectorAll(
-            '.jp-OutputArea-output')].map(o => o.textContent).join(' ')} : null; }""")
+            '.jp-OutputArea-output')].map(o => o.textContent).join(' ')} : null; }""",
+    )
     assert shown, "the saved view shows no picture"
     assert shown["width"] == 720
     assert "Error displaying widget" not in shown["text"], shown["text"]

@@ -33,13 +33,18 @@ def fast_venv(path):
 
 
 pip_in_base = pytest.mark.skipif(
-    subprocess.run([getattr(sys, "_base_executable", sys.executable), "-c", "import pip"],
-                   capture_output=True).returncode != 0,
-    reason="the base Python has no pip for the stand-in environment")
+    subprocess.run(
+        [getattr(sys, "_base_executable", sys.executable), "-c", "import pip"], capture_output=True
+    ).returncode
+    != 0,
+    reason="the base Python has no pip for the stand-in environment",
+)
 
 
 def test_old_python_is_refused_with_what_to_do(course):
-    with pytest.raises(course.SetupError, match=r"needs Python 3\.10 or newer; this is Python 3\.9"):
+    with pytest.raises(
+        course.SetupError, match=r"needs Python 3\.10 or newer; this is Python 3\.9"
+    ):
         course.check_python((3, 9, 18))
     course.check_python((3, 10, 0))
     course.check_python(sys.version_info)
@@ -135,11 +140,13 @@ def test_the_stamp_changes_with_the_constraints(course, tmp_path):
 
 def test_constraints_from_pip_freeze(course, capsys):
     text = course.format_constraints(
-        ["numpy==2.4.6", "geolab==0.1.0", "Jinja2==3.1.6", "thing @ file:///tmp/thing", ""],
-        "3.11")
+        ["numpy==2.4.6", "geolab==0.1.0", "Jinja2==3.1.6", "thing @ file:///tmp/thing", ""], "3.11"
+    )
     pins = [line for line in text.splitlines() if line and not line.startswith("#")]
-    assert pins == ['numpy==2.4.6 ; python_version == "3.11"',
-                    'Jinja2==3.1.6 ; python_version == "3.11"']
+    assert pins == [
+        'numpy==2.4.6 ; python_version == "3.11"',
+        'Jinja2==3.1.6 ; python_version == "3.11"',
+    ]
     assert course.constraints_python(text) == "3.11"
     assert "thing @ file" in capsys.readouterr().out  # said, not silently dropped
 
@@ -153,8 +160,12 @@ def test_headless_settings_come_from_the_one_file(course):
     settings = course._headless_settings()
     env = settings.headless_environ({"PYVISTA_JUPYTER_BACKEND": "client"})
     assert env["PYVISTA_JUPYTER_BACKEND"] == "static"  # the tests always render static images
-    assert set(settings.HEADLESS_3D) == {"PYVISTA_OFF_SCREEN", "PYVISTA_JUPYTER_BACKEND",
-                                         "VTK_DEFAULT_OPENGL_WINDOW", "MPLBACKEND"}
+    assert set(settings.HEADLESS_3D) == {
+        "PYVISTA_OFF_SCREEN",
+        "PYVISTA_JUPYTER_BACKEND",
+        "VTK_DEFAULT_OPENGL_WINDOW",
+        "MPLBACKEND",
+    }
 
 
 def test_the_full_and_the_quick_tier(course):
@@ -168,8 +179,12 @@ def test_the_full_and_the_quick_tier(course):
 
 def test_every_marker_the_quick_tier_leaves_out_is_declared(course):
     tomllib = pytest.importorskip("tomllib")  # Python >= 3.11 reads TOML
-    declared = {m.split(":")[0] for m in tomllib.loads((ROOT / "pyproject.toml").read_text())[
-        "tool"]["pytest"]["ini_options"]["markers"]}
+    declared = {
+        m.split(":")[0]
+        for m in tomllib.loads((ROOT / "pyproject.toml").read_text())["tool"]["pytest"][
+            "ini_options"
+        ]["markers"]
+    }
     marker = course.QUICK_TIER[course.QUICK_TIER.index("-m") + 1]
     used = {word for word in marker.split() if word not in ("not", "and", "or")}
     assert used <= declared, used - declared
@@ -184,8 +199,9 @@ def test_lint_runs_ruff_and_mypy_and_reports_failures(course, monkeypatch):
 
     monkeypatch.setattr(course, "ensure_venv", lambda *a: None)
     monkeypatch.setattr(course, "ensure_installed", lambda *a: None)
-    monkeypatch.setattr(course.subprocess, "run",
-                        lambda cmd, **kw: ran.append(cmd[2:]) or Done("format" in cmd))
+    monkeypatch.setattr(
+        course.subprocess, "run", lambda cmd, **kw: ran.append(cmd[2:]) or Done("format" in cmd)
+    )
     with pytest.raises(course.SetupError, match="ruff format"):
         course.lint([])
     assert ran == [["ruff", "check"], ["ruff", "format", "--check"], ["mypy"]]
@@ -196,19 +212,27 @@ def test_links_from_an_https_remote(course):
     found = course.course_links("https://github.com/someone/geolab.git", None)
     assert found["source"] == "git remote origin" and found["published"]
     assert found["repository"] == "https://github.com/someone/geolab"
-    assert found["binder"] == ("https://mybinder.org/v2/gh/someone/geolab/HEAD"
-                               "?urlpath=lab/tree/notebooks")
+    assert found["binder"] == (
+        "https://mybinder.org/v2/gh/someone/geolab/HEAD?urlpath=lab/tree/notebooks"
+    )
     assert found["nbgitpuller"] == (
         "https://HUB/hub/user-redirect/git-pull?repo=https%3A%2F%2Fgithub.com%2Fsomeone%2Fgeolab"
-        "&branch=main&urlpath=lab%2Ftree%2Fgeolab%2Fnotebooks")
+        "&branch=main&urlpath=lab%2Ftree%2Fgeolab%2Fnotebooks"
+    )
 
 
-@pytest.mark.parametrize("remote", ["git@github.com:someone/geolab.git",
-                                    "ssh://git@github.com/someone/geolab.git",
-                                    "https://github.com/someone/geolab/"])
+@pytest.mark.parametrize(
+    "remote",
+    [
+        "git@github.com:someone/geolab.git",
+        "ssh://git@github.com/someone/geolab.git",
+        "https://github.com/someone/geolab/",
+    ],
+)
 def test_links_from_ssh_remotes_are_the_same_https_links(course, remote):
-    found = course.course_links(remote, "https://github.com/other/ignored",
-                                hub="https://hub.example.org/")
+    found = course.course_links(
+        remote, "https://github.com/other/ignored", hub="https://hub.example.org/"
+    )
     assert found["repository"] == "https://github.com/someone/geolab"
     assert found["binder"].startswith("https://mybinder.org/v2/gh/someone/geolab/HEAD?")
     assert found["nbgitpuller"].startswith("https://hub.example.org/hub/user-redirect/git-pull?")
@@ -217,8 +241,9 @@ def test_links_from_ssh_remotes_are_the_same_https_links(course, remote):
 def test_links_without_a_remote_come_from_the_setting_or_say_unpublished(course):
     found = course.course_links(None, "https://gitlab.com/someone/geolab", branch="spring")
     assert found["source"].startswith("pyproject.toml") and found["published"]
-    assert found["binder"] == ("https://mybinder.org/v2/gl/someone%2Fgeolab/HEAD"
-                               "?urlpath=lab/tree/notebooks")
+    assert found["binder"] == (
+        "https://mybinder.org/v2/gl/someone%2Fgeolab/HEAD?urlpath=lab/tree/notebooks"
+    )
     assert "&branch=spring&" in found["nbgitpuller"]
     for configured in (None, "", "not a url"):
         unpublished = course.course_links(None, configured)
@@ -226,9 +251,11 @@ def test_links_without_a_remote_come_from_the_setting_or_say_unpublished(course)
 
 
 def test_the_setting_is_read_from_its_own_table(course):
-    text = ('[project]\nrepository = "https://github.com/wrong/one"\n\n'
-            '[tool.geolab]\n# the one setting\nrepository = "https://github.com/someone/geolab"\n'
-            '\n[tool.other]\nbranch = "x"\n')
+    text = (
+        '[project]\nrepository = "https://github.com/wrong/one"\n\n'
+        '[tool.geolab]\n# the one setting\nrepository = "https://github.com/someone/geolab"\n'
+        '\n[tool.other]\nbranch = "x"\n'
+    )
     assert course.setting("repository", text) == "https://github.com/someone/geolab"
     assert course.setting("branch", text) is None
     assert course.setting("repository", "[project]\n") is None
@@ -241,16 +268,27 @@ def test_git_remote_of_a_repository_without_origin_is_none(course, tmp_path):
         pytest.skip("no git")
     subprocess.run(["git", "init", "-q", str(tmp_path)], check=True)
     assert course.git_remote(tmp_path) is None
-    subprocess.run(["git", "-C", str(tmp_path), "remote", "add", "origin",
-                    "git@github.com:someone/geolab.git"], check=True)
+    subprocess.run(
+        [
+            "git",
+            "-C",
+            str(tmp_path),
+            "remote",
+            "add",
+            "origin",
+            "git@github.com:someone/geolab.git",
+        ],
+        check=True,
+    )
     assert course.git_remote(tmp_path) == "git@github.com:someone/geolab.git"
 
 
 # -- the students' JupyterLab (`course.py lab`, issue 19) --------------------------------------
 def test_the_lab_command_for_students_and_for_instructors(course, monkeypatch):
     monkeypatch.setattr(course.os, "geteuid", lambda: 0)
-    cmd, env = course.lab_command(["--no-browser", "--port", "8888"],
-                                  environ={"JUPYTER_CONFIG_PATH": "/elsewhere"})
+    cmd, env = course.lab_command(
+        ["--no-browser", "--port", "8888"], environ={"JUPYTER_CONFIG_PATH": "/elsewhere"}
+    )
     words = [str(c) for c in cmd]
     assert words[0].endswith("jupyter") and words[1] == "lab"
     assert "--allow-root" in words and words[-3:] == ["--no-browser", "--port", "8888"]
@@ -293,8 +331,11 @@ def test_the_student_configuration_hides_the_instructor_tools():
     if ext.exists():
         plugins = set()
         for js in (ext / "static").glob("*.js"):
-            plugins |= set(__import__("re").findall(r'id:"(@jupyter/nbgrader:[\w-]+)"',
-                                                    js.read_text(errors="replace")))
+            plugins |= set(
+                __import__("re").findall(
+                    r'id:"(@jupyter/nbgrader:[\w-]+)"', js.read_text(errors="replace")
+                )
+            )
         assert {"@jupyter/nbgrader:menu", "@jupyter/nbgrader:create-assignment"} <= plugins
 
 
@@ -302,14 +343,31 @@ def _start_lab(tmp_path, args, port):
     """`course.py lab` itself, in this test's environment (no install), on 127.0.0.1."""
     import os
 
-    env = dict(os.environ, GEOLAB_VENV=sys.prefix, GEOLAB_NO_INSTALL="1",
-               JUPYTER_RUNTIME_DIR=str(tmp_path / "runtime"),
-               JUPYTER_DATA_DIR=str(tmp_path / "data"))  # the notebooks' signatures
+    env = dict(
+        os.environ,
+        GEOLAB_VENV=sys.prefix,
+        GEOLAB_NO_INSTALL="1",
+        JUPYTER_RUNTIME_DIR=str(tmp_path / "runtime"),
+        JUPYTER_DATA_DIR=str(tmp_path / "data"),
+    )  # the notebooks' signatures
     log = open(tmp_path / "lab.log", "w")
     proc = subprocess.Popen(
-        [sys.executable, str(ROOT / "course.py"), "lab", "--no-browser", "--ip", "127.0.0.1",
-         "--port", str(port), *args], stdout=log, stderr=subprocess.STDOUT, env=env,
-        start_new_session=True)
+        [
+            sys.executable,
+            str(ROOT / "course.py"),
+            "lab",
+            "--no-browser",
+            "--ip",
+            "127.0.0.1",
+            "--port",
+            str(port),
+            *args,
+        ],
+        stdout=log,
+        stderr=subprocess.STDOUT,
+        env=env,
+        start_new_session=True,
+    )
     return proc, log
 
 
@@ -352,15 +410,18 @@ def test_a_lesson_run_leaves_a_clean_log(course, tmp_path, mode):
         address = None
         while address is None and time.monotonic() < deadline:
             assert proc.poll() is None, (tmp_path / "lab.log").read_text()
-            found = re.findall(r"http://127\.0\.0\.1:\d+/lab/tree/notebooks\?token=(\w+)",
-                               (tmp_path / "lab.log").read_text())
+            found = re.findall(
+                r"http://127\.0\.0\.1:\d+/lab/tree/notebooks\?token=(\w+)",
+                (tmp_path / "lab.log").read_text(),
+            )
             address = found[0] if found else None
             time.sleep(1)
         assert address, (tmp_path / "lab.log").read_text()
         server = Server(f"http://127.0.0.1:{port}/", address)
         page = urllib.request.urlopen(server.url + "lab?token=" + address, timeout=60).read()
-        config = json.loads(re.search(rb'id="jupyter-config-data"[^>]*>(.*?)</script>', page,
-                                      re.S).group(1))
+        config = json.loads(
+            re.search(rb'id="jupyter-config-data"[^>]*>(.*?)</script>', page, re.S).group(1)
+        )
         disabled = config.get("disabledExtensions", [])
         if mode == "student":
             lesson = "notebooks/01_basis_functions.ipynb"
@@ -372,17 +433,21 @@ def test_a_lesson_run_leaves_a_clean_log(course, tmp_path, mode):
         else:
             assert "@jupyter/nbgrader" not in disabled
         # both labs: no news prompt, no update check
-        news = server.request("GET",
-                              "lab/api/settings/@jupyterlab/apputils-extension:notification")
+        news = server.request("GET", "lab/api/settings/@jupyterlab/apputils-extension:notification")
         defaults = {k: v.get("default") for k, v in news["schema"]["properties"].items()}
         assert defaults["fetchNews"] == "false" and defaults["checkForUpdates"] is False
     finally:
         _stop_lab(proc, log)
     text = (tmp_path / "lab.log").read_text()
     if mode == "student":
-        noisy = [line for line in text.splitlines()
-                 if re.match(r"\[[WEC] ", line) or "WARNING" in line
-                 or "Skipped non-installed" in line or "without encryption" in line]
+        noisy = [
+            line
+            for line in text.splitlines()
+            if re.match(r"\[[WEC] ", line)
+            or "WARNING" in line
+            or "Skipped non-installed" in line
+            or "without encryption" in line
+        ]
         # the one [C] block is the server's "To access the server, open ..." banner (and its
         # "received signal 15, stopping" at the end). Left: tornado 6.6 warns once that
         # jupyter_server 2.21's websocket ping timeout (90 s, in ms) is longer than its ping
@@ -403,4 +468,5 @@ def test_the_lab_signs_every_lesson_and_exercise(course):
     assert "notebooks/01_basis_functions.ipynb" in signed
     assert "exercises/lesson01/01_cox_de_boor.ipynb" in signed
     assert len(signed) == len(list(ROOT.glob("notebooks/*.ipynb"))) + len(
-        list(ROOT.glob("exercises/*/*.ipynb")))
+        list(ROOT.glob("exercises/*/*.ipynb"))
+    )

@@ -90,22 +90,31 @@ def _proxy_command():
     if not (shutil.which("node") and shutil.which("npm")):
         pytest.skip("node and npm are needed for configurable-http-proxy (node 20 or newer)")
     lock = (HUB_DIR / "package-lock.json").read_bytes()
-    cache = Path(os.environ.get("GEOLAB_HUB_CACHE",
-                                Path.home() / ".cache" / "geolab" / "hub"))
+    cache = Path(os.environ.get("GEOLAB_HUB_CACHE", Path.home() / ".cache" / "geolab" / "hub"))
     folder = cache / hashlib.sha256(lock).hexdigest()[:16]
     command = folder / "node_modules" / ".bin" / "configurable-http-proxy"
     if not command.exists():
         folder.mkdir(parents=True, exist_ok=True)
         for name in ("package.json", "package-lock.json"):
             shutil.copy(HUB_DIR / name, folder / name)
-        subprocess.run(["npm", "ci", "--no-audit", "--no-fund", "--ignore-scripts"],
-                       cwd=folder, check=True, capture_output=True, timeout=300)
+        subprocess.run(
+            ["npm", "ci", "--no-audit", "--no-fund", "--ignore-scripts"],
+            cwd=folder,
+            check=True,
+            capture_output=True,
+            timeout=300,
+        )
     return str(command)
 
 
 def _git(*args, cwd=None):
-    subprocess.run(["git", "-c", "user.name=Instructor", "-c", "user.email=instructor@example.org",
-                    *args], cwd=cwd, check=True, capture_output=True, timeout=120)
+    subprocess.run(
+        ["git", "-c", "user.name=Instructor", "-c", "user.email=instructor@example.org", *args],
+        cwd=cwd,
+        check=True,
+        capture_output=True,
+        timeout=120,
+    )
 
 
 def _course_remote(base):
@@ -120,9 +129,16 @@ def _course_remote(base):
 
 def _overlay(base, ports, proxy):
     """The rehearsal's config: the course's hub/jupyterhub_config.py, then the test's changes."""
-    headless = {k: os.environ[k] for k in ("PYVISTA_OFF_SCREEN", "PYVISTA_JUPYTER_BACKEND",
-                                           "VTK_DEFAULT_OPENGL_WINDOW", "MPLBACKEND")
-                if k in os.environ}
+    headless = {
+        k: os.environ[k]
+        for k in (
+            "PYVISTA_OFF_SCREEN",
+            "PYVISTA_JUPYTER_BACKEND",
+            "VTK_DEFAULT_OPENGL_WINDOW",
+            "MPLBACKEND",
+        )
+        if k in os.environ
+    }
     headless.update(PYTHONPATH=str(ROOT), JUPYTERHUB_ACTIVITY_INTERVAL="5")
     text = f"""
 load_subconfig({str(HUB_DIR / "jupyterhub_config.py")!r})
@@ -194,20 +210,25 @@ def _memory_mb(procs):
 
 def _pull(user, remote):
     """Open the student's nbgitpuller link, then pull as the link's page does (its API)."""
-    query = urllib.parse.urlencode({"repo": str(remote), "branch": "main",
-                                    "urlpath": "lab/tree/geolab/notebooks"})
+    query = urllib.parse.urlencode(
+        {"repo": str(remote), "branch": "main", "urlpath": "lab/tree/geolab/notebooks"}
+    )
     status, page = user.get_text("git-pull?" + query)
     assert status == 200 and "nbgitpuller" in page.lower()
     status, events = user.get_text("git-pull/api?" + query, timeout=180)
-    phases = [json.loads(line[5:])["phase"] for line in events.splitlines()
-              if line.startswith("data:")]
+    phases = [
+        json.loads(line[5:])["phase"] for line in events.splitlines() if line.startswith("data:")
+    ]
     assert phases and phases[-1] == "finished", events[-2000:]
 
 
 def _answered(nb):
     """Exercise 1 with every answer cell replaced by the solution's."""
-    solution = {c.id: c.source for c in nbformat.read(SOLUTION, 4).cells
-                if c.cell_type == "code" and c.metadata.get("nbgrader", {}).get("solution")}
+    solution = {
+        c.id: c.source
+        for c in nbformat.read(SOLUTION, 4).cells
+        if c.cell_type == "code" and c.metadata.get("nbgrader", {}).get("solution")
+    }
     for cell in nb["cells"]:
         if cell.get("id") in solution:
             cell["source"] = solution[cell["id"]]
@@ -240,13 +261,20 @@ def _start_hub(rehearsal, proxy):
     base = rehearsal.base
     ports = {"public": _free_port(), "hub": _free_port(), "api": _free_port()}
     config = _overlay(base, ports, proxy)
-    env = dict(os.environ, PATH=os.pathsep.join([str(Path(sys.executable).parent),
-                                                  os.environ.get("PATH", "")]))
+    env = dict(
+        os.environ,
+        PATH=os.pathsep.join([str(Path(sys.executable).parent), os.environ.get("PATH", "")]),
+    )
     env.update({k: str(v) for k, v in {**KERNEL_CULL, **SERVER_CULL}.items()})
     with open(rehearsal.log, "w") as log:
         rehearsal.proc = subprocess.Popen(
-            [sys.executable, "-m", "jupyterhub", "-f", str(config)], cwd=base, env=env,
-            stdout=log, stderr=subprocess.STDOUT, start_new_session=True)
+            [sys.executable, "-m", "jupyterhub", "-f", str(config)],
+            cwd=base,
+            env=env,
+            stdout=log,
+            stderr=subprocess.STDOUT,
+            start_new_session=True,
+        )
     rehearsal.url = "http://127.0.0.1:{}/".format(ports["public"])
     deadline = time.monotonic() + 120
     while time.monotonic() < deadline:
@@ -332,13 +360,13 @@ def _student(rehearsal, remote, instructor, name):
     procs = _server_processes(name, rehearsal.base)
     rehearsal.memory[name] = _memory_mb(procs)
     kernels = _kernels_of(name, rehearsal.base)
-    rehearsal.memory[name + ":server"] = _memory_mb([p for p in procs
-                                                     if p.pid not in {k.pid for k in kernels}])
+    rehearsal.memory[name + ":server"] = _memory_mb(
+        [p for p in procs if p.pid not in {k.pid for k in kernels}]
+    )
     rehearsal.memory[name + ":metrics"] = metrics
     rehearsal.memory[name + ":kernels"] = len(_kernels_of(name, rehearsal.base))
     rehearsal.times[name] = time.monotonic() - t0
-    print(f"  {name}: session done at {time.monotonic() - rehearsal.t0:.0f} s",
-          flush=True)
+    print(f"  {name}: session done at {time.monotonic() - rehearsal.t0:.0f} s", flush=True)
 
 
 def _edit_and_update(rehearsal, user, remote, instructor):
@@ -346,8 +374,9 @@ def _edit_and_update(rehearsal, user, remote, instructor):
     lesson = "geolab/notebooks/01_basis_functions.ipynb"
     nb = user.read_notebook(lesson)
     note = "My note: N_i,0 is 1 on one interval only."
-    nb["cells"].insert(1, {"cell_type": "markdown", "id": "student-note", "metadata": {},
-                           "source": note})
+    nb["cells"].insert(
+        1, {"cell_type": "markdown", "id": "student-note", "metadata": {}, "source": note}
+    )
     user.write_notebook(lesson, nb)
     # the instructor's update: a new file, and a change to the end of the same lesson
     (instructor / "notebooks" / "ANNOUNCEMENT.md").write_text("Lesson 2 is out.\n")
@@ -361,10 +390,12 @@ def _edit_and_update(rehearsal, user, remote, instructor):
     _pull(user, remote)
     after = user.read_notebook(lesson)
     rehearsal.edit = {
-        "kept": any(c.get("id") == "student-note" and "".join(c["source"]) == note
-                    for c in after["cells"]),
-        "new_file": (rehearsal.base / "home" / EDITOR / "geolab" / "notebooks"
-                     / "ANNOUNCEMENT.md").exists(),
+        "kept": any(
+            c.get("id") == "student-note" and "".join(c["source"]) == note for c in after["cells"]
+        ),
+        "new_file": (
+            rehearsal.base / "home" / EDITOR / "geolab" / "notebooks" / "ANNOUNCEMENT.md"
+        ).exists(),
         "sources": ["".join(c["source"])[:60] for c in after["cells"][:3]],
     }
 
@@ -380,8 +411,11 @@ def _collect_and_grade(rehearsal):
     grader = Path(sys.executable).parent / "geolab-grade"
     rehearsal.grading = subprocess.Popen(
         [str(grader), str(collected), "--json", str(out), "--jobs", "2", "--timeout", "60"],
-        stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True,
-        env=dict(os.environ, PYTHONPATH=str(ROOT)))
+        stdout=subprocess.PIPE,
+        stderr=subprocess.STDOUT,
+        text=True,
+        env=dict(os.environ, PYTHONPATH=str(ROOT)),
+    )
     return out
 
 
@@ -419,12 +453,18 @@ def rehearsal(tmp_path_factory):
             rehearsal.hub("users/" + name, "POST")
         print("\n  hub up in {:.0f} s".format(rehearsal.times["hub start"]), flush=True)
         with ThreadPoolExecutor(len(STUDENTS)) as pool:
-            for future in [pool.submit(_student, rehearsal, remote, instructor, name)
-                           for name in STUDENTS]:
+            for future in [
+                pool.submit(_student, rehearsal, remote, instructor, name) for name in STUDENTS
+            ]:
                 future.result()
-        hub_procs = [psutil.Process(rehearsal.proc.pid),
-                     *[p for p in psutil.Process(rehearsal.proc.pid).children(recursive=True)
-                       if "JUPYTERHUB_USER" not in _environ(p)]]
+        hub_procs = [
+            psutil.Process(rehearsal.proc.pid),
+            *[
+                p
+                for p in psutil.Process(rehearsal.proc.pid).children(recursive=True)
+                if "JUPYTERHUB_USER" not in _environ(p)
+            ],
+        ]
         rehearsal.memory["hub"] = _memory_mb(hub_procs)
         marks_file = _collect_and_grade(rehearsal)
         _wait_for_culling(rehearsal)
@@ -436,8 +476,10 @@ def rehearsal(tmp_path_factory):
             mine = [r for r in records if Path(r["notebook"]).parent.name == name]
             (base / "marks").mkdir(exist_ok=True)
             (base / "marks" / (name + ".json")).write_text(json.dumps(mine, indent=1))
-            rehearsal.marks[name] = (sum(r["score"] for r in mine),
-                                     sum(r["max_score"] for r in mine))
+            rehearsal.marks[name] = (
+                sum(r["score"] for r in mine),
+                sum(r["max_score"] for r in mine),
+            )
         rehearsal.times["total"] = time.monotonic() - t0
         _report(rehearsal)
         yield rehearsal
@@ -454,8 +496,12 @@ def _environ(proc):
 
 
 def _report(r):
-    lines = ["", "hub rehearsal ({} students, lessons {}):".format(
-        len(STUDENTS), ", ".join(Path(p).stem for p in LESSONS))]
+    lines = [
+        "",
+        "hub rehearsal ({} students, lessons {}):".format(
+            len(STUDENTS), ", ".join(Path(p).stem for p in LESSONS)
+        ),
+    ]
     total_rss = total_uss = 0.0
     for name in STUDENTS:
         rss, uss = r.memory[name]
@@ -466,18 +512,33 @@ def _report(r):
             "{:.0f} MB RSS; resource-usage: "
             "{:.0f} MB of {:.0f} MB); session {:5.1f} s; kernels culled {:5.1f} s, server "
             "culled {:5.1f} s after last use; exercise 1: {:g}/{:g}".format(
-                name, r.memory[name + ":kernels"], rss, uss, r.memory[name + ":server"][0],
+                name,
+                r.memory[name + ":kernels"],
+                rss,
+                uss,
+                r.memory[name + ":server"][0],
                 metrics["rss"] / 2**20,
-                metrics["limits"]["memory"]["rss"] / 2**20, r.times[name],
-                r.kernel_culled.get(name, float("nan")), r.server_culled.get(name, float("nan")),
-                *r.marks[name]))
+                metrics["limits"]["memory"]["rss"] / 2**20,
+                r.times[name],
+                r.kernel_culled.get(name, float("nan")),
+                r.server_culled.get(name, float("nan")),
+                *r.marks[name],
+            )
+        )
     hub_rss = r.memory["hub"][0]
-    lines.append(f"  students together: RSS {total_rss:.0f} MB, USS {total_uss:.0f} MB; hub, "
-                 f"proxy and culler: RSS {hub_rss:.0f} MB")
-    lines.append("  times: hub start {:.1f} s, servers started in {:.0f}-{:.0f} s (five at "
-                 "once), whole rehearsal {:.1f} s".format(
-                     r.times["hub start"], min(r.times[n + ":spawn"] for n in STUDENTS),
-                     max(r.times[n + ":spawn"] for n in STUDENTS), r.times["total"]))
+    lines.append(
+        f"  students together: RSS {total_rss:.0f} MB, USS {total_uss:.0f} MB; hub, "
+        f"proxy and culler: RSS {hub_rss:.0f} MB"
+    )
+    lines.append(
+        "  times: hub start {:.1f} s, servers started in {:.0f}-{:.0f} s (five at "
+        "once), whole rehearsal {:.1f} s".format(
+            r.times["hub start"],
+            min(r.times[n + ":spawn"] for n in STUDENTS),
+            max(r.times[n + ":spawn"] for n in STUDENTS),
+            r.times["total"],
+        )
+    )
     print("\n".join(lines))
     (r.base / "report.txt").write_text("\n".join(lines) + "\n")
     artifacts = ROOT / "artifacts" / "hub"
@@ -545,8 +606,10 @@ def _configuration():
     try:
         os.environ.clear()
         os.environ.update(clean)
-        exec(compile((HUB_DIR / "jupyterhub_config.py").read_text(), "jupyterhub_config.py",
-                     "exec"), names)
+        exec(
+            compile((HUB_DIR / "jupyterhub_config.py").read_text(), "jupyterhub_config.py", "exec"),
+            names,
+        )
     finally:
         os.environ.clear()
         os.environ.update(saved)
@@ -567,8 +630,7 @@ def test_the_readme_quotes_the_hub_configuration():
     command = " ".join(config.JupyterHub.services[0]["command"])
     assert "--timeout={}".format(names["SERVER_CULL_TIMEOUT"]) in command
     minutes = names["KERNEL_CULL_IDLE_TIMEOUT"] // 60
-    assert f"idle for\n   {minutes} minutes" in readme or \
-        f"idle for {minutes} minutes" in readme
+    assert f"idle for\n   {minutes} minutes" in readme or f"idle for {minutes} minutes" in readme
     env = config.Spawner.environment
     assert env["GEOLAB_KERNEL_CULL_IDLE_TIMEOUT"] == str(names["KERNEL_CULL_IDLE_TIMEOUT"])
 
@@ -579,6 +641,10 @@ def test_the_students_servers_run_the_student_lab(rehearsal):
     lines is in the hub's log (which collects the servers' logs)."""
     log = rehearsal.log.read_text()
     assert log.count("Culling kernels with idle durations > 20 seconds") >= len(STUDENTS)
-    for noise in ("Skipped non-installed server", "without encryption",
-                  "No nbgrader_config.py file found", "nbgrader.server_extensions"):
+    for noise in (
+        "Skipped non-installed server",
+        "without encryption",
+        "No nbgrader_config.py file found",
+        "nbgrader.server_extensions",
+    ):
         assert noise not in log, noise

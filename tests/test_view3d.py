@@ -38,7 +38,8 @@ def test_committed_bundle_matches_the_stamp_of_its_build():
     stamp = json.loads((STATIC / "widget.stamp.json").read_text())
     assert stamp["bundle"] == sha(STATIC / "widget.js"), "widget.js is not the one the build wrote"
     assert stamp["package-lock.json"] == sha(JS / "package-lock.json"), (
-        "js/package-lock.json changed since the bundle was built: npm --prefix js run build")
+        "js/package-lock.json changed since the bundle was built: npm --prefix js run build"
+    )
     assert stamp["build.mjs"] == sha(JS / "build.mjs")
     sources = {p.relative_to(JS).as_posix(): sha(p) for p in sorted((JS / "src").iterdir())}
     assert stamp["sources"] == sources, "js/src changed since the bundle was built"
@@ -60,10 +61,17 @@ def test_build_reproduces_the_committed_bundle(tmp_path):
     if node is None:
         pytest.skip("node is not installed: the stamp test above still checks the bundle")
     if not (JS / "node_modules" / "esbuild").exists():
-        pytest.skip("js/node_modules is missing: `npm --prefix js ci` (needs the npm registry) "
-                    "installs the locked three and esbuild")
-    subprocess.run([node, str(JS / "build.mjs"), "--outdir", str(tmp_path)], check=True,
-                   cwd=JS, capture_output=True, timeout=300)
+        pytest.skip(
+            "js/node_modules is missing: `npm --prefix js ci` (needs the npm registry) "
+            "installs the locked three and esbuild"
+        )
+    subprocess.run(
+        [node, str(JS / "build.mjs"), "--outdir", str(tmp_path)],
+        check=True,
+        cwd=JS,
+        capture_output=True,
+        timeout=300,
+    )
     assert (tmp_path / "widget.js").read_bytes() == (STATIC / "widget.js").read_bytes()
 
 
@@ -85,9 +93,18 @@ def test_state_round_trips_as_binary_buffers(plate):
     V, F = plate
     colors = np.linspace(0, 1, 3 * len(V)).reshape(-1, 3)
     P = np.array([[0.0, 0, 1], [1, 0, 1], [1, 1, 1]])
-    view = View3D(V, F, colors=colors, points=P, net=[[0, 1], [1, 2]], handle=[3],
-                  region=[3, 4, 9], labels=[("P_0", ("point", 0)), ("c", [0.5, 0.5, 0])],
-                  title="a plate", picture=False)
+    view = View3D(
+        V,
+        F,
+        colors=colors,
+        points=P,
+        net=[[0, 1], [1, 2]],
+        handle=[3],
+        region=[3, 4, 9],
+        labels=[("P_0", ("point", 0)), ("c", [0.5, 0.5, 0])],
+        title="a plate",
+        picture=False,
+    )
     np.testing.assert_array_equal(rows(view.positions, "<f4", 3), V.astype(np.float32))
     np.testing.assert_array_equal(rows(view.faces, "<u4", 3), F)
     np.testing.assert_array_equal(rows(view.colors, "<f4", 3), colors.astype(np.float32))
@@ -110,9 +127,15 @@ def wire(plate, monkeypatch):
     V, F = plate
     calls = []
     view = View3D(V, F, points=[[0.0, 0, 1], [1, 0, 1]], picture=False)
-    monkeypatch.setattr(view, "_send", lambda msg, buffers=None: calls.append(
-        (msg["content"], [bytes(b) for b in buffers or []])) if msg.get("method") == "custom"
-        else None)
+    monkeypatch.setattr(
+        view,
+        "_send",
+        lambda msg, buffers=None: (
+            calls.append((msg["content"], [bytes(b) for b in buffers or []]))
+            if msg.get("method") == "custom"
+            else None
+        ),
+    )
     return view, calls
 
 
@@ -145,15 +168,17 @@ def test_drag_message_calls_back_and_answers_with_its_seq(wire):
     view.on_drag = follow
     view._on_message(view, {"type": "pick", "target": "mesh", "index": 4}, [])
     assert view.last_pick == ("mesh", 4)
-    view._on_message(view, {"type": "drag", "target": "mesh", "index": 4,
-                            "position": [0.1, 0.2, 0.3], "seq": 17}, [])
+    view._on_message(
+        view,
+        {"type": "drag", "target": "mesh", "index": 4, "position": [0.1, 0.2, 0.3], "seq": 17},
+        [],
+    )
     assert seen[0][0] == 4 and isinstance(seen[0][1], np.ndarray)
     np.testing.assert_array_equal(seen[0][1], [0.1, 0.2, 0.3])
     content, (idx, pos) = sent[-1]
     assert content == {"type": "update", "target": "mesh", "seq": 17}
     np.testing.assert_array_equal(np.frombuffer(idx, "<u4"), [4, 5])
-    np.testing.assert_allclose(rows(pos, "<f4", 3), [[0.1, 0.2, 0.3], [1.1, 1.2, 1.3]],
-                               rtol=1e-6)
+    np.testing.assert_allclose(rows(pos, "<f4", 3), [[0.1, 0.2, 0.3], [1.1, 1.2, 1.3]], rtol=1e-6)
 
 
 def test_drag_without_change_is_acknowledged(wire):
@@ -177,15 +202,23 @@ def test_a_failing_callback_still_answers_then_raises(wire):
 
 def test_point_drag_moves_the_point_and_a_callback_may_move_the_mesh_too(wire):
     view, sent = wire
-    view._on_message(view, {"type": "drag", "target": "points", "index": 1,
-                            "position": [2.0, 0, 1], "seq": 1}, [])
+    view._on_message(
+        view,
+        {"type": "drag", "target": "points", "index": 1, "position": [2.0, 0, 1], "seq": 1},
+        [],
+    )
     assert sent[-1][0] == {"type": "update", "target": "points", "seq": 1}
     np.testing.assert_array_equal(view.control_points[1], [2, 0, 1])
     lifted = np.array(view.vertices) + np.array([0.0, 0, 1])
     view.on_drag_point = lambda index, position: {
-        "points": ([index], position[None]), "mesh": lifted}
-    view._on_message(view, {"type": "drag", "target": "points", "index": 0,
-                            "position": [0.0, 0, 3], "seq": 2}, [])
+        "points": ([index], position[None]),
+        "mesh": lifted,
+    }
+    view._on_message(
+        view,
+        {"type": "drag", "target": "points", "index": 0, "position": [0.0, 0, 3], "seq": 2},
+        [],
+    )
     (first, _), (last, (idx, _)) = sent[-2], sent[-1]
     assert first == {"type": "update", "target": "points"}  # no seq: not the answer yet
     assert last == {"type": "update", "target": "mesh", "seq": 2}
@@ -199,8 +232,7 @@ def test_simulated_drag_drives_the_laplacian_editor(plate):
     handle = 14
     roi = np.flatnonzero(np.linalg.norm(V - V[handle], axis=1) < 0.45)
     editor = geolab.LaplacianEditor(V, F, handles=[handle], roi=roi)
-    view = View3D(V, F, handle=[handle], on_drag=lambda i, p: editor.deform([p]),
-                  picture=False)
+    view = View3D(V, F, handle=[handle], on_drag=lambda i, p: editor.deform([p]), picture=False)
     target = V[handle] + [0, 0, 0.3]
     sent = view.simulate_drag(handle, target)
     expected = editor.deform([target])
@@ -210,24 +242,27 @@ def test_simulated_drag_drives_the_laplacian_editor(plate):
     assert sent["bytes"] == 16 * len(moved)
 
 
-@pytest.mark.parametrize("kwargs, name", [
-    (dict(V=np.zeros((3, 2)), F=[[0, 1, 2]]), "V"),
-    (dict(F=[[0, 1, 5]]), "F"),
-    (dict(F=None), "V and F"),
-    (dict(colors=np.zeros((2, 3))), "colors"),
-    (dict(colors=np.full((3, 3), 2.0)), "colors"),
-    (dict(points=[[0, 0]]), "points"),
-    (dict(points=[[0, 0, 0]], net=[[0, 1]]), "net"),
-    (dict(handle=[3]), "handle"),
-    (dict(region=[-1]), "region"),
-    (dict(labels=["x"]), r"labels\[0\]"),
-    (dict(labels=[("x", ("vertex", 7))]), r"labels\[0\]"),
-    (dict(title=3), "title"),
-    (dict(pick="faces"), "pick"),
-    (dict(width=-1), "width"),
-    (dict(height=0), "height"),
-    (dict(on_drag=3), "on_drag"),
-])
+@pytest.mark.parametrize(
+    "kwargs, name",
+    [
+        (dict(V=np.zeros((3, 2)), F=[[0, 1, 2]]), "V"),
+        (dict(F=[[0, 1, 5]]), "F"),
+        (dict(F=None), "V and F"),
+        (dict(colors=np.zeros((2, 3))), "colors"),
+        (dict(colors=np.full((3, 3), 2.0)), "colors"),
+        (dict(points=[[0, 0]]), "points"),
+        (dict(points=[[0, 0, 0]], net=[[0, 1]]), "net"),
+        (dict(handle=[3]), "handle"),
+        (dict(region=[-1]), "region"),
+        (dict(labels=["x"]), r"labels\[0\]"),
+        (dict(labels=[("x", ("vertex", 7))]), r"labels\[0\]"),
+        (dict(title=3), "title"),
+        (dict(pick="faces"), "pick"),
+        (dict(width=-1), "width"),
+        (dict(height=0), "height"),
+        (dict(on_drag=3), "on_drag"),
+    ],
+)
 def test_bad_input_is_refused_by_name(kwargs, name):
     args = dict(V=np.eye(3), F=[[0, 1, 2]], picture=False)
     args.update(kwargs)
@@ -360,8 +395,7 @@ def test_kernel_memory_does_not_grow_over_1000_updates(plate):
     import tracemalloc
 
     V, F = plate
-    view = View3D(V, F, picture=False,
-                  on_drag=lambda i, p: (np.arange(len(V)), V + p[None, :]))
+    view = View3D(V, F, picture=False, on_drag=lambda i, p: (np.arange(len(V)), V + p[None, :]))
 
     def drag(count, start):
         for k in range(start, start + count):

@@ -12,8 +12,9 @@ import os
 
 c = get_config()  # noqa: F821 (Jupyter's config loader defines it)
 
-c.MappingKernelManager.cull_idle_timeout = int(os.environ.get("GEOLAB_KERNEL_CULL_IDLE_TIMEOUT",
-                                                              1200))
+c.MappingKernelManager.cull_idle_timeout = int(
+    os.environ.get("GEOLAB_KERNEL_CULL_IDLE_TIMEOUT", 1200)
+)
 c.MappingKernelManager.cull_interval = int(os.environ.get("GEOLAB_KERNEL_CULL_INTERVAL", 120))
 c.MappingKernelManager.cull_connected = True
 # a kernel that is busy (a long computation) is not idle, and is not culled

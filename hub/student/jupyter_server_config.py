@@ -9,6 +9,7 @@
 #   uses them too): no "Jupyter news?" prompt and no update check (no request to
 #   jupyter.org), and a file browser with the name column only, so that the lesson names are
 #   read in full;
+# * geolab's TCP_NODELAY extension is on (small messages are not held back by Nagle);
 # * jupyter_lsp is off: no language server is installed, and its start-up line listing the
 #   nineteen it skipped is gone;
 # * kernels get CurveZMQ keys from the server ("auto": ipykernel's kernel spec declares
@@ -27,5 +28,9 @@ c.ServerApp.jpserver_extensions = {
     "nbgrader.server_extensions.assignment_list": False,
     "nbgrader.server_extensions.course_list": False,
     "jupyter_lsp": False,
+    # TCP_NODELAY on kernel websockets: a small message (a slider step, a drag) leaves at once
+    # instead of waiting ~40 ms for more data (geolab/viz/view3d/nodelay.py). Set here, not on
+    # the command line, where it would replace this whole table.
+    "geolab.viz.view3d.nodelay": True,
 }
 c.KernelManager.transport_encryption = "auto"

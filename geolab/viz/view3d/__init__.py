@@ -72,8 +72,9 @@ def _example_plate(n=12):
     V = np.column_stack([x.ravel(), y.ravel(), np.zeros(n * n)])
     i, j = np.meshgrid(np.arange(n - 1), np.arange(n - 1), indexing="ij")
     a = (i * n + j).ravel()
-    F = np.concatenate([np.column_stack([a, a + n, a + n + 1]),
-                        np.column_stack([a, a + n + 1, a + 1])])
+    F = np.concatenate(
+        [np.column_stack([a, a + n, a + n + 1]), np.column_stack([a, a + n + 1, a + 1])]
+    )
     return V, F
 
 
@@ -157,9 +158,26 @@ class View3D(anywidget.AnyWidget):
     height = traitlets.Int(420).tag(sync=True)
     camera_reset = traitlets.Int(0).tag(sync=True)
 
-    def __init__(self, V=None, F=None, *, colors=None, points=None, net=None, handle=(),
-                 region=(), labels=(), title="", pick="vertices", on_drag=None,
-                 on_drag_point=None, on_release=None, width=0, height=420, picture=True):
+    def __init__(
+        self,
+        V=None,
+        F=None,
+        *,
+        colors=None,
+        points=None,
+        net=None,
+        handle=(),
+        region=(),
+        labels=(),
+        title="",
+        pick="vertices",
+        on_drag=None,
+        on_drag_point=None,
+        on_release=None,
+        width=0,
+        height=420,
+        picture=True,
+    ):
         # every argument is checked before anything is sent
         if (V is None) != (F is None):
             raise ValueError("V and F must be given together (or neither)")
@@ -188,14 +206,18 @@ class View3D(anywidget.AnyWidget):
             raise ValueError(f"title must be text, got {type(title).__name__}")
         if pick not in PICK_CHOICES:
             raise ValueError(f"pick must be one of {', '.join(PICK_CHOICES)}, got {pick!r}")
-        for name, fn in (("on_drag", on_drag), ("on_drag_point", on_drag_point),
-                         ("on_release", on_release)):
+        for name, fn in (
+            ("on_drag", on_drag),
+            ("on_drag_point", on_drag_point),
+            ("on_release", on_release),
+        ):
             if fn is not None and not callable(fn):
                 raise ValueError(f"{name} must be callable, got {type(fn).__name__}")
         for name, value in (("width", width), ("height", height)):
             if not isinstance(value, (int, np.integer)) or value < 0 or value > 10000:
-                raise ValueError(f"{name} must be a whole number of pixels in 0..10000, got "
-                                 f"{value!r}")
+                raise ValueError(
+                    f"{name} must be a whole number of pixels in 0..10000, got {value!r}"
+                )
         if height == 0:
             raise ValueError("height must be at least 1 pixel")
         self._V = V.astype(np.float64, copy=True)
@@ -211,10 +233,20 @@ class View3D(anywidget.AnyWidget):
         self.last_pick = None
         self.last_error = None
         self.sent_bytes = 0  # payload of update messages so far (the benchmark reads it)
-        super().__init__(positions=_f32(V), faces=_u32(F),
-                         colors=b"" if rgb is None else _f32(rgb), points=_f32(P), net=_u32(E),
-                         handle=handle, region=region, labels=label_list, title=title,
-                         pick=pick, width=int(width), height=int(height))
+        super().__init__(
+            positions=_f32(V),
+            faces=_u32(F),
+            colors=b"" if rgb is None else _f32(rgb),
+            points=_f32(P),
+            net=_u32(E),
+            handle=handle,
+            region=region,
+            labels=label_list,
+            title=title,
+            pick=pick,
+            width=int(width),
+            height=int(height),
+        )
         self.on_msg(self._on_message)
 
     # ---- what the view holds ----------------------------------------------------------------
@@ -303,8 +335,9 @@ class View3D(anywidget.AnyWidget):
     def _answer_drag(self, content):
         seq = content.get("seq")
         try:
-            result = self._drag_result(content.get("target"), content.get("index"),
-                                       content.get("position"))
+            result = self._drag_result(
+                content.get("target"), content.get("index"), content.get("position")
+            )
             self._send_result(result, seq)
         except Exception as exc:
             self.last_error = exc
@@ -330,8 +363,9 @@ class View3D(anywidget.AnyWidget):
         todo = [(k, v) for k, v in result.items() if v is not None]
         for key, _ in todo:
             if key not in ("mesh", "points"):
-                raise ValueError(f"a drag callback's dict may hold 'mesh' and 'points', got "
-                                 f"{key!r}")
+                raise ValueError(
+                    f"a drag callback's dict may hold 'mesh' and 'points', got {key!r}"
+                )
         if not todo:
             self.send({"type": "ack", "seq": seq})
         for j, (target, update) in enumerate(todo):
@@ -369,19 +403,30 @@ class View3D(anywidget.AnyWidget):
                 else:
                     plotter.add_mesh(surface, color="#b8c7e0", smooth_shading=True)
                 if self.handle:
-                    plotter.add_points(self._V[self.handle], color="#d62728", point_size=9,
-                                       render_points_as_spheres=True)
+                    plotter.add_points(
+                        self._V[self.handle],
+                        color="#d62728",
+                        point_size=9,
+                        render_points_as_spheres=True,
+                    )
             if len(self._P):
-                plotter.add_points(self._P, color="#1f77b4", point_size=10,
-                                   render_points_as_spheres=True)
+                plotter.add_points(
+                    self._P, color="#1f77b4", point_size=10, render_points_as_spheres=True
+                )
                 if len(self._E):
                     lines = np.column_stack([np.full(len(self._E), 2), self._E]).ravel()
                     plotter.add_mesh(pv.PolyData(self._P.copy(), lines=lines), color="#1f77b4")
             if self.labels:
                 at = np.array([self._label_point(label) for label in self.labels])
-                plotter.add_point_labels(at, [label["text"] for label in self.labels],
-                                         font_size=12, text_color="black", point_size=1,
-                                         shape_opacity=0.6, always_visible=True)
+                plotter.add_point_labels(
+                    at,
+                    [label["text"] for label in self.labels],
+                    font_size=12,
+                    text_color="black",
+                    point_size=1,
+                    shape_opacity=0.6,
+                    always_visible=True,
+                )
             if self.title:
                 plotter.add_text(self.title, position="upper_edge", font_size=11, color="black")
             plotter.view_vector(VIEW_DIRECTION, viewup=(0, 0, 1))
@@ -413,4 +458,3 @@ class View3D(anywidget.AnyWidget):
         data = dict(data)
         data["image/png"] = base64.b64encode(self.picture_png()).decode("ascii")
         return data, metadata
-

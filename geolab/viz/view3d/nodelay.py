@@ -58,5 +58,6 @@ def _load_jupyter_server_extension(serverapp):
     from jupyter_server.services.kernels.websocket import KernelWebsocketHandler
 
     patched = patch_handler(KernelWebsocketHandler)
-    serverapp.log.info("geolab: TCP_NODELAY on kernel websockets (%s)",
-                       "enabled" if patched else "already enabled")
+    serverapp.log.info(
+        "geolab: TCP_NODELAY on kernel websockets (%s)", "enabled" if patched else "already enabled"
+    )
