@@ -5,8 +5,6 @@ axis against an exact circle and its interior against a rotation about the line 
 (scipy again), volumes against trimesh's own mass properties.
 """
 
-import doctest
-
 import numpy as np
 import pytest
 from hypothesis import given
@@ -363,12 +361,10 @@ def test_bad_input_gets_a_value_error_naming_the_argument(f, kwargs, message):
         f(**kwargs)
 
 
-def test_flat_exports_and_doctests():
+def test_flat_exports():
+    # (their doctests run once, in tests/test_doctests.py)
     for name in ("twist", "bend", "taper", "stretch", "signed_volume", "bar"):
         assert name in geolab.__all__ and hasattr(geolab, name)
-    for module in (geolab.meshes.deformation, geolab.meshes.primitives):
-        result = doctest.testmod(module, optionflags=doctest.NORMALIZE_WHITESPACE)
-        assert result.failed == 0 and result.attempted > 0
 
 
 # ------------------------------------------------------- bend refusal, limits and Jacobians

@@ -6,8 +6,6 @@ against scipy's Wahba-problem solver; the rigid editor by its energies and its a
 motion of the handles.
 """
 
-import doctest
-
 import numpy as np
 import pytest
 from _counting import count_calls  # tests/ is on the path
@@ -337,12 +335,11 @@ def test_bad_input_gets_a_value_error_naming_the_argument():
         ed.deform_affine(np.eye(3), [0, 0, np.nan])
 
 
-def test_public_names_and_doctests():
+def test_public_names():
+    # (their doctests run once, in tests/test_doctests.py)
     for module in (ge, gs, gr):
         for name in module.__all__:
             assert getattr(geolab, name) is getattr(module, name)
-        result = doctest.testmod(module, optionflags=doctest.NORMALIZE_WHITESPACE)
-        assert result.attempted > 0 and result.failed == 0, module.__name__
 
 
 def test_best_rotations_on_rank_deficient_and_near_rotation_stacks():

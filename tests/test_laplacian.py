@@ -4,8 +4,6 @@ D = M X is checked against a direct loop over the one-rings written here from th
 the cotangent Laplacian and the normals against libigl (an independent implementation).
 """
 
-import doctest
-
 import numpy as np
 import pytest
 from hypothesis import given
@@ -162,11 +160,10 @@ def test_bad_input_is_refused_with_the_argument_named():
         gl.face_normals(flat, F)
 
 
-def test_public_names_and_doctests():
+def test_public_names():
+    # (their doctests run once, in tests/test_doctests.py)
     for name in gl.__all__:
         assert getattr(geolab, name) is getattr(gl, name)
-    result = doctest.testmod(gl, optionflags=doctest.NORMALIZE_WHITESPACE)
-    assert result.attempted > 0 and result.failed == 0
 
 
 @pytest.mark.parametrize("build", ["uniform_laplacian", "differential_coordinates"])

@@ -12,7 +12,6 @@ What each peer really does (read from their sources and confirmed by the tests b
 * trimesh's ``subdivide_loop`` (in the benchmark only) uses Loop's β on closed meshes.
 """
 
-import doctest
 from fractions import Fraction
 
 import numpy as np
@@ -521,7 +520,8 @@ def reference_matrix(F, n, rule):
     return np.array([[float(w) for w in row] for row in S])
 
 
-def test_flat_exports_and_doctests():
+def test_flat_exports():
+    # (their doctests run once, in tests/test_doctests.py)
     for name in (
         "loop_beta",
         "loop_matrix",
@@ -531,5 +531,3 @@ def test_flat_exports_and_doctests():
         "half_edge_topology",
     ):
         assert name in geolab.__all__ and hasattr(geolab, name)
-    result = doctest.testmod(geolab.meshes.loop, optionflags=doctest.NORMALIZE_WHITESPACE)
-    assert result.failed == 0 and result.attempted > 0

@@ -11,7 +11,6 @@
 """
 
 import ast
-import doctest
 import json
 import re
 import subprocess
@@ -350,12 +349,6 @@ def test_headless_settings():
         "os",
         "collections.abc",
     }
-
-
-@pytest.mark.parametrize("module", [_headless, _optional], ids=lambda m: m.__name__)
-def test_doctests_of_the_module(module):
-    result = doctest.testmod(module, optionflags=doctest.NORMALIZE_WHITESPACE)
-    assert result.attempted > 0 and result.failed == 0
 
 
 def test_hypothesis_profiles():

@@ -1,8 +1,6 @@
 """Lesson 7's presentation helpers: stencil diagrams (geolab.viz.plot.stencils), 3D views and the
 steps slider (geolab.viz.scene.loop)."""
 
-import doctest
-
 import numpy as np
 import pytest
 
@@ -62,10 +60,8 @@ def test_views_render_and_the_slider_reuses_the_matrices():
         scene_loop.SubdivisionSteps(V, F, max_steps=0)
 
 
-def test_doctests():
-    for module in (stencils, scene_loop):
-        result = doctest.testmod(module, optionflags=doctest.NORMALIZE_WHITESPACE)
-        assert result.failed == 0, module.__name__
+def test_flat_exports():
+    # (their doctests run once, in tests/test_doctests.py)
     assert "loop_subdivide" in geolab.__all__
 
 

@@ -5,7 +5,6 @@ The limits are checked against ``scipy.interpolate.BSpline`` built here from the
 docstring states), never against geolab's own curves alone.
 """
 
-import doctest
 from fractions import Fraction
 
 import numpy as np
@@ -14,7 +13,6 @@ from hypothesis import given
 from hypothesis import strategies as st
 from scipy.interpolate import BSpline
 
-import geolab.splines.subdivision_curves
 from geolab import (
     CURVE_SCHEMES,
     curve_subdivision_matrix,
@@ -324,11 +322,6 @@ def test_point_counts():
             for steps in range(4):
                 got = subdivide_curve(rng_points(6), scheme, steps, closed).shape[0]
                 assert got == subdivided_point_count(6, scheme, steps, closed)
-
-
-def test_doctests():
-    result = doctest.testmod(geolab.splines.subdivision_curves, optionflags=doctest.ELLIPSIS)
-    assert result.attempted > 0 and result.failed == 0
 
 
 # -- bad input ---------------------------------------------------------------------------------
