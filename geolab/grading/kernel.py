@@ -280,14 +280,7 @@ class _Instance:
             None,
         )
         try:
-            if monitor is not None:
-                try:
-                    kc.shell_channel.socket.disable_monitor()
-                except Exception:
-                    pass
-                monitor.close(linger=0)
-            if kc is not None:
-                kc.stop_channels()
+            _stop_channels(kc, monitor)
         finally:
             try:
                 if km is not None and km.has_kernel:
@@ -504,14 +497,7 @@ class _ForkedInstance(_Instance):
             None,
         )
         try:
-            if monitor is not None:
-                try:
-                    kc.shell_channel.socket.disable_monitor()
-                except Exception:
-                    pass
-                monitor.close(linger=0)
-            if kc is not None:
-                kc.stop_channels()
+            _stop_channels(kc, monitor)
         finally:
             try:
                 if proc is not None:
@@ -520,6 +506,19 @@ class _ForkedInstance(_Instance):
             finally:
                 if not self.box.close():
                     raise RuntimeError("a process of a grading kernel could not be killed")
+
+
+def _stop_channels(kc, monitor):
+    """Close a kernel client's channels and the monitor of its shell socket (either may be
+    None: a kernel that never started)."""
+    if monitor is not None:
+        try:
+            kc.shell_channel.socket.disable_monitor()
+        except Exception:
+            pass
+        monitor.close(linger=0)
+    if kc is not None:
+        kc.stop_channels()
 
 
 def _new_instance(limits):

@@ -227,23 +227,18 @@ class TestRun:
 
     def call(self, name, args, kwargs):
         if self._line() in self.hidden:
-            return self._hidden_call(name, args, kwargs)
+            # a call from the hidden tests: described without its inputs or its result
+            out = self._send(name, args, kwargs, f"{name}(...) on a hidden input")
+            if "error" in out:
+                exc = _exception(out["error"])
+                self.last_call = f"{name}(...) on a hidden input raised {type(exc).__name__}"
+                raise exc
+            self.last_call = f"{name}(...) on a hidden input returned a value"
+            return out["value"]
         shown = ", ".join(
             [_brief(a, 60) for a in args] + [f"{k}={_brief(v, 60)}" for k, v in kwargs.items()]
         )
-        try:
-            out = self.session.call(name, args, kwargs)
-        except Interrupted as error:
-            self.failure = ("interrupted", str(error))
-            self.last_call = f"{name}({shown}) did not return"
-            raise GradingTimeout(str(error)) from None
-        except KernelLost as error:
-            self.failure = ("lost", str(error))
-            self.last_call = f"{name}({shown}) did not return"
-            raise GradingKernelLost(str(error)) from None
-        except (TypeError, ValueError) as error:  # an argument that is not plain data
-            raise RuntimeError(f"the grader cannot send this argument to {name}: {error}") from None
-        self._after(out, args, kwargs)
+        out = self._send(name, args, kwargs, f"{name}({shown})")
         if "error" in out:
             exc = _exception(out["error"])
             self.last_call = f"{name}({shown}) raised {type(exc).__name__}: {_brief(str(exc), 120)}"
@@ -251,27 +246,23 @@ class TestRun:
         self.last_call = f"{name}({shown}) returned {_brief(out['value'])}"
         return out["value"]
 
-    def _hidden_call(self, name, args, kwargs):
-        """A call from the hidden tests: described without its inputs or its result."""
+    def _send(self, name, args, kwargs, described):
+        """One call of the student's function in the kernel; ``described`` names it in the
+        reason when it does not return."""
         try:
             out = self.session.call(name, args, kwargs)
         except Interrupted as error:
             self.failure = ("interrupted", str(error))
-            self.last_call = f"{name}(...) on a hidden input did not return"
+            self.last_call = f"{described} did not return"
             raise GradingTimeout(str(error)) from None
         except KernelLost as error:
             self.failure = ("lost", str(error))
-            self.last_call = f"{name}(...) on a hidden input did not return"
+            self.last_call = f"{described} did not return"
             raise GradingKernelLost(str(error)) from None
-        except (TypeError, ValueError) as error:
+        except (TypeError, ValueError) as error:  # an argument that is not plain data
             raise RuntimeError(f"the grader cannot send this argument to {name}: {error}") from None
         self._after(out, args, kwargs)
-        if "error" in out:
-            exc = _exception(out["error"])
-            self.last_call = f"{name}(...) on a hidden input raised {type(exc).__name__}"
-            raise exc
-        self.last_call = f"{name}(...) on a hidden input returned a value"
-        return out["value"]
+        return out
 
     def _after(self, out, args, kwargs):
         """Record forbidden uses; copy arguments the answer changed in place into the test's."""

@@ -315,6 +315,19 @@ def bwrap_path():
     return shutil.which("bwrap")
 
 
+def _oom_kill_count(path):
+    """The ``oom_kill`` count of a cgroup's memory file (v1 ``memory.oom_control``, v2
+    ``memory.events``), 0 if it cannot be read."""
+    try:
+        with open(path, encoding="ascii") as fh:
+            for line in fh:
+                if line.startswith("oom_kill "):
+                    return int(line.split()[1])
+    except (OSError, ValueError, IndexError):
+        pass
+    return 0
+
+
 class _CGroupV1:
     """A cgroup in the v1 ``memory`` and ``pids`` hierarchies."""
 
@@ -356,14 +369,7 @@ class _CGroupV1:
             _kill(pid)
 
     def oom_kills(self):
-        try:
-            with open(os.path.join(self.dirs[0], "memory.oom_control"), encoding="ascii") as fh:
-                for line in fh:
-                    if line.startswith("oom_kill "):
-                        return int(line.split()[1])
-        except (OSError, ValueError, IndexError):
-            pass
-        return 0
+        return _oom_kill_count(os.path.join(self.dirs[0], "memory.oom_control"))
 
     def remove(self):
         for path in reversed(self.dirs):
@@ -410,14 +416,7 @@ class _CGroupV2:
                 _kill(pid)
 
     def oom_kills(self):
-        try:
-            with open(os.path.join(self.path, "memory.events"), encoding="ascii") as fh:
-                for line in fh:
-                    if line.startswith("oom_kill "):
-                        return int(line.split()[1])
-        except (OSError, ValueError, IndexError):
-            pass
-        return 0
+        return _oom_kill_count(os.path.join(self.path, "memory.events"))
 
     def remove(self):
         try:

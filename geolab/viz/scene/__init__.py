@@ -172,6 +172,20 @@ def control_net(P):
     return pv.PolyData(P.reshape(-1, 3), lines=lines)
 
 
+def label_axes(plotter):
+    """Ticks with x, y, z titles in black around the scene, and the orientation triad."""
+    plotter.show_bounds(
+        xtitle="x",
+        ytitle="y",
+        ztitle="z",
+        color="black",
+        font_size=10,
+        grid=False,
+        location="outer",
+    )
+    plotter.add_axes(xlabel="x", ylabel="y", zlabel="z", color="black")
+
+
 def surface_plotter(
     V,
     F,
@@ -264,16 +278,7 @@ def surface_plotter(
             name="control points",
         )
     if axes:
-        plotter.show_bounds(
-            xtitle="x",
-            ytitle="y",
-            ztitle="z",
-            color="black",
-            font_size=10,
-            grid=False,
-            location="outer",
-        )
-        plotter.add_axes(xlabel="x", ylabel="y", zlabel="z", color="black")
+        label_axes(plotter)
     if title:
         plotter.add_text(title, position="upper_left", font_size=11, color="black")
     return plotter

@@ -135,19 +135,6 @@ def _add_selection(plotter, V, F, handles=None, roi=None, ring=None, sphere=None
         )
 
 
-def _label_axes(plotter):
-    plotter.show_bounds(
-        xtitle="x",
-        ytitle="y",
-        ztitle="z",
-        color="black",
-        font_size=10,
-        grid=False,
-        location="outer",
-    )
-    plotter.add_axes(xlabel="x", ylabel="y", zlabel="z", color="black")
-
-
 def selection_plotter(
     V,
     F,
@@ -261,7 +248,7 @@ def side_by_side(
                 mesh, color=scene.SURFACE_COLOR, show_edges=True, edge_color=scene.EDGE_COLOR
             )
         _add_selection(plotter, V, F, handles, roi, ring)
-        _label_axes(plotter)
+        scene.label_axes(plotter)
         _add_title(plotter, title, font_size=9)
         if camera_position is not None:
             plotter.camera_position = camera_position
