@@ -377,8 +377,14 @@ class SubdivisionSteps:
             self._image = widgets.Image(
                 value=self.render(0),
                 format="png",
+                # margin 0: the widgets' default margin would push a 100 % wide image 2 px
+                # past its cell
                 layout=widgets.Layout(
-                    width="100%", max_width=f"{width}px", height="auto", object_fit="contain"
+                    width="100%",
+                    max_width=f"{width}px",
+                    height="auto",
+                    object_fit="contain",
+                    margin="0",
                 ),
             )
             self._slider.observe(self._on_slider, names="value")

@@ -133,7 +133,9 @@ class DeformationSliders(RefusalGuard):
                     f"(0 is the rest pose), got {(r_lo, r_hi)}"
                 )
         self.sliders = {
-            name: float_slider(name, 0.0, *chosen[name], anchor=0.0, readout_format=".4g")
+            # fixed point: a rest value the browser computes as min + k step (-5.55e-17)
+            # reads 0.0000, not a number too wide for the readout
+            name: float_slider(name, 0.0, *chosen[name], anchor=0.0, readout_format=".4f")
             for name in DEFORMATION_ORDER
         }
         self.region = ipywidgets.FloatRangeSlider(
