@@ -44,6 +44,8 @@ FILE_MARKERS = (
     ("tests/test_grading_fairness", "kernel"),
     ("tests/test_exercises", "kernel"),
     ("tests/test_hub", "hub"),
+    # the lessons' widgets driven through their cells (tens of seconds): full suite only
+    ("tests/test_lesson_widgets", "slow"),
 )
 
 

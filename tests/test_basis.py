@@ -240,6 +240,7 @@ def test_single_functions_agree_with_scipy_basis_element_on_their_support(data):
         np.testing.assert_allclose(basis_function(t, i, p, x), ref, rtol=0, atol=1e-13)
 
 
+@pytest.mark.slow  # seconds of its own: full suite only
 @settings(max_examples=12)  # sympy's bspline_basis takes a while
 @given(knot_vectors(max_p=3, max_breaks=5))
 def test_exact_pieces_agree_with_sympy_bspline_basis(data):

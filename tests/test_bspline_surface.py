@@ -39,6 +39,7 @@ def scale(S):
     return 1 + np.abs(S.P).max()
 
 
+@pytest.mark.slow  # seconds of its own: full suite only
 @given(nets())
 def test_matches_the_naive_double_sum_of_basis_function_products(net):
     S = BSplineSurface(*net)

@@ -391,6 +391,7 @@ MISSING_EXTRAS = [
 ]
 
 
+@pytest.mark.slow  # seconds of its own: full suite only
 def test_every_missing_extra_is_named_on_import():
     # one interpreter per case would take seconds: one child imports each with its package
     # hidden, forgetting geolab's modules in between

@@ -51,6 +51,7 @@ def test_solves_agree_with_spsolve(ordering):
     np.testing.assert_allclose(x, X[:, 0], rtol=0, atol=1e-12 * scale)
 
 
+@pytest.mark.slow  # seconds of its own: full suite only
 @needs_metis
 def test_nested_dissection_leaves_less_fill_and_is_chosen_when_large(Q_large):
     nd = SPDFactor(Q_large, ordering="nested_dissection")
