@@ -11,18 +11,15 @@ crease rule, the ARAP global step, the bend's fold-over) are graded by
 tests/test_exercises.py, which runs every [[mistake]] of every hints file.
 """
 
-import builtins
-import contextlib
-import io
 import re
 from fractions import Fraction
 from pathlib import Path
 
 import nbformat
 import pytest
+from test_exercises import _run_in_process  # (tests/ is on the path)
 
 import geolab
-from geolab.grading.exercises import grade_id, is_test_cell
 from geolab.grading.feedback import load_hints
 
 ROOT = Path(__file__).resolve().parent.parent
@@ -31,23 +28,7 @@ SOLUTIONS = ROOT / "solutions"
 
 def _run(src, replace):
     """{test grade_id: None or the failure "Type: message"}, the cells run here as __main__."""
-    nb = nbformat.read(src, as_version=4)
-    namespace = {"__name__": "__main__", "__builtins__": builtins}
-    results = {}
-    with contextlib.redirect_stdout(io.StringIO()):
-        for cell in nb.cells:
-            if cell.cell_type != "code":
-                continue
-            code = compile(replace.get(cell.id, cell.source), f"<cell {cell.id}>", "exec")
-            if is_test_cell(cell):
-                try:
-                    exec(code, namespace)
-                    results[grade_id(cell)] = None
-                except Exception as error:
-                    results[grade_id(cell)] = f"{type(error).__name__}: {error}"
-            else:
-                exec(code, namespace)
-    return results
+    return _run_in_process(nbformat.read(src, as_version=4), replace)
 
 
 def _numbers(text):
