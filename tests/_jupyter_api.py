@@ -86,7 +86,14 @@ class Server:
             + f"api/kernels/{kernel_id}/channels?session_id={session}"
         )
         conn = await websocket_connect(
-            HTTPRequest(ws_url, headers={"Authorization": "token " + self.token})
+            # tornado's default 20 s is too short for five servers starting kernels at once on
+            # 2 cores (a CI rehearsal timed out here)
+            HTTPRequest(
+                ws_url,
+                headers={"Authorization": "token " + self.token},
+                connect_timeout=120,
+                request_timeout=120,
+            )
         )
         results = []
         try:
