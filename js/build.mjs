@@ -14,7 +14,7 @@ import { fileURLToPath } from "node:url";
 const here = dirname(fileURLToPath(import.meta.url));
 const args = process.argv.slice(2);
 const k = args.indexOf("--outdir");
-const outdir = k >= 0 ? args[k + 1] : join(here, "..", "geolab", "viz", "view3d", "static");
+const outdir = k >= 0 ? args[k + 1] : join(here, "..", "geolab", "viz", "view3d", "vendor");
 mkdirSync(outdir, { recursive: true });
 const outfile = join(outdir, "widget.js");
 

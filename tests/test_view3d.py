@@ -24,7 +24,7 @@ from geolab.viz.view3d import View3D, _example_plate, nodelay
 
 ROOT = Path(__file__).resolve().parents[1]
 JS = ROOT / "js"
-STATIC = ROOT / "geolab" / "viz" / "view3d" / "static"
+STATIC = ROOT / "geolab" / "viz" / "view3d" / "vendor"
 
 
 def sha(path):

@@ -11,7 +11,7 @@ Pacing: the browser keeps at most one drag request waiting for its answer; moves
 replace the one pending request. A slow kernel therefore never builds a queue, and the picture
 always shows the answer to the latest position the kernel has seen.
 
-Offline: the JavaScript (three.js included) is one ES module, ``static/widget.js``, built from
+Offline: the JavaScript (three.js included) is one ES module, ``vendor/widget.js`` (generated: three.js with our source bundled in), built from
 ``js/`` by esbuild (``npm --prefix js ci && npm --prefix js run build``) and committed; nothing is
 fetched at run time. A display also carries a PNG of the scene rendered off screen by pyvista,
 so a notebook saved after a run still shows the scene where no kernel is running.
@@ -58,7 +58,7 @@ import traitlets  # comes with ipywidgets, which anywidget needs
 
 __all__ = ["View3D"]
 
-STATIC = Path(__file__).resolve().parent / "static"
+STATIC = Path(__file__).resolve().parent / "vendor"
 PICK_CHOICES = ("vertices", "points", "both", "none")
 #: The camera's direction from the scene's centre, shared by the browser view and the picture.
 VIEW_DIRECTION = (1.0, -1.6, 1.1)
