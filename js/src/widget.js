@@ -11,9 +11,13 @@
 //                      (no indices: every position), or {type: "ack", seq} when nothing changed.
 // Pacing: at most MAX_IN_FLIGHT drag requests wait for an answer; mouse moves in between only
 // replace the one pending request, so a slow kernel gets the latest position, never a queue.
-// Normals are computed here, after every update; the kernel never sends them.
+// Normals are computed here, for the faces around the rows an update moves; the kernel never
+// sends them. The update path and the pacing are in transport.js.
 import * as THREE from "three";
 import { OrbitControls } from "three/examples/jsm/controls/OrbitControls.js";
+import { FramePacer, MeshDelta, RequestPacer, typedCopy, typedView, uploadRanges }
+  from "./transport.js";
+import { ReadbackDisplay, wantsReadback } from "./display.js";
 
 const MAX_IN_FLIGHT = 1;
 const ANSWER_TIMEOUT_MS = 10000; // a lost answer (kernel restarted) must not freeze the drag
@@ -49,7 +53,7 @@ function render({ model, el }) {
     overflow: "hidden", zIndex: 1 }, root);
 
   const stats = { updates: 0, sent: 0, answered: 0, frames: 0, picked: null, latencies: [],
-    dropped: 0, maxInFlight: 0 };
+    dropped: 0, maxInFlight: 0, applyMs: 0, drawMs: 0 };
   root.geolabStats = stats; // read by the browser test and the benchmark
 
   // no multisampling and no preserved buffer: both cost a lot in software WebGL (SwiftShader),
@@ -58,8 +62,14 @@ function render({ model, el }) {
     powerPreference: "high-performance" });
   renderer.setPixelRatio(1);
   renderer.setClearColor(0xffffff, 1);
-  root.appendChild(renderer.domElement);
-  renderer.domElement.style.display = "block";
+  // with software WebGL the frames reach the page through a 2D canvas (display.js), so that
+  // drawing does not block the page; `shown` is the canvas in the page, which gets the mouse
+  const display = wantsReadback(renderer.getContext())
+    ? new ReadbackDisplay(renderer.getContext(), document.createElement("canvas")) : null;
+  const shown = display ? display.element : renderer.domElement;
+  root.appendChild(shown);
+  shown.style.display = "block";
+  stats.readback = display !== null;
 
   const scene = new THREE.Scene();
   const camera = new THREE.PerspectiveCamera(35, 1, 0.01, 1000);
@@ -75,6 +85,7 @@ function render({ model, el }) {
   const mesh = new THREE.Mesh(geometry, new THREE.MeshPhongMaterial({
     vertexColors: true, side: THREE.DoubleSide, shininess: 20,
     polygonOffset: true, polygonOffsetFactor: 1, polygonOffsetUnits: 1 }));
+  mesh.frustumCulled = false; // its bounding sphere is refreshed only when picking needs it
   scene.add(mesh);
   const handleGeometry = new THREE.BufferGeometry();
   const handleDots = new THREE.Points(handleGeometry, new THREE.PointsMaterial({
@@ -94,26 +105,36 @@ function render({ model, el }) {
   scene.add(marker);
 
   let positions = new Float32Array(0);
+  let delta = null; // the mesh's positions and normals, updated row by row (transport.js)
+  let boundsStale = false; // the mesh's bounding sphere, recomputed when picking needs it
   let points = new Float32Array(0);
   let handle = new Uint32Array(0);
   let labels = [];
   let labelNodes = [];
 
-  // ---- drawing on demand ----------------------------------------------------------------
-  let frameRequested = false;
+  // ---- drawing on demand, paced while a drag is going on (transport.js) ---------------------
   const afterFrame = []; // callbacks run once the next picture is drawn (latency measurement)
+  let pacer = null; // the drag requests' RequestPacer, made below
+  const frames = new FramePacer(draw, () => drag !== null || (pacer !== null && pacer.busy()));
+  let frameWanted = false; // asked for while a read-back was under way: drawn once it is shown
   function requestRender() {
-    if (frameRequested) return;
-    frameRequested = true;
-    requestAnimationFrame(draw);
+    if (display && display.pending) { frameWanted = true; return; }
+    frames.request();
   }
-  function draw() {
-    frameRequested = false;
-    renderer.render(scene, camera);
+  function shownAt(now, waiting) {
     stats.frames += 1;
     placeLabels();
-    const now = performance.now();
-    while (afterFrame.length) afterFrame.shift()(now);
+    for (const callback of waiting) callback(now);
+    if (frameWanted) { frameWanted = false; frames.request(); }
+  }
+  function draw() {
+    const began = performance.now();
+    renderer.render(scene, camera);
+    const waiting = afterFrame.splice(0); // the updates this frame shows
+    if (display) display.present((now) => shownAt(now, waiting));
+    stats.drawMs += performance.now() - began;
+    stats.frameCostMs = frames.cost;
+    if (!display) shownAt(performance.now(), waiting);
   }
 
   function size() {
@@ -126,6 +147,10 @@ function render({ model, el }) {
     root.style.height = `${h}px`;
     if (model.get("width")) root.style.width = `${w}px`;
     renderer.setSize(w, h);
+    if (display) {
+      shown.style.width = `${w}px`; shown.style.height = `${h}px`;
+      if (shown.width !== w || shown.height !== h) { shown.width = w; shown.height = h; }
+    }
     camera.aspect = w / h;
     camera.updateProjectionMatrix();
     requestRender();
@@ -146,7 +171,7 @@ function render({ model, el }) {
     return scratch.set(at[0], at[1], at[2]);
   }
   function placeLabels() {
-    const [w, h] = [renderer.domElement.width, renderer.domElement.height];
+    const [w, h] = [renderer.domElement.width, renderer.domElement.height]; // drawing pixels
     labels.forEach((label, k) => {
       const p = labelPoint(label).project(camera);
       const node = labelNodes[k];
@@ -175,17 +200,22 @@ function render({ model, el }) {
 
   // ---- geometry from the traits ------------------------------------------------------------
   function refreshHandle() {
-    const dots = new Float32Array(3 * handle.length);
+    let attribute = handleGeometry.attributes.position;
+    if (!attribute || attribute.count !== handle.length) {
+      attribute = new THREE.BufferAttribute(new Float32Array(3 * handle.length), 3);
+      handleGeometry.setAttribute("position", attribute);
+    }
+    const dots = attribute.array;
     for (let k = 0; k < handle.length; k++) {
       const i = 3 * handle[k];
       dots[3 * k] = positions[i]; dots[3 * k + 1] = positions[i + 1]; dots[3 * k + 2] = positions[i + 2];
     }
-    handleGeometry.setAttribute("position", new THREE.BufferAttribute(dots, 3));
+    attribute.needsUpdate = true;
     handleGeometry.computeBoundingSphere();
   }
   function setColors() {
     const n = positions.length / 3;
-    let colors = typed(model.get("colors"), Float32Array);
+    let colors = typedCopy(model.get("colors"), Float32Array);
     if (colors.length !== 3 * n) {
       colors = new Float32Array(3 * n);
       for (let i = 0; i < n; i++) colors.set(BASE_COLOR, 3 * i);
@@ -199,14 +229,21 @@ function render({ model, el }) {
     requestRender();
   }
   function setMesh() {
-    positions = typed(model.get("positions"), Float32Array);
-    const faces = typed(model.get("faces"), Uint32Array);
+    positions = typedCopy(model.get("positions"), Float32Array); // edited in place by updates
+    const faces = typedView(model.get("faces"), Uint32Array);
+    const valid = faces.every((i) => 3 * i < positions.length);
+    delta = valid ? new MeshDelta(positions, faces) : null;
     geometry.setAttribute("position", new THREE.BufferAttribute(positions, 3));
-    geometry.setIndex(new THREE.BufferAttribute(faces, 1));
-    geometry.computeVertexNormals();
+    geometry.setIndex(new THREE.BufferAttribute(valid ? faces : new Uint32Array(0), 1));
+    geometry.setAttribute("normal", new THREE.BufferAttribute(
+      delta ? delta.normals : new Float32Array(positions.length), 3));
     geometry.computeBoundingSphere();
-    mesh.visible = faces.length > 0;
+    boundsStale = false;
+    mesh.visible = valid && faces.length > 0;
     setColors();
+  }
+  function refreshBounds() {
+    if (boundsStale) { geometry.computeBoundingSphere(); boundsStale = false; }
   }
   function setPoints() {
     points = typed(model.get("points"), Float32Array);
@@ -221,6 +258,7 @@ function render({ model, el }) {
 
   const controls = { target: new THREE.Vector3() }; // replaced by OrbitControls below
   function frameCamera() {
+    refreshBounds();
     const box = new THREE.Box3();
     if (positions.length) box.expandByObject(mesh);
     if (points.length) box.expandByObject(pointDots);
@@ -239,40 +277,51 @@ function render({ model, el }) {
   }
 
   // ---- the kernel's answers ----------------------------------------------------------------
-  let inFlight = 0;
-  let pending = null;
   let drag = null;
-  const sentAt = new Map();
+
+  function applyPoints(indices, values) {
+    if (indices.length === 0 && values.length === points.length) {
+      points.set(values);
+      return true;
+    }
+    if (values.length !== 3 * indices.length) return false;
+    for (let k = 0; k < indices.length; k++) {
+      const i = 3 * indices[k];
+      if (i + 2 >= points.length) continue;
+      points[i] = values[3 * k]; points[i + 1] = values[3 * k + 1]; points[i + 2] = values[3 * k + 2];
+    }
+    return true;
+  }
 
   function applyUpdate(msg, buffers) {
     const target = msg.target === "points" ? "points" : "mesh";
-    const array = target === "points" ? points : positions;
-    const indices = typed(buffers[0], Uint32Array);
-    const values = typed(buffers[1], Float32Array);
-    if (indices.length === 0 && values.length === array.length) {
-      array.set(values);
-    } else if (values.length === 3 * indices.length) {
-      for (let k = 0; k < indices.length; k++) {
-        const i = 3 * indices[k];
-        if (i + 2 >= array.length) continue;
-        array[i] = values[3 * k]; array[i + 1] = values[3 * k + 1]; array[i + 2] = values[3 * k + 2];
-      }
-    } else {
-      console.warn("geolab View3D: update with", indices.length, "indices and", values.length,
-                   "values ignored");
-      return;
-    }
+    const t0 = performance.now();
+    const indices = typedView(buffers[0], Uint32Array); // views on the message: no copy
+    const values = typedView(buffers[1], Float32Array);
     if (target === "points") {
+      if (!applyPoints(indices, values)) {
+        console.warn("geolab View3D: update with", indices.length, "indices and", values.length,
+                     "values ignored");
+        return;
+      }
       pointGeometry.attributes.position.needsUpdate = true;
       pointGeometry.computeBoundingSphere();
     } else {
-      geometry.attributes.position.needsUpdate = true;
-      geometry.computeVertexNormals();
-      geometry.computeBoundingSphere();
-      refreshHandle();
+      const changed = delta ? delta.apply(indices, values) : null;
+      if (!changed) {
+        console.warn("geolab View3D: update with", indices.length, "indices and", values.length,
+                     "values ignored");
+        return;
+      }
+      // only the changed rows go to the GPU; the bounding sphere waits until a pick needs it
+      uploadRanges(geometry.attributes.position, changed.positions);
+      uploadRanges(geometry.attributes.normal, changed.normals);
+      boundsStale = true;
+      if (handle.length) refreshHandle();
     }
     stats.updates += 1;
-    const began = msg.seq !== undefined ? sentAt.get(msg.seq) : undefined;
+    stats.applyMs += performance.now() - t0;
+    const began = pacer.began(msg.seq);
     if (began !== undefined) {
       afterFrame.push((now) => {
         stats.latencies.push(now - began);
@@ -283,43 +332,44 @@ function render({ model, el }) {
     requestRender();
   }
 
-  function answered(msg) {
-    if (msg.seq !== undefined && sentAt.has(msg.seq)) {
-      sentAt.delete(msg.seq);
-      inFlight = Math.max(0, inFlight - 1);
-      stats.answered += 1;
-    }
-    pump();
-  }
+  pacer = new RequestPacer((request, seq) => model.send({ type: "drag", target: request.target,
+    index: request.index, position: request.position, seq }), stats,
+  { maxInFlight: MAX_IN_FLIGHT, timeoutMs: ANSWER_TIMEOUT_MS });
 
-  function pump() {
-    while (inFlight < MAX_IN_FLIGHT && pending) {
-      const request = pending;
-      pending = null;
-      const seq = ++stats.sent;
-      sentAt.set(seq, request.time);
-      inFlight += 1;
-      stats.maxInFlight = Math.max(stats.maxInFlight, inFlight);
-      model.send({ type: "drag", target: request.target, index: request.index,
-                   position: request.position, seq });
-      setTimeout(() => {
-        if (sentAt.has(seq)) { sentAt.delete(seq); inFlight = Math.max(0, inFlight - 1); pump(); }
-      }, ANSWER_TIMEOUT_MS);
-    }
-  }
-
-  model.on("msg:custom", (msg, buffers) => {
-    if (!msg || typeof msg !== "object") return;
-    if (msg.type === "update") applyUpdate(msg, buffers || []);
-    if (msg.type === "update" || msg.type === "ack") answered(msg);
+  // a small-message round trip to the kernel and back (the TCP_NODELAY measurement)
+  const echoes = new Map();
+  root.geolabEcho = (count) => new Promise((resolve) => {
+    const times = [];
+    let k = 0;
+    const next = () => {
+      if (k === count) { resolve(times); return; }
+      const id = ++k;
+      echoes.set(id, (now) => { times.push(now - began); next(); });
+      const began = performance.now();
+      model.send({ type: "echo", id });
+    };
+    next();
   });
+
+  const onCustom = (msg, buffers) => {
+    if (!msg || typeof msg !== "object") return;
+    if (msg.type === "echo" && echoes.has(msg.id)) {
+      const done = echoes.get(msg.id);
+      echoes.delete(msg.id);
+      done(performance.now());
+      return;
+    }
+    if (msg.type === "update") applyUpdate(msg, buffers || []);
+    if (msg.type === "update" || msg.type === "ack") pacer.answered(msg.seq);
+  };
+  model.on("msg:custom", onCustom);
 
   // ---- picking and dragging (registered before OrbitControls, so a pick stops the orbit) -------
   const raycaster = new THREE.Raycaster();
   const ndc = new THREE.Vector2();
   const plane = new THREE.Plane();
   const hit = new THREE.Vector3();
-  const canvas = renderer.domElement;
+  const canvas = shown;
 
   function mouseRay(event) {
     const r = canvas.getBoundingClientRect();
@@ -342,6 +392,7 @@ function render({ model, el }) {
   function nearestVertex() {
     // the corner, nearest the hit, of the first face the ray meets
     if (!mesh.visible) return -1;
+    refreshBounds();
     const hits = raycaster.intersectObject(mesh, false);
     if (!hits.length || !hits[0].face) return -1;
     const { a, b, c } = hits[0].face;
@@ -394,10 +445,8 @@ function render({ model, el }) {
     hit.add(drag.offset);
     markerGeometry.attributes.position.setXYZ(0, hit.x, hit.y, hit.z); // follows the mouse now
     markerGeometry.attributes.position.needsUpdate = true;
-    if (pending) stats.dropped += 1; // replaced before it was sent: no queue builds up
-    pending = { target: drag.target, index: drag.index, position: [hit.x, hit.y, hit.z],
-                time: performance.now() };
-    pump();
+    pacer.request({ target: drag.target, index: drag.index, position: [hit.x, hit.y, hit.z],
+                    time: performance.now() });
     requestRender();
   });
   function release(event) {
@@ -418,18 +467,13 @@ function render({ model, el }) {
   controls.update = () => orbit.update();
 
   // ---- traits --------------------------------------------------------------------------------
-  model.on("change:positions", setMesh);
-  model.on("change:faces", setMesh);
-  model.on("change:colors", setColors);
-  model.on("change:region", setColors);
-  model.on("change:handle", setColors);
-  model.on("change:points", setPoints);
-  model.on("change:net", setPoints);
-  model.on("change:labels", setLabels);
-  model.on("change:title", setTitle);
-  model.on("change:width", resize);
-  model.on("change:height", resize);
-  model.on("change:camera_reset", frameCamera);
+  // (taken off again when the view goes: a closed view must not keep its scene alive)
+  const listeners = [["change:positions", setMesh], ["change:faces", setMesh],
+    ["change:colors", setColors], ["change:region", setColors], ["change:handle", setColors],
+    ["change:points", setPoints], ["change:net", setPoints], ["change:labels", setLabels],
+    ["change:title", setTitle], ["change:width", resize], ["change:height", resize],
+    ["change:camera_reset", frameCamera]];
+  for (const [event, fn] of listeners) model.on(event, fn);
 
   setTitle();
   setMesh();
@@ -445,8 +489,12 @@ function render({ model, el }) {
 
   return () => {
     if (observer) observer.disconnect();
+    model.off("msg:custom", onCustom);
+    for (const [event, fn] of listeners) model.off(event, fn);
+    frames.dispose();
     orbit.dispose();
     geometry.dispose(); handleGeometry.dispose(); pointGeometry.dispose(); markerGeometry.dispose();
+    if (display) display.dispose();
     renderer.dispose();
     renderer.forceContextLoss(); // give the WebGL context back: the browser allows only a few
   };

@@ -325,7 +325,9 @@ class View3D(anywidget.AnyWidget):
     # ---- messages from the browser --------------------------------------------------------
     def _on_message(self, _widget, content, _buffers):
         kind = content.get("type") if isinstance(content, dict) else None
-        if kind == "pick":
+        if kind == "echo":  # a small-message round trip, timed by the browser (TCP_NODELAY)
+            self.send({"type": "echo", "id": content.get("id")})
+        elif kind == "pick":
             self.last_pick = (content.get("target"), content.get("index"))
         elif kind == "drag":
             self._answer_drag(content)
