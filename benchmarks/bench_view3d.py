@@ -1,21 +1,27 @@
-"""Benchmark: the kernel's side of a drag in geolab.viz.view3d.View3D, at 10k, 50k and 100k
-vertices.
+"""Benchmark: a drag in geolab.viz.view3d.View3D, in the kernel and in the browser, at 10k, 20k,
+50k and 100k vertices.
 
 A torus about the z axis; the handle is the sphere of radius 0.2 around a point of the outer
 equator, the region of influence the sphere of radius 0.8 around it (the rest stays). Each
 "update" is what one mouse move costs the kernel: the drag callback (``deform_affine`` for a
-translation of the handle, or ``deform`` with new handle targets: the full linear solve with
-the factorisation reused), then ``View3D.update`` (the rows that changed, found by comparing
-with the shown positions, packed as uint32 indices and float32 positions and handed to the
-comm). Printed per size and path: the kernel time per update (best of several, and median), the
-payload bytes per update, and those bytes against a full frame (every position as float32).
+translation of the handle; ``deform`` with new handle targets, the full linear solve with the
+factorisation reused; or, at 10k, the rigid editor's ``deform`` with three local/global ARAP
+iterations), then ``View3D.update`` (the rows that changed, found by comparing with the shown
+positions, packed as uint32 indices and float32 positions and handed to the comm). Printed per
+size and path: the kernel time per update (best of several, and median), the payload bytes per
+update, and those bytes against a full frame (every position as float32).
 
 With ``--browser`` the same drags run in JupyterLab in Chromium (software WebGL; the server
 started by course.py lab, as in tests/test_browser_view3d.py): the handle is grabbed with the
-mouse, then moves are dispatched in the page at 60 per second for a few seconds, and printed are
-the updates applied per second in the browser, the latency from a mouse move to the picture
-drawn with its answer (median and 90th percentile), the frames drawn per second, and how many
-moves were replaced before they were sent (the pacing at work).
+mouse, then moves are dispatched in the page at 60 per second for a few seconds. Printed are
+the updates applied per second in the browser (an update is applied when its rows are in the
+geometry's buffers: the next frame drawn shows it), the kernel's time per answered request
+(measured in the kernel, callback and packing), the bytes per update, the latency from a mouse
+move to the first picture on screen that shows its answer (median and 90th percentile), the
+frames drawn per second (separately: software WebGL limits them here, not the updates) and how
+many moves were replaced before they were sent (the pacing at work). Then the small-message
+round trip kernel <-> browser (200 comm echoes) with geolab's TCP_NODELAY server extension on
+and, on a second server started with GEOLAB_TCP_NODELAY=0, off.
 
 Run with ``python benchmarks/bench_view3d.py [--browser]`` (seconds; a few minutes with
 ``--browser``).
@@ -35,8 +41,17 @@ import numpy as np
 from geolab import LaplacianEditor, select_sphere, torus
 from geolab.viz.view3d import View3D
 
-SIZES = {10_000: (125, 80), 50_000: (250, 200), 100_000: (400, 250)}
+SIZES = {10_000: (125, 80), 20_000: (160, 125), 50_000: (250, 200), 100_000: (400, 250)}
 MOVES = 12  # updates timed per path and size (each a new position, as a drag makes)
+ARAP_ITERATIONS = 3  # local/global iterations per update of the rigid editor
+#: (path, sizes) measured in the browser: the issue's targets are affine at 50k (>= 30/s),
+#: solve at 20k (>= 10/s), ARAP at 10k (>= 5/s)
+BROWSER_RUNS = [
+    ("affine", (10_000, 20_000, 50_000, 100_000)),
+    ("solve", (10_000, 20_000, 50_000, 100_000)),
+    ("arap", (10_000,)),
+]
+ECHOES = 200
 
 
 def bench(n, shape):
@@ -53,6 +68,11 @@ def bench(n, shape):
         "affine drag (deform_affine)": lambda t: editor.deform_affine(np.eye(3), t),
         "full linear solve (deform)": lambda t: editor.deform(rest + t),
     }
+    if n <= 10_000:
+        rigid = LaplacianEditor(
+            V, F, handles=handle, roi=roi, rigid=True, iterations=ARAP_ITERATIONS
+        )
+        paths[f"ARAP, {ARAP_ITERATIONS} iterations"] = lambda t: rigid.deform(rest + t)
     rows = []
     for name, step in paths.items():
         times, sizes, changed = [], [], []
@@ -88,15 +108,16 @@ def main():
                 f"{nv:>8} {nroi:>7}  {name:<30} {1e3 * best:>8.2f} {1e3 * median:>10.2f} "
                 f"{int(size):>13,} {int(changed):>7} {size / (12 * nv):>13.1%}"
             )
-        print(f"{'':>8} {'':>7}  (editor set-up, factorisation: {setup:.2f} s)")
+        print(f"{'':>8} {'':>7}  (linear editor's set-up, factorisation: {setup:.2f} s)")
 
 
 NOTEBOOK_SETUP = """\
+import json, time
 import numpy as np
 from geolab import LaplacianEditor, select_sphere, torus
 from geolab.viz.view3d import View3D
 views = {}
-def make(nu, nv):
+def make(nu, nv, arap=False):
     V, F = torus(R=1.0, r=0.35, nu=nu, nv=nv)
     c = np.array([1.35, 0.0, 0.0])
     handle = select_sphere(V, c, 0.2)
@@ -106,20 +127,39 @@ def make(nu, nv):
     rest = V[handle]
     paths = {"affine": lambda i, p: editor.deform_affine(np.eye(3), p - V[i]),
              "solve": lambda i, p: editor.deform(rest + (p - V[i]))}
+    if arap:
+        rigid = LaplacianEditor(V, F, handles=handle, roi=roi, rigid=True, iterations=ITERATIONS)
+        paths["arap"] = lambda i, p: rigid.deform(rest + (p - V[i]))
     view = View3D(V, F, handle=[centre], region=roi, width=720, height=480, picture=False,
                   labels=[("handle", ("vertex", centre))], title=f"{len(V)} vertices")
     view.paths = paths
     view.on_drag = paths["affine"]
+    view.kernel_s = []
+    answer = view._answer_drag
+    def timed(content):  # the kernel's time per request: callback, diff, packing, send
+        began = time.perf_counter()
+        answer(content)
+        view.kernel_s.append(time.perf_counter() - began)
+    view._answer_drag = timed
     views[len(V)] = view
     return view
-"""
+def begin(n, path):
+    v = views[n]
+    v.on_drag = v.paths[path]
+    v.kernel_s.clear()
+    v.bytes0 = v.sent_bytes
+def report(n):
+    v = views[n]
+    print(json.dumps({"kernel_ms": [1e3 * t for t in v.kernel_s], "bytes": v.sent_bytes - v.bytes0}))
+""".replace("ITERATIONS", str(ARAP_ITERATIONS))
 
 JS_STATS = """(k) => { const r = document.querySelectorAll('.geolab-view3d')[k];
     if (!r || r.dataset.ready !== '1') return null;
     const l = r.querySelector('.geolab-view3d-label').getBoundingClientRect();
     const s = r.geolabStats;
     return {x: l.left - 6, y: l.top + 8, updates: s.updates, sent: s.sent, answered: s.answered,
-            frames: s.frames, dropped: s.dropped, latencies: s.latencies.slice()}; }"""
+            frames: s.frames, dropped: s.dropped, latencies: s.latencies.slice(),
+            applyMs: s.applyMs, readback: s.readback}; }"""
 
 JS_MOVES = """async ([k, x, y, seconds]) => {
     const root = document.querySelectorAll('.geolab-view3d')[k];
@@ -138,93 +178,195 @@ JS_MOVES = """async ([k, x, y, seconds]) => {
     return m;
 }"""
 
+JS_ECHO = """async ([k, count]) => {
+    const root = document.querySelectorAll('.geolab-view3d')[k];
+    return await root.geolabEcho(count);
+}"""
 
-def browser(seconds=4.0):
-    root = Path(__file__).resolve().parents[1]
-    sys.path.insert(0, str(root / "tests"))
+JS_RUN = """async (code) => {
+    const k = window.jupyterapp.shell.currentWidget.sessionContext.session.kernel;
+    const f = k.requestExecute({code});
+    let out = '';
+    f.onIOPub = m => { if (m.header.msg_type === 'stream') out += m.content.text; };
+    await f.done;
+    return out;
+}"""
+
+
+def _quantile(values, q):
+    values = sorted(values)
+    return values[min(len(values) - 1, int(q * len(values)))] if values else None
+
+
+def _write_notebook(path, cells):
     import nbformat
-    from browser.page import JS_CLEAR_AND_RUN, JS_OPEN, VIEWPORT, wait_for_run
-    from browser.server import ARTIFACTS, Lab
-    from browser.suite import CHROMIUM_ARGS
-    from playwright.sync_api import sync_playwright
 
-    run_js = """async (code) => {
-        const k = window.jupyterapp.shell.currentWidget.sessionContext.session.kernel;
-        const f = k.requestExecute({code}); await f.done; }"""
-    ARTIFACTS.mkdir(parents=True, exist_ok=True)
-    path = ARTIFACTS / "bench_view3d.ipynb"
     nb = nbformat.v4.new_notebook()
-    nb.cells = [nbformat.v4.new_code_cell(NOTEBOOK_SETUP)] + [
-        nbformat.v4.new_code_cell(f"make({nu}, {nv})") for nu, nv in SIZES.values()
-    ]
+    nb.cells = [nbformat.v4.new_code_cell(code) for code in cells]
     nb.metadata["kernelspec"] = {
         "name": "python3",
         "display_name": "Python 3",
         "language": "python",
     }
     nbformat.write(nb, path)
-    results = []
-    with tempfile.TemporaryDirectory() as tmp:
-        server = Lab(Path(tmp))
+
+
+def _open_lab(p, server, notebook, root):
+    from browser.page import JS_CLEAR_AND_RUN, JS_OPEN, VIEWPORT, wait_for_run
+    from browser.suite import CHROMIUM_ARGS
+
+    chromium = p.chromium.launch(executable_path=shutil.which("chromium"), args=CHROMIUM_ARGS)
+    page = chromium.new_page(viewport=VIEWPORT)
+    page.set_default_timeout(300_000)
+    page.goto(f"{server.url}/lab?token={server.token}")
+    page.wait_for_function("window.jupyterapp && window.jupyterapp.shell")
+    page.evaluate("async () => { await window.jupyterapp.restored; }")
+    page.evaluate(JS_OPEN, notebook.relative_to(root).as_posix())
+    page.evaluate(JS_CLEAR_AND_RUN)
+    state = wait_for_run(page, notebook.name)
+    errors = [o["text"] for c in state["cells"] for o in c["outputs"] if o["type"] == "error"]
+    if errors:
+        raise RuntimeError(f"the benchmark's notebook failed: {errors}")
+    return chromium, page
+
+
+def _wait_view(page, k, limit=300):
+    deadline = time.monotonic() + limit
+    while not page.evaluate(JS_STATS, k):
+        if time.monotonic() > deadline:
+            raise RuntimeError(f"view {k} was not drawn within {limit} s")
+        time.sleep(0.3)
+
+
+def _drag(page, k, n, path, seconds):
+    page.evaluate(JS_RUN, f"begin({n}, {path!r})")
+    page.locator(".geolab-view3d canvas").nth(k).scroll_into_view_if_needed()
+    time.sleep(0.5)
+    s0 = page.evaluate(JS_STATS, k)
+    page.mouse.move(s0["x"], s0["y"])
+    page.mouse.down()
+    t0 = time.monotonic()
+    moves = page.evaluate(JS_MOVES, [k, s0["x"], s0["y"], seconds])
+    elapsed = time.monotonic() - t0
+    s1 = page.evaluate(JS_STATS, k)
+    page.mouse.up()
+    time.sleep(1.0)  # the last answer lands before the next run
+    kernel = json.loads(page.evaluate(JS_RUN, f"report({n})"))
+    updates = s1["updates"] - s0["updates"]
+    return {
+        "vertices": n,
+        "path": path,
+        "moves": moves,
+        "updates_per_s": updates / elapsed,
+        "frames_per_s": (s1["frames"] - s0["frames"]) / elapsed,
+        "kernel_ms_median": statistics.median(kernel["kernel_ms"]) if kernel["kernel_ms"] else None,
+        "bytes_per_update": kernel["bytes"] / max(1, len(kernel["kernel_ms"])),
+        "apply_ms": (s1["applyMs"] - s0["applyMs"]) / max(1, updates),
+        "latency_ms_median": _quantile(s1["latencies"], 0.5),
+        "latency_ms_p90": _quantile(s1["latencies"], 0.9),
+        "replaced": s1["dropped"] - s0["dropped"],
+        "readback": s1["readback"],
+    }
+
+
+def _echo(page, count=ECHOES):
+    times = page.evaluate(JS_ECHO, [0, count])
+    return {
+        "count": len(times),
+        "ms_median": statistics.median(times),
+        "ms_p90": _quantile(times, 0.9),
+        "per_s": len(times) / (sum(times) / 1e3),
+    }
+
+
+def browser(seconds=4.0):
+    import os
+
+    root = Path(__file__).resolve().parents[1]
+    sys.path.insert(0, str(root / "tests"))
+    from browser.server import ARTIFACTS, Lab
+    from playwright.sync_api import sync_playwright
+
+    ARTIFACTS.mkdir(parents=True, exist_ok=True)
+    notebook = ARTIFACTS / "bench_view3d.ipynb"
+    sizes = sorted({n for _, ns in BROWSER_RUNS for n in ns})
+    _write_notebook(
+        notebook,
+        [NOTEBOOK_SETUP]
+        + [f"make({SIZES[n][0]}, {SIZES[n][1]}, arap={n == 10_000})" for n in sizes],
+    )
+    results, echoes = [], {}
+    with tempfile.TemporaryDirectory() as tmp, sync_playwright() as p:
+        server = Lab(Path(tmp) / "on")
         try:
             server.wait_until_up()
-            with sync_playwright() as p:
-                chromium = p.chromium.launch(
-                    executable_path=shutil.which("chromium"), args=CHROMIUM_ARGS
-                )
-                page = chromium.new_page(viewport=VIEWPORT)
-                page.set_default_timeout(120_000)
-                page.goto(f"{server.url}/lab?token={server.token}")
-                page.wait_for_function("window.jupyterapp && window.jupyterapp.shell")
-                page.evaluate("async () => { await window.jupyterapp.restored; }")
-                page.evaluate(JS_OPEN, path.relative_to(root).as_posix())
-                page.evaluate(JS_CLEAR_AND_RUN)
-                wait_for_run(page, path.name)
-                for k, n in enumerate(SIZES):
-                    deadline = time.monotonic() + 120
-                    while not page.evaluate(JS_STATS, k) and time.monotonic() < deadline:
-                        time.sleep(0.3)
-                    page.locator(".geolab-view3d canvas").nth(k).scroll_into_view_if_needed()
-                    time.sleep(0.5)
-                    for name in ("affine", "solve"):
-                        page.evaluate(run_js, f"views[{n}].on_drag = views[{n}].paths[{name!r}]")
-                        s0 = page.evaluate(JS_STATS, k)
-                        page.mouse.move(s0["x"], s0["y"])
-                        page.mouse.down()
-                        t0 = time.monotonic()
-                        moves = page.evaluate(JS_MOVES, [k, s0["x"], s0["y"], seconds])
-                        elapsed = time.monotonic() - t0
-                        page.mouse.up()
-                        s1 = page.evaluate(JS_STATS, k)
-                        lat = sorted(s1["latencies"])
-                        results.append(
-                            {
-                                "vertices": n,
-                                "path": name,
-                                "moves": moves,
-                                "updates_per_s": (s1["updates"] - s0["updates"]) / elapsed,
-                                "frames_per_s": (s1["frames"] - s0["frames"]) / elapsed,
-                                "latency_ms_median": lat[len(lat) // 2] if lat else None,
-                                "latency_ms_p90": lat[int(0.9 * len(lat))] if lat else None,
-                                "replaced": s1["dropped"] - s0["dropped"],
-                            }
-                        )
-                        time.sleep(1.0)  # the last answer lands before the next run
-                chromium.close()
+            chromium, page = _open_lab(p, server, notebook, root)
+            for k in range(len(sizes)):
+                _wait_view(page, k)
+            echoes["on"] = _echo(page)
+            for path, ns in BROWSER_RUNS:
+                for n in ns:
+                    results.append(_drag(page, sizes.index(n), n, path, seconds))
+            chromium.close()
         finally:
             server.stop()
-    (ARTIFACTS / "bench-view3d-browser.json").write_text(json.dumps(results, indent=2))
-    print(f"\nIn Chromium (software WebGL, headless), moves at 60/s for {seconds:.0f} s:")
-    print(
-        f"{'#V':>8}  {'path':<8} {'updates/s':>10} {'frames/s':>9} {'latency ms':>11} "
-        f"{'p90 ms':>7} {'moves':>6} {'replaced':>9}"
+        # the same echo on a server without TCP_NODELAY (the extension loaded, told to stay off)
+        small = ARTIFACTS / "bench_view3d_echo.ipynb"
+        _write_notebook(
+            small,
+            [
+                "from geolab.viz.view3d import View3D, _example_plate\n"
+                "View3D(*_example_plate(10), picture=False, labels=[('P_0', ('vertex', 0))])"
+            ],
+        )
+        os.environ["GEOLAB_TCP_NODELAY"] = "0"
+        try:
+            (Path(tmp) / "off").mkdir()
+            server = Lab(Path(tmp) / "off")
+        finally:
+            del os.environ["GEOLAB_TCP_NODELAY"]
+        try:
+            server.wait_until_up()
+            chromium, page = _open_lab(p, server, small, root)
+            _wait_view(page, 0)
+            echoes["off"] = _echo(page)
+            chromium.close()
+        finally:
+            server.stop()
+    (ARTIFACTS / "bench-view3d-browser.json").write_text(
+        json.dumps({"drags": results, "echo": echoes}, indent=2)
     )
+    print(
+        f"\nIn Chromium (software WebGL, headless; frames read back asynchronously: "
+        f"{results[0]['readback']}), moves at 60/s for {seconds:.0f} s:"
+    )
+    print(
+        f"{'#V':>8}  {'path':<7} {'updates/s':>10} {'kernel ms':>10} {'bytes/update':>13} "
+        f"{'apply ms':>9} {'latency ms':>11} {'p90 ms':>7} {'frames/s':>9} {'moves':>6} "
+        f"{'replaced':>9}"
+    )
+    fmt = lambda v, spec: "-" if v is None else format(v, spec)  # noqa: E731
     for r in results:
-        med = "-" if r["latency_ms_median"] is None else f"{r['latency_ms_median']:.0f}"
-        p90 = "-" if r["latency_ms_p90"] is None else f"{r['latency_ms_p90']:.0f}"
         print(
-            f"{r['vertices']:>8}  {r['path']:<8} {r['updates_per_s']:>10.1f} "
-            f"{r['frames_per_s']:>9.1f} {med:>11} {p90:>7} {r['moves']:>6} {r['replaced']:>9}"
+            f"{r['vertices']:>8}  {r['path']:<7} {r['updates_per_s']:>10.1f} "
+            f"{fmt(r['kernel_ms_median'], '.1f'):>10} {int(r['bytes_per_update']):>13,} "
+            f"{r['apply_ms']:>9.2f} {fmt(r['latency_ms_median'], '.0f'):>11} "
+            f"{fmt(r['latency_ms_p90'], '.0f'):>7} {r['frames_per_s']:>9.1f} {r['moves']:>6} "
+            f"{r['replaced']:>9}"
+        )
+    slower = [r for r in results if r["updates_per_s"] > r["frames_per_s"]]
+    if slower:
+        print(
+            "Updates applied per second exceed frames drawn per second in "
+            f"{len(slower)} of {len(results)} runs: software WebGL draws slower than the answers "
+            "arrive; each frame shows the latest update applied."
+        )
+    print(f"\nSmall-message round trip kernel <-> browser ({ECHOES} comm echoes, one at a time):")
+    for key, label in (("on", "TCP_NODELAY on "), ("off", "TCP_NODELAY off")):
+        e = echoes[key]
+        print(
+            f"  {label}: median {e['ms_median']:.1f} ms, p90 {e['ms_p90']:.1f} ms, "
+            f"{e['per_s']:.0f} round trips/s"
         )
 
 
@@ -235,7 +377,11 @@ if __name__ == "__main__":
         action="store_true",
         help="also drag in JupyterLab in Chromium and measure there",
     )
+    parser.add_argument(
+        "--browser-only", action="store_true", help="only the browser's measurements"
+    )
     args = parser.parse_args()
-    main()
-    if args.browser:
+    if not args.browser_only:
+        main()
+    if args.browser or args.browser_only:
         browser()

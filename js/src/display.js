@@ -60,8 +60,6 @@ export class ReadbackDisplay {
     if (bytes !== this.bytes) {
       gl.bufferData(gl.PIXEL_PACK_BUFFER, bytes, gl.STREAM_READ);
       this.bytes = bytes;
-      this.pixels = new Uint8Array(bytes);
-      this.image = new ImageData(w, h);
     }
     gl.readPixels(0, 0, w, h, gl.RGBA, gl.UNSIGNED_BYTE, 0);
     gl.bindBuffer(gl.PIXEL_PACK_BUFFER, null);
@@ -82,7 +80,10 @@ export class ReadbackDisplay {
 
   show(w, h) {
     const gl = this.gl;
-    if (4 * w * h !== this.bytes) return; // resized meanwhile: the next frame shows
+    if (!this.image || this.image.width !== w || this.image.height !== h) {
+      this.pixels = new Uint8Array(4 * w * h);
+      this.image = new ImageData(w, h);
+    }
     gl.bindBuffer(gl.PIXEL_PACK_BUFFER, this.buffer);
     gl.getBufferSubData(gl.PIXEL_PACK_BUFFER, 0, this.pixels);
     gl.bindBuffer(gl.PIXEL_PACK_BUFFER, null);

@@ -121,9 +121,11 @@ function render({ model, el }) {
     if (display && display.pending) { frameWanted = true; return; }
     frames.request();
   }
-  function shownAt(now, waiting) {
+  let framed = false; // sized and framed by the camera: the next picture shown makes it ready
+  function shownAt(now, waiting, ready) {
     stats.frames += 1;
     placeLabels();
+    if (ready && root.dataset.ready !== "1") root.dataset.ready = "1"; // for tests: drawn
     for (const callback of waiting) callback(now);
     if (frameWanted) { frameWanted = false; frames.request(); }
   }
@@ -131,10 +133,11 @@ function render({ model, el }) {
     const began = performance.now();
     renderer.render(scene, camera);
     const waiting = afterFrame.splice(0); // the updates this frame shows
-    if (display) display.present((now) => shownAt(now, waiting));
+    const ready = framed;
+    if (display) display.present((now) => shownAt(now, waiting, ready));
     stats.drawMs += performance.now() - began;
     stats.frameCostMs = frames.cost;
-    if (!display) shownAt(performance.now(), waiting);
+    if (!display) shownAt(performance.now(), waiting, ready);
   }
 
   function size() {
@@ -485,7 +488,7 @@ function render({ model, el }) {
     observer.observe(el);
   }
   // the cell's width is known once the output is attached: size and frame then
-  requestAnimationFrame(() => { resize(); frameCamera(); root.dataset.ready = "1"; });
+  requestAnimationFrame(() => { resize(); frameCamera(); framed = true; requestRender(); });
 
   return () => {
     if (observer) observer.disconnect();

@@ -17,10 +17,14 @@ from __future__ import annotations
 
 import functools
 import logging
+import os
 
 __all__ = ["patch_handler", "set_nodelay"]
 
 _MARK = "_geolab_nodelay"
+#: ``GEOLAB_TCP_NODELAY=0`` in the server's environment leaves the socket option alone (the
+#: browser test and the benchmark measure the round trip both ways).
+OFF_VARIABLE = "GEOLAB_TCP_NODELAY"
 log = logging.getLogger(__name__)
 
 
@@ -57,6 +61,11 @@ def _jupyter_server_extension_points():
 def _load_jupyter_server_extension(serverapp):
     from jupyter_server.services.kernels.websocket import KernelWebsocketHandler
 
+    if os.environ.get(OFF_VARIABLE, "") == "0":  # for measuring the round trip without it
+        serverapp.log.info(
+            "geolab: TCP_NODELAY on kernel websockets (disabled by %s=0)", OFF_VARIABLE
+        )
+        return
     patched = patch_handler(KernelWebsocketHandler)
     serverapp.log.info(
         "geolab: TCP_NODELAY on kernel websockets (%s)", "enabled" if patched else "already enabled"
