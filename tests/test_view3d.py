@@ -413,3 +413,100 @@ def test_kernel_memory_does_not_grow_over_1000_updates(plate):
     growth = sum(s.size_diff for s in second.compare_to(first, "filename"))
     assert growth < 64 * 1024, f"the heap grew by {growth} bytes over 1,000 updates"
     assert view.sent_bytes == 1200 * 16 * len(V)
+
+
+def test_echo_is_answered_with_its_id(wire):
+    """The browser times small-message round trips with these (the TCP_NODELAY measurement)."""
+    view, sent = wire
+    view._on_message(view, {"type": "echo", "id": 41}, [])
+    assert sent[-1] == ({"type": "echo", "id": 41}, [])
+
+
+# ---- the browser's update path (js/src/transport.js), run by node ---------------------------------
+NODE_CHECK = r"""
+import * as THREE from "three";
+import { MeshDelta, itemRanges, typedView } from "./src/transport.js";
+
+// a closed grid of triangles (a torus) with jittered vertices, and random partial updates
+const nu = 23, nv = 17, n = nu * nv;
+let seed = 7;
+const random = () => ((seed = (seed * 16807) % 2147483647) / 2147483647);
+const P = new Float32Array(3 * n), F = [];
+for (let i = 0; i < nu; i++) for (let j = 0; j < nv; j++) {
+  const u = (2 * Math.PI * i) / nu, v = (2 * Math.PI * j) / nv, k = 3 * (i * nv + j);
+  P[k] = (1 + 0.35 * Math.cos(v)) * Math.cos(u) + 0.01 * random();
+  P[k + 1] = (1 + 0.35 * Math.cos(v)) * Math.sin(u);
+  P[k + 2] = 0.35 * Math.sin(v);
+  const a = i * nv + j, b = ((i + 1) % nu) * nv + j, c = ((i + 1) % nu) * nv + (j + 1) % nv,
+        d = i * nv + (j + 1) % nv;
+  F.push(a, b, c, a, c, d);
+}
+const faces = new Uint32Array(F);
+const delta = new MeshDelta(P, faces);
+const geometry = new THREE.BufferGeometry();
+const reference = new THREE.BufferAttribute(new Float32Array(P), 3);
+geometry.setAttribute("position", reference);
+geometry.setIndex(new THREE.BufferAttribute(faces, 1));
+const worst = [];
+const compare = () => {
+  geometry.computeVertexNormals();
+  const N = geometry.attributes.normal.array;
+  let e = 0;
+  for (let k = 0; k < N.length; k++) e = Math.max(e, Math.abs(N[k] - delta.normals[k]));
+  worst.push(e);
+};
+compare();
+const covered = [];
+for (let step = 0; step < 40; step++) {
+  const count = 1 + Math.floor(random() * 60);
+  const set = new Set();
+  while (set.size < count) set.add(Math.floor(random() * n));
+  const indices = Uint32Array.from(set);
+  const values = new Float32Array(3 * count);
+  for (let k = 0; k < values.length; k++) values[k] = P[3 * indices[Math.floor(k / 3)] + (k % 3)] + 0.2 * (random() - 0.5);
+  const changed = delta.apply(indices, values);
+  for (let k = 0; k < count; k++) reference.setXYZ(indices[k], values[3 * k], values[3 * k + 1], values[3 * k + 2]);
+  compare();
+  covered.push(indices.every((i) => changed.positions.some(([s, e]) => s <= i && i < e)));
+}
+// a whole frame (no indices), a bad index (refused, nothing written), zero-copy views
+const all = new Float32Array(P.length).map((_, k) => P[k] * 1.1);
+delta.apply(new Uint32Array(0), all);
+reference.copyArray(all);
+compare();
+const before = Float32Array.from(P);
+const refused = delta.apply(Uint32Array.of(0, n), new Float32Array(6)) === null;
+const untouched = P.every((x, k) => x === before[k]);
+const bytes = new ArrayBuffer(64);
+const view = typedView(new DataView(bytes, 16, 32), Float32Array);
+const misaligned = typedView(new DataView(bytes, 2, 8), Uint32Array);
+console.log(JSON.stringify({ worst, covered, refused, untouched,
+  sharesMemory: view.buffer === bytes && view.length === 8,
+  misalignedCopied: misaligned.buffer !== bytes && misaligned.length === 2,
+  ranges: itemRanges(Uint32Array.of(5, 1, 2, 900, 3), 5, 10) }));
+"""
+
+
+def test_partial_normals_match_three_and_updates_touch_only_their_rows(tmp_path):
+    """transport.js's MeshDelta after 40 random partial updates (and a whole frame) holds the
+    normals three's own computeVertexNormals gives for the same positions (to float32
+    round-off); the upload ranges cover every changed row; a bad index is refused before any
+    row is written; aligned message bytes are viewed without a copy."""
+    node = shutil.which("node")
+    if node is None or not (JS / "node_modules" / "three").exists():
+        pytest.skip("node and js/node_modules (npm --prefix js ci) are needed to run transport.js")
+    script = JS / "node_check_transport.mjs"  # inside js/, so that "three" resolves
+    script.write_text(NODE_CHECK)
+    try:
+        out = subprocess.run(
+            [node, str(script)], check=True, capture_output=True, text=True, timeout=120
+        ).stdout
+    finally:
+        script.unlink()
+    result = json.loads(out)
+    assert len(result["worst"]) == 42
+    assert max(result["worst"]) < 1e-5, result["worst"]
+    assert all(result["covered"])
+    assert result["refused"] and result["untouched"]
+    assert result["sharesMemory"] and result["misalignedCopied"]
+    assert result["ranges"] == [[1, 6], [900, 901]]
