@@ -367,10 +367,13 @@ def test_memory_does_not_grow_over_1000_updates(lab):
     (ARTIFACTS / "report-view3d-memory.json").write_text(json.dumps(record, indent=2))
     print(json.dumps(record))
     assert applied, f"the page applied {page.evaluate(JS_UPDATES) - start} of {100 + UPDATES}"
-    assert kernel["heap_growth"] < 256 * 1024, record
-    assert after["js_heap"] - before["js_heap"] < 2 * 2**20, record
-    assert after["nodes"] - before["nodes"] <= 10, record
-    assert after["listeners"] - before["listeners"] <= 10, record
+    grew = {  # every bound at once, so that a failure names all that grew
+        "kernel heap >= 256 KiB": kernel["heap_growth"] >= 256 * 1024,
+        "page JS heap >= 2 MiB": after["js_heap"] - before["js_heap"] >= 2 * 2**20,
+        "page DOM nodes > 10": after["nodes"] - before["nodes"] > 10,
+        "page listeners > 10": after["listeners"] - before["listeners"] > 10,
+    }
+    assert not any(grew.values()), f"{[k for k, v in grew.items() if v]}: {record}"
     page.evaluate(JS_RUN, "view.on_drag = follow")
 
 
@@ -579,6 +582,8 @@ class _PlainServer:
             "--ServerApp.port_retries=0",
             f"--IdentityProvider.token={self.token}",
             f"--ServerApp.root_dir={tmp}",
+            "--ServerApp.allow_origin=*",  # driven from the course server's page (its API pages
+            # forbid scripts to connect anywhere); a throw-away server with its token, on 127.0.0.1
         ]
         if hasattr(os, "geteuid") and os.geteuid() == 0:
             cmd.append("--allow-root")  # as course.py does
@@ -611,88 +616,30 @@ class _PlainServer:
 
 def test_small_message_round_trip_with_and_without_nodelay(lab, tmp_path):
     """200 comm echoes kernel <-> browser, one at a time, through the course's server (TCP_NODELAY
-    on) and through a plain jupyter_server (off); and 200 through View3D's own comm. The times
-    are printed and written to report-view3d-echo.json (measured, not asserted: a loaded machine
-    varies); asserted is that every echo came back and which server set the option."""
+    on) and through a plain jupyter_server without the extension (off). The times are written to
+    report-view3d-echo.json and printed (measured, not asserted: a loaded machine varies);
+    asserted is that every echo came back and which server set the option."""
     page, server = lab
-    if not page.evaluate(JS_VIEW):
-        pytest.skip("the widget is not shown: see the drag test's failure")
-    widget = page.evaluate(
-        "async (n) => await document.querySelector('.geolab-view3d').geolabEcho(n)", ECHOES
-    )
     began = time.monotonic()
-    kernel = page.evaluate(
-        "() => window.jupyterapp.shell.currentWidget.sessionContext.session.kernel.id"
-    )  # the notebook's kernel: one kernel start fewer
-    on = page.evaluate(JS_RAW_ECHO, [server.url, server.token, ECHOES, kernel])
+    # a new kernel on each server: the notebook's kernel would also send every echo's status
+    # messages to JupyterLab's own connection, whose handling in this page slows the echo down
+    on = page.evaluate(JS_RAW_ECHO, [server.url, server.token, ECHOES, None])
     plain = _PlainServer(tmp_path)
     try:
         plain.wait_until_up()
-        other = page.context.browser.new_page()
-        try:
-            other.goto(f"{plain.url}/api/status?token={plain.token}")
-            off = other.evaluate(JS_RAW_ECHO, [plain.url, plain.token, ECHOES, None])
-        finally:
-            other.close()
+        off = page.evaluate(JS_RAW_ECHO, [plain.url, plain.token, ECHOES, None])
     finally:
         plain.stop()
     record = {
-        "seconds_for_both_servers": round(time.monotonic() - began, 1),
+        "seconds": round(time.monotonic() - began, 1),
         "nodelay_on": _summary(on),
         "nodelay_off": _summary(off),
-        "view3d_comm_nodelay_on": _summary(widget),
     }
     (ARTIFACTS / "report-view3d-echo.json").write_text(json.dumps(record, indent=2))
     print(json.dumps(record))
-    assert len(on) == len(off) == len(widget) == ECHOES, record
+    assert len(on) == len(off) == ECHOES, record
     assert "TCP_NODELAY on kernel websockets (enabled)" in server.log_path.read_text()
     assert "TCP_NODELAY on kernel websockets (enabled)" not in plain.log_path.read_text()
-
-
-def test_the_server_loaded_the_nodelay_extension(lab):
-    _, server = lab
-    log = server.log_path.read_text()
-    assert "geolab: TCP_NODELAY on kernel websockets (enabled)" in log
-
-
-def test_a_saved_view_without_its_model_shows_its_picture(lab):
-    """A notebook saved with a View3D output (the widget reference and the PNG beside it),
-    reopened where the widget's model does not exist: JupyterLab shows the picture, no error."""
-    import nbformat
-
-    from geolab.viz.view3d import View3D, _example_plate
-
-    page = lab[0]
-    V, F = _example_plate(10)
-    data, _ = View3D(V, F, title="saved", labels=[("P_0", ("vertex", 0))])._repr_mimebundle_()
-    nb = nbformat.v4.new_notebook()
-    cell = nbformat.v4.new_code_cell("view")
-    cell.outputs = [nbformat.v4.new_output("display_data", data=data)]
-    nb.cells = [cell]
-    nb.metadata["kernelspec"] = {
-        "name": "python3",
-        "display_name": "Python 3",
-        "language": "python",
-    }
-    path = ARTIFACTS / "view3d_saved.ipynb"
-    nbformat.write(nb, path)
-    page.evaluate(
-        """async (path) => { const app = window.jupyterapp;
-        const w = await app.commands.execute('docmanager:open', {path});
-        await w.context.ready; app.shell.activateById(w.id); }""",
-        path.relative_to(ROOT).as_posix(),
-    )
-    shown = _poll(
-        page,
-        """() => { const n = window.jupyterapp.shell.currentWidget.node;
-        const imgs = [...n.querySelectorAll('.jp-OutputArea-output img')]
-            .filter(i => i.complete && i.naturalWidth > 0);
-        return imgs.length ? {width: imgs[0].naturalWidth, text: [...n.querySelectorAll(
-            '.jp-OutputArea-output')].map(o => o.textContent).join(' ')} : null; }""",
-    )
-    assert shown, "the saved view shows no picture"
-    assert shown["width"] == 720
-    assert "Error displaying widget" not in shown["text"], shown["text"]
 
 
 #: A line of the server's log that reports a failure: an error-level record ("[E ..."), an

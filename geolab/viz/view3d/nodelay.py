@@ -7,6 +7,12 @@ in :class:`geolab.viz.view3d.View3D` is a stream of small messages, so it feels 
 every update. Tornado's ``WebSocketHandler.set_nodelay(True)`` turns the algorithm off for one
 connection; this extension calls it as each kernel websocket opens.
 
+The round trip with and without it is measured in the browser by
+``tests/test_browser_view3d.py`` and ``benchmarks/bench_view3d.py --browser``; the text that offers
+the change to jupyter_server (``KernelWebsocketHandler.open`` in
+``jupyter_server/services/kernels/websocket.py`` would call ``set_nodelay(True)``) is in
+``js/README.md``.
+
 Enable it with ``--ServerApp.jpserver_extensions geolab.viz.view3d.nodelay=True`` (``course.py
 lab`` does), or in a server's configuration::
 
