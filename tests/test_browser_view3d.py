@@ -642,6 +642,52 @@ def test_small_message_round_trip_with_and_without_nodelay(lab, tmp_path):
     assert "TCP_NODELAY on kernel websockets (enabled)" not in plain.log_path.read_text()
 
 
+def test_the_server_loaded_the_nodelay_extension(lab):
+    _, server = lab
+    log = server.log_path.read_text()
+    assert "geolab: TCP_NODELAY on kernel websockets (enabled)" in log
+
+
+def test_a_saved_view_without_its_model_shows_its_picture(lab):
+    """A notebook saved with a View3D output (the widget reference and the PNG beside it),
+    reopened where the widget's model does not exist: JupyterLab shows the picture, no error."""
+    import nbformat
+
+    from geolab.viz.view3d import View3D, _example_plate
+
+    page = lab[0]
+    V, F = _example_plate(10)
+    data, _ = View3D(V, F, title="saved", labels=[("P_0", ("vertex", 0))])._repr_mimebundle_()
+    nb = nbformat.v4.new_notebook()
+    cell = nbformat.v4.new_code_cell("view")
+    cell.outputs = [nbformat.v4.new_output("display_data", data=data)]
+    nb.cells = [cell]
+    nb.metadata["kernelspec"] = {
+        "name": "python3",
+        "display_name": "Python 3",
+        "language": "python",
+    }
+    path = ARTIFACTS / "view3d_saved.ipynb"
+    nbformat.write(nb, path)
+    page.evaluate(
+        """async (path) => { const app = window.jupyterapp;
+        const w = await app.commands.execute('docmanager:open', {path});
+        await w.context.ready; app.shell.activateById(w.id); }""",
+        path.relative_to(ROOT).as_posix(),
+    )
+    shown = _poll(
+        page,
+        """() => { const n = window.jupyterapp.shell.currentWidget.node;
+        const imgs = [...n.querySelectorAll('.jp-OutputArea-output img')]
+            .filter(i => i.complete && i.naturalWidth > 0);
+        return imgs.length ? {width: imgs[0].naturalWidth, text: [...n.querySelectorAll(
+            '.jp-OutputArea-output')].map(o => o.textContent).join(' ')} : null; }""",
+    )
+    assert shown, "the saved view shows no picture"
+    assert shown["width"] == 720
+    assert "Error displaying widget" not in shown["text"], shown["text"]
+
+
 #: A line of the server's log that reports a failure: an error-level record ("[E ..."), an
 #: ERROR, a Python traceback, or a request refused with 405 (pyvista's trame proxy once filled
 #: the log with "405 POST /proxy/<port>/paraview/").
