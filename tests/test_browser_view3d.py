@@ -323,12 +323,16 @@ JS_UPDATES = """() => document.querySelector('.geolab-view3d').geolabStats.updat
 
 
 def _page_memory(cdp):
-    """The page's JS heap after a full collection, and its DOM nodes and listeners."""
+    """The page's JS memory after a full collection (V8's heap, the embedder's, and array
+    buffers' backing stores), and its DOM nodes and listeners."""
     cdp.send("HeapProfiler.collectGarbage")
     heap = cdp.send("Runtime.getHeapUsage")
     dom = cdp.send("Memory.getDOMCounters")
     return {
-        "js_heap": heap["usedSize"],
+        # typed arrays' bytes live outside V8's heap: counted too (backingStorageSize)
+        "js_heap": heap["usedSize"]
+        + heap.get("embedderHeapUsedSize", 0)
+        + heap.get("backingStorageSize", 0),
         "nodes": dom["nodes"],
         "listeners": dom["jsEventListeners"],
     }

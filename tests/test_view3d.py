@@ -487,6 +487,7 @@ console.log(JSON.stringify({ worst, covered, refused, untouched,
 """
 
 
+@pytest.mark.slow  # node starts and loads three: a few seconds
 def test_partial_normals_match_three_and_updates_touch_only_their_rows(tmp_path):
     """transport.js's MeshDelta after 40 random partial updates (and a whole frame) holds the
     normals three's own computeVertexNormals gives for the same positions (to float32
