@@ -20,8 +20,9 @@ geometry's buffers: the next frame drawn shows it), the kernel's time per answer
 move to the first picture on screen that shows its answer (median and 90th percentile), the
 frames drawn per second (separately: software WebGL limits them here, not the updates) and how
 many moves were replaced before they were sent (the pacing at work). Then the small-message
-round trip kernel <-> browser (200 comm echoes) with geolab's TCP_NODELAY server extension on
-and, on a second server started with GEOLAB_TCP_NODELAY=0, off.
+round trip kernel <-> browser, 200 comm echoes one at a time: through View3D's comm, and on a new
+kernel of the course's server (geolab's TCP_NODELAY extension on) and of a plain jupyter_server
+without it (off), as tests/test_browser_view3d.py measures them.
 
 Run with ``python benchmarks/bench_view3d.py [--browser]`` (seconds; a few minutes with
 ``--browser``).
@@ -161,6 +162,10 @@ JS_STATS = """(k) => { const r = document.querySelectorAll('.geolab-view3d')[k];
             frames: s.frames, dropped: s.dropped, latencies: s.latencies.slice(),
             applyMs: s.applyMs, readback: s.readback}; }"""
 
+JS_PICKED = """async (k) => { const r = document.querySelectorAll('.geolab-view3d')[k];
+    for (let t = 0; t < 20 && !r.geolabStats.picked; t++) await new Promise(f => setTimeout(f, 50));
+    return r.geolabStats.picked !== null; }"""
+
 JS_MOVES = """async ([k, x, y, seconds]) => {
     const root = document.querySelectorAll('.geolab-view3d')[k];
     const canvas = root.querySelector('canvas');
@@ -242,9 +247,20 @@ def _drag(page, k, n, path, seconds):
     page.evaluate(JS_RUN, f"begin({n}, {path!r})")
     page.locator(".geolab-view3d canvas").nth(k).scroll_into_view_if_needed()
     time.sleep(0.5)
-    s0 = page.evaluate(JS_STATS, k)
-    page.mouse.move(s0["x"], s0["y"])
-    page.mouse.down()
+    picked = False
+    for _attempt in range(3):  # a press that missed the mesh (a label not yet placed): again
+        page.evaluate(
+            "(k) => { document.querySelectorAll('.geolab-view3d')[k].geolabStats.picked = null; }",
+            k,
+        )
+        s0 = page.evaluate(JS_STATS, k)
+        page.mouse.move(s0["x"], s0["y"])
+        page.mouse.down()
+        picked = page.evaluate(JS_PICKED, k)
+        if picked:
+            break
+        page.mouse.up()
+        time.sleep(1.0)
     t0 = time.monotonic()
     moves = page.evaluate(JS_MOVES, [k, s0["x"], s0["y"], seconds])
     elapsed = time.monotonic() - t0
@@ -266,11 +282,15 @@ def _drag(page, k, n, path, seconds):
         "latency_ms_p90": _quantile(s1["latencies"], 0.9),
         "replaced": s1["dropped"] - s0["dropped"],
         "readback": s1["readback"],
+        "picked": picked,
     }
 
 
 def _echo(page, count=ECHOES):
-    times = page.evaluate(JS_ECHO, [0, count])
+    return _summarise(page.evaluate(JS_ECHO, [0, count]))
+
+
+def _summarise(times):
     return {
         "count": len(times),
         "ms_median": statistics.median(times),
@@ -280,12 +300,11 @@ def _echo(page, count=ECHOES):
 
 
 def browser(seconds=4.0):
-    import os
-
     root = Path(__file__).resolve().parents[1]
     sys.path.insert(0, str(root / "tests"))
     from browser.server import ARTIFACTS, Lab
     from playwright.sync_api import sync_playwright
+    from test_browser_view3d import JS_RAW_ECHO, _PlainServer
 
     ARTIFACTS.mkdir(parents=True, exist_ok=True)
     notebook = ARTIFACTS / "bench_view3d.ipynb"
@@ -303,33 +322,24 @@ def browser(seconds=4.0):
             chromium, page = _open_lab(p, server, notebook, root)
             for k in range(len(sizes)):
                 _wait_view(page, k)
-            echoes["on"] = _echo(page)
+            echoes["view3d comm, on"] = _echo(page)
             for path, ns in BROWSER_RUNS:
                 for n in ns:
                     results.append(_drag(page, sizes.index(n), n, path, seconds))
-            chromium.close()
-        finally:
-            server.stop()
-        # the same echo on a server without TCP_NODELAY (the extension loaded, told to stay off)
-        small = ARTIFACTS / "bench_view3d_echo.ipynb"
-        _write_notebook(
-            small,
-            [
-                "from geolab.viz.view3d import View3D, _example_plate\n"
-                "View3D(*_example_plate(10), picture=False, labels=[('P_0', ('vertex', 0))])"
-            ],
-        )
-        os.environ["GEOLAB_TCP_NODELAY"] = "0"
-        try:
+            # comm echoes on a new kernel of this server (on) and of a plain jupyter_server
+            # without the extension (off), as tests/test_browser_view3d.py measures them
+            echoes["raw comm, on"] = _summarise(
+                page.evaluate(JS_RAW_ECHO, [server.url, server.token, ECHOES, None])
+            )
             (Path(tmp) / "off").mkdir()
-            server = Lab(Path(tmp) / "off")
-        finally:
-            del os.environ["GEOLAB_TCP_NODELAY"]
-        try:
-            server.wait_until_up()
-            chromium, page = _open_lab(p, server, small, root)
-            _wait_view(page, 0)
-            echoes["off"] = _echo(page)
+            plain = _PlainServer(Path(tmp) / "off")
+            try:
+                plain.wait_until_up()
+                echoes["raw comm, off"] = _summarise(
+                    page.evaluate(JS_RAW_ECHO, [plain.url, plain.token, ECHOES, None])
+                )
+            finally:
+                plain.stop()
             chromium.close()
         finally:
             server.stop()
@@ -362,12 +372,14 @@ def browser(seconds=4.0):
             "arrive; each frame shows the latest update applied."
         )
     print(f"\nSmall-message round trip kernel <-> browser ({ECHOES} comm echoes, one at a time):")
-    for key, label in (("on", "TCP_NODELAY on "), ("off", "TCP_NODELAY off")):
-        e = echoes[key]
+    for key, e in echoes.items():
         print(
-            f"  {label}: median {e['ms_median']:.1f} ms, p90 {e['ms_p90']:.1f} ms, "
+            f"  {key + ':':<18} median {e['ms_median']:.1f} ms, p90 {e['ms_p90']:.1f} ms, "
             f"{e['per_s']:.0f} round trips/s"
         )
+    missed = [f"{r['vertices']} {r['path']}" for r in results if not r["picked"]]
+    if missed:
+        print(f"The mouse missed the handle (no drag) in: {', '.join(missed)}")
 
 
 if __name__ == "__main__":
