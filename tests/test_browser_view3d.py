@@ -338,6 +338,19 @@ def _page_memory(cdp):
     }
 
 
+def _settled_memory(cdp, page):
+    """The page's memory once its DOM has stopped changing (JupyterLab finishes drawing its own
+    status and toolbar a moment after a run: two readings 0.5 s apart agree)."""
+    last = _page_memory(cdp)
+    for _ in range(20):
+        time.sleep(0.5)
+        now = _page_memory(cdp)
+        if (now["nodes"], now["listeners"]) == (last["nodes"], last["listeners"]):
+            return now
+        last = now
+    return last
+
+
 def test_memory_does_not_grow_over_1000_updates(lab):
     """1,000 drag updates through the real comm (the Laplacian editor's answer, about 450 rows
     each) leave the kernel's Python heap, the page's JS heap and its DOM where 100 left them:
@@ -352,12 +365,10 @@ def test_memory_does_not_grow_over_1000_updates(lab):
     start = page.evaluate(JS_UPDATES)
     page.evaluate(JS_RUN, "pump(100, 0)")  # warm up: first allocations, JIT, caches
     assert _poll(page, f"() => {JS_UPDATES[6:]} >= {start + 100}", limit=WAIT)
-    time.sleep(0.5)
-    before = _page_memory(cdp)
+    before = _settled_memory(cdp, page)
     kernel = json.loads(page.evaluate(JS_RUN, KERNEL_MEASURED.replace("UPDATES", str(UPDATES))))
     applied = _poll(page, f"() => {JS_UPDATES[6:]} >= {start + 100 + UPDATES}", limit=WAIT)
-    time.sleep(0.5)
-    after = _page_memory(cdp)
+    after = _settled_memory(cdp, page)
     cdp.detach()
     record = {
         "updates": UPDATES,
@@ -374,8 +385,9 @@ def test_memory_does_not_grow_over_1000_updates(lab):
     grew = {  # every bound at once, so that a failure names all that grew
         "kernel heap >= 256 KiB": kernel["heap_growth"] >= 256 * 1024,
         "page JS heap >= 2 MiB": after["js_heap"] - before["js_heap"] >= 2 * 2**20,
-        "page DOM nodes > 10": after["nodes"] - before["nodes"] > 10,
-        "page listeners > 10": after["listeners"] - before["listeners"] > 10,
+        # (a node or a listener kept per update would add 1,000)
+        "page DOM nodes > 100": after["nodes"] - before["nodes"] > 100,
+        "page listeners > 100": after["listeners"] - before["listeners"] > 100,
     }
     assert not any(grew.values()), f"{[k for k, v in grew.items() if v]}: {record}"
     page.evaluate(JS_RUN, "view.on_drag = follow")
