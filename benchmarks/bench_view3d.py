@@ -162,9 +162,17 @@ JS_STATS = """(k) => { const r = document.querySelectorAll('.geolab-view3d')[k];
             frames: s.frames, dropped: s.dropped, latencies: s.latencies.slice(),
             applyMs: s.applyMs, readback: s.readback}; }"""
 
-JS_PICKED = """async (k) => { const r = document.querySelectorAll('.geolab-view3d')[k];
-    for (let t = 0; t < 20 && !r.geolabStats.picked; t++) await new Promise(f => setTimeout(f, 50));
+JS_PRESS = """async (k) => { const r = document.querySelectorAll('.geolab-view3d')[k];
+    const l = r.querySelector('.geolab-view3d-label').getBoundingClientRect();
+    r.geolabStats.picked = null;
+    r.querySelector('canvas').dispatchEvent(new PointerEvent('pointerdown', {clientX: l.left - 6,
+        clientY: l.top + 8, button: 0, buttons: 1, pointerId: 1, pointerType: 'mouse',
+        isPrimary: true, bubbles: true, cancelable: true}));
     return r.geolabStats.picked !== null; }"""
+
+JS_RELEASE = """(k) => { const r = document.querySelectorAll('.geolab-view3d')[k];
+    r.querySelector('canvas').dispatchEvent(new PointerEvent('pointerup', {button: 0,
+        pointerId: 1, pointerType: 'mouse', isPrimary: true, bubbles: true})); }"""
 
 JS_MOVES = """async ([k, x, y, seconds]) => {
     const root = document.querySelectorAll('.geolab-view3d')[k];
@@ -247,25 +255,20 @@ def _drag(page, k, n, path, seconds):
     page.evaluate(JS_RUN, f"begin({n}, {path!r})")
     page.locator(".geolab-view3d canvas").nth(k).scroll_into_view_if_needed()
     time.sleep(0.5)
+    # the press, the moves and the release are dispatched in the page, at the handle's label as
+    # it is at that moment (a press through the mouse could land after JupyterLab scrolled)
     picked = False
-    for _attempt in range(3):  # a press that missed the mesh (a label not yet placed): again
-        page.evaluate(
-            "(k) => { document.querySelectorAll('.geolab-view3d')[k].geolabStats.picked = null; }",
-            k,
-        )
+    for _attempt in range(3):
         s0 = page.evaluate(JS_STATS, k)
-        page.mouse.move(s0["x"], s0["y"])
-        page.mouse.down()
-        picked = page.evaluate(JS_PICKED, k)
+        picked = page.evaluate(JS_PRESS, k)
         if picked:
             break
-        page.mouse.up()
         time.sleep(1.0)
     t0 = time.monotonic()
     moves = page.evaluate(JS_MOVES, [k, s0["x"], s0["y"], seconds])
     elapsed = time.monotonic() - t0
     s1 = page.evaluate(JS_STATS, k)
-    page.mouse.up()
+    page.evaluate(JS_RELEASE, k)
     time.sleep(1.0)  # the last answer lands before the next run
     kernel = json.loads(page.evaluate(JS_RUN, f"report({n})"))
     updates = s1["updates"] - s0["updates"]

@@ -424,7 +424,7 @@ function render({ model, el }) {
     if (target === null) return; // nothing under the mouse: orbit
     event.stopImmediatePropagation();
     event.preventDefault();
-    canvas.setPointerCapture(event.pointerId);
+    try { canvas.setPointerCapture(event.pointerId); } catch (error) { /* a synthetic press */ }
     const array = target === "points" ? points : positions;
     const start = new THREE.Vector3(array[3 * index], array[3 * index + 1], array[3 * index + 2]);
     const normal = camera.getWorldDirection(new THREE.Vector3());
