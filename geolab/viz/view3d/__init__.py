@@ -9,7 +9,11 @@ travel back, as binary float32 buffers. The browser recomputes the normals.
 
 Pacing: the browser keeps at most one drag request waiting for its answer; moves made meanwhile
 replace the one pending request. A slow kernel therefore never builds a queue, and the picture
-always shows the answer to the latest position the kernel has seen.
+always shows the answer to the latest position the kernel has seen. The browser applies an answer
+to the changed rows only (their normals, their ranges of the GPU buffers), and with software
+WebGL it shows frames through an asynchronous read-back, so that drawing never holds up the
+answers (js/README.md). An ``{"type": "echo"}`` message is answered at once: the browser test
+times small-message round trips with it.
 
 Offline: the JavaScript (three.js included) is one ES module, ``vendor/widget.js`` (generated: three.js with our source bundled in), built from
 ``js/`` by esbuild (``npm --prefix js ci && npm --prefix js run build``) and committed; nothing is
