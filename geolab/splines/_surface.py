@@ -34,7 +34,15 @@ from typing import TYPE_CHECKING
 
 import numpy as np
 
-from ..checks import as_float_array, as_int, as_parameters, as_spline_knots, degeneracy_tolerance
+from ..checks import (
+    as_degree,
+    as_float_array,
+    as_int,
+    as_parameters,
+    as_spline_knots,
+    as_weights,
+    degeneracy_tolerance,
+)
 from ._curve import _frozen
 from .basis import basis_matrix
 from .tessellation import grid_quads, quads_to_triangles, weld_vertices
@@ -78,7 +86,7 @@ def _intervals(knots, p):
 class Surface:
     """The interface shared by B-spline and NURBS surfaces (not instantiated by itself).
 
-    A subclass calls :meth:`_set_knots` and :meth:`_set_net`, and implements
+    A subclass's constructor calls :meth:`_construct`, and the subclass implements
     ``_derivatives(x, y, du, dv)``: the dict of all S^(k,l), k <= du, l <= dv, on the grid of
     the checked 1-D float arrays x × y, each (len(x), len(y), d); it may override
     ``_value(x, y, k, l)`` (one of them) for speed, and ``_net_changed()`` to update what it
@@ -95,6 +103,23 @@ class Surface:
     ]
 
     # -- construction (for the subclasses) -----------------------------------------------
+    def _construct(self, P, p, q, knots_u, knots_v, w=None):
+        """Both constructors: check the degrees, the net, the weights ``w`` if the surface is
+        rational (one per control point), then the knots against the net; keep copies."""
+        p, q = as_degree(p, "p"), as_degree(q, "q")
+        net = _as_net(P)
+        if w is not None:
+            weights = as_weights(w, "w")
+            if weights.shape != net.shape[:2]:
+                raise ValueError(
+                    f"w must hold one weight per control point, shape {net.shape[:2]}, "
+                    f"got shape {weights.shape}"
+                )
+        self._set_knots(net.shape, p, q, knots_u, knots_v)
+        if w is not None:
+            self._w = _frozen(weights)
+        self._set_net(net)
+
     def _set_knots(self, shape, p, q, knots_u, knots_v):
         """Check both knot vectors against the net's (n+1, m+1) ``shape``; keep copies."""
         tu, self._domain_u = as_spline_knots(knots_u, shape[0], p, "knots_u", "p")

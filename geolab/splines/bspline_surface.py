@@ -14,8 +14,7 @@ from __future__ import annotations
 
 from typing import TYPE_CHECKING
 
-from ..checks import as_degree
-from ._surface import Surface, _as_net
+from ._surface import Surface
 from .basis import basis_matrix
 
 if TYPE_CHECKING:
@@ -78,10 +77,7 @@ class BSplineSurface(Surface):
         knots_u: ArrayLike | None = None,
         knots_v: ArrayLike | None = None,
     ) -> None:
-        p, q = as_degree(p, "p"), as_degree(q, "q")
-        net = _as_net(P)
-        self._set_knots(net.shape, p, q, knots_u, knots_v)
-        self._set_net(net)
+        self._construct(P, p, q, knots_u, knots_v)
 
     def _derivatives(self, x, y, du, dv):
         """All S^(k,l) for k <= du, l <= dv on the grid x × y: the tensor products themselves."""

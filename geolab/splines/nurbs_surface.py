@@ -34,9 +34,9 @@ from typing import TYPE_CHECKING
 
 import numpy as np
 
-from ..checks import as_degree, as_float_array, as_weights
+from ..checks import as_float_array, as_weights
 from ._curve import _frozen
-from ._surface import Surface, _as_net
+from ._surface import Surface
 from .bspline_surface import BSplineSurface
 
 if TYPE_CHECKING:
@@ -71,15 +71,17 @@ class NurbsSurface(Surface):
 
     Examples
     --------
-    A bilinear patch (all weights 1):
+    A quarter of the unit cylinder: the rational quadratic quarter circle in u (middle weight
+    sqrt(1/2)), swept linearly in v. Every sample lies on the cylinder x² + y² = 1:
 
-    >>> P = [[[0, 0, 0], [0, 1, 0]], [[1, 0, 0], [1, 1, 1]]]
-    >>> S = NurbsSurface(P, [[1, 1], [1, 1]], 1, 1, [0, 0, 1, 1], [0, 0, 1, 1])
-    >>> S([0.5], [0.5])
-    array([[[0.5 , 0.5 , 0.25]]])
-    >>> V, F = S.tessellate(3, 3)
-    >>> V.shape, F.shape
-    ((9, 3), (8, 3))
+    >>> h = np.sqrt(0.5)
+    >>> P = [[[1, 0, 0], [1, 0, 1]], [[1, 1, 0], [1, 1, 1]], [[0, 1, 0], [0, 1, 1]]]
+    >>> S = NurbsSurface(P, [[1, 1], [h, h], [1, 1]], 2, 1, [0, 0, 0, 1, 1, 1], [0, 0, 1, 1])
+    >>> S(0.5, 0.5).round(6)
+    array([0.707107, 0.707107, 0.5     ])
+    >>> u, v, X = S.sample()
+    >>> float(np.abs(np.hypot(X[..., 0], X[..., 1]) - 1).max()) < 1e-12
+    True
     """
 
     def __init__(
@@ -91,17 +93,7 @@ class NurbsSurface(Surface):
         knots_u: ArrayLike | None = None,
         knots_v: ArrayLike | None = None,
     ) -> None:
-        p, q = as_degree(p, "p"), as_degree(q, "q")
-        net = _as_net(P)
-        weights = as_weights(w, "w")
-        if weights.shape != net.shape[:2]:
-            raise ValueError(
-                f"w must hold one weight per control point, shape {net.shape[:2]}, "
-                f"got shape {weights.shape}"
-            )
-        self._set_knots(net.shape, p, q, knots_u, knots_v)
-        self._w = _frozen(weights)
-        self._set_net(net)
+        self._construct(P, p, q, knots_u, knots_v, w=w)
 
     def _net_changed(self):
         """The weighted net (w P, w) is what the tensor product combines."""
