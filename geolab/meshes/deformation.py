@@ -90,6 +90,14 @@ def _setup(V, amount, axis, center):
     return V, amount, abc, _center(V, center)
 
 
+def _twisted(S, tau, abc):
+    """The twist of the centred points S: cos θ, sin θ (θ = τt) and the turned (s_b', s_c')."""
+    a, b, c = abc
+    theta = tau * S[:, a]
+    cos, sin = np.cos(theta), np.sin(theta)
+    return cos, sin, cos * S[:, b] - sin * S[:, c], sin * S[:, b] + cos * S[:, c]
+
+
 def twist(
     V: ArrayLike, amount: float, axis: Literal["x", "y", "z"] = "z", center: ArrayLike | None = None
 ) -> NDArray[np.float64]:
@@ -137,12 +145,22 @@ def twist(
     if tau == 0.0:
         return V.copy()
     S = V - center
-    theta = tau * S[:, a]
-    cos, sin = np.cos(theta), np.sin(theta)
+    _cos, _sin, sb, sc = _twisted(S, tau, (a, b, c))
     out = S.copy()
-    out[:, b] = cos * S[:, b] - sin * S[:, c]
-    out[:, c] = sin * S[:, b] + cos * S[:, c]
+    out[:, b], out[:, c] = sb, sc
     return out + center
+
+
+def _stretch_sigma(e, preserve_volume):
+    """The checked stretch: e > -1, and the factor σ across the axis (1, or 1/sqrt(1 + e) to
+    keep volumes)."""
+    preserve_volume = as_bool(preserve_volume, "preserve_volume")
+    if not e > -1.0:
+        raise ValueError(
+            f"amount must be greater than -1 (a relative change in length; -1 "
+            f"would squash V flat), got {e!r}"
+        )
+    return 1.0 / np.sqrt(1.0 + e) if preserve_volume else 1.0
 
 
 def stretch(
@@ -194,18 +212,12 @@ def stretch(
     [[0.5, 0.5, -4.0], [0.5, 0.5, 4.0]]
     """
     V, e, (a, b, c), center = _setup(V, amount, axis, center)
-    preserve_volume = as_bool(preserve_volume, "preserve_volume")
-    if not e > -1.0:
-        raise ValueError(
-            f"amount must be greater than -1 (a relative change in length; -1 "
-            f"would squash V flat), got {e!r}"
-        )
+    sigma = _stretch_sigma(e, preserve_volume)
     if e == 0.0:
         return V.copy()
     S = V - center
     S[:, a] *= 1.0 + e
-    if preserve_volume:
-        sigma = 1.0 / np.sqrt(1.0 + e)
+    if sigma != 1.0:
         S[:, b] *= sigma
         S[:, c] *= sigma
     return S + center
@@ -277,6 +289,21 @@ def _region(region, V, a, name="region"):
     if not lo <= hi:
         raise ValueError(f"{name} must have lo <= hi, got ({lo!r}, {hi!r})")
     return lo, hi
+
+
+def _bend_frame(V, amount, axis, center, direction, region):
+    """The checked bend arguments and its frame: (V, κ, a, d, center, S = V - center, t̂)."""
+    V, kappa, (a, b, _c), center = _setup(V, amount, axis, center)
+    if direction is None:
+        d = b
+    else:
+        d = _axis(direction, "direction")[0]
+        if d == a:
+            raise ValueError(f"direction must differ from axis ({axis!r}), got {direction!r}")
+    lo, hi = _region(region, V, a)
+    S = V - center
+    t_hat = np.clip(S[:, a], lo - center[a], hi - center[a])
+    return V, kappa, a, d, center, S, t_hat
 
 
 def bend(
@@ -351,19 +378,10 @@ def bend(
     >>> np.round(bend(V, 1.0, axis="z", center=[0, 0, 0]), 12).tolist()  # a quarter circle
     [[0.0, 0.0, 0.0], [1.0, 0.0, 1.0]]
     """
-    V, kappa, (a, b, _c), center = _setup(V, amount, axis, center)
-    if direction is None:
-        d = b
-    else:
-        d = _axis(direction, "direction")[0]
-        if d == a:
-            raise ValueError(f"direction must differ from axis ({axis!r}), got {direction!r}")
-    lo, hi = _region(region, V, a)
+    V, kappa, a, d, center, S, t_hat = _bend_frame(V, amount, axis, center, direction, region)
     if kappa == 0.0:
         return V.copy()
-    S = V - center
     t, u = S[:, a], S[:, d]
-    t_hat = np.clip(t, lo - center[a], hi - center[a])
     inside = t == t_hat
     stretch_factor = 1.0 - kappa * u[inside]  # det J inside the region (Barr's 1 - κu)
     if stretch_factor.size and not np.all(stretch_factor > 0):
@@ -446,20 +464,6 @@ def taper_limits(
     return _open_interval(V[:, a] - center[a])
 
 
-def _bend_frame(V, amount, axis, center, direction, region):
-    V, kappa, (a, b, _c), center = _setup(V, amount, axis, center)
-    if direction is None:
-        d = b
-    else:
-        d = _axis(direction, "direction")[0]
-        if d == a:
-            raise ValueError(f"direction must differ from axis ({axis!r}), got {direction!r}")
-    lo, hi = _region(region, V, a)
-    S = V - center
-    t_hat = np.clip(S[:, a], lo - center[a], hi - center[a])
-    return V, kappa, a, d, S, t_hat
-
-
 def bend_limits(
     V: ArrayLike,
     axis: Literal["x", "y", "z"] = "z",
@@ -480,7 +484,7 @@ def bend_limits(
     >>> bend_limits(V, center=[0, 0, 0])
     (-4.0, 2.0)
     """
-    V, _, a, d, S, t_hat = _bend_frame(V, 0.0, axis, center, direction, region)
+    V, _, a, d, _, S, t_hat = _bend_frame(V, 0.0, axis, center, direction, region)
     return _open_interval(-S[t_hat == S[:, a], d])
 
 
@@ -489,9 +493,12 @@ def bend_limits(
 
 def _jacobian_frame(V, amount, axis, center):
     V, amount, (a, b, c), center = _setup(V, amount, axis, center)
-    J = np.zeros((len(V), 3, 3))
-    J[:, [0, 1, 2], [0, 1, 2]] = 1.0
-    return V - center, amount, (a, b, c), J
+    return V - center, amount, (a, b, c), _identities(len(V))
+
+
+def _identities(n):
+    """n 3 × 3 identity matrices, (n, 3, 3): the Jacobians are filled in from these."""
+    return np.broadcast_to(np.eye(3), (n, 3, 3)).copy()
 
 
 def twist_jacobian(
@@ -517,10 +524,7 @@ def twist_jacobian(
     [[1.0, -0.0, -0.0], [0.0, 1.0, 2.0], [0.0, 0.0, 1.0]]
     """
     S, tau, (a, b, c), J = _jacobian_frame(V, amount, axis, center)
-    theta = tau * S[:, a]
-    cos, sin = np.cos(theta), np.sin(theta)
-    sb = cos * S[:, b] - sin * S[:, c]
-    sc = sin * S[:, b] + cos * S[:, c]
+    cos, sin, sb, sc = _twisted(S, tau, (a, b, c))
     J[:, b, b], J[:, b, c], J[:, b, a] = cos, -sin, -tau * sc
     J[:, c, b], J[:, c, c], J[:, c, a] = sin, cos, tau * sb
     return J
@@ -566,9 +570,7 @@ def stretch_jacobian(
     [[0.5, 0.0, 0.0], [0.0, 0.5, 0.0], [0.0, 0.0, 4.0]]
     """
     _S, e, (a, b, c), J = _jacobian_frame(V, amount, axis, center)
-    sigma = 1.0 / np.sqrt(1.0 + e) if as_bool(preserve_volume, "preserve_volume") else 1.0
-    if not e > -1.0:
-        raise ValueError(f"amount must be greater than -1, got {e!r}")
+    sigma = _stretch_sigma(e, preserve_volume)
     J[:, a, a] = 1.0 + e
     J[:, b, b] = J[:, c, c] = sigma
     return J
@@ -604,9 +606,8 @@ def bend_jacobian(
     >>> J[0].tolist()
     [[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [-0.0, 0.0, 0.5]]
     """
-    V, kappa, a, d, S, t_hat = _bend_frame(V, amount, axis, center, direction, region)
-    J = np.zeros((len(V), 3, 3))
-    J[:, [0, 1, 2], [0, 1, 2]] = 1.0
+    V, kappa, a, d, center, S, t_hat = _bend_frame(V, amount, axis, center, direction, region)
+    J = _identities(len(V))
     theta = kappa * t_hat
     cos, sin = np.cos(theta), np.sin(theta)
     scale = np.where(S[:, a] == t_hat, 1.0 - kappa * S[:, d], 1.0)
