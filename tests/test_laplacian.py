@@ -176,3 +176,21 @@ def test_uniform_laplacian_refuses_a_non_manifold_edge(build):
             geolab.uniform_laplacian(F, len(V))
         else:
             geolab.differential_coordinates(V, F)
+
+
+def test_face_cross_is_twice_the_heron_area_and_names_the_flat_face():
+    # the one zero-area check shared by cotangent_laplacian and face_normals
+    from geolab.meshes.laplacian import _face_cross
+
+    rng = np.random.default_rng(7)
+    V = rng.normal(size=(5, 3))
+    F = np.array([[0, 1, 2], [1, 3, 4], [4, 2, 0]])
+    N, length = _face_cross(V, F, "why")
+    a, b, c = (np.linalg.norm(V[F[:, i]] - V[F[:, (i + 1) % 3]], axis=1) for i in range(3))
+    s = (a + b + c) / 2
+    heron = np.sqrt(s * (s - a) * (s - b) * (s - c))
+    np.testing.assert_allclose(length, 2 * heron, rtol=1e-12)
+    np.testing.assert_allclose(np.einsum("ij,ij->i", N, V[F[:, 1]] - V[F[:, 0]]), 0, atol=1e-12)
+    V[3] = 0.5 * (V[1] + V[4])  # face 1 flat
+    with pytest.raises(ValueError, match=r"^G\[1\] = \[1, 3, 4\] has zero area .*: the reason$"):
+        _face_cross(V, F, "the reason", "G")

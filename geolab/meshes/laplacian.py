@@ -143,19 +143,28 @@ def differential_coordinates(
     return uniform_laplacian(t.F, t.n_vertices, topology=t) @ V
 
 
+def _face_cross(V, F, why, name_F="F"):
+    """The face cross products (P1 - P0) × (P2 - P0), (#F, 3), and their lengths (twice the
+    areas); a face of zero area (relative to :data:`~geolab.checks.MESH_RTOL` of the mesh's
+    size) is refused, ``why`` saying what it lacks."""
+    P0 = V[F[:, 0]]
+    N = np.cross(V[F[:, 1]] - P0, V[F[:, 2]] - P0)
+    length = np.linalg.norm(N, axis=1)
+    scale = mesh_scale(V)
+    flat = length <= 2 * MESH_RTOL * scale * scale
+    if np.any(flat):
+        f = int(np.flatnonzero(flat)[0])
+        raise ValueError(
+            f"{name_F}[{f}] = {F[f].tolist()} has zero area (collinear vertices): {why}"
+        )
+    return N, length
+
+
 def _corner_cotangents(V, F, name_F="F"):
     """cot of the angle at each corner of each face, shape (#F, 3); zero-area faces refused."""
     P0, P1, P2 = V[F[:, 0]], V[F[:, 1]], V[F[:, 2]]
     cots = np.empty(F.shape, dtype=float)
-    doubled_area = np.linalg.norm(np.cross(P1 - P0, P2 - P0), axis=1)
-    scale = mesh_scale(V)
-    flat = doubled_area <= 2 * MESH_RTOL * scale * scale
-    if np.any(flat):
-        f = int(np.flatnonzero(flat)[0])
-        raise ValueError(
-            f"{name_F}[{f}] = {F[f].tolist()} has zero area (collinear vertices): "
-            f"its angles' cotangents are undefined"
-        )
+    _, doubled_area = _face_cross(V, F, "its angles' cotangents are undefined", name_F)
     for c, (A, B, C) in enumerate(((P0, P1, P2), (P1, P2, P0), (P2, P0, P1))):
         u, v = B - A, C - A
         cots[:, c] = np.einsum("ij,ij->i", u, v) / doubled_area
@@ -257,15 +266,7 @@ def face_normals(
     """
     V, t = checked_mesh(V, F, topology)
     F = t.F
-    N = np.cross(V[F[:, 1]] - V[F[:, 0]], V[F[:, 2]] - V[F[:, 0]])
-    length = np.linalg.norm(N, axis=1)
-    scale = mesh_scale(V)
-    flat = length <= 2 * MESH_RTOL * scale * scale
-    if np.any(flat):
-        f = int(np.flatnonzero(flat)[0])
-        raise ValueError(
-            f"F[{f}] = {F[f].tolist()} has zero area (collinear vertices): it has no normal"
-        )
+    N, length = _face_cross(V, F, "it has no normal")
     return N / length[:, None]
 
 
