@@ -159,7 +159,6 @@ class _Instance:
         self.names = {"serve": "_geolab_serve_" + secrets.token_hex(6)}
 
     def start(self, preamble):
-        import zmq
 
         box = self.box
         km = _manager_class()(
@@ -182,7 +181,15 @@ class _Instance:
             stderr=subprocess_devnull(),
         )
         self.kc = km.client(context=_context())
-        self.kc.start_channels(shell=True, iopub=False, stdin=False, hb=False, control=False)
+        self._connect(preamble, control=False)
+
+    def _connect(self, preamble, control):
+        """Open the client's channels to the started kernel (the shell, and the control
+        channel if ``control``), watch the shell connection, wait until the kernel answers
+        and run ``preamble`` in it."""
+        import zmq
+
+        self.kc.start_channels(shell=True, iopub=False, stdin=False, hb=False, control=control)
         self.monitor = self.kc.shell_channel.socket.get_monitor_socket(
             zmq.EVENT_CONNECTED | zmq.EVENT_DISCONNECTED
         )
@@ -390,7 +397,6 @@ class _ForkedInstance(_Instance):
         import select
         import subprocess
 
-        import zmq
         from jupyter_client import BlockingKernelClient
         from jupyter_client.connect import write_connection_file
 
@@ -459,17 +465,7 @@ class _ForkedInstance(_Instance):
         )
         self.kc = BlockingKernelClient(connection_file=connection_file, context=_context())
         self.kc.load_connection_file()
-        self.kc.start_channels(shell=True, iopub=False, stdin=False, hb=False, control=True)
-        self.monitor = self.kc.shell_channel.socket.get_monitor_socket(
-            zmq.EVENT_CONNECTED | zmq.EVENT_DISCONNECTED
-        )
-        self._wait_ready(60)
-        reply = self.request(preamble, 60)
-        if reply is None or reply.get("status") != "ok":
-            raise KernelLost(
-                "the grader could not prepare the kernel: "
-                f"{cap((reply or {}).get('evalue', 'no reply'))}"
-            )
+        self._connect(preamble, control=True)
 
     def is_alive(self):
         if self.pid is None or self.proc is None or self.proc.poll() is not None:

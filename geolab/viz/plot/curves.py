@@ -20,6 +20,7 @@ from ...splines.basis import basis_functions
 from ...splines.knots import valid_domain
 from .style import (
     STYLE,
+    _basis_axes,
     _figure_for,
     _legend,
     basis_label,
@@ -127,19 +128,11 @@ def plot_basis(
         # all those zeros would pile the functions' colours up along the axis
         y = np.where((u >= t[i]) & (u <= t[i + p + 1]), N[:, i], np.nan)
         ax.plot(u, y, color=color(i), lw=STYLE["linewidth"], label=basis_label(i, p))
-    ax.set_xlim(t[0], t[-1])
-    ax.set_ylim(-0.05, 1.1)
     distinct = np.unique(t)
     if distinct.size <= 16:
         ax.set_xticks(distinct)
-    style_axes(
-        ax,
-        xlabel=r"$u$",
-        ylabel=rf"$N_{{i,{p}}}(u)$",
-        title=rf"basis functions $N_{{i,{p}}}(u)$ of degree $p={p}$",
-    )
-    if legend:
-        _legend(ax)
+    title = rf"basis functions $N_{{i,{p}}}(u)$ of degree $p={p}$"
+    _basis_axes(ax, t[0], t[-1], 1.1, rf"$N_{{i,{p}}}(u)$", title, legend)
     return fig, ax
 
 

@@ -17,7 +17,7 @@ import numpy as np
 
 from ...checks import as_index
 from .curves import plot_control_polygon, plot_curve
-from .style import STYLE, _figure_for, _legend, color, ring, sample_count, style_axes
+from .style import STYLE, _basis_axes, _figure_for, _legend, color, ring, sample_count, style_axes
 
 if TYPE_CHECKING:
     from collections.abc import Sequence
@@ -149,16 +149,8 @@ def plot_rational_basis(
             lw=STYLE["linewidth"] * (2 if bold else 1),
             label=rational_label(i, p) + (rf" ($w_{{{i}}}={curve.w[i]:.3g}$)" if bold else ""),
         )
-    ax.set_xlim(*curve.domain)
-    ax.set_ylim(-0.05, 1.05)
-    style_axes(
-        ax,
-        xlabel=r"$u$",
-        ylabel=rf"$R_{{i,{p}}}(u)$",
-        title=rf"$R_{{i,{p}}}(u)=w_i N_{{i,{p}}}(u)\,/\,\sum_\ell w_\ell N_{{\ell,{p}}}(u)$",
-    )
-    if legend:
-        _legend(ax)
+    title = rf"$R_{{i,{p}}}(u)=w_i N_{{i,{p}}}(u)\,/\,\sum_\ell w_\ell N_{{\ell,{p}}}(u)$"
+    _basis_axes(ax, *curve.domain, 1.05, rf"$R_{{i,{p}}}(u)$", title, legend)
     return fig, ax
 
 

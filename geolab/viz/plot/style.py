@@ -210,3 +210,15 @@ def legend_outside(ax: Axes) -> Legend:
 
 
 _legend = legend_outside  # the name the drawing modules use
+
+
+def _basis_axes(ax, lo, hi, top, ylabel, title, legend=True):
+    """Dress an axes of basis functions of u on [lo, hi]: the limits (values from just below 0
+    to ``top``), the axis labels u and ``ylabel``, the ``title`` and, if ``legend``, the legend
+    outside."""
+    ax.set_xlim(lo, hi)
+    ax.set_ylim(-0.05, top)
+    style_axes(ax, xlabel=r"$u$", ylabel=ylabel, title=title)
+    if legend:
+        _legend(ax)
+    return ax

@@ -38,6 +38,12 @@ def _ring(P, closed):
     return np.vstack([P, P[:1]]) if closed else P
 
 
+def _plot_polygon(ax, P, closed, **style):
+    """Draw the polygon through the points P (closed up if ``closed``), its points marked."""
+    pts = _ring(P, closed)
+    return ax.plot(pts[:, 0], pts[:, 1], marker="o", **style)
+
+
 def _split(P, closed):
     """P_0, P_1/2, P_1, P_3/2, ...: the polygon with every edge midpoint P_(i+1/2) inserted."""
     nxt = np.roll(P, -1, axis=0) if closed else P[1:]
@@ -104,12 +110,11 @@ def plot_subdivision_step(P, Q, closed=True, ax=None, title=None, labels=True, s
     Q = _planar(Q, "Q")
     closed = as_bool(closed, "closed")
     fig, ax = _figure_for(ax)
-    old = _ring(P, closed)
-    ax.plot(
-        old[:, 0],
-        old[:, 1],
+    _plot_polygon(
+        ax,
+        P,
+        closed,
         ls="--",
-        marker="o",
         ms=7,
         lw=1.2,
         color=STYLE["polygon_color"],
@@ -151,12 +156,11 @@ def plot_subdivision_step(P, Q, closed=True, ax=None, title=None, labels=True, s
                     start,
                     arrowprops=dict(arrowstyle="->", lw=1.0, color=STYLE["highlight_color"]),
                 )
-    new = _ring(Q, closed)
-    ax.plot(
-        new[:, 0],
-        new[:, 1],
+    _plot_polygon(
+        ax,
+        Q,
+        closed,
         ls="-",
-        marker="o",
         ms=4,
         lw=1.6,
         color=STYLE["highlight_color"],
@@ -203,12 +207,11 @@ def plot_subdivision_levels(
         C = _planar(limit, "limit")
         ax.plot(C[:, 0], C[:, 1], color="black", lw=3.0, alpha=0.25, label=limit_label, zorder=1)
     for k, (Pk, step) in enumerate(zip(levels, steps)):
-        pts = _ring(_planar(Pk, f"levels[{k}]"), closed)
         shade = k / max(count - 1, 1)
-        ax.plot(
-            pts[:, 0],
-            pts[:, 1],
-            marker="o",
+        _plot_polygon(
+            ax,
+            _planar(Pk, f"levels[{k}]"),
+            closed,
             ms=max(6 - 1.2 * step, 1.5),
             lw=1.0 + 0.3 * min(step, 3),
             color=STYLE["colors"][k % len(STYLE["colors"])],
