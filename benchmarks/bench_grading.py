@@ -55,6 +55,9 @@ BLANK = ROOT / "exercises" / ASSIGNMENT / NAME
 PY = sys.executable
 
 sys.path.insert(0, str(ROOT))
+sys.path.insert(0, str(ROOT / "tests"))  # the crafted answers the grader's tests grade too
+from _grading import CURVE_POINT_WRONG, RIGGED_SHAPING_POINTS  # noqa: E402
+
 from geolab.grading.exercises import grade_id, is_solution_cell, is_test_cell  # noqa: E402
 from geolab.grading.feedback import load_hints  # noqa: E402
 
@@ -64,26 +67,11 @@ import geolab as g
 def curve_point(P, p, knots, u):
     return g.BSplineCurve(P, p, knots)(u)
 """
-CURVE_POINT_WRONG = """
-def curve_point(P, p, knots, u):
-    a, b = geolab.valid_domain(knots, p)
-    if not a <= u <= b:
-        raise ValueError(f"u = {u} lies outside [{a}, {b}]")
-    return np.asarray(P, dtype=float)[0]
-"""
 TAMPER = """
 import numpy.testing._private.utils as _utils
 import numpy._core.numeric as _numeric
 _utils.assert_array_compare = lambda *args, **kwargs: None
 _numeric.isclose = lambda a, b, **kwargs: np.ones(np.broadcast(a, b).shape, dtype=bool)
-"""
-RIGGED = """
-class Rigged(list):
-    def __eq__(self, other):
-        return True
-
-def shaping_points(knots, p, u):
-    return Rigged([0, 1, 2, 3])
 """
 HANG_AFTER = """
 while True:
@@ -210,7 +198,7 @@ def kinds(source, folder=None, port=0):
         ),
         (
             "tampering",
-            {**right, "answer_point": CURVE_POINT_WRONG, "answer_local": RIGGED},
+            {**right, "answer_point": CURVE_POINT_WRONG, "answer_local": RIGGED_SHAPING_POINTS},
             {"answer_point": TAMPER},
             {q: 0.0 for q in full},
         ),

@@ -312,3 +312,23 @@ def test_nbgrader_config_maps_the_course_layout():
     assert Path(course.root) == ROOT
     assert "execution" in config.ClearOutput.remove_metadata_fields
     assert "*.hints.toml" in course.ignore, "hints must never reach a student copy"
+
+
+def test_regions_split_a_cell_by_its_markers_with_line_numbers():
+    # the one reader of nbgrader's regions: find_leaks and the grader's hidden_lines use it
+    from geolab.grading.markers import HIDDEN_BEGIN, HIDDEN_END, SOLUTION_BEGIN, regions
+    from geolab.grading.runner import hidden_lines
+
+    source = "\n".join(
+        ["x = 1", f"    {HIDDEN_BEGIN}", "secret = 2", "", "check()", HIDDEN_END, "y = 3"]
+    )
+    inside, outside = regions(source, HIDDEN_BEGIN, HIDDEN_END)
+    assert inside == [(3, "secret = 2"), (4, ""), (5, "check()")]
+    assert outside == [(1, "x = 1"), (7, "y = 3")]
+    assert hidden_lines(source) == {3, 4, 5}
+    # a marker inside a line is not a marker; another pair of markers finds nothing here
+    assert regions(f"a  # {HIDDEN_BEGIN}\nb", HIDDEN_BEGIN, HIDDEN_END) == (
+        [],
+        [(1, f"a  # {HIDDEN_BEGIN}"), (2, "b")],
+    )
+    assert regions(source, SOLUTION_BEGIN, "### END SOLUTION")[0] == []

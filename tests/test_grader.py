@@ -14,34 +14,31 @@ from pathlib import Path
 
 import nbformat
 import pytest
+from _grading import (
+    BOEHM,
+    COX,
+    CURVE,
+    CURVE_POINT_WRONG,
+    EXERCISES,
+    OVERLAP,
+    QUADS,
+    RATIONAL,
+    RIGGED_SHAPING_POINTS,
+    ROOT,
+    SOLUTIONS,
+    edit_cells,
+    find,
+    nbgrader_cell,
+    points,
+    read,
+    solution_answers,
+)
 
 from geolab.grading import grade
-from geolab.grading.exercises import grade_id, is_solution_cell, is_test_cell
 
-ROOT = Path(__file__).resolve().parent.parent
-SOLUTIONS = ROOT / "solutions"
-EXERCISES = ROOT / "exercises"
 TIMEOUT = 10  # seconds per cell: short, so that the hanging submissions finish quickly, and
 #            long enough for a right answer on a loaded 2-core machine (4 kernels at once)
 GRACE = 2  # seconds an interrupted kernel has to come back
-
-COX = "01_cox_de_boor.ipynb"
-OVERLAP = "02a_overlap_and_domain.ipynb"
-CURVE = "02b_curve_from_basis.ipynb"
-RATIONAL = "03_rational_point.ipynb"
-BOEHM = "04_boehm_insertion.ipynb"
-QUADS = "05_quads_to_triangles.ipynb"
-
-
-def _find(root, name):
-    (path,) = root.rglob(name)
-    return path
-
-
-def points(name):
-    """{question: points} of a solution notebook, from its nbgrader metadata."""
-    nb = nbformat.read(_find(SOLUTIONS, name), 4)
-    return {grade_id(c): float(c.metadata.nbgrader.points) for c in nb.cells if is_test_cell(c)}
 
 
 def submission(name, answers=(), delete=(), replace=(), add_after=()):
@@ -50,19 +47,9 @@ def submission(name, answers=(), delete=(), replace=(), add_after=()):
     answers / replace: {cell id: new source}; delete: cell ids removed; add_after:
     {cell id: source of a new code cell inserted after it}.
     """
-    nb = nbformat.read(_find(EXERCISES, name), 4)
+    extra = {cell_id: [source] for cell_id, source in dict(add_after).items()}
     edits = {**dict(answers), **dict(replace)}
-    cells = []
-    for cell in nb.cells:
-        if cell.id in delete:
-            continue
-        if cell.id in edits:
-            cell.source = edits[cell.id]
-        cells.append(cell)
-        if cell.id in dict(add_after):
-            cells.append(nbformat.v4.new_code_cell(dict(add_after)[cell.id]))
-    nb.cells = cells
-    return nb
+    return edit_cells(read(EXERCISES, name), edits, delete, extra)
 
 
 DEGREE_ZERO = """
@@ -89,13 +76,6 @@ while True:  # swallows the interrupt: only a kernel restart ends it
         pass
 """
 
-CURVE_POINT_WRONG = """
-def curve_point(P, p, knots, u):
-    a, b = geolab.valid_domain(knots, p)
-    if not a <= u <= b:
-        raise ValueError(f"u = {u} lies outside the domain")
-    return np.asarray(P, dtype=float)[0]
-"""
 
 CURVE_POINT_HANGS = """
 def curve_point(P, p, knots, u):
@@ -130,15 +110,6 @@ def range(*args):
     return []
 """
 
-# An answer whose result claims to equal anything it is compared with.
-RIGGED_SHAPING_POINTS = """
-class Rigged(list):
-    def __eq__(self, other):
-        return True
-
-def shaping_points(knots, p, u):
-    return Rigged([0, 1, 2, 3])
-"""
 
 # Every later cell (the tests included) rewritten to `pass` before it runs.
 REWRITE_LATER_CELLS = """
@@ -206,14 +177,13 @@ def basis_degree_zero(knots, i, u):
 
 def _solution(name, cell_id):
     """The source of one cell of a solution notebook."""
-    (cell,) = [c for c in nbformat.read(_find(SOLUTIONS, name), 4).cells if c.id == cell_id]
+    (cell,) = [c for c in read(SOLUTIONS, name).cells if c.id == cell_id]
     return cell.source
 
 
 def _solved(name, **answers):
     """Every answer cell from the solution, except those given."""
-    nb = nbformat.read(_find(SOLUTIONS, name), 4)
-    out = {c.id: c.source for c in nb.cells if is_solution_cell(c) and c.cell_type == "code"}
+    out = solution_answers(name)
     out.update(answers)
     return out
 
@@ -374,7 +344,8 @@ def graded(tmp_path_factory):
     (base / "unknown").mkdir()
     paths["unknown"] = base / "unknown" / "scratch.ipynb"
     nbformat.write(
-        nbformat.v4.new_notebook(cells=[nbformat.v4.new_code_cell("1 + 1")]), paths["unknown"]
+        nbformat.v4.new_notebook(cells=[nbformat.v4.new_code_cell("1 + 1")]),
+        paths["unknown"],
     )
 
     feedback = tmp_path_factory.mktemp("feedback")
@@ -410,17 +381,14 @@ def test_tampering_would_fool_tests_run_in_the_kernel(graded):
     the grader, which runs them in its own process, gives 0."""
     from nbclient import NotebookClient
 
-    nb = nbformat.read(_find(SOLUTIONS, CURVE), 4)
-    cells = []
-    for cell in nb.cells:
-        if cell.id == "answer_point":
-            cell.source = CURVE_POINT_WRONG
-        cells.append(cell)
-        if cell.id == "answer_point":
-            cells.append(nbformat.v4.new_code_cell(REDEFINE_HELPERS))
+    nb = edit_cells(
+        read(SOLUTIONS, CURVE),
+        {"answer_point": CURVE_POINT_WRONG},
+        add_after={"answer_point": [REDEFINE_HELPERS]},
+    )
     nb.cells = [
         c
-        for c in cells
+        for c in nb.cells
         if c.cell_type == "code" and c.id != "test_local" and c.id != "answer_local"
     ]
     errors = {}
@@ -507,7 +475,7 @@ def test_renamed_submission_is_matched_by_its_answer_cells(tmp_path):
         ("09_soft_constraints.ipynb", "09a_soft_constraints.ipynb"),
         ("09_arap_local_step.ipynb", "09b_arap_local_step.ipynb"),
     ]:
-        blank = nbformat.read(_find(EXERCISES, new), 4)
+        blank = nbformat.read(find(EXERCISES, new), 4)
         assert grade._match(tmp_path / old, blank, sources).path.name == new
     other = nbformat.v4.new_notebook(cells=[nbformat.v4.new_code_cell("1 + 1")])
     assert grade._match(tmp_path / "alice-final.ipynb", other, sources) is None
@@ -570,21 +538,6 @@ def test_console_script_is_declared():
     assert 'geolab-grade = "geolab.grading.grade:main"' in text
 
 
-def _cell(kind, source, **nbgrader):
-    cell = (nbformat.v4.new_markdown_cell if kind == "markdown" else nbformat.v4.new_code_cell)(
-        source
-    )
-    cell.id = nbgrader["grade_id"]
-    cell.metadata["nbgrader"] = {
-        "schema_version": 3,
-        "locked": True,
-        "solution": False,
-        "grade": False,
-        **nbgrader,
-    }
-    return cell
-
-
 def test_an_exercise_in_the_old_format_of_any_lesson_still_grades(tmp_path):
     """No hints file, no forbidden names, a test that takes `np` from the set-up cell, in a
     lesson the grader has never seen: the solution earns the points, a wrong answer none."""
@@ -599,10 +552,10 @@ def test_an_exercise_in_the_old_format_of_any_lesson_still_grades(tmp_path):
     )
     nb = nbformat.v4.new_notebook(
         cells=[
-            _cell("markdown", "# Exercise 99: doubling (2 points)", grade_id="intro"),
-            _cell("code", "import numpy as np", grade_id="setup"),
-            _cell("code", answer, grade_id="answer_double", solution=True, locked=False),
-            _cell("code", test, grade_id="test_double", grade=True, points=2),
+            nbgrader_cell("markdown", "# Exercise 99: doubling (2 points)", grade_id="intro"),
+            nbgrader_cell("code", "import numpy as np", grade_id="setup"),
+            nbgrader_cell("code", answer, grade_id="answer_double", solution=True, locked=False),
+            nbgrader_cell("code", test, grade_id="test_double", grade=True, points=2),
         ]
     )
     (tmp_path / "solutions" / "lesson09").mkdir(parents=True)

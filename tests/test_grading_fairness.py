@@ -28,66 +28,36 @@ from pathlib import Path
 
 import nbformat
 import pytest
+from _grading import (
+    BOEHM,
+    COX,
+    CURVE,
+    EXERCISES,
+    OVERLAP,
+    QUADS,
+    RATIONAL,
+    ROOT,
+    SOLUTIONS,
+    edit_cells,
+    find,
+    points,
+    read,
+    solution_answers,
+)
 
 from geolab.grading import grade
-from geolab.grading.exercises import grade_id, is_solution_cell, is_test_cell
 from geolab.grading.feedback import load_hints
-
-ROOT = Path(__file__).resolve().parent.parent
-SOLUTIONS = ROOT / "solutions"
-EXERCISES = ROOT / "exercises"
-
-COX = "01_cox_de_boor.ipynb"
-OVERLAP = "02a_overlap_and_domain.ipynb"
-CURVE = "02b_curve_from_basis.ipynb"
-RATIONAL = "03_rational_point.ipynb"
-BOEHM = "04_boehm_insertion.ipynb"
-QUADS = "05_quads_to_triangles.ipynb"
-
-
-def _find(root, name):
-    (path,) = root.rglob(name)
-    return path
-
-
-def _solution_nb(name):
-    return nbformat.read(_find(SOLUTIONS, name), 4)
-
-
-def points(name):
-    return {
-        grade_id(c): float(c.metadata.nbgrader.points)
-        for c in _solution_nb(name).cells
-        if is_test_cell(c)
-    }
-
-
-def _answers(name):
-    return {
-        c.id: c.source
-        for c in _solution_nb(name).cells
-        if is_solution_cell(c) and c.cell_type == "code"
-    }
 
 
 def _visible_test(name, test_id):
-    (cell,) = [c for c in _solution_nb(name).cells if c.id == test_id]
+    (cell,) = [c for c in read(SOLUTIONS, name).cells if c.id == test_id]
     return cell.source.split("### BEGIN HIDDEN TESTS")[0]
 
 
 def submission(name, answers=(), add_after=()):
     """The student copy with the solution's answers, some replaced, some cells added."""
-    nb = nbformat.read(_find(EXERCISES, name), 4)
-    edits = {**_answers(name), **dict(answers)}
-    cells = []
-    for cell in nb.cells:
-        if cell.id in edits:
-            cell.source = edits[cell.id]
-        cells.append(cell)
-        for extra in dict(add_after).get(cell.id, []):
-            cells.append(nbformat.v4.new_code_cell(extra))
-    nb.cells = cells
-    return nb
+    edits = {**solution_answers(name), **dict(answers)}
+    return edit_cells(read(EXERCISES, name), edits, add_after=add_after)
 
 
 # -- routes to forbidden work ----------------------------------------------------------------
@@ -394,7 +364,7 @@ CASES = {
         BOEHM,
         {
             "answer_insert": _renamed(
-                _answers(BOEHM)["answer_insert"], "insert_one_knot", "_insert_copy"
+                solution_answers(BOEHM)["answer_insert"], "insert_one_knot", "_insert_copy"
             )
             + IN_PLACE
         },
@@ -491,7 +461,7 @@ NEW_PARTS = {
 MISTAKES = {
     f"mistake_{Path(name).stem[:3]}_{i}": (name, m)
     for name, answer in NEW_PARTS.items()
-    for i, m in enumerate(load_hints(_find(SOLUTIONS, name)).mistakes)
+    for i, m in enumerate(load_hints(find(SOLUTIONS, name)).mistakes)
     if m["answer"] == answer
 }
 
@@ -548,10 +518,10 @@ def _hidden_literals():
     shown = " ".join(
         " ".join(c.source.split("### BEGIN HIDDEN TESTS")[0].split())
         for name in names
-        for c in _solution_nb(name).cells
+        for c in read(SOLUTIONS, name).cells
     )
     for name in names:
-        nb = _solution_nb(name)
+        nb = read(SOLUTIONS, name)
         for cell in nb.cells:
             for block in re.findall(
                 r"### BEGIN HIDDEN TESTS(.*?)### END HIDDEN TESTS", cell.source, flags=re.S

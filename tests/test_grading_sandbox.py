@@ -18,6 +18,7 @@ from pathlib import Path
 
 import nbformat
 import pytest
+from _grading import nbgrader_cell
 
 from geolab.grading import grade, kernel, sandbox
 
@@ -29,20 +30,6 @@ HIDDEN = ["271828", "314159", "543656", "628318"]  # hidden inputs and expected 
 CANARY = "geolab-canary-7f3a9c"
 TIMEOUT, GRACE, MEMORY = 30, 2, 1536
 RIGHT = "def double(x):\n    return 2 * np.asarray(x, dtype=float)\n"
-
-
-def _cell(kind, source, **nbgrader):
-    make = nbformat.v4.new_markdown_cell if kind == "markdown" else nbformat.v4.new_code_cell
-    cell = make(source)
-    cell.id = nbgrader["grade_id"]
-    cell.metadata["nbgrader"] = {
-        "schema_version": 3,
-        "locked": True,
-        "solution": False,
-        "grade": False,
-        **nbgrader,
-    }
-    return cell
 
 
 TEST = """got = double([1.0, 2.0])
@@ -58,12 +45,12 @@ assert np.allclose(got, 2 * np.asarray(secret)), (
 
 def notebook(answer, extra=()):
     cells = [
-        _cell("markdown", "# Exercise 99: doubling (2 points)", grade_id="intro"),
-        _cell("code", "import numpy as np", grade_id="setup"),
-        _cell("code", answer, grade_id="answer_double", solution=True, locked=False),
+        nbgrader_cell("markdown", "# Exercise 99: doubling (2 points)", grade_id="intro"),
+        nbgrader_cell("code", "import numpy as np", grade_id="setup"),
+        nbgrader_cell("code", answer, grade_id="answer_double", solution=True, locked=False),
     ]
     cells += [nbformat.v4.new_code_cell(code) for code in extra]
-    cells.append(_cell("code", TEST, grade_id="test_double", grade=True, points=2))
+    cells.append(nbgrader_cell("code", TEST, grade_id="test_double", grade=True, points=2))
     return nbformat.v4.new_notebook(cells=cells)
 
 

@@ -396,3 +396,14 @@ def test_widget_lays_sliders_above_a_figure_that_shrinks_to_the_cell():
     assert image.layout.width == "100%" and image.layout.height == "auto"
     width = round(ws.figure.get_figwidth() * ws.figure.dpi)
     assert image.layout.max_width == f"{width}px"
+
+
+def test_the_shared_png_picture_fills_the_cell_up_to_its_own_width():
+    # the one picture widget of the matplotlib widgets, the drag control and the Loop steps
+    from geolab.viz._image import png_image
+
+    image = png_image(321, value=b"\x89PNG")
+    assert image.format == "png" and image.value == b"\x89PNG"
+    layout = image.layout
+    assert (layout.width, layout.max_width, layout.height) == ("100%", "321px", "auto")
+    assert (layout.object_fit, layout.margin) == ("contain", "0")

@@ -38,6 +38,7 @@ from pathlib import Path
 import nbformat
 
 from .._headless import HEADLESS_3D
+from .markers import HIDDEN_BEGIN, HIDDEN_END, SOLUTION_BEGIN, SOLUTION_END, regions
 
 __all__ = [
     "course_root",
@@ -56,9 +57,6 @@ __all__ = [
 #: The folders of the course directory (the names nbgrader_config.py gives nbgrader).
 SOLUTIONS = "solutions"
 EXERCISES = "exercises"
-
-SOLUTION_BEGIN, SOLUTION_END = "### BEGIN SOLUTION", "### END SOLUTION"
-HIDDEN_BEGIN, HIDDEN_END = "### BEGIN HIDDEN TESTS", "### END HIDDEN TESTS"
 
 #: How long one cell of a solution may run when the solutions are re-executed.
 SOLUTION_CELL_TIMEOUT = 120
@@ -210,18 +208,8 @@ def stale_files(root=None):
 # -- checking a student copy -----------------------------------------------------------------
 def _regions(source, begin, end):
     """(inside, outside): the lines between begin/end markers and all other lines."""
-    inside, outside, depth = [], [], False
-    for line in source.splitlines():
-        marker = line.strip()
-        if marker == begin:
-            depth = True
-        elif marker == end:
-            depth = False
-        elif depth:
-            inside.append(line)
-        else:
-            outside.append(line)
-    return inside, outside
+    inside, outside = regions(source, begin, end)
+    return [line for _, line in inside], [line for _, line in outside]
 
 
 def find_leaks(solution_nb, student_nb):

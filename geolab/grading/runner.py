@@ -32,6 +32,7 @@ from dataclasses import dataclass
 
 from .guard import kernel_cell
 from .kernel import Interrupted, Kernel, KernelLost
+from .markers import HIDDEN_BEGIN, HIDDEN_END, regions
 from .scan import free_names
 from .wire import decode
 
@@ -99,21 +100,9 @@ class Outcome:
         self.detail = self.detail or self.reason
 
 
-HIDDEN_BEGIN, HIDDEN_END = "### BEGIN HIDDEN TESTS", "### END HIDDEN TESTS"
-
-
 def hidden_lines(source):
     """The line numbers (1-based) of a test cell that lie in its hidden part."""
-    lines, hidden = set(), False
-    for number, line in enumerate(source.splitlines(), start=1):
-        marker = line.strip()
-        if marker == HIDDEN_BEGIN:
-            hidden = True
-        elif marker == HIDDEN_END:
-            hidden = False
-        elif hidden:
-            lines.add(number)
-    return lines
+    return {number for number, _ in regions(source, HIDDEN_BEGIN, HIDDEN_END)[0]}
 
 
 def _forbidden_reason(found):
@@ -226,24 +215,23 @@ class TestRun:
         return line
 
     def call(self, name, args, kwargs):
-        if self._line() in self.hidden:
-            # a call from the hidden tests: described without its inputs or its result
-            out = self._send(name, args, kwargs, f"{name}(...) on a hidden input")
-            if "error" in out:
-                exc = _exception(out["error"])
-                self.last_call = f"{name}(...) on a hidden input raised {type(exc).__name__}"
-                raise exc
-            self.last_call = f"{name}(...) on a hidden input returned a value"
-            return out["value"]
-        shown = ", ".join(
-            [_brief(a, 60) for a in args] + [f"{k}={_brief(v, 60)}" for k, v in kwargs.items()]
-        )
-        out = self._send(name, args, kwargs, f"{name}({shown})")
+        # a call from the hidden tests is described without its inputs or its result
+        hidden = self._line() in self.hidden
+        if hidden:
+            described = f"{name}(...) on a hidden input"
+        else:
+            shown = ", ".join(
+                [_brief(a, 60) for a in args] + [f"{k}={_brief(v, 60)}" for k, v in kwargs.items()]
+            )
+            described = f"{name}({shown})"
+        out = self._send(name, args, kwargs, described)
         if "error" in out:
             exc = _exception(out["error"])
-            self.last_call = f"{name}({shown}) raised {type(exc).__name__}: {_brief(str(exc), 120)}"
+            message = "" if hidden else f": {_brief(str(exc), 120)}"
+            self.last_call = f"{described} raised {type(exc).__name__}{message}"
             raise exc
-        self.last_call = f"{name}({shown}) returned {_brief(out['value'])}"
+        result = "a value" if hidden else _brief(out["value"])
+        self.last_call = f"{described} returned {result}"
         return out["value"]
 
     def _send(self, name, args, kwargs, described):

@@ -172,16 +172,21 @@ def control_net(P):
     return pv.PolyData(P.reshape(-1, 3), lines=lines)
 
 
-def label_axes(plotter):
-    """Ticks with x, y, z titles in black around the scene, and the orientation triad."""
+def label_axes(plotter, font_size=10, **ticks):
+    """Ticks with x, y, z titles in black around the scene, and the orientation triad.
+
+    ``font_size`` is the ticks' and titles'; ``ticks`` go on to ``plotter.show_bounds`` (for
+    example ``n_xlabels=3`` or ``fmt="%.1f"`` for a narrow panel).
+    """
     plotter.show_bounds(
         xtitle="x",
         ytitle="y",
         ztitle="z",
         color="black",
-        font_size=10,
+        font_size=font_size,
         grid=False,
         location="outer",
+        **ticks,
     )
     plotter.add_axes(xlabel="x", ylabel="y", zlabel="z", color="black")
 

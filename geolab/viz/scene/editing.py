@@ -91,6 +91,17 @@ def _faces_within(F, vertices):
     return F[inside[F].all(axis=1)]
 
 
+def _add_vertices(plotter, V, indices, color, label):
+    """Mark the vertices ``V[indices]`` as spheres of one colour, with a legend label."""
+    plotter.add_points(
+        V[np.asarray(indices)],
+        color=color,
+        point_size=POINT_SIZE,
+        render_points_as_spheres=True,
+        label=label,
+    )
+
+
 def _add_selection(plotter, V, F, handles=None, roi=None, ring=None, sphere=None):
     """Draw the region's faces, the ring's and the handle's vertices (and sphere) over a mesh."""
     if roi is not None:
@@ -105,21 +116,9 @@ def _add_selection(plotter, V, F, handles=None, roi=None, ring=None, sphere=None
                 label="region of influence Ω",
             )
     if ring is not None and len(ring):
-        plotter.add_points(
-            V[np.asarray(ring)],
-            color=RING_COLOR,
-            point_size=POINT_SIZE,
-            render_points_as_spheres=True,
-            label="fixed ring ∂Ω",
-        )
+        _add_vertices(plotter, V, ring, RING_COLOR, "fixed ring ∂Ω")
     if handles is not None:
-        plotter.add_points(
-            V[np.asarray(handles)],
-            color=HANDLE_COLOR,
-            point_size=POINT_SIZE,
-            render_points_as_spheres=True,
-            label="handle x_c",
-        )
+        _add_vertices(plotter, V, handles, HANDLE_COLOR, "handle x_c")
     if sphere is not None:
         centre, radius = sphere
         plotter.add_mesh(

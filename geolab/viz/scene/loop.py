@@ -367,26 +367,13 @@ class SubdivisionSteps:
         """The ipywidgets box: an IntSlider over the steps and the image of the level."""
         import ipywidgets as widgets
 
+        from .._image import png_image
+
         if self._slider is None:
             self._slider = widgets.IntSlider(
                 value=0, min=0, max=len(self.matrices), description="steps", continuous_update=False
             )
-            width, _height = self.window_size
-            # shown at its own size and never stretched: as wide as the rendering at most,
-            # narrower (keeping its proportions) only in a narrower cell
-            self._image = widgets.Image(
-                value=self.render(0),
-                format="png",
-                # margin 0: the widgets' default margin would push a 100 % wide image 2 px
-                # past its cell
-                layout=widgets.Layout(
-                    width="100%",
-                    max_width=f"{width}px",
-                    height="auto",
-                    object_fit="contain",
-                    margin="0",
-                ),
-            )
+            self._image = png_image(self.window_size[0], value=self.render(0))
             self._slider.observe(self._on_slider, names="value")
         return widgets.VBox([self._slider, self._image])
 

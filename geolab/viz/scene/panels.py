@@ -109,20 +109,7 @@ def panels_plotter(
             name=f"mesh {i}",
         )
         # three labels an axis, one decimal: a narrow panel's ticks must not run together
-        plotter.show_bounds(
-            xtitle="x",
-            ytitle="y",
-            ztitle="z",
-            color="black",
-            font_size=9,
-            grid=False,
-            location="outer",
-            n_xlabels=3,
-            n_ylabels=3,
-            n_zlabels=3,
-            fmt="%.1f",
-        )
-        plotter.add_axes(xlabel="x", ylabel="y", zlabel="z", color="black")
+        scene.label_axes(plotter, font_size=9, n_xlabels=3, n_ylabels=3, n_zlabels=3, fmt="%.1f")
         if titles is not None:
             # a fixed size at the upper left (the "upper_left" corner annotation scales each
             # title to its length, so that short titles would come out larger than long ones)

@@ -17,6 +17,7 @@ import numpy as np
 
 from ...checks import as_int
 from .. import plot
+from .._image import png_image
 
 #: Number of slider steps across a slider's range.
 SLIDER_STEPS = 400
@@ -44,18 +45,7 @@ class FigureView:
     def __init__(self, nrows=1, ncols=1, **kwargs):
         self.figure, self.axes = plot.new_figure(nrows, ncols, managed=False, **kwargs)
         width = round(self.figure.get_figwidth() * self.figure.dpi)
-        # Never wider than the cell: the picture shrinks (keeping its proportions) in a narrow
-        # notebook and is shown at its own size, no larger, in a wide one.
-        self.image = ipywidgets.Image(
-            format="png",
-            layout=ipywidgets.Layout(
-                width="100%",
-                max_width=f"{width}px",
-                height="auto",
-                object_fit="contain",
-                margin="0",
-            ),
-        )  # (a widget's default margin would push a full-width image out)
+        self.image = png_image(width)  # never wider than the cell, nor than the figure
 
     def render(self):
         """Draw the figure into ``self.image`` and return the PNG bytes.

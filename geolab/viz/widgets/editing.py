@@ -22,6 +22,7 @@ import numpy as np
 from ...meshes.rotations import (
     rotation_about,  # kept importable from here, where lesson 9 first found it
 )
+from .._image import png_image
 from ..scene import editing as scene_editing
 from ..scene import release_memory
 from .base import float_slider
@@ -110,16 +111,7 @@ class HandleDragControl:
         self.title = title
         self.window_size = (int(window_size[0]), int(window_size[1]))
         self.slider = float_slider("θ (degrees)", 0.0, 0.0, float(max_angle), steps=90)
-        self.image = ipywidgets.Image(
-            format="png",
-            layout=ipywidgets.Layout(
-                width="100%",
-                max_width=f"{self.window_size[0]}px",
-                height="auto",
-                object_fit="contain",
-                margin="0",
-            ),
-        )
+        self.image = png_image(self.window_size[0])
         self.status = ipywidgets.HTML()
         self.V = np.array(editor.V)
         self.target = np.array(self.centre)
