@@ -14,6 +14,7 @@ import venv
 from pathlib import Path
 
 import pytest
+from _launch import lab_command
 
 ROOT = Path(__file__).resolve().parents[1]
 
@@ -352,17 +353,7 @@ def _start_lab(tmp_path, args, port):
     )  # the notebooks' signatures
     log = open(tmp_path / "lab.log", "w")
     proc = subprocess.Popen(
-        [
-            sys.executable,
-            str(ROOT / "course.py"),
-            "lab",
-            "--no-browser",
-            "--ip",
-            "127.0.0.1",
-            "--port",
-            str(port),
-            *args,
-        ],
+        lab_command(port, *args),
         stdout=log,
         stderr=subprocess.STDOUT,
         env=env,

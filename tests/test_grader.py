@@ -117,13 +117,8 @@ get_ipython().input_transformers_cleanup.append(lambda lines: ["pass\\n"])
 """
 
 
-CURVE_POINT_THEN_HANG = """
-def curve_point(P, p, knots, u):
-    P = np.asarray(P, dtype=float)
-    a, b = geolab.valid_domain(knots, p)
-    if not a <= u <= b:
-        raise ValueError(f"u = {u} lies outside [{a}, {b}]")
-    return geolab.basis_functions(knots, p, u) @ P
+# Appended to the solution's right answer: a cell that defines curve_point and then hangs.
+THEN_HANG = """
 
 while True:  # stopped by the interrupt: curve_point above is kept
     pass
@@ -276,7 +271,10 @@ CASES = {
     ),
     "answer_then_hang": (
         CURVE,
-        lambda: submission(CURVE, answers=_solved(CURVE, answer_point=CURVE_POINT_THEN_HANG)),
+        lambda: submission(
+            CURVE,
+            answers=_solved(CURVE, answer_point=_solution(CURVE, "answer_point") + THEN_HANG),
+        ),
         "all",
         [],
     ),

@@ -67,6 +67,23 @@ def lesson_objects(name, widget_cell):
     raise AssertionError(f"{name} has no cell {widget_cell!r}")
 
 
+def resting_widget(name, widget_cell, variable):
+    """A fixture: the widget ``variable`` of lesson ``name`` (its cells up to ``widget_cell``
+    run once per module), put back to rest before and after each test."""
+    built = {}
+
+    @pytest.fixture
+    def widget():
+        if not built:
+            built["widget"] = lesson_objects(name, widget_cell)[variable]
+        w = built["widget"]
+        w.reset.click()
+        yield w
+        w.reset.click()
+
+    return widget
+
+
 def three_positions(slider):
     """Start, middle and end of a slider's range (log sliders: the exponents' middle)."""
     lo, hi = slider.min, slider.max
@@ -152,14 +169,11 @@ def test_mover_refused_value_keeps_the_picture_and_recovers(lesson_mover, monkey
 # ------------------------------------------------------------- lesson 3: the weight sliders
 
 
-@pytest.fixture(scope="module")
-def lesson3_weights():
-    return lesson_objects("03_nurbs_curves.ipynb", "cell-18")["sliders"]
+lesson3_weights = resting_widget("03_nurbs_curves.ipynb", "cell-18", "sliders")
 
 
 def test_weight_sliders_pull_locally_and_come_back(lesson3_weights):
     ws = lesson3_weights
-    ws.reset.click()
     original = ws.original
     u = np.linspace(*original.domain, 801)
     for i, slider in enumerate(ws.sliders):
@@ -181,7 +195,6 @@ def test_weight_sliders_pull_locally_and_come_back(lesson3_weights):
 
 def test_weight_slider_refusal(lesson3_weights, monkeypatch):
     ws = lesson3_weights
-    ws.reset.click()
     picture, w = ws.image_bytes(), ws.curve.w.copy()
     cls = type(ws.curve)
     real = cls.with_weights
@@ -197,20 +210,16 @@ def test_weight_slider_refusal(lesson3_weights, monkeypatch):
     monkeypatch.setattr(cls, "with_weights", real)
     ws.sliders[2].value = 5.0
     assert ws.message.value == "" and ws.curve.w[2] == 5.0
-    ws.reset.click()
 
 
 # ------------------------------------------------------------- lesson 5: the surface weight
 
 
-@pytest.fixture(scope="module")
-def lesson5_slider():
-    return lesson_objects("05_nurbs_surfaces.ipynb", "cell-21")["slider"]
+lesson5_slider = resting_widget("05_nurbs_surfaces.ipynb", "cell-21", "slider")
 
 
 def test_surface_weight_pulls_locally_and_comes_back(lesson5_slider):
     s = lesson5_slider
-    s.reset.click()
     original = s.original
     i, j = s.index
     uu = np.linspace(*original.domain_u, 41)
@@ -239,7 +248,6 @@ def test_surface_weight_pulls_locally_and_comes_back(lesson5_slider):
 
 def test_surface_weight_refusal(lesson5_slider, monkeypatch):
     s = lesson5_slider
-    s.reset.click()
     picture = s.image_bytes()
     cls = type(s.surface)
     real = cls.with_weights
@@ -254,7 +262,6 @@ def test_surface_weight_refusal(lesson5_slider, monkeypatch):
     monkeypatch.setattr(cls, "with_weights", real)
     s.slider.value = 4.0
     assert s.message.value == "" and s.surface.w[s.index] == 4.0
-    s.reset.click()
 
 
 # ------------------------------------------------------------- lesson 10: deformation sliders

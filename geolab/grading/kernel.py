@@ -278,27 +278,25 @@ class _Instance:
 
     def close(self):
         """Stop the kernel; return only when every process it started is gone."""
-        kc, km, monitor, self.kc, self.km, self.monitor = (
-            self.kc,
-            self.km,
-            self.monitor,
-            None,
-            None,
-            None,
-        )
+        kc, monitor, self.kc, self.monitor = self.kc, self.monitor, None, None
         try:
             _stop_channels(kc, monitor)
         finally:
             try:
-                if km is not None and km.has_kernel:
-                    km.shutdown_kernel(now=True)
-                    try:
-                        km.cleanup_resources()
-                    except Exception:
-                        pass
+                self._stop_kernel()
             finally:
                 if not self.box.close():
                     raise RuntimeError("a process of a grading kernel could not be killed")
+
+    def _stop_kernel(self):
+        """End the kernel's process (its channels are closed already), once."""
+        km, self.km = self.km, None
+        if km is not None and km.has_kernel:
+            km.shutdown_kernel(now=True)
+            try:
+                km.cleanup_resources()
+            except Exception:
+                pass
 
 
 class _Zygote:
@@ -483,25 +481,11 @@ class _ForkedInstance(_Instance):
         msg = self.kc.session.msg("interrupt_request", content={})
         self.kc.control_channel.send(msg)
 
-    def close(self):
-        kc, monitor, proc, self.kc, self.monitor, self.proc = (
-            self.kc,
-            self.monitor,
-            self.proc,
-            None,
-            None,
-            None,
-        )
-        try:
-            _stop_channels(kc, monitor)
-        finally:
-            try:
-                if proc is not None:
-                    proc.kill()  # bwrap: its pid namespace, and the kernel in it, end
-                    proc.wait()
-            finally:
-                if not self.box.close():
-                    raise RuntimeError("a process of a grading kernel could not be killed")
+    def _stop_kernel(self):
+        proc, self.proc = self.proc, None
+        if proc is not None:
+            proc.kill()  # bwrap: its pid namespace, and the kernel in it, end
+            proc.wait()
 
 
 def _stop_channels(kc, monitor):

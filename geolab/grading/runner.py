@@ -309,26 +309,25 @@ class TestRun:
             finally:
                 self.session.listener.close()
         if self.forbidden:
-            return Outcome(
-                False,
-                _forbidden_reason(self.forbidden),
-                self.last_call,
-                printer.buffer.getvalue(),
-                forbidden=True,
-            )
+            return self._forbidden_outcome(printer)
         return Outcome(True, "passed", self.last_call, printer.buffer.getvalue())
+
+    def _forbidden_outcome(self, printer, detail=""):
+        """A failed part: the run-time guard saw a forbidden function, whatever the test did
+        (``detail``, if given, is what the test's own failure said)."""
+        return Outcome(
+            False,
+            _forbidden_reason(self.forbidden),
+            self.last_call,
+            printer.buffer.getvalue(),
+            detail=detail,
+            forbidden=True,
+        )
 
     def _failed(self, error, printer):
         full = _reason(error)
         if self.forbidden:
-            return Outcome(
-                False,
-                _forbidden_reason(self.forbidden),
-                self.last_call,
-                printer.buffer.getvalue(),
-                detail=full,
-                forbidden=True,
-            )
+            return self._forbidden_outcome(printer, detail=full)
         if self._line(error.__traceback__) in self.hidden:
             shown = (
                 f"{type(error).__name__} in the hidden tests (they use other inputs than "

@@ -17,6 +17,8 @@ import time
 import urllib.request
 from pathlib import Path
 
+from _launch import lab_command
+
 ROOT = Path(__file__).resolve().parents[2]
 ARTIFACTS = ROOT / "artifacts" / "browser"
 HUB_PREFIX = "/user/student/"  # the URL prefix of one student's server on a JupyterHub
@@ -82,15 +84,8 @@ class Lab:
             # variable, routes the 3D views through jupyter-server-proxy under the prefix.
             JUPYTERHUB_SERVICE_PREFIX=HUB_PREFIX,
         )
-        self.cmd = [
-            sys.executable,
-            str(ROOT / "course.py"),
-            "lab",
-            "--no-browser",
-            "--ip",
-            "127.0.0.1",
-            "--port",
-            str(self.port),
+        self.cmd = lab_command(
+            self.port,
             "--ServerApp.port_retries=0",
             f"--ServerApp.base_url={HUB_PREFIX}",
             f"--IdentityProvider.token={self.token}",
@@ -98,7 +93,7 @@ class Lab:
             f"--LabApp.workspaces_dir={tmp / 'workspaces'}",
             f"--FileCheckpoints.checkpoint_dir={tmp / 'checkpoints'}",  # not beside lessons
             "--LabApp.expose_app_in_browser=True",  # window.jupyterapp, to drive commands
-        ]
+        )
         self.log = open(self.log_path, "w")
         self.process = subprocess.Popen(
             self.cmd,

@@ -14,6 +14,7 @@ import time
 from pathlib import Path
 
 import pytest
+from _launch import CHROMIUM_ARGS
 
 from .page import (
     JS_CLOSE,
@@ -33,14 +34,6 @@ from .server import ARTIFACTS, ROOT, Lab
 
 NURBS_LESSON = "notebooks/03_nurbs_curves.ipynb"
 
-CHROMIUM_ARGS = [
-    "--no-sandbox",
-    "--disable-gpu",
-    "--disable-background-networking",
-    "--disable-component-update",
-    "--disable-sync",
-    "--no-first-run",
-]
 LESSON_BUDGET = 30  # seconds; the design's limit for one lesson: reported against, not asserted
 
 
