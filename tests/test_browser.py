@@ -38,17 +38,7 @@ from __future__ import annotations
 import sys
 from pathlib import Path
 
-import pytest
-
 sys.path.insert(0, str(Path(__file__).resolve().parent))  # the helpers in tests/browser/
-from browser.suite import browser_tests, lessons_of_part
+from browser.suite import browser_part
 
-LESSONS = lessons_of_part(1, 5)
-
-pytestmark = [
-    pytest.mark.skipif(not LESSONS, reason="no lessons 1-5 in notebooks/"),
-    # one server and one page for the whole module: keep it on one xdist worker
-    pytest.mark.xdist_group("browser-splines"),
-]
-
-globals().update(browser_tests(LESSONS, "lessons01-05"))
+globals().update(browser_part(1, 5, "browser-splines"))

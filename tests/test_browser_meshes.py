@@ -9,16 +9,7 @@ from __future__ import annotations
 import sys
 from pathlib import Path
 
-import pytest
-
 sys.path.insert(0, str(Path(__file__).resolve().parent))  # the helpers in tests/browser/
-from browser.suite import browser_tests, lessons_of_part
+from browser.suite import browser_part
 
-LESSONS = lessons_of_part(6, 10)
-
-pytestmark = [
-    pytest.mark.skipif(not LESSONS, reason="no lessons 6-10 in notebooks/"),
-    pytest.mark.xdist_group("browser-meshes"),
-]
-
-globals().update(browser_tests(LESSONS, "lessons06-10"))
+globals().update(browser_part(6, 10, "browser-meshes"))

@@ -51,6 +51,22 @@ def lessons_of_part(first, last):
     return sorted(p for p in paths if first <= int(Path(p).name[:2]) <= last)
 
 
+def browser_part(first, last, group):
+    """What the test module of lessons first..last puts into its namespace: ``LESSONS``, its
+    ``pytestmark`` (skipped when no lesson is there; one xdist ``group`` for its server and page)
+    and the tests of :func:`browser_tests`."""
+    lessons = lessons_of_part(first, last)
+    return {
+        "LESSONS": lessons,
+        "pytestmark": [
+            pytest.mark.skipif(not lessons, reason=f"no lessons {first}-{last} in notebooks/"),
+            # one server and one page for the whole module: keep it on one xdist worker
+            pytest.mark.xdist_group(group),
+        ],
+        **browser_tests(lessons, f"lessons{first:02d}-{last:02d}"),
+    }
+
+
 def browser_tests(LESSONS, part):
     """The fixture ``lab`` and the tests of one part; ``part`` names its report file."""
 
