@@ -3,10 +3,10 @@ the NURBS surface with equal weights, finite differences; the shared surface API
 
 import numpy as np
 import pytest
+from _surfaces import grid, nets  # (tests/ is on the path)
 from hypothesis import given
 from hypothesis import strategies as st
 from scipy.interpolate import BSpline, NdBSpline
-from test_nurbs_surface import knot_vector  # (tests/ is on the path)
 
 from geolab import (
     BSplineSurface,
@@ -17,22 +17,6 @@ from geolab import (
     refine_knots,
 )
 from geolab.splines._surface import SURFACE_SAMPLES_PER_INTERVAL, Surface
-
-
-@st.composite
-def nets(draw, dim=3):
-    """(P, p, q, knots_u, knots_v): a random net on clamped, uniform or random knots."""
-    p, q = draw(st.integers(0, 3)), draw(st.integers(1, 3))
-    n1, m1 = draw(st.integers(p + 1, p + 4)), draw(st.integers(q + 1, q + 4))
-    rng = np.random.default_rng(draw(st.integers(0, 2**31)))
-    kinds = st.sampled_from(["clamped", "uniform", "random"])
-    ku = knot_vector(rng, draw(kinds), n1, p)
-    kv = knot_vector(rng, draw(kinds), m1, q)
-    return rng.uniform(-3, 3, (n1, m1, dim)), p, q, ku, kv
-
-
-def grid(S, nu=9, nv=11):
-    return np.linspace(*S.domain_u, nu), np.linspace(*S.domain_v, nv)
 
 
 def scale(S):

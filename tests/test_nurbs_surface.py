@@ -2,6 +2,7 @@
 
 import numpy as np
 import pytest
+from _surfaces import grid, nets
 from hypothesis import given
 from hypothesis import strategies as st
 from scipy.interpolate import NdBSpline
@@ -9,29 +10,12 @@ from scipy.interpolate import NdBSpline
 from geolab import NurbsSurface, basis_function, clamped_knots, nurbs_sphere, uniform_knots
 
 
-def knot_vector(rng, kind, n_points, p):
-    if kind == "clamped":
-        return clamped_knots(n_points, p)
-    if kind == "uniform":
-        return uniform_knots(n_points + p)
-    return np.cumsum(np.r_[0, rng.uniform(0.3, 2.0, n_points + p)])
-
-
 @st.composite
 def surfaces(draw, rational=True, dim=3):
-    p, q = draw(st.integers(1, 3)), draw(st.integers(1, 3))
-    n1, m1 = draw(st.integers(p + 1, p + 4)), draw(st.integers(q + 1, q + 4))
+    P, p, q, ku, kv = draw(nets(dim, min_p=1))
     rng = np.random.default_rng(draw(st.integers(0, 2**31)))
-    kinds = st.sampled_from(["clamped", "uniform", "random"])
-    ku = knot_vector(rng, draw(kinds), n1, p)
-    kv = knot_vector(rng, draw(kinds), m1, q)
-    P = rng.uniform(-3, 3, (n1, m1, dim))
-    w = rng.uniform(0.3, 3.0, (n1, m1)) if rational else np.ones((n1, m1))
+    w = rng.uniform(0.3, 3.0, P.shape[:2]) if rational else np.ones(P.shape[:2])
     return NurbsSurface(P, w, p, q, ku, kv)
-
-
-def grid(S, nu=9, nv=11):
-    return np.linspace(*S.domain_u, nu), np.linspace(*S.domain_v, nv)
 
 
 @given(surfaces())
