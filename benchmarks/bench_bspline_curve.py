@@ -19,14 +19,19 @@ large offsets).
 Run with ``python benchmarks/bench_bspline_curve.py``.
 """
 
+import sys
 from fractions import Fraction
 from functools import partial
+from pathlib import Path
 
 import numpy as np
 from _timing import best_times as _best_times
 from scipy.interpolate import BSpline
 
 from geolab import BSplineCurve, clamped_knots
+
+sys.path.insert(0, str(Path(__file__).resolve().parent.parent / "tests"))
+from _exact import exact_de_boor
 
 N_POINTS = 100
 N_PARAMS = 100_000
@@ -50,21 +55,6 @@ def bspline_form(curve, u, block=8192):
     return out
 
 
-def exact_value(knots, P, p, x):
-    """C(x) in exact rational arithmetic (de Boor on the floats read as Fractions)."""
-    t = [Fraction(float(v)) for v in knots]
-    x = Fraction(float(x))
-    k = len(t) - 1
-    j = max(s for s in range(p, k - p) if t[s] < t[s + 1] and (t[s] <= x or s == p))
-    d = [[Fraction(float(c)) for c in P[j - p + r]] for r in range(p + 1)]
-    for level in range(1, p + 1):
-        for r in range(p, level - 1, -1):
-            i = j - p + r
-            a = (x - t[i]) / (t[i + p + 1 - level] - t[i])
-            d[r] = [(1 - a) * c0 + a * c1 for c0, c1 in zip(d[r - 1], d[r])]
-    return d[p]
-
-
 def hard_cases():
     """Error against exact arithmetic (relative to max |P|) where the power form struggles."""
     rng = np.random.default_rng(1)
@@ -84,7 +74,10 @@ def hard_cases():
     print("accuracy on hard knots (max |C - exact| / max |P|, exact = rational arithmetic):")
     print(f"  {'':<44}{'geolab':>10}{'scipy':>10}")
     for name, P, p, knots, u in cases:
-        exact = [exact_value(knots, P, p, x) for x in u]
+        # exact: de Boor on the floats read as Fractions
+        t = [Fraction(float(v)) for v in knots]
+        Q = [[Fraction(float(c)) for c in row] for row in P]
+        exact = [exact_de_boor(t, Q, p, x) for x in u]
         size = Fraction(float(np.abs(P).max()))
 
         def err(values, exact=exact, size=size):

@@ -14,6 +14,7 @@ from fractions import Fraction
 
 import numpy as np
 import pytest
+from _exact import exact_de_boor
 from hypothesis import assume, given
 from hypothesis import strategies as st
 from scipy.interpolate import BSpline
@@ -42,25 +43,6 @@ def exact_control_points(knots, P, p, derivative):
         ]
         t, q = t[1:-1], q - 1
     return t, Q, q
-
-
-def exact_de_boor(t, Q, q, u):
-    """C(u) exactly (a list of Fractions) for a float u on the trimmed domain.
-
-    The span is the last non-empty interval [t_j, t_{j+1}) with t_j <= u (inside the trimmed
-    domain), so a knot takes the piece on its right and the domain's end the piece on its left,
-    as geolab and scipy do.
-    """
-    x = Fraction(float(u))
-    k = len(t) - 1
-    j = max(s for s in range(q, k - q) if t[s] < t[s + 1] and (t[s] <= x or s == q))
-    d = [list(Q[j - q + r]) for r in range(q + 1)]
-    for level in range(1, q + 1):
-        for r in range(q, level - 1, -1):
-            i = j - q + r
-            a = (x - t[i]) / (t[i + q + 1 - level] - t[i])
-            d[r] = [(1 - a) * c0 + a * c1 for c0, c1 in zip(d[r - 1], d[r])]
-    return d[q]
 
 
 def exact_curve(knots, P, p, u, derivative=0):
