@@ -70,6 +70,7 @@ from .tolerances import (
     DOMAIN_ULPS,
     KNOT_RTOL,
     MESH_RTOL,
+    TOLERANCES,
     WELD_RTOL,
     degeneracy_tolerance,
     mesh_scale,
@@ -78,14 +79,4 @@ from .topology import MeshTopology, sort_edges
 
 _show = show
 
-__all__ = [
-    "check_mesh",
-    "check_mesh_topology",
-    "MeshTopology",
-    "DOMAIN_RTOL",
-    "DOMAIN_ULPS",
-    "DEGENERATE_RTOL",
-    "KNOT_RTOL",
-    "WELD_RTOL",
-    "MESH_RTOL",
-]
+__all__ = ["check_mesh", "check_mesh_topology", "MeshTopology", *TOLERANCES]

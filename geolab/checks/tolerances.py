@@ -16,16 +16,17 @@ if TYPE_CHECKING:
 
     from numpy.typing import ArrayLike
 
-__all__ = [
+#: The names of the tolerance constants below (public in :mod:`geolab.checks` and :mod:`geolab`).
+TOLERANCES = (
     "DOMAIN_RTOL",
     "DOMAIN_ULPS",
     "DEGENERATE_RTOL",
     "KNOT_RTOL",
     "WELD_RTOL",
     "MESH_RTOL",
-    "degeneracy_tolerance",
-    "mesh_scale",
-]
+)
+
+__all__ = [*TOLERANCES, "degeneracy_tolerance", "mesh_scale"]
 
 #: Relative tolerance (times the width of the domain) by which a parameter may stray past the
 #: end of a domain and still be taken as lying on it; it absorbs round-off such as
