@@ -4,6 +4,8 @@ Cross-checks are against libigl and trimesh, which build their own connectivity;
 draw random valid meshes (connected patches of an icosphere and of a grid).
 """
 
+import inspect
+
 import numpy as np
 import pytest
 from _counting import count_calls
@@ -264,25 +266,21 @@ def _mesh_functions():
         )
     }
     VF["LaplacianEditor"] = lambda V, F: gms.LaplacianEditor(V, F, [0])
+    # every function of connectivity takes F, and the vertex count if it has an n_vertices
+    connectivity = {
+        name: "n_vertices" in inspect.signature(getattr(gms, name)).parameters
+        for name in gms.connectivity.__all__
+    }
     Fn = {
         name: (lambda f: lambda V, F: f(F, len(V)))(getattr(gms, name))
-        for name in (
-            "boundary_vertices",
-            "valence",
-            "adjacency_matrix",
-            "one_rings",
-            "vertex_face_counts",
-            "euler_characteristic",
-            "half_edge_topology",
-            "uniform_laplacian",
-            "loop_matrix",
-        )
+        for name in [n for n, counted in connectivity.items() if counted]
+        + ["uniform_laplacian", "loop_matrix"]
     }
     Fn["select_rings"] = lambda V, F: gms.select_rings(F, [0], 1, len(V))
     Fn["region_boundary"] = lambda V, F: gms.region_boundary(F, [0], len(V))
     only_F = {
         name: (lambda f: lambda V, F: f(F))(getattr(gms, name))
-        for name in ("edges", "edge_topology", "boundary_edges", "boundary_loops")
+        for name in [n for n, counted in connectivity.items() if not counted]
     }
     return (
         [(n, c, "VF") for n, c in VF.items()]
