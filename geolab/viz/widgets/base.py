@@ -235,7 +235,21 @@ def _short(value):
     return str(value)
 
 
-class CurveControl(RefusalGuard):
+class _ShownFigure:
+    """What a control that draws into a :class:`FigureView` (its ``view``) shows: the figure
+    and the PNG of its last rendering."""
+
+    @property
+    def figure(self):
+        """The matplotlib figure the control draws."""
+        return self.view.figure
+
+    def image_bytes(self):
+        """The PNG shown by the widget (the last rendering of :attr:`figure`)."""
+        return bytes(self.view.image.value)
+
+
+class CurveControl(RefusalGuard, _ShownFigure):
     """Base for controls that change a curve from sliders and redraw a figure.
 
     Subclasses set ``self.curve`` and build their widgets, list the widgets in
@@ -301,17 +315,9 @@ class CurveControl(RefusalGuard):
         self._curve = curve
 
     @property
-    def figure(self):
-        return self.view.figure
-
-    @property
     def P(self):
         """The current control points, shape (n+1, d) (read-only)."""
         return self.curve.P
-
-    def image_bytes(self):
-        """The PNG shown by the widget (the last rendering of :attr:`figure`)."""
-        return bytes(self.view.image.value)
 
     @property
     def widget(self):

@@ -26,7 +26,15 @@ from mpl_toolkits.mplot3d.art3d import Poly3DCollection
 from ...checks import as_choice, as_faces, as_float_array, as_vertices
 from ...meshes import deformation
 from .. import plot
-from .base import FigureView, RefusalGuard, _Blit, float_slider, set_slider_range, slider_look
+from .base import (
+    FigureView,
+    RefusalGuard,
+    _Blit,
+    _ShownFigure,
+    float_slider,
+    set_slider_range,
+    slider_look,
+)
 
 #: The order in which :class:`DeformationSliders` applies the deformations.
 DEFORMATION_ORDER = ("stretch", "taper", "twist", "bend")
@@ -66,7 +74,7 @@ def shaded_colors(V, F, base="#8fb3de"):
     return rgba
 
 
-class DeformationSliders(RefusalGuard):
+class DeformationSliders(RefusalGuard, _ShownFigure):
     r"""A mesh in 3D and a slider per deformation amount; use :func:`deformation_sliders`.
 
     Attributes
@@ -339,14 +347,6 @@ class DeformationSliders(RefusalGuard):
             self._artists["mesh"].set_facecolor(colors)
             self._blit([self._artists["mesh"]])
         self.redraws += 1
-
-    @property
-    def figure(self):
-        return self.view.figure
-
-    def image_bytes(self):
-        """The PNG shown by the widget (the last rendering)."""
-        return bytes(self.view.image.value)
 
     @property
     def widget(self):
