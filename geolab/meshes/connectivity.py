@@ -241,12 +241,17 @@ def adjacency_matrix(
     return _adjacency(checked_faces(F, n_vertices, topology=topology))
 
 
+def _per_vertex(index_array, n_vertices):
+    """How often each of the n_vertices vertices occurs in ``index_array`` (edges or faces)."""
+    return np.bincount(index_array.reshape(-1), minlength=n_vertices).astype(np.int64)
+
+
 def valence(
     F: ArrayLike, n_vertices: int, *, topology: MeshTopology | None = None
 ) -> NDArray[np.int64]:
     """The number of neighbours n_i of each vertex (its number of edges), shape (n_vertices,)."""
     t = checked_faces(F, n_vertices, topology=topology)
-    return np.bincount(t.E.reshape(-1), minlength=t.n_vertices).astype(np.int64)
+    return _per_vertex(t.E, t.n_vertices)
 
 
 def one_rings(
@@ -277,7 +282,7 @@ def vertex_face_counts(
 ) -> NDArray[np.int64]:
     """How many faces meet at each vertex, shape (n_vertices,)."""
     t = checked_faces(F, n_vertices, topology=topology)
-    return np.bincount(t.F.reshape(-1), minlength=t.n_vertices).astype(np.int64)
+    return _per_vertex(t.F, t.n_vertices)
 
 
 def euler_characteristic(
