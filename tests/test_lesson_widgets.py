@@ -84,6 +84,18 @@ def resting_widget(name, widget_cell, variable):
     return widget
 
 
+def refuse(monkeypatch, cls, method, what):
+    """Make every call of ``cls.method`` raise ``ValueError("<what> refused for the test")``
+    (undone by monkeypatch); return the real method, to put back within the test."""
+    real = getattr(cls, method)
+
+    def refused(self, *args, **kwargs):
+        raise ValueError(f"{what} refused for the test")
+
+    monkeypatch.setattr(cls, method, refused)
+    return real
+
+
 def three_positions(slider):
     """Start, middle and end of a slider's range (log sliders: the exponents' middle)."""
     lo, hi = slider.min, slider.max
@@ -148,12 +160,7 @@ def test_mover_refused_value_keeps_the_picture_and_recovers(lesson_mover, monkey
     mover.y.value = 0.5 * (mover.y.min + mover.y.max)
     picture, P, before = mover.image_bytes(), mover.P.copy(), mover.y.value
     cls = type(mover.curve)
-    real = cls.with_points
-
-    def refuse(self, P_new):
-        raise ValueError("P refused for the test")
-
-    monkeypatch.setattr(cls, "with_points", refuse)
+    real = refuse(monkeypatch, cls, "with_points", "P")
     mover.y.value = mover.y.max
     assert "P refused for the test" in mover.message.value
     assert mover.image_bytes() == picture
@@ -197,12 +204,7 @@ def test_weight_slider_refusal(lesson3_weights, monkeypatch):
     ws = lesson3_weights
     picture, w = ws.image_bytes(), ws.curve.w.copy()
     cls = type(ws.curve)
-    real = cls.with_weights
-    monkeypatch.setattr(
-        cls,
-        "with_weights",
-        lambda self, w: (_ for _ in ()).throw(ValueError("w refused for the test")),
-    )
+    real = refuse(monkeypatch, cls, "with_weights", "w")
     ws.sliders[2].value = 5.0
     assert "w refused for the test" in ws.message.value
     assert ws.image_bytes() == picture and ws.sliders[2].value == pytest.approx(w[2])
@@ -250,12 +252,7 @@ def test_surface_weight_refusal(lesson5_slider, monkeypatch):
     s = lesson5_slider
     picture = s.image_bytes()
     cls = type(s.surface)
-    real = cls.with_weights
-    monkeypatch.setattr(
-        cls,
-        "with_weights",
-        lambda self, w: (_ for _ in ()).throw(ValueError("w refused for the test")),
-    )
+    real = refuse(monkeypatch, cls, "with_weights", "w")
     s.slider.value = 4.0
     assert "w refused" in s.message.value and s.image_bytes() == picture
     assert s.slider.value == pytest.approx(float(s.original.w[s.index]))
