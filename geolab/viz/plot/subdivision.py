@@ -44,6 +44,21 @@ def _plot_polygon(ax, P, closed, **style):
     return ax.plot(pts[:, 0], pts[:, 1], marker="o", **style)
 
 
+#: The look of the polygons before and after one step in :func:`plot_subdivision_step`:
+#: line style, marker size, line width, colour (a key of STYLE), legend label, z-order.
+_STEP_LOOKS = {
+    "before": ("--", 7, 1.2, "polygon_color", r"control polygon $P_i$", 2),
+    "after": ("-", 4, 1.6, "highlight_color", r"after the step: $Q_j$", 4),
+}
+
+
+def _plot_step_polygon(ax, P, closed, when):
+    """Draw the polygon before or after the step (``when``) in its look of _STEP_LOOKS."""
+    ls, ms, lw, color, label, zorder = _STEP_LOOKS[when]
+    style = dict(ls=ls, ms=ms, lw=lw, color=STYLE[color], label=label, zorder=zorder)
+    return _plot_polygon(ax, P, closed, **style)
+
+
 def _split(P, closed):
     """P_0, P_1/2, P_1, P_3/2, ...: the polygon with every edge midpoint P_(i+1/2) inserted."""
     nxt = np.roll(P, -1, axis=0) if closed else P[1:]
@@ -110,17 +125,7 @@ def plot_subdivision_step(P, Q, closed=True, ax=None, title=None, labels=True, s
     Q = _planar(Q, "Q")
     closed = as_bool(closed, "closed")
     fig, ax = _figure_for(ax)
-    _plot_polygon(
-        ax,
-        P,
-        closed,
-        ls="--",
-        ms=7,
-        lw=1.2,
-        color=STYLE["polygon_color"],
-        label=r"control polygon $P_i$",
-        zorder=2,
-    )
+    _plot_step_polygon(ax, P, closed, "before")
     if labels:
         for i, ((x, y), (dx, dy)) in enumerate(zip(P, _outward(P, closed))):
             # away from the corner's two neighbours: where the cut-off curve does not go
@@ -156,17 +161,7 @@ def plot_subdivision_step(P, Q, closed=True, ax=None, title=None, labels=True, s
                     start,
                     arrowprops=dict(arrowstyle="->", lw=1.0, color=STYLE["highlight_color"]),
                 )
-    _plot_polygon(
-        ax,
-        Q,
-        closed,
-        ls="-",
-        ms=4,
-        lw=1.6,
-        color=STYLE["highlight_color"],
-        label=r"after the step: $Q_j$",
-        zorder=4,
-    )
+    _plot_step_polygon(ax, Q, closed, "after")
     _finish_plane(ax, title, outside=True)
     return fig, ax
 
