@@ -32,88 +32,23 @@ from ..._optional import require as _require
 
 _require("matplotlib", "plot", "geolab.viz.plot")  # a clear message when the extra is missing
 
-from .curves import (
-    draw_local_control,
-    highlight_parameter_interval,
-    plot_basis,
-    plot_control_polygon,
-    plot_curve,
-    plot_local_control,
-    update_local_control,
-)
-from .insertion import label_polygons, plot_insertion_detail
-from .nurbs import (
-    NURBS_CURVE_FORMULA,
-    plot_knot_insertion,
-    plot_nurbs_curve,
-    plot_rational_basis,
-    plot_weight_family,
-    rational_label,
-    weight_label,
-)
-from .pieces import (
-    plot_basis_pieces,
-    plot_counting,
-    plot_indicator_basis,
-    plot_untrimmed_curve,
-    untrimmed_points,
-)
-from .style import (
-    SAMPLES_PER_INTERVAL,
-    STYLE,
-    basis_label,
-    color,
-    legend_outside,
-    new_figure,
-    point_label,
-    ring,
-    sample_count,
-    shade_interval,
-    style_axes,
-)
-from .subdivision import plot_subdivision_levels, plot_subdivision_matrix, plot_subdivision_step
-from .surfaces import limits3d, plot_control_net, plot_mesh3d, plot_parameter_grid
+from . import curves, insertion, nurbs, pieces, style, subdivision, surfaces
+from .curves import *  # noqa: F403
+from .insertion import *  # noqa: F403
+from .nurbs import *  # noqa: F403
+from .nurbs import NURBS_CURVE_FORMULA
+from .pieces import *  # noqa: F403
+from .style import *  # noqa: F403
+from .style import SAMPLES_PER_INTERVAL
+from .subdivision import *  # noqa: F403
+from .surfaces import *  # noqa: F403
 
 __all__ = [
-    "STYLE",
-    "new_figure",
-    "style_axes",
-    "basis_label",
-    "point_label",
-    "color",
-    "shade_interval",
-    "legend_outside",
-    "sample_count",
-    "ring",
-    "plot_basis",
-    "plot_control_polygon",
-    "plot_curve",
-    "highlight_parameter_interval",
-    "plot_local_control",
-    "draw_local_control",
-    "update_local_control",
-    # NURBS curves, knot insertion and surfaces (lessons 3-5)
-    "weight_label",
-    "rational_label",
-    "plot_nurbs_curve",
-    "plot_rational_basis",
-    "plot_weight_family",
-    "plot_knot_insertion",
-    "plot_parameter_grid",
-    "plot_control_net",
-    "plot_mesh3d",
-    "limits3d",
-    # taking basis functions and curves apart (lessons 1 and 2)
-    "plot_indicator_basis",
-    "plot_basis_pieces",
-    "plot_counting",
-    "untrimmed_points",
-    "plot_untrimmed_curve",
-    # knot insertion in detail (lesson 4)
-    "label_polygons",
-    "plot_insertion_detail",
-    # subdivision curves (lesson 6)
-    "plot_subdivision_step",
-    "plot_subdivision_levels",
-    "plot_subdivision_matrix",
+    *style.__all__,  # the shared look
+    *curves.__all__,  # basis functions, curves, local control (lessons 1 and 2)
+    *nurbs.__all__,  # NURBS curves, knot insertion (lessons 3 and 4)
+    *surfaces.__all__,  # the parameter grid, control nets and meshes (lesson 5)
+    *pieces.__all__,  # taking basis functions and curves apart (lessons 1 and 2)
+    *insertion.__all__,  # knot insertion in detail (lesson 4)
+    *subdivision.__all__,  # subdivision curves (lesson 6)
 ]

@@ -43,6 +43,16 @@ if TYPE_CHECKING:
     from ...splines._curve import Curve
 
 
+__all__ = [
+    "plot_basis",
+    "plot_control_polygon",
+    "plot_curve",
+    "highlight_parameter_interval",
+    "plot_local_control",
+    "draw_local_control",
+    "update_local_control",
+]
+
 #: Plots draw each knot interval on its interior, pulled in by this fraction of its length at
 #: both ends, so a discontinuous function (degree 0, repeated knots) is drawn piece by piece,
 #: with its value from inside the interval, instead of with vertical jumps.

@@ -29,6 +29,16 @@ if TYPE_CHECKING:
     from ...splines.nurbs_curve import NurbsCurve
 
 
+__all__ = [
+    "weight_label",
+    "rational_label",
+    "plot_nurbs_curve",
+    "plot_rational_basis",
+    "plot_weight_family",
+    "plot_knot_insertion",
+]
+
+
 def weight_label(i: int, j: int | None = None) -> str:
     r"""The notes' name of a weight in mathtext: ``'$w_{3}$'``, or ``'$w_{1,2}$'`` for a surface."""
     return rf"$w_{{{i}}}$" if j is None else rf"$w_{{{i},{j}}}$"

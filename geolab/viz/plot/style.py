@@ -25,6 +25,19 @@ if TYPE_CHECKING:
     from matplotlib.legend import Legend
 
 
+__all__ = [
+    "STYLE",
+    "new_figure",
+    "style_axes",
+    "basis_label",
+    "point_label",
+    "color",
+    "shade_interval",
+    "legend_outside",
+    "sample_count",
+    "ring",
+]
+
 #: The shared look of every geolab figure. Later modules read (and may extend) this dict
 #: rather than hard-coding colours.
 STYLE: dict[str, Any] = {

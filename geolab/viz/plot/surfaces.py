@@ -13,6 +13,8 @@ import numpy as np
 
 from .style import STYLE, _figure_for, new_figure, style_axes
 
+__all__ = ["plot_parameter_grid", "plot_control_net", "plot_mesh3d", "limits3d"]
+
 
 def _grid_points(u, v):
     """The (u_r, v_s) pairs of a grid as rows, u varying slowest (index r * len(v) + s)."""
