@@ -28,10 +28,10 @@ Examples
 --------
 >>> import numpy as np
 >>> from geolab.meshes.primitives import grid_patch
->>> from geolab.meshes.selection import select_sphere
->>> V, F = grid_patch(6, 6)
->>> handle = select_sphere(V, [0.5, 0.5, 0.0], 0.2)
->>> roi = select_sphere(V, [0.5, 0.5, 0.0], 0.45)
+>>> from geolab.meshes.selection import select_rings
+>>> V, F = grid_patch(6, 6)                 # 7 x 7 vertices; vertex 24 is the middle one
+>>> handle = select_rings(F, [24], 1)       # it and its one-ring
+>>> roi = select_rings(F, [24], 2)          # two rings around it
 >>> result = rigid_edit_until_converged(V, F, handle, V[handle] + [0, 0, 0.2], roi=roi,
 ...                                     tolerance=1e-6)
 >>> result.converged, bool(result.relative_change <= 1e-6)
