@@ -484,3 +484,14 @@ def test_taper_volume_is_the_integral_of_det_j():
     V, F = bar(size=(1.0, 1.0, 4.0), n=(2, 2, 6))
     for alpha in (-0.3, 0.2, 0.45):
         assert signed_volume(taper(V, alpha), F) == pytest.approx(4 + 16 * alpha**2 / 3, rel=1e-13)
+
+
+@pytest.mark.parametrize("amount", [-1.0, -2.5])
+def test_stretch_and_its_jacobian_refuse_the_same_amounts(amount):
+    # one check (_stretch_sigma) serves the map and its Jacobian
+    V = np.array([[0.0, 0.0, 1.0], [1.0, 1.0, -1.0]])
+    for f in (geolab.stretch, geolab.stretch_jacobian):
+        with pytest.raises(ValueError, match=r"^amount must be greater than -1 .*squash V flat"):
+            f(V, amount)
+        with pytest.raises(ValueError, match="^preserve_volume"):
+            f(V, 0.5, preserve_volume="yes")
