@@ -18,7 +18,7 @@ import geolab
 
 #: course tooling: graders and exercise helpers, not part of the two documented layers
 TOOLING = ("geolab.grading",)
-PRESENTATION = ("geolab.viz.plot", "geolab.viz.widgets", "geolab.viz.scene", "geolab.viz.view3d")
+PRESENTATION = ("geolab.viz",)  # everything that draws, its private helpers (viz._image) too
 
 
 def _modules():

@@ -16,6 +16,12 @@ def png_image(width: int, **kwargs: Any) -> Any:
     narrower cell it shrinks, keeping its proportions. Its margin is 0, because a widget's
     default margin would push a 100 % wide image a few pixels out of its cell. ``kwargs``
     (for example ``value``) go on to the widget.
+
+    Examples
+    --------
+    >>> image = png_image(480)
+    >>> image.format, image.layout.width, image.layout.max_width
+    ('png', '100%', '480px')
     """
     import ipywidgets
 
