@@ -14,6 +14,7 @@
 // Normals are computed here, after every update; the kernel never sends them.
 import * as THREE from "three";
 import { OrbitControls } from "three/examples/jsm/controls/OrbitControls.js";
+import { installGizmo } from "./gizmo.js";
 
 const MAX_IN_FLIGHT = 1;
 const ANSWER_TIMEOUT_MS = 10000; // a lost answer (kernel restarted) must not freeze the drag
@@ -354,6 +355,9 @@ function render({ model, el }) {
     return best;
   }
 
+  // the rotate gizmo (GizmoView3D only): its press handler goes first, so a turn stops the pick
+  const gizmo = installGizmo({ model, root, canvas, camera, scene, requestRender });
+
   canvas.addEventListener("pointerdown", (event) => {
     const pick = model.get("pick");
     if (event.button !== 0 || pick === "none" || event.shiftKey || event.ctrlKey) return;
@@ -445,6 +449,7 @@ function render({ model, el }) {
 
   return () => {
     if (observer) observer.disconnect();
+    if (gizmo) gizmo.dispose();
     orbit.dispose();
     geometry.dispose(); handleGeometry.dispose(); pointGeometry.dispose(); markerGeometry.dispose();
     renderer.dispose();
