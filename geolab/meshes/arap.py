@@ -38,6 +38,20 @@ Examples
 (True, True)
 >>> bool(np.all(np.diff(result.energies) <= 1e-12))                  # E never rises
 True
+
+A drag asks for an answer at every mouse move: :class:`RigidEditIteration` factors the global
+matrix once and runs a few iterations per move, each time **warm-started** from the last answer
+(its positions and their best rotations), and runs to the stopping criterion when the mouse
+stops. Warm or cold, the iteration has the same fixed points:
+
+>>> drag = RigidEditIteration(V, F, handle, roi=roi)
+>>> for lift in (0.05, 0.1, 0.15, 0.2):                  # four mouse moves, 3 iterations each
+...     X = drag.iterate(V[handle] + [0, 0, lift], iterations=3)
+>>> warm = drag.converge(V[handle] + [0, 0, 0.2], tolerance=1e-10)
+>>> cold = rigid_edit_until_converged(V, F, handle, V[handle] + [0, 0, 0.2], roi=roi,
+...                                   tolerance=1e-10)
+>>> bool(abs(warm.X - cold.X).max() < 1e-4), warm.iterations < cold.iterations
+(True, True)
 """
 
 from __future__ import annotations
@@ -66,7 +80,12 @@ def _number(value, name):
     return float(arr)
 
 
-__all__ = ["RigidEditResult", "rigid_global_system", "rigid_edit_until_converged"]
+__all__ = [
+    "RigidEditResult",
+    "RigidEditIteration",
+    "rigid_global_system",
+    "rigid_edit_until_converged",
+]
 
 
 @dataclass(frozen=True)
@@ -271,3 +290,107 @@ def rigid_edit_until_converged(
         relative_change=float(change),
         converged=bool(change <= tolerance),
     )
+
+
+class RigidEditIteration:
+    """The rigid edit's iteration kept alive between calls, for a drag (warm starts).
+
+    The global matrix of :func:`rigid_global_system` is factorised once, here. Each call
+    starts from where the last one stopped (the positions X and the rotations that fit them),
+    not from the rest mesh: a drag's consecutive targets are close, so a few iterations per
+    mouse move keep up, and :meth:`converge` finishes when the mouse stops. The energy and the
+    stopping criterion are those of :func:`rigid_edit_until_converged`, which starts cold
+    (from the rest mesh) and so reaches the same fixed points.
+
+    Parameters
+    ----------
+    V, F, handles, roi, weight, laplacian_weight : as for :func:`rigid_edit_until_converged`
+
+    Attributes
+    ----------
+    X : (#V, 3) the last answer (the rest mesh at first)
+    iterations : int, local/global iterations run so far, over all calls
+    """
+
+    def __init__(
+        self,
+        V: ArrayLike,
+        F: ArrayLike,
+        handles: ArrayLike,
+        roi: ArrayLike | None = None,
+        weight: float = 1.0,
+        laplacian_weight: float = 1.0,
+    ) -> None:
+        V, topology = checked_mesh(V, F)
+        roi = np.arange(len(V)) if roi is None else roi
+        self._system = rigid_global_system(
+            V, topology.F, handles, roi, weight, laplacian_weight, topology=topology
+        )
+        self._V = V
+        self._factor = SPDFactor(self._system["Q"])
+        self.iterations = 0
+        self.reset()
+
+    def reset(self, start: ArrayLike | None = None) -> None:
+        """Start again from ``start`` (#V, 3), by default the rest mesh (a cold start)."""
+        X = self._V.copy() if start is None else as_float_array(start, "start")
+        if X.shape != self._V.shape:
+            raise ValueError(f"start must have the shape of V, {self._V.shape}, got {X.shape}")
+        self.X = X.copy()
+        self._R, self._E = _local_step(self._V, self.X, self._system)
+
+    def _targets(self, targets):
+        T = as_float_array(targets, "targets")
+        h = self._system["handles"].size
+        if T.shape != (h, 3):
+            raise ValueError(f"targets must have shape ({h}, 3), got {T.shape}")
+        return T
+
+    def _energy(self, E, X, T):
+        return E + self._system["w2"] * float(np.sum((X[self._system["handles"]] - T) ** 2))
+
+    def _step(self, T):
+        X = self._V.copy()
+        X[self._system["roi"]] = self._factor.solve(self._system["rhs"](self._R, T))
+        self.X = X
+        self._R, self._E = _local_step(self._V, X, self._system)
+        self.iterations += 1
+        return self._energy(self._E, X, T)
+
+    def iterate(self, targets: ArrayLike, iterations: int = 3) -> np.ndarray:
+        """Run ``iterations`` local/global iterations for ``targets`` from the last answer;
+        returns the new positions (#V, 3)."""
+        T = self._targets(targets)
+        iterations = as_int(iterations, "iterations", minimum=1)
+        for _ in range(iterations):
+            self._step(T)
+        return self.X.copy()
+
+    def converge(
+        self, targets: ArrayLike, tolerance: float = 1e-6, max_iterations: int = 2000
+    ) -> RigidEditResult:
+        """Iterate from the last answer until E falls by at most ``tolerance`` (relative) in
+        one iteration (the criterion of :func:`rigid_edit_until_converged`)."""
+        T = self._targets(targets)
+        tolerance = _number(tolerance, "tolerance")
+        if not tolerance > 0:
+            raise ValueError(f"tolerance must be a positive number, got {tolerance!r}")
+        max_iterations = as_int(max_iterations, "max_iterations", minimum=1)
+        energies = [self._energy(self._E, self.X, T)]
+        change, k = np.inf, 0
+        while k < max_iterations:
+            energies.append(self._step(T))
+            k += 1
+            # E = 0 (the rest pose for targets at rest) is a fixed point: nothing is left to fall
+            change = (energies[-2] - energies[-1]) / energies[-1] if energies[-1] > 0 else 0.0
+            if change <= tolerance:
+                break
+        return RigidEditResult(
+            X=self.X.copy(),
+            rotations=self._R,
+            rotated=self._system["rotated"],
+            energies=np.array(energies),
+            iterations=k,
+            relative_change=float(change),
+            converged=bool(change <= tolerance),
+        )
