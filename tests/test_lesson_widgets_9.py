@@ -1,18 +1,14 @@
-"""Lesson 9's live slider as the learner meets it: the tube of Step 6, the linear editor, the
-handle turned along an arc of the tube's length (notebooks/09_laplacian_editing.ipynb, Step 10).
+"""Lesson 9's live drag as the learner meets it: the tube of Step 6, the linear editor, the
+handle turned by θ in the 3D view's rotate mode and then dragged to the end of the arc of the
+tube's length (notebooks/09_laplacian_editing.ipynb, Step 10).
 
-The slider is driven through its start (θ = 0), middle (45°) and end (90°), and what the widget
-shows is checked against what the lesson says: the rest pose at θ = 0, the tube's length kept
-within the lesson's 4 %, no inverted triangles, the handle on its target, and a picture that is
-a picture of the scene (not one colour, not striped), also when the slider's callback runs on
-another thread, as ipykernel's comm messages may.
+The control (geolab.viz.widgets.drag3d.HandleDrag) is driven through θ = 0, 45° and 90° as the
+lesson drives it, and what it shows is checked against what the lesson says: the rest pose at
+θ = 0, the tube's length kept within the lesson's 4 %, no inverted triangles (trimesh's fold
+angles), and the handle on its target (the top turned by θ, its centre at the arc's end).
 """
 
 from __future__ import annotations
-
-import sys
-import threading
-from pathlib import Path
 
 import numpy as np
 import pytest
@@ -20,8 +16,7 @@ import pytest
 from geolab import LaplacianEditor, check_mesh, nurbs_cylinder, rotation_about
 
 widgets_editing = pytest.importorskip("geolab.viz.widgets.editing")
-sys.path.insert(0, str(Path(__file__).resolve().parent))  # tests/browser/pictures.py
-from browser.pictures import picture_faults, pictures_differ  # noqa: E402
+drag3d = pytest.importorskip("geolab.viz.widgets.drag3d")
 
 #: The lesson's statement: the linear edit keeps the tube's length within 4 %.
 LENGTH_TOLERANCE = 0.04
@@ -61,24 +56,8 @@ def lesson():
     centre = V[top].mean(axis=0)
     length = centre[2] - z0
     start = np.array([centre[0], centre[1], z0])  # below the handle's centre, on the ring
-    drag = widgets_editing.HandleDragControl(
-        editor,
-        axis=[0.0, 1.0, 0.0],
-        path=widgets_editing.arc_path(start, length),
-        max_angle=90.0,
-        title="linear edit, handle turned by θ",
-        measure=lambda X: f"tube length {centreline_length(V, X):.3f}",
-    )
-    return {
-        "V": V,
-        "F": F,
-        "top": top,
-        "start": start,
-        "length": length,
-        "centre": centre,
-        "editor": editor,
-        "drag": drag,
-    }
+    return {"V": V, "F": F, "top": top, "start": start, "length": length, "centre": centre,
+            "editor": editor}  # fmt: skip
 
 
 def test_arc_path_keeps_the_length_and_starts_at_rest():
@@ -94,87 +73,37 @@ def test_arc_path_keeps_the_length_and_starts_at_rest():
 
 
 @pytest.mark.parametrize("degrees", [0.0, 45.0, 90.0])
-def test_the_slider_shows_what_the_lesson_says(lesson, degrees):
+def test_the_drag_shows_what_the_lesson_says(lesson, degrees):
     import trimesh
 
-    drag, V, F, top = lesson["drag"], lesson["V"], lesson["F"], lesson["top"]
-    drag.slider.value = degrees
-    assert drag.error is None, drag.error
-    X = drag.V
+    V, F, top = lesson["V"], lesson["F"], lesson["top"]
+    drag = drag3d.HandleDrag(lesson["editor"], axis=[0.0, 1.0, 0.0], picture=False,
+                             measure=lambda X: f"tube length {centreline_length(V, X):.3f}")  # fmt: skip
     theta = np.radians(degrees)
-    if degrees == 0.0:  # the rest pose: the slider's first position leaves the tube as it is
+    # as the lesson does it: turn in rotate mode, release, then drag the handle along
+    drag.view.mode = "rotate"
+    drag.view.simulate_rotate(theta)
+    drag.view.simulate_release("rotate")
+    drag.view.mode = "move"
+    end = widgets_editing.arc_path(lesson["start"], lesson["length"])(theta)
+    grab = int(top[0])
+    drag.view.simulate_drag(grab, drag.T[0] + end - drag.T.mean(axis=0))
+    drag.view.simulate_release("mesh", grab)
+    X = drag.view.vertices
+    if degrees == 0.0:  # the rest pose
         assert abs(X - V).max() < 1e-9
-    # the handle on its target: the top turned by θ, its centre at the end of the arc
     turn = rotation_about([0.0, 1.0, 0.0], theta)
     targets = (V[top] - lesson["centre"]) @ turn.T + arc_end(
         theta, lesson["start"], lesson["length"]
     )
+    assert abs(drag.T - targets).max() < 1e-12
+    assert drag.report["path"] == "deform_affine"
     miss = np.linalg.norm(X[top] - targets, axis=1).max()
     assert miss < 1e-3, f"θ = {degrees}°: handle {miss:.1e} from its targets"
-    assert abs(drag.report["handle_miss"] - miss) < 1e-12
-    # the tube's length kept within the lesson's tolerance
     length = centreline_length(V, X)
     assert abs(length / REST_LENGTH - 1.0) < LENGTH_TOLERANCE, f"θ = {degrees}°: length {length}"
     assert f"tube length {length:.3f}" in drag.status.value
-    # no inverted triangles: trimesh's angles between adjacent faces, independently
     angles = np.degrees(trimesh.Trimesh(X, F, process=False).face_adjacency_angles)
     assert angles.max() < 90.0
     assert drag.report["inverted"] == 0
     assert abs(drag.report["largest_fold"] - angles.max()) < 1e-6
-    # a real picture, not one colour or stripes
-    assert picture_faults(bytes(drag.image.value)) == []
-
-
-def test_the_picture_moves_with_the_slider(lesson):
-    drag = lesson["drag"]
-    pictures = []
-    for degrees in (0.0, 45.0, 90.0):
-        drag.slider.value = degrees
-        pictures.append(bytes(drag.image.value))
-    assert pictures_differ(pictures[0], pictures[1]) and pictures_differ(pictures[1], pictures[2])
-
-
-def test_a_drag_from_another_thread_still_shows_the_scene(lesson):
-    """ipykernel may run a slider's callback on its comm thread: the picture must survive it
-    (one plotter kept and redrawn from another thread rendered one flat colour here)."""
-    drag = lesson["drag"]
-    drag.slider.value = 10.0
-    before = bytes(drag.image.value)
-    worker = threading.Thread(target=lambda: setattr(drag.slider, "value", 60.0))
-    worker.start()
-    worker.join()
-    after = bytes(drag.image.value)
-    assert picture_faults(after) == []
-    assert pictures_differ(before, after)
-
-
-def test_the_picture_is_shown_at_its_own_size(lesson):
-    import io
-
-    from PIL import Image
-
-    drag = lesson["drag"]
-    width, height = Image.open(io.BytesIO(bytes(drag.image.value))).size
-    assert (width, height) == drag.window_size
-    assert drag.image.layout.max_width == f"{width}px", "never stretched wider than rendered"
-
-
-def test_a_refused_value_keeps_the_last_picture_and_the_control_working(lesson):
-    _V, _F, _top, _body, _z0 = tube()
-    editor = lesson["editor"]
-
-    def path(angle):
-        if angle > np.radians(50.0):
-            raise ValueError("the handle may not turn past 50°")
-        return lesson["centre"]
-
-    drag = widgets_editing.HandleDragControl(editor, axis=[0.0, 1.0, 0.0], path=path)
-    drag.slider.value = 30.0
-    picture, shown = bytes(drag.image.value), drag.V.copy()
-    drag.slider.value = 70.0
-    assert drag.error == "the handle may not turn past 50°"
-    assert "refused" in drag.status.value and "50°" in drag.status.value
-    assert bytes(drag.image.value) == picture and np.array_equal(drag.V, shown)
-    drag.slider.value = 20.0  # and it keeps working
-    assert drag.error is None and "θ = 20°" in drag.status.value
-    assert bytes(drag.image.value) != picture

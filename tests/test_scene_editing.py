@@ -3,7 +3,7 @@
 import numpy as np
 import pytest
 
-from geolab import LaplacianEditor, region_boundary, select_sphere
+from geolab import region_boundary, select_sphere
 from geolab.meshes.primitives import grid_patch
 
 scene_editing = pytest.importorskip("geolab.viz.scene.editing")
@@ -51,20 +51,6 @@ def test_rotation_about_is_rodrigues():
     assert abs(R - ref).max() < 1e-14
 
 
-def test_handle_drag_control_shows_the_affine_edit():
-    V, F, handles, roi, _ring = patch()
-    editor = LaplacianEditor(V, F, handles, roi=roi)
-    drag = widgets_editing.HandleDragControl(editor, axis=[1.0, 0.0, 0.0], max_angle=60.0)
-    first = bytes(drag.image.value)
-    drag.slider.value = 30.0
-    A, t = drag.affine(30.0)
-    expected = editor.deform_affine(A, t)
-    assert abs(drag.V - expected).max() < 1e-14
-    assert bytes(drag.image.value) != first, "moving the slider must redraw the image"
-    assert "θ = 30°" in drag.status.value
-    drag.close()
-
-
 def test_selection_plotter_draws_the_handle_sphere():
     V, F, handles, roi, ring = patch()
     plain = scene_editing.selection_plotter(V, F, handles, roi, ring, off_screen=True)
@@ -94,15 +80,3 @@ def test_side_by_side_scalar_bar_follows_clim():
     low, high = bar.GetLookupTable().GetRange()
     plotter.close()
     assert (low, high) == (0.0, 0.4)
-
-
-def test_handle_drag_control_axes_follow_the_deformed_mesh():
-    V, F, handles, roi, _ring = patch()
-    editor = LaplacianEditor(V, F, handles, roi=roi)
-    drag = widgets_editing.HandleDragControl(
-        editor, axis=[1.0, 0.0, 0.0], path=lambda angle: [0.5, 0.5, angle]
-    )
-    drag.slider.value = 60.0
-    z_top = drag.axes_bounds[5]
-    drag.close()
-    assert z_top >= drag.V[:, 2].max() - 1e-9, "the labelled axes must span the edited mesh"

@@ -10,9 +10,13 @@ Every public name is re-exported here, flat (``from geolab.viz.widgets import we
   logarithmic sliders for NURBS weights (lessons 3 and 5);
 - :mod:`~geolab.viz.widgets.deformation`: :func:`deformation_sliders`, the procedural
   deformations on sliders (lesson 10);
-- :mod:`~geolab.viz.widgets.editing`: :class:`HandleDragControl`, a handle of the Laplacian
-  editor turned by a slider, drawn by pyvista (lesson 9). It is loaded on first use, so that
-  the other controls do not import pyvista.
+- :mod:`~geolab.viz.widgets.editing`: the fold angles of an edited mesh and the arc path of
+  lesson 9's bent tube;
+- :mod:`~geolab.viz.widgets.drag3d`: grab and drag in a three.js view
+  (:class:`~geolab.viz.view3d.View3D`): :class:`NurbsSurfaceDrag` (lesson 5),
+  :class:`LoopControlDrag` (lesson 7), :class:`HandleDrag` (lesson 9, drag or turn the handle)
+  and :class:`DeformerGizmo` (lesson 10). It is loaded on first use, so that the other
+  controls import neither anywidget nor pyvista.
 
 A control keeps its state (current curve, widgets, last figure) on itself, so it behaves the
 same when dragged in JupyterLab, when stored in a saved notebook and when driven from a test
@@ -38,7 +42,10 @@ from .nurbs import (
 )
 
 #: Names loaded on first use, with the module that defines them (it imports pyvista).
-_LAZY = {"HandleDragControl": "editing"}
+_LAZY = {
+    name: "drag3d"
+    for name in ("NurbsSurfaceDrag", "LoopControlDrag", "HandleDrag", "DeformerGizmo")
+}
 
 __all__ = [
     "FigureView",
@@ -55,7 +62,10 @@ __all__ = [
     "surface_weight_slider",
     "DeformationSliders",
     "deformation_sliders",
-    "HandleDragControl",
+    "NurbsSurfaceDrag",
+    "LoopControlDrag",
+    "HandleDrag",
+    "DeformerGizmo",
 ]
 
 
