@@ -5,6 +5,7 @@ then the update sent to the browser) at a start, a middle and an end position, a
 holds is checked against something it is not built from: scipy's B-spline basis for the NURBS
 surface, loop_subdivide for the subdivided mesh, LaplacianEditor.deform and scipy's rotations for
 the handle, the cold rigid iteration for the warm one, a second DeformationSliders for the gizmo.
+The tests of a few seconds (the rigid drag, lesson 10's ant, the pictures) are marked slow.
 """
 
 from __future__ import annotations
@@ -210,6 +211,7 @@ def test_lesson9_a_free_drag_moves_one_handle_vertex_through_deform(lesson9):
         assert flipped(drag.view.vertices, F, V) == 0
 
 
+@pytest.mark.slow  # a few seconds: the full suite runs it
 def test_lesson9_the_warm_started_rigid_drag_reaches_the_cold_fixed_point(lesson9):
     V, F, top, body, editor = (lesson9[k] for k in ("V", "F", "top", "body", "editor"))
     rigid = RigidEditIteration(V, F, top, roi=body, weight=10.0)
@@ -289,6 +291,7 @@ def ant():
     return scene.load_example_mesh("ant")
 
 
+@pytest.mark.slow  # a few seconds: the full suite runs it
 @pytest.mark.parametrize("name", ["twist", "taper", "bend"])
 def test_lesson10_a_gizmo_height_gives_the_mesh_of_its_slider(ant, name):
     V, F = ant
@@ -322,6 +325,7 @@ def test_lesson10_a_gizmo_height_gives_the_mesh_of_its_slider(ant, name):
         assert flips == 0
 
 
+@pytest.mark.slow  # a few seconds: the full suite runs it
 def test_lesson10_a_slider_moves_the_gizmo_and_the_mesh(ant):
     V, F = ant
     controls = deformation_sliders(V, F, axis="z")

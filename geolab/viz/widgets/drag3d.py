@@ -56,6 +56,7 @@ class View3DControl:
         self.widget = ipywidgets.VBox([*extra, view, self.status])
 
     def _say(self, text):
+        self.text = text  # the status line as plain text (what a lesson prints)
         self.status.value = html.escape(text)
 
     def _repr_mimebundle_(self, **kwargs):
@@ -257,6 +258,16 @@ class HandleDrag(View3DControl):
             on_release=self._release, title=title, picture=picture, height=height,
         )  # fmt: skip
         self._build(view, extra=[self.free])
+        self._measure(self.X, "rest")
+
+    def reset(self):
+        """Back to the rest pose (the view too); a rigid iteration starts cold again."""
+        self._commit(self.rest[self.handles].copy(), np.eye(3), np.zeros(3))
+        if self.rigid is not None:
+            self.rigid.reset()
+        self.X = self.rest.copy()
+        self.view.update(self.X)
+        self.view.rotate_center = self.T.mean(axis=0).tolist()
         self._measure(self.X, "rest")
 
     def _commit(self, T, A, t):
