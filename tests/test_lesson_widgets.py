@@ -414,3 +414,34 @@ def test_a_refused_value_shows_its_message_and_keeps_the_picture(lesson10):
 
 def deformation_order():
     return widgets.deformation.DEFORMATION_ORDER
+
+
+# ------------------------------------------------------------- lesson 5: drag a control point
+@pytest.fixture(scope="module")
+def lesson5_drag():
+    return lesson_objects("05_nurbs_surfaces.ipynb", "drag-point")
+
+
+@pytest.mark.parametrize("lift", [0.0, 0.5, 1.0])
+def test_surface_drag_shows_the_nurbs_of_the_moved_net(lesson5_drag, lift):
+    """The lesson's drag of P_3,2 at three heights: the view holds the rational sum of scipy's
+    B-spline basis at the tessellation's (u_r, v_s), and nothing moved outside the support."""
+    from scipy.interpolate import BSpline
+
+    drag, surface = lesson5_drag["point_drag"], lesson5_drag["surface"]
+    P = np.array(surface.P)
+    P[3, 2] += [0.0, 0.0, lift]
+    drag.view.simulate_drag(3 * 5 + 2, P[3, 2], target="points")
+    Nu = BSpline.design_matrix(drag.u, surface.knots_u, 2).toarray()
+    Nv = BSpline.design_matrix(drag.v, surface.knots_v, 2).toarray()
+    w = surface.w
+    expected = np.stack([Nu @ (w * P[..., c]) @ Nv.T for c in range(3)], axis=-1)
+    expected = (expected / (Nu @ w @ Nv.T)[..., None]).reshape(-1, 3)
+    assert abs(drag.view.vertices - expected).max() < 1e-12
+    rest = surface.tessellate(30, 30)[0]
+    inside_u = (drag.u >= 3) & (drag.u <= 6)  # [u_3, u_6] on the uniform knots 0, 1, ...
+    inside_v = (drag.v >= 2) & (drag.v <= 5)
+    outside = ~(inside_u[:, None] & inside_v[None, :]).ravel()
+    assert abs(drag.view.vertices[outside] - rest[outside]).max() == 0.0
+    if lift == 0.0:
+        assert abs(drag.view.vertices - rest).max() < 1e-12

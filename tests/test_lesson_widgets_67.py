@@ -194,3 +194,31 @@ def test_steps_widget_slider_start_middle_end(steps_widget):
         assert_not_blank(pixels)
         shown.append(pixels)
     assert all(np.abs(a - b).mean() > 0.05 for a, b in itertools.pairwise(shown))
+
+
+# ------------------------------------------------------------- lesson 7: drag a control vertex
+@pytest.mark.parametrize("out", [0.0, 0.25, 0.5])
+def test_loop_drag_of_the_lesson_mesh_follows_s3_v0(out):
+    """The lesson's drag: a corner of valence 4 pulled out by 0, 25 and 50 %; the view shows
+    loop_subdivide of the moved mesh, only the rows of column i of S_3 travel, and no triangle
+    of the surface turns over against the rest surface (trimesh's normals)."""
+    import trimesh
+
+    from geolab.viz.widgets.drag3d import LoopControlDrag
+
+    V0, F0 = lesson7_mesh()
+    control = LoopControlDrag(V0, F0, steps=3, picture=False)
+    i = int(np.flatnonzero(geolab.valence(F0, len(V0)) == 4)[0])
+    sent = control.view.simulate_drag(i, V0[i] * (1 + out), target="points")
+    moved = V0.copy()
+    moved[i] = V0[i] * (1 + out)
+    V3, F3 = geolab.loop_subdivide(moved, F0, steps=3)
+    rest3 = geolab.loop_subdivide(V0, F0, steps=3)[0]
+    assert np.array_equal(control.F, F3)
+    assert abs(control.view.vertices - V3).max() < 1e-13
+    support = control.S[:, i].nnz
+    assert sent["changed"] <= support + 1 < len(V3)  # the column's rows, and the point itself
+    n = trimesh.Trimesh(control.view.vertices, F3, process=False).face_normals
+    n0 = trimesh.Trimesh(rest3, F3, process=False).face_normals
+    assert np.all(np.einsum("ij,ij->i", n, n0) > 0)
+    assert f"column {i} of S_3 has {support} nonzeros" in control.text
