@@ -52,7 +52,8 @@ def widget_pictures(state, model_id, seen=None):
 
 
 def replace_widgets(nb):
-    """Each widget output becomes its saved picture(s); the widget state is dropped."""
+    """Each widget output becomes its saved picture(s): its own ``image/*`` data if it has some
+    (a three.js view's PNG), else the pictures in its saved widget state; the state is dropped."""
     state = nb.get("metadata", {}).pop("widgets", {}).get(WIDGET_STATE, {}).get("state", {})
     replaced = 0
     for number, cell in enumerate(nb["cells"]):
@@ -62,6 +63,18 @@ def replace_widgets(nb):
             view = out.get("data", {}).get(WIDGET_VIEW)
             if view is None:
                 outputs.append(out)
+                continue
+            own = {k: v for k, v in out["data"].items() if k.startswith("image/")}
+            if own:  # a view that carries its own picture (View3D and the drag controls)
+                text = out["data"].get("text/plain", "")
+                outputs.append(
+                    {
+                        "output_type": "display_data",
+                        "metadata": {},
+                        "data": {**own, "text/plain": text},
+                    }
+                )
+                replaced += 1
                 continue
             pictures = widget_pictures(state, view.get("model_id"))
             for fmt, data in pictures:

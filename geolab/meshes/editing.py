@@ -19,7 +19,7 @@ depends on the mesh, the region and the handles only: it is factorised once, in 
 constructor, and every :meth:`LaplacianEditor.deform` is two triangular solves. When the whole
 handle moves by one affine map x ↦ A x + t the targets are linear in the 12 numbers of (A, t),
 so the response to each of them can be computed once; :meth:`~LaplacianEditor.deform_affine`
-then costs a dense (|Ω|, 4) @ (4, 3) product and no solve (a live slider).
+then costs a dense (|Ω|, 4) @ (4, 3) product and no solve (a live drag of the handle).
 
 With ``rigid=True`` a rigidity term joins E (Sorkine & Alexa, "As-Rigid-As-Possible Surface
 Modeling", SGP 2007): every vertex i of Ω and of its ring gets a rotation R_i, and
