@@ -98,6 +98,7 @@ class NurbsSurfaceDrag(View3DControl):
         self.u, self.v, _ = surface.sample(self.nu, self.nv)
         V, F = surface.tessellate(self.nu, self.nv)
         self.V, self.F = V, F
+        self._rest_V = V.copy()
         n1, m1 = surface.P.shape[:2]
         self.shape = (n1, m1)
         grid = np.arange(n1 * m1).reshape(n1, m1)
@@ -126,7 +127,7 @@ class NurbsSurfaceDrag(View3DControl):
         inside_u = (self.u >= ku[i]) & (self.u <= ku[i + p + 1])
         inside_v = (self.v >= kv[j]) & (self.v <= kv[j + q + 1])
         inside = (inside_u[:, None] & inside_v[None, :]).ravel()
-        shift = np.linalg.norm(V - self.rest.tessellate(self.nu, self.nv)[0], axis=1)
+        shift = np.linalg.norm(V - self._rest_V, axis=1)
         self.report = {
             "index": (i, j),
             "moved": moved,
