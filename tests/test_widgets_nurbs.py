@@ -247,7 +247,7 @@ def test_plot_rational_basis_draws_a_partition_of_unity():
         u = ax.lines[0].get_xdata()
         assert np.allclose(ys.T, curve.rational_basis(u))
         labels = [t.get_text() for t in ax.get_legend().get_texts()]
-        assert labels[0] == "$R_{0,3}(u)$" and "$w_{3}=3$" in labels[3]
+        assert labels[0] == r"$\tilde N_{0,3}(u)$" and "$w_{3}=3$" in labels[3]
     finally:
         plt.close(fig)
 

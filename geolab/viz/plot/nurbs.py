@@ -2,7 +2,7 @@ r"""Figures of lessons 3 and 4: NURBS curves, their weights, and knot insertion.
 
 A NURBS curve is drawn like a B-spline curve, with each control point's weight w_i written
 under it (:func:`plot_nurbs_curve`); :func:`plot_rational_basis` draws the functions
-R_{i,p}(u) = w_i N_{i,p}(u) / sum_l w_l N_{l,p}(u) on the domain, and
+Ñ_{i,p}(u) = w_i N_{i,p}(u) / sum_i' w_i' N_{i',p}(u) on the domain, and
 :func:`plot_weight_family` overlays the curves obtained for several values of one w_i.
 :func:`plot_knot_insertion` shows a curve with its old control points P_i and the new ones
 Q_i after inserting a knot (the curve itself does not change).
@@ -35,14 +35,14 @@ def weight_label(i: int, j: int | None = None) -> str:
 
 
 def rational_label(i: int, p: int) -> str:
-    r"""The name of a rational basis function, ``'$R_{2,3}(u)$'`` (R_{i,p} = w_i N_{i,p} / Σ_k
-    w_l N_{l,p})."""
-    return rf"$R_{{{i},{p}}}(u)$"
+    r"""The name of a rational basis function, ``'$\tilde N_{2,3}(u)$'`` (Ñ_{i,p} = w_i N_{i,p} /
+    Σ_i' w_i' N_{i',p}; the course keeps R for rotations and ℓ for subdivision levels)."""
+    return rf"$\tilde N_{{{i},{p}}}(u)$"
 
 
 #: The rational formula of a NURBS curve, in mathtext, for titles.
 NURBS_CURVE_FORMULA = (
-    r"$C(u)=\sum_i \frac{w_i\,N_{i,%d}(u)}{\sum_\ell w_\ell\,N_{\ell,%d}(u)}\,P_i$"
+    r"$C(u)=\sum_i \frac{w_i\,N_{i,%d}(u)}{\sum_{i'} w_{i'}\,N_{i',%d}(u)}\,P_i$"
 )
 
 
@@ -116,7 +116,7 @@ def plot_rational_basis(
     legend: bool = True,
     highlight: int | None = None,
 ) -> tuple[Figure, Axes]:
-    r"""Draw the rational basis functions R_{i,p}(u) = w_i N_{i,p}(u) / Σ_l w_l N_{l,p}(u).
+    r"""Draw the rational basis functions Ñ_{i,p}(u) = w_i N_{i,p}(u) / Σ_i' w_i' N_{i',p}(u).
 
     They are drawn on the curve's trimmed domain, where they sum to one.
 
@@ -129,7 +129,7 @@ def plot_rational_basis(
         ``SAMPLES_PER_INTERVAL`` per segment.
     legend : bool
     highlight : int, optional
-        Draw R_{i,p} for this i in bold.
+        Draw Ñ_{i,p} for this i in bold.
 
     Returns
     -------
@@ -154,8 +154,8 @@ def plot_rational_basis(
     style_axes(
         ax,
         xlabel=r"$u$",
-        ylabel=rf"$R_{{i,{p}}}(u)$",
-        title=rf"$R_{{i,{p}}}(u)=w_i N_{{i,{p}}}(u)\,/\,\sum_\ell w_\ell N_{{\ell,{p}}}(u)$",
+        ylabel=rf"$\tilde N_{{i,{p}}}(u)$",
+        title=rf"$\tilde N_{{i,{p}}}(u)=w_i N_{{i,{p}}}(u)\,/\,\sum_{{i'}} w_{{i'}} N_{{i',{p}}}(u)$",
     )
     if legend:
         _legend(ax)
