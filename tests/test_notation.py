@@ -35,13 +35,20 @@ MEANINGS: dict[str, str] = {
     "u_": r"knot|sample|parameter",
     "\\bar u": r"knot being inserted",
     "k": r"knot intervals",
-    "k_": r"knot intervals",
     "p": r"degree",
     "n": r"number of control points|control points",
-    "n_": r"valence|number of samples",
+    "n_": r"valence",
+    "n_u": r"numbers? of samples",
+    "n_v": r"numbers? of samples",
+    "k_u": r"knot intervals",
+    "k_v": r"knot intervals",
     "m": r"control points",
-    "j": r"index|neighbour",
-    "i": r"index",
+    "j": r"ind(ex|ices)|neighbour",
+    "i": r"ind(ex|ices)",
+    "y": r"coordinate|vertex",
+    "z": r"coordinate|vertex",
+    "t": r"translation",
+    "\\tau_": r"tangent",
     "N_": r"basis function|one-ring",
     "P_": r"control point|control polygon|homogeneous|points after",
     "Q_": r"control points after|points after|vertex point|edge point",
@@ -71,6 +78,8 @@ MEANINGS: dict[str, str] = {
     "\\varepsilon_": r"distance|error",
     "\\mu": r"handles' weight",
     "S_": r"local subdivision matrix|matrix of step",
+    "S_u": r"partial derivative",
+    "S_v": r"partial derivative",
     "\\Omega": r"region of influence",
 }
 
@@ -82,7 +91,6 @@ NOTES_OWN: dict[str, set[str]] = {"N_": {"basis function", "one-ring"}}
 PENDING: dict[str, tuple[set[int], str]] = {
     "S": ({5, 6, 7}, "lesson 5 prints S(u_r, v_s) (cells 6, 8, 10, 22, 24); lesson 7 prints "
                      "'row i of S' (cells 17-30, 46); the surface and the subdivision matrix"),
-    "S_": ({5, 6, 7}, "lesson 5 prints S_u x S_v (cell 15); lesson 7 prints S_loc (cells 38-60)"),
     "T": ({7, 9}, "lesson 7 prints 'tangent masks T' (cell 48); lesson 9 prints 'μ² Π^T T' (cell 37)"),
     "v_": ({5, 7}, "lesson 7 prints v_a + v_b = v_o1 + v_o2 (cell 19) and v_i^l - v_i^inf "
                    "(cell 44): vertex positions, against lesson 5's knots and samples v_j, v_s"),
@@ -155,12 +163,16 @@ def letters(symbol: str) -> set[str]:
             base = ("\\" + word) if word else m.group(2)
             if accent and k < len(tex) and tex[k] == "}":
                 k += 1
-            subscripted = False
+            subscript = ""
             while k < len(tex) and tex[k] in "_^'":
                 mark = tex[k]
-                k = k + 1 if mark == "'" else _skip_group(tex, k + 1)
-                subscripted = subscripted or mark == "_"
-            found.add(accent + base + ("_" if subscripted else ""))
+                end = k + 1 if mark == "'" else _skip_group(tex, k + 1)
+                if mark == "_":
+                    # a direction (n_u, k_v, S_u) is part of the name; an index is not
+                    label = tex[k + 1 : end].strip("{}")
+                    subscript = "_" + label if label in ("u", "v") else "_"
+                k = end
+            found.add(accent + base + subscript)
             if k < len(tex) and tex[k] == "(":  # the argument of a function, N_{i,p}(u): a use
                 depth = 0
                 for end in range(k, len(tex)):
