@@ -81,19 +81,48 @@ MEANINGS: dict[str, str] = {
     "S_u": r"partial derivative",
     "S_v": r"partial derivative",
     "\\Omega": r"region of influence",
+    "A": r"linear map",
+    "\\alpha_": r"coefficient",
+    "\\hat e_": r"unit vector",
 }
 
 # the notes themselves use N for the basis functions N_{i,p} and for the one-ring N_i
 NOTES_OWN: dict[str, set[str]] = {"N_": {"basis function", "one-ring"}}
 
-# Clashes that only a code cell can remove; lessons 5, 7, 9, 10 are edited in their markdown only
-# in this change. key -> (the lessons it clashes between, where the code keeps it).
+# Clashes that only a code cell can remove: in this change lessons 5, 7, 9 and 10 were edited in
+# their markdown only, and these letters are printed by their code cells (cell indices as in the
+# notebooks). key -> (the lessons it clashes between, what keeps it there and the proposed fix).
 PENDING: dict[str, tuple[set[int], str]] = {
-    "S": ({5, 6, 7}, "lesson 5 prints S(u_r, v_s) (cells 6, 8, 10, 22, 24); lesson 7 prints "
-                     "'row i of S' (cells 17-30, 46); the surface and the subdivision matrix"),
-    "T": ({7, 9}, "lesson 7 prints 'tangent masks T' (cell 48); lesson 9 prints 'μ² Π^T T' (cell 37)"),
-    "v_": ({5, 7}, "lesson 7 prints v_a + v_b = v_o1 + v_o2 (cell 19) and v_i^l - v_i^inf "
-                   "(cell 44): vertex positions, against lesson 5's knots and samples v_j, v_s"),
+    "S": (
+        {5, 6, 7},
+        "the surface S(u, v) (the notes') is printed by lesson 5 (cells 6, 8, 15, 22, and the title "
+        "of cell 10); the subdivision matrix S by lesson 7 (cells 14-65: 'row i of S', S_loc)",
+    ),
+    "T": (
+        {7, 9},
+        "lesson 7 prints the tangent masks as 'T' (cell 46), lesson 9 the stacked targets "
+        "('μ² Π^T T', cell 26)",
+    ),
+    "v_": (
+        {5, 7},
+        "lesson 7 prints vertex positions v_a + v_b = v_o1 + v_o2 (cell 17), v_i^l - v_i^inf "
+        "(cell 43), against lesson 5's knots and samples v_j, v_s; lessons 8-9 write x_i",
+    ),
+    "\\mu": (
+        {9, 10},
+        "lesson 9 prints the handles' weight μ (cells 17, 26); lesson 10 prints the taper rate "
+        "'mu' ('sigma(z) = 1 + mu z', cells 18, 41, 47)",
+    ),
+    "n": (
+        {2, 10},
+        "lesson 10 prints a normal as n ('the wrong rule J n', cell 41); n + 1 counts control "
+        "points in lessons 2-6 (and lessons 7-8 write normals ν)",
+    ),
+    "K": (
+        {8, 9},
+        "lesson 8's Gaussian curvature K; lesson 9 prints its normal-equation matrix as "
+        "'K_rigid' (cell 26)",
+    ),
 }
 
 ACCENTS = ("bar", "hat", "tilde", "check", "dot", "vec")
@@ -231,13 +260,15 @@ def test_one_meaning_per_letter() -> None:
     found = clashes(LESSONS)
     for key, (lessons, where) in PENDING.items():
         assert key in found and set(found[key]) >= lessons, (
-            f"the clash of {key!r} ({where}) is resolved: remove it from PENDING")
+            f"the clash of {key!r} ({where}) is resolved: remove it from PENDING"
+        )
     for key in NOTES_OWN:
         found.pop(key, None)
     unexpected = {key: found[key] for key in found if key not in PENDING}
     assert not unexpected, "letters with two meanings across the lessons:\n" + "\n".join(
         f"  {key}: " + "; ".join(f"lesson {n}: {m}" for n, m in sorted(v.items()))
-        for key, v in sorted(unexpected.items()))
+        for key, v in sorted(unexpected.items())
+    )
 
 
 @pytest.mark.parametrize("key", sorted(NOTES_OWN))

@@ -41,9 +41,7 @@ def rational_label(i: int, p: int) -> str:
 
 
 #: The rational formula of a NURBS curve, in mathtext, for titles.
-NURBS_CURVE_FORMULA = (
-    r"$C(u)=\sum_i \frac{w_i\,N_{i,%d}(u)}{\sum_{i'} w_{i'}\,N_{i',%d}(u)}\,P_i$"
-)
+NURBS_CURVE_FORMULA = r"$C(u)=\sum_i \frac{w_i\,N_{i,%d}(u)}{\sum_{i'} w_{i'}\,N_{i',%d}(u)}\,P_i$"
 
 
 def _annotate_weights(ax, P, w, skip=()):
