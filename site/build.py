@@ -180,11 +180,20 @@ A few conventions hold throughout. The parameter of a curve is $u$ (and $v$ the 
 a surface); the knots $u_0 \\le \\dots \\le u_k$ split the parameter line into $k$ intervals.
 $p$ is always the **degree** of the polynomial pieces, which the lecture notes call the order
 $p$. A curve has $n + 1$ control points $P_0, \\dots, P_n$, and it is defined on its domain
-$[u_p, u_{k-p}]$, the knot range with $p$ intervals cut off at each end. From lesson 7 on, a
+$[u_p, u_{k-p}]$, the knot range with $p$ intervals cut off at each end. From lesson 5 on, a
 mesh is an array $V$ of vertex positions, one row per vertex, and an array $F$ of triangles,
-one row of three vertex indices per triangle, listed anticlockwise seen from outside. Where a
-lesson gives a letter a local meaning (such as $j$ for a control-point index in lesson 5), its
-table says so.
+one row of three vertex indices per triangle, listed anticlockwise seen from outside; the
+position of vertex $i$ is $x_i$ (lesson 7 writes $v_i$), its valence $n_i$ and its one-ring
+$N_i$. Where a lesson gives a letter a local meaning (such as $j$ for a control-point index in
+lesson 5), its table says so.
+
+Some letters keep one meaning everywhere: $\\ell$ is the level of subdivision (the number of
+steps done), $\\rho$ a radius, $\\kappa$ a curvature, $\\nu$ a unit normal, $R$ a rotation,
+$\\bar u$ a knot being inserted and $m_{\\bar u}$ its multiplicity, $i'$ a second
+control-point index beside $i$ (in the denominators of NURBS), $\\tilde N_{i,p}$ a rational
+basis function, $\\omega_{ij}$ an angle opposite an edge and $\\beta_n$ Loop's vertex weight. Accents make new letters: $\\bar x_i$ is a vertex
+at rest, $\\hat e_i$ a unit vector. The test `tests/test_notation.py` reads the tables below and
+checks that no letter means two things in two lessons.
 """
 
 

@@ -276,3 +276,34 @@ def test_the_notes_own_double_meanings_are_only_those(key: str) -> None:
     by_lesson = course_table(LESSONS)[key]
     for meaning in by_lesson.values():
         assert any(word in meaning for word in NOTES_OWN[key]), (key, meaning)
+
+
+def exercise_titles() -> dict[str, int]:
+    """file stem -> the number in the exercise's title ("# Exercise 7: ...")."""
+    titles = {}
+    for path in sorted((ROOT / "solutions").glob("lesson*/*.ipynb")):
+        first = nbformat.read(path, as_version=4).cells[0].source
+        match = re.match(r"#\s*Exercise (\d+):", first)
+        assert match, f"{path.name} does not open with '# Exercise N: ...'"
+        titles[path.stem] = int(match.group(1))
+    return titles
+
+
+def test_lessons_name_the_exercises_by_their_titles() -> None:
+    titles = exercise_titles()
+    assert sorted(titles.values()) == list(range(1, len(titles) + 1))
+    for path in LESSONS:
+        for index, cell in enumerate(nbformat.read(path, as_version=4).cells):
+            if cell.cell_type != "markdown":
+                continue
+            text = re.sub(r"`[^`]*`|\([^)]*\.ipynb\)", "", cell.source)  # file names aside
+            old = re.findall(r"\b[Ee]xercises?\s+0\d[ab]?\b|\b0\d[ab]\b", text)
+            assert not old, f"{path.name}, cell {index}: {old}: say 'Exercise N', as its title does"
+            for number in re.findall(r"\bExercises? (\d+)", text):
+                assert int(number) in titles.values(), (
+                    f"{path.name}, cell {index}: Exercise {number}"
+                )
+            for stem in re.findall(r"exercises/lesson\d\d/(\w+)\.ipynb", cell.source):
+                assert f"Exercise {titles[stem]}" in cell.source, (
+                    f"{path.name}, cell {index} links {stem} without its title, Exercise {titles[stem]}"
+                )
