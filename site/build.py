@@ -52,7 +52,8 @@ def widget_pictures(state, model_id, seen=None):
 
 
 def replace_widgets(nb):
-    """Each widget output becomes its saved picture(s); the widget state is dropped."""
+    """Each widget output becomes its saved picture(s): its own ``image/*`` data if it has some
+    (a three.js view's PNG), else the pictures in its saved widget state; the state is dropped."""
     state = nb.get("metadata", {}).pop("widgets", {}).get(WIDGET_STATE, {}).get("state", {})
     replaced = 0
     for number, cell in enumerate(nb["cells"]):
@@ -62,6 +63,18 @@ def replace_widgets(nb):
             view = out.get("data", {}).get(WIDGET_VIEW)
             if view is None:
                 outputs.append(out)
+                continue
+            own = {k: v for k, v in out["data"].items() if k.startswith("image/")}
+            if own:  # a view that carries its own picture (View3D and the drag controls)
+                text = out["data"].get("text/plain", "")
+                outputs.append(
+                    {
+                        "output_type": "display_data",
+                        "metadata": {},
+                        "data": {**own, "text/plain": text},
+                    }
+                )
+                replaced += 1
                 continue
             pictures = widget_pictures(state, view.get("model_id"))
             for fmt, data in pictures:
@@ -180,11 +193,20 @@ A few conventions hold throughout. The parameter of a curve is $u$ (and $v$ the 
 a surface); the knots $u_0 \\le \\dots \\le u_k$ split the parameter line into $k$ intervals.
 $p$ is always the **degree** of the polynomial pieces, which the lecture notes call the order
 $p$. A curve has $n + 1$ control points $P_0, \\dots, P_n$, and it is defined on its domain
-$[u_p, u_{k-p}]$, the knot range with $p$ intervals cut off at each end. From lesson 7 on, a
+$[u_p, u_{k-p}]$, the knot range with $p$ intervals cut off at each end. From lesson 5 on, a
 mesh is an array $V$ of vertex positions, one row per vertex, and an array $F$ of triangles,
-one row of three vertex indices per triangle, listed anticlockwise seen from outside. Where a
-lesson gives a letter a local meaning (such as $j$ for a control-point index in lesson 5), its
-table says so.
+one row of three vertex indices per triangle, listed anticlockwise seen from outside; the
+position of vertex $i$ is $x_i$ (lesson 7 writes $v_i$), its valence $n_i$ and its one-ring
+$N_i$. Where a lesson gives a letter a local meaning (such as $j$ for a control-point index in
+lesson 5), its table says so.
+
+Some letters keep one meaning everywhere: $\\ell$ is the level of subdivision (the number of
+steps done), $\\rho$ a radius, $\\kappa$ a curvature, $\\nu$ a unit normal, $R$ a rotation,
+$\\bar u$ a knot being inserted and $m_{\\bar u}$ its multiplicity, $i'$ a second
+control-point index beside $i$ (in the denominators of NURBS), $\\tilde N_{i,p}$ a rational
+basis function, $\\omega_{ij}$ an angle opposite an edge and $\\beta_n$ Loop's vertex weight. Accents make new letters: $\\bar x_i$ is a vertex
+at rest, $\\hat e_i$ a unit vector. The test `tests/test_notation.py` reads the tables below and
+checks that no letter means two things in two lessons.
 """
 
 
