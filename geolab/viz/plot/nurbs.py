@@ -157,9 +157,7 @@ def plot_rational_basis(
             lw=STYLE["linewidth"] * (2 if bold else 1),
             label=rational_label(i, p) + (rf" ($w_{{{i}}}={curve.w[i]:.3g}$)" if bold else ""),
         )
-    title = (
-        rf"$\tilde N_{{i,{p}}}(u)=w_i N_{{i,{p}}}(u)\,/\,\sum_{{i'}} w_{{i'}} N_{{i',{p}}}(u)$"
-    )
+    title = rf"$\tilde N_{{i,{p}}}(u)=w_i N_{{i,{p}}}(u)\,/\,\sum_{{i'}} w_{{i'}} N_{{i',{p}}}(u)$"
     _basis_axes(ax, *curve.domain, 1.05, rf"$\tilde N_{{i,{p}}}(u)$", title, legend)
     return fig, ax
 
