@@ -25,6 +25,19 @@ if TYPE_CHECKING:
     from matplotlib.legend import Legend
 
 
+__all__ = [
+    "STYLE",
+    "new_figure",
+    "style_axes",
+    "basis_label",
+    "point_label",
+    "color",
+    "shade_interval",
+    "legend_outside",
+    "sample_count",
+    "ring",
+]
+
 #: The shared look of every geolab figure. Later modules read (and may extend) this dict
 #: rather than hard-coding colours.
 STYLE: dict[str, Any] = {
@@ -210,3 +223,15 @@ def legend_outside(ax: Axes) -> Legend:
 
 
 _legend = legend_outside  # the name the drawing modules use
+
+
+def _basis_axes(ax, lo, hi, top, ylabel, title, legend=True):
+    """Dress an axes of basis functions of u on [lo, hi]: the limits (values from just below 0
+    to ``top``), the axis labels u and ``ylabel``, the ``title`` and, if ``legend``, the legend
+    outside."""
+    ax.set_xlim(lo, hi)
+    ax.set_ylim(-0.05, top)
+    style_axes(ax, xlabel=r"$u$", ylabel=ylabel, title=title)
+    if legend:
+        _legend(ax)
+    return ax

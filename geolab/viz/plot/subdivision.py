@@ -38,6 +38,27 @@ def _ring(P, closed):
     return np.vstack([P, P[:1]]) if closed else P
 
 
+def _plot_polygon(ax, P, closed, **style):
+    """Draw the polygon through the points P (closed up if ``closed``), its points marked."""
+    pts = _ring(P, closed)
+    return ax.plot(pts[:, 0], pts[:, 1], marker="o", **style)
+
+
+#: The look of the polygons before and after one step in :func:`plot_subdivision_step`:
+#: line style, marker size, line width, colour (a key of STYLE), legend label, z-order.
+_STEP_LOOKS = {
+    "before": ("--", 7, 1.2, "polygon_color", r"control polygon $P_i$", 2),
+    "after": ("-", 4, 1.6, "highlight_color", r"after the step: $Q_j$", 4),
+}
+
+
+def _plot_step_polygon(ax, P, closed, when):
+    """Draw the polygon before or after the step (``when``) in its look of _STEP_LOOKS."""
+    ls, ms, lw, color, label, zorder = _STEP_LOOKS[when]
+    style = dict(ls=ls, ms=ms, lw=lw, color=STYLE[color], label=label, zorder=zorder)
+    return _plot_polygon(ax, P, closed, **style)
+
+
 def _split(P, closed):
     """P_0, P_1/2, P_1, P_3/2, ...: the polygon with every edge midpoint P_(i+1/2) inserted."""
     nxt = np.roll(P, -1, axis=0) if closed else P[1:]
@@ -104,18 +125,7 @@ def plot_subdivision_step(P, Q, closed=True, ax=None, title=None, labels=True, s
     Q = _planar(Q, "Q")
     closed = as_bool(closed, "closed")
     fig, ax = _figure_for(ax)
-    old = _ring(P, closed)
-    ax.plot(
-        old[:, 0],
-        old[:, 1],
-        ls="--",
-        marker="o",
-        ms=7,
-        lw=1.2,
-        color=STYLE["polygon_color"],
-        label=r"control polygon $P_i$",
-        zorder=2,
-    )
+    _plot_step_polygon(ax, P, closed, "before")
     if labels:
         for i, ((x, y), (dx, dy)) in enumerate(zip(P, _outward(P, closed))):
             # away from the corner's two neighbours: where the cut-off curve does not go
@@ -151,18 +161,7 @@ def plot_subdivision_step(P, Q, closed=True, ax=None, title=None, labels=True, s
                     start,
                     arrowprops=dict(arrowstyle="->", lw=1.0, color=STYLE["highlight_color"]),
                 )
-    new = _ring(Q, closed)
-    ax.plot(
-        new[:, 0],
-        new[:, 1],
-        ls="-",
-        marker="o",
-        ms=4,
-        lw=1.6,
-        color=STYLE["highlight_color"],
-        label=r"after the step: $Q_j$",
-        zorder=4,
-    )
+    _plot_step_polygon(ax, Q, closed, "after")
     _finish_plane(ax, title, outside=True)
     return fig, ax
 
@@ -203,12 +202,11 @@ def plot_subdivision_levels(
         C = _planar(limit, "limit")
         ax.plot(C[:, 0], C[:, 1], color="black", lw=3.0, alpha=0.25, label=limit_label, zorder=1)
     for k, (Pk, step) in enumerate(zip(levels, steps)):
-        pts = _ring(_planar(Pk, f"levels[{k}]"), closed)
         shade = k / max(count - 1, 1)
-        ax.plot(
-            pts[:, 0],
-            pts[:, 1],
-            marker="o",
+        _plot_polygon(
+            ax,
+            _planar(Pk, f"levels[{k}]"),
+            closed,
             ms=max(6 - 1.2 * step, 1.5),
             lw=1.0 + 0.3 * min(step, 3),
             color=STYLE["colors"][k % len(STYLE["colors"])],
