@@ -32,6 +32,7 @@ import numpy as np
 import traitlets
 
 from geolab.checks import as_float_array
+from geolab.meshes.rotations import rotation_about
 
 from . import View3D
 
@@ -40,18 +41,9 @@ __all__ = ["GizmoView3D", "rotation_matrix"]
 MODES = ("move", "rotate")
 
 
-def rotation_matrix(axis, angle):
-    """The 3 x 3 rotation by ``angle`` (radians) about ``axis`` (Rodrigues' formula)."""
-    a = as_float_array(axis, "axis")
-    if a.shape != (3,):
-        raise ValueError(f"axis must be a 3-D vector, got shape {a.shape}")
-    norm = float(np.linalg.norm(a))
-    if not norm > 0:
-        raise ValueError("axis must not be the zero vector")
-    x, y, z = a / norm
-    K = np.array([[0.0, -z, y], [z, 0.0, -x], [-y, x, 0.0]])
-    angle = float(angle)
-    return np.eye(3) + np.sin(angle) * K + (1.0 - np.cos(angle)) * (K @ K)
+#: The 3 x 3 rotation by ``angle`` (radians) about ``axis``: Rodrigues' formula, as
+#: :func:`geolab.rotation_about` computes it (one implementation, kept under this name here).
+rotation_matrix = rotation_about
 
 
 def _unit(axis, name="axis"):
