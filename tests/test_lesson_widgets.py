@@ -67,6 +67,35 @@ def lesson_objects(name, widget_cell):
     raise AssertionError(f"{name} has no cell {widget_cell!r}")
 
 
+def resting_widget(name, widget_cell, variable):
+    """A fixture: the widget ``variable`` of lesson ``name`` (its cells up to ``widget_cell``
+    run once per module), put back to rest before and after each test."""
+    built = {}
+
+    @pytest.fixture
+    def widget():
+        if not built:
+            built["widget"] = lesson_objects(name, widget_cell)[variable]
+        w = built["widget"]
+        w.reset.click()
+        yield w
+        w.reset.click()
+
+    return widget
+
+
+def refuse(monkeypatch, cls, method, what):
+    """Make every call of ``cls.method`` raise ``ValueError("<what> refused for the test")``
+    (undone by monkeypatch); return the real method, to put back within the test."""
+    real = getattr(cls, method)
+
+    def refused(self, *args, **kwargs):
+        raise ValueError(f"{what} refused for the test")
+
+    monkeypatch.setattr(cls, method, refused)
+    return real
+
+
 def three_positions(slider):
     """Start, middle and end of a slider's range (log sliders: the exponents' middle)."""
     lo, hi = slider.min, slider.max
@@ -131,12 +160,7 @@ def test_mover_refused_value_keeps_the_picture_and_recovers(lesson_mover, monkey
     mover.y.value = 0.5 * (mover.y.min + mover.y.max)
     picture, P, before = mover.image_bytes(), mover.P.copy(), mover.y.value
     cls = type(mover.curve)
-    real = cls.with_points
-
-    def refuse(self, P_new):
-        raise ValueError("P refused for the test")
-
-    monkeypatch.setattr(cls, "with_points", refuse)
+    real = refuse(monkeypatch, cls, "with_points", "P")
     mover.y.value = mover.y.max
     assert "P refused for the test" in mover.message.value
     assert mover.image_bytes() == picture
@@ -152,14 +176,11 @@ def test_mover_refused_value_keeps_the_picture_and_recovers(lesson_mover, monkey
 # ------------------------------------------------------------- lesson 3: the weight sliders
 
 
-@pytest.fixture(scope="module")
-def lesson3_weights():
-    return lesson_objects("03_nurbs_curves.ipynb", "cell-18")["sliders"]
+lesson3_weights = resting_widget("03_nurbs_curves.ipynb", "cell-18", "sliders")
 
 
 def test_weight_sliders_pull_locally_and_come_back(lesson3_weights):
     ws = lesson3_weights
-    ws.reset.click()
     original = ws.original
     u = np.linspace(*original.domain, 801)
     for i, slider in enumerate(ws.sliders):
@@ -181,15 +202,9 @@ def test_weight_sliders_pull_locally_and_come_back(lesson3_weights):
 
 def test_weight_slider_refusal(lesson3_weights, monkeypatch):
     ws = lesson3_weights
-    ws.reset.click()
     picture, w = ws.image_bytes(), ws.curve.w.copy()
     cls = type(ws.curve)
-    real = cls.with_weights
-    monkeypatch.setattr(
-        cls,
-        "with_weights",
-        lambda self, w: (_ for _ in ()).throw(ValueError("w refused for the test")),
-    )
+    real = refuse(monkeypatch, cls, "with_weights", "w")
     ws.sliders[2].value = 5.0
     assert "w refused for the test" in ws.message.value
     assert ws.image_bytes() == picture and ws.sliders[2].value == pytest.approx(w[2])
@@ -197,20 +212,16 @@ def test_weight_slider_refusal(lesson3_weights, monkeypatch):
     monkeypatch.setattr(cls, "with_weights", real)
     ws.sliders[2].value = 5.0
     assert ws.message.value == "" and ws.curve.w[2] == 5.0
-    ws.reset.click()
 
 
 # ------------------------------------------------------------- lesson 5: the surface weight
 
 
-@pytest.fixture(scope="module")
-def lesson5_slider():
-    return lesson_objects("05_nurbs_surfaces.ipynb", "cell-21")["slider"]
+lesson5_slider = resting_widget("05_nurbs_surfaces.ipynb", "cell-21", "slider")
 
 
 def test_surface_weight_pulls_locally_and_comes_back(lesson5_slider):
     s = lesson5_slider
-    s.reset.click()
     original = s.original
     i, j = s.index
     uu = np.linspace(*original.domain_u, 41)
@@ -239,22 +250,15 @@ def test_surface_weight_pulls_locally_and_comes_back(lesson5_slider):
 
 def test_surface_weight_refusal(lesson5_slider, monkeypatch):
     s = lesson5_slider
-    s.reset.click()
     picture = s.image_bytes()
     cls = type(s.surface)
-    real = cls.with_weights
-    monkeypatch.setattr(
-        cls,
-        "with_weights",
-        lambda self, w: (_ for _ in ()).throw(ValueError("w refused for the test")),
-    )
+    real = refuse(monkeypatch, cls, "with_weights", "w")
     s.slider.value = 4.0
     assert "w refused" in s.message.value and s.image_bytes() == picture
     assert s.slider.value == pytest.approx(float(s.original.w[s.index]))
     monkeypatch.setattr(cls, "with_weights", real)
     s.slider.value = 4.0
     assert s.message.value == "" and s.surface.w[s.index] == 4.0
-    s.reset.click()
 
 
 # ------------------------------------------------------------- lesson 10: deformation sliders
@@ -414,3 +418,34 @@ def test_a_refused_value_shows_its_message_and_keeps_the_picture(lesson10):
 
 def deformation_order():
     return widgets.deformation.DEFORMATION_ORDER
+
+
+# ------------------------------------------------------------- lesson 5: drag a control point
+@pytest.fixture(scope="module")
+def lesson5_drag():
+    return lesson_objects("05_nurbs_surfaces.ipynb", "drag-point")
+
+
+@pytest.mark.parametrize("lift", [0.0, 0.5, 1.0])
+def test_surface_drag_shows_the_nurbs_of_the_moved_net(lesson5_drag, lift):
+    """The lesson's drag of P_3,2 at three heights: the view holds the rational sum of scipy's
+    B-spline basis at the tessellation's (u_r, v_s), and nothing moved outside the support."""
+    from scipy.interpolate import BSpline
+
+    drag, surface = lesson5_drag["point_drag"], lesson5_drag["surface"]
+    P = np.array(surface.P)
+    P[3, 2] += [0.0, 0.0, lift]
+    drag.view.simulate_drag(3 * 5 + 2, P[3, 2], target="points")
+    Nu = BSpline.design_matrix(drag.u, surface.knots_u, 2).toarray()
+    Nv = BSpline.design_matrix(drag.v, surface.knots_v, 2).toarray()
+    w = surface.w
+    expected = np.stack([Nu @ (w * P[..., c]) @ Nv.T for c in range(3)], axis=-1)
+    expected = (expected / (Nu @ w @ Nv.T)[..., None]).reshape(-1, 3)
+    assert abs(drag.view.vertices - expected).max() < 1e-12
+    rest = surface.tessellate(30, 30)[0]
+    inside_u = (drag.u >= 3) & (drag.u <= 6)  # [u_3, u_6] on the uniform knots 0, 1, ...
+    inside_v = (drag.v >= 2) & (drag.v <= 5)
+    outside = ~(inside_u[:, None] & inside_v[None, :]).ravel()
+    assert abs(drag.view.vertices[outside] - rest[outside]).max() == 0.0
+    if lift == 0.0:
+        assert abs(drag.view.vertices - rest).max() < 1e-12

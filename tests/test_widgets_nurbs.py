@@ -247,7 +247,7 @@ def test_plot_rational_basis_draws_a_partition_of_unity():
         u = ax.lines[0].get_xdata()
         assert np.allclose(ys.T, curve.rational_basis(u))
         labels = [t.get_text() for t in ax.get_legend().get_texts()]
-        assert labels[0] == "$R_{0,3}(u)$" and "$w_{3}=3$" in labels[3]
+        assert labels[0] == r"$\tilde N_{0,3}(u)$" and "$w_{3}=3$" in labels[3]
     finally:
         plt.close(fig)
 
@@ -396,3 +396,14 @@ def test_widget_lays_sliders_above_a_figure_that_shrinks_to_the_cell():
     assert image.layout.width == "100%" and image.layout.height == "auto"
     width = round(ws.figure.get_figwidth() * ws.figure.dpi)
     assert image.layout.max_width == f"{width}px"
+
+
+def test_the_shared_png_picture_fills_the_cell_up_to_its_own_width():
+    # the one picture widget of the matplotlib widgets, the drag control and the Loop steps
+    from geolab.viz._image import png_image
+
+    image = png_image(321, value=b"\x89PNG")
+    assert image.format == "png" and image.value == b"\x89PNG"
+    layout = image.layout
+    assert (layout.width, layout.max_width, layout.height) == ("100%", "321px", "auto")
+    assert (layout.object_fit, layout.margin) == ("contain", "0")

@@ -159,7 +159,6 @@ class _Instance:
         self.names = {"serve": "_geolab_serve_" + secrets.token_hex(6)}
 
     def start(self, preamble):
-        import zmq
 
         box = self.box
         km = _manager_class()(
@@ -182,7 +181,15 @@ class _Instance:
             stderr=subprocess_devnull(),
         )
         self.kc = km.client(context=_context())
-        self.kc.start_channels(shell=True, iopub=False, stdin=False, hb=False, control=False)
+        self._connect(preamble, control=False)
+
+    def _connect(self, preamble, control):
+        """Open the client's channels to the started kernel (the shell, and the control
+        channel if ``control``), watch the shell connection, wait until the kernel answers
+        and run ``preamble`` in it."""
+        import zmq
+
+        self.kc.start_channels(shell=True, iopub=False, stdin=False, hb=False, control=control)
         self.monitor = self.kc.shell_channel.socket.get_monitor_socket(
             zmq.EVENT_CONNECTED | zmq.EVENT_DISCONNECTED
         )
@@ -271,27 +278,25 @@ class _Instance:
 
     def close(self):
         """Stop the kernel; return only when every process it started is gone."""
-        kc, km, monitor, self.kc, self.km, self.monitor = (
-            self.kc,
-            self.km,
-            self.monitor,
-            None,
-            None,
-            None,
-        )
+        kc, monitor, self.kc, self.monitor = self.kc, self.monitor, None, None
         try:
             _stop_channels(kc, monitor)
         finally:
             try:
-                if km is not None and km.has_kernel:
-                    km.shutdown_kernel(now=True)
-                    try:
-                        km.cleanup_resources()
-                    except Exception:
-                        pass
+                self._stop_kernel()
             finally:
                 if not self.box.close():
                     raise RuntimeError("a process of a grading kernel could not be killed")
+
+    def _stop_kernel(self):
+        """End the kernel's process (its channels are closed already), once."""
+        km, self.km = self.km, None
+        if km is not None and km.has_kernel:
+            km.shutdown_kernel(now=True)
+            try:
+                km.cleanup_resources()
+            except Exception:
+                pass
 
 
 class _Zygote:
@@ -390,7 +395,6 @@ class _ForkedInstance(_Instance):
         import select
         import subprocess
 
-        import zmq
         from jupyter_client import BlockingKernelClient
         from jupyter_client.connect import write_connection_file
 
@@ -459,17 +463,7 @@ class _ForkedInstance(_Instance):
         )
         self.kc = BlockingKernelClient(connection_file=connection_file, context=_context())
         self.kc.load_connection_file()
-        self.kc.start_channels(shell=True, iopub=False, stdin=False, hb=False, control=True)
-        self.monitor = self.kc.shell_channel.socket.get_monitor_socket(
-            zmq.EVENT_CONNECTED | zmq.EVENT_DISCONNECTED
-        )
-        self._wait_ready(60)
-        reply = self.request(preamble, 60)
-        if reply is None or reply.get("status") != "ok":
-            raise KernelLost(
-                "the grader could not prepare the kernel: "
-                f"{cap((reply or {}).get('evalue', 'no reply'))}"
-            )
+        self._connect(preamble, control=True)
 
     def is_alive(self):
         if self.pid is None or self.proc is None or self.proc.poll() is not None:
@@ -487,25 +481,11 @@ class _ForkedInstance(_Instance):
         msg = self.kc.session.msg("interrupt_request", content={})
         self.kc.control_channel.send(msg)
 
-    def close(self):
-        kc, monitor, proc, self.kc, self.monitor, self.proc = (
-            self.kc,
-            self.monitor,
-            self.proc,
-            None,
-            None,
-            None,
-        )
-        try:
-            _stop_channels(kc, monitor)
-        finally:
-            try:
-                if proc is not None:
-                    proc.kill()  # bwrap: its pid namespace, and the kernel in it, end
-                    proc.wait()
-            finally:
-                if not self.box.close():
-                    raise RuntimeError("a process of a grading kernel could not be killed")
+    def _stop_kernel(self):
+        proc, self.proc = self.proc, None
+        if proc is not None:
+            proc.kill()  # bwrap: its pid namespace, and the kernel in it, end
+            proc.wait()
 
 
 def _stop_channels(kc, monitor):

@@ -18,6 +18,7 @@ import { OrbitControls } from "three/examples/jsm/controls/OrbitControls.js";
 import { FramePacer, MeshDelta, RequestPacer, typedCopy, typedView, uploadRanges }
   from "./transport.js";
 import { ReadbackDisplay, wantsReadback } from "./display.js";
+import { installGizmo } from "./gizmo.js";
 
 const MAX_IN_FLIGHT = 1;
 const ANSWER_TIMEOUT_MS = 10000; // a lost answer (kernel restarted) must not freeze the drag
@@ -408,6 +409,9 @@ function render({ model, el }) {
     return best;
   }
 
+  // the rotate gizmo (GizmoView3D only): its press handler goes first, so a turn stops the pick
+  const gizmo = installGizmo({ model, root, canvas, camera, scene, requestRender });
+
   canvas.addEventListener("pointerdown", (event) => {
     const pick = model.get("pick");
     if (event.button !== 0 || pick === "none" || event.shiftKey || event.ctrlKey) return;
@@ -495,6 +499,7 @@ function render({ model, el }) {
     model.off("msg:custom", onCustom);
     for (const [event, fn] of listeners) model.off(event, fn);
     frames.dispose();
+    if (gizmo) gizmo.dispose();
     orbit.dispose();
     geometry.dispose(); handleGeometry.dispose(); pointGeometry.dispose(); markerGeometry.dispose();
     if (display) display.dispose();

@@ -17,6 +17,7 @@ import numpy as np
 
 from ...checks import as_int
 from .. import plot
+from .._image import png_image
 
 #: Number of slider steps across a slider's range.
 SLIDER_STEPS = 400
@@ -44,18 +45,7 @@ class FigureView:
     def __init__(self, nrows=1, ncols=1, **kwargs):
         self.figure, self.axes = plot.new_figure(nrows, ncols, managed=False, **kwargs)
         width = round(self.figure.get_figwidth() * self.figure.dpi)
-        # Never wider than the cell: the picture shrinks (keeping its proportions) in a narrow
-        # notebook and is shown at its own size, no larger, in a wide one.
-        self.image = ipywidgets.Image(
-            format="png",
-            layout=ipywidgets.Layout(
-                width="100%",
-                max_width=f"{width}px",
-                height="auto",
-                object_fit="contain",
-                margin="0",
-            ),
-        )  # (a widget's default margin would push a full-width image out)
+        self.image = png_image(width)  # never wider than the cell, nor than the figure
 
     def render(self):
         """Draw the figure into ``self.image`` and return the PNG bytes.
@@ -245,7 +235,21 @@ def _short(value):
     return str(value)
 
 
-class CurveControl(RefusalGuard):
+class _ShownFigure:
+    """What a control that draws into a :class:`FigureView` (its ``view``) shows: the figure
+    and the PNG of its last rendering."""
+
+    @property
+    def figure(self):
+        """The matplotlib figure the control draws."""
+        return self.view.figure
+
+    def image_bytes(self):
+        """The PNG shown by the widget (the last rendering of :attr:`figure`)."""
+        return bytes(self.view.image.value)
+
+
+class CurveControl(RefusalGuard, _ShownFigure):
     """Base for controls that change a curve from sliders and redraw a figure.
 
     Subclasses set ``self.curve`` and build their widgets, list the widgets in
@@ -311,17 +315,9 @@ class CurveControl(RefusalGuard):
         self._curve = curve
 
     @property
-    def figure(self):
-        return self.view.figure
-
-    @property
     def P(self):
         """The current control points, shape (n+1, d) (read-only)."""
         return self.curve.P
-
-    def image_bytes(self):
-        """The PNG shown by the widget (the last rendering of :attr:`figure`)."""
-        return bytes(self.view.image.value)
 
     @property
     def widget(self):
