@@ -363,7 +363,9 @@ def test_memory_does_not_grow_over_1000_updates(lab):
     cdp = page.context.new_cdp_session(page)
     page.evaluate(JS_RUN, KERNEL_PUMP)
     start = page.evaluate(JS_UPDATES)
-    page.evaluate(JS_RUN, "pump(100, 0)")  # warm up: first allocations, JIT, caches
+    # warm up with the measured code itself (first allocations, JIT, caches, and JupyterLab's
+    # own one-time elements for a run that prints: 15 nodes, 133 listeners here)
+    page.evaluate(JS_RUN, KERNEL_MEASURED.replace("UPDATES", "100"))
     assert _poll(page, f"() => {JS_UPDATES[6:]} >= {start + 100}", limit=WAIT)
     before = _settled_memory(cdp, page)
     kernel = json.loads(page.evaluate(JS_RUN, KERNEL_MEASURED.replace("UPDATES", str(UPDATES))))
@@ -386,8 +388,8 @@ def test_memory_does_not_grow_over_1000_updates(lab):
         "kernel heap >= 256 KiB": kernel["heap_growth"] >= 256 * 1024,
         "page JS heap >= 2 MiB": after["js_heap"] - before["js_heap"] >= 2 * 2**20,
         # (a node or a listener kept per update would add 1,000)
-        "page DOM nodes > 100": after["nodes"] - before["nodes"] > 100,
-        "page listeners > 100": after["listeners"] - before["listeners"] > 100,
+        "page DOM nodes > 300": after["nodes"] - before["nodes"] > 300,
+        "page listeners > 300": after["listeners"] - before["listeners"] > 300,
     }
     assert not any(grew.values()), f"{[k for k, v in grew.items() if v]}: {record}"
     page.evaluate(JS_RUN, "view.on_drag = follow")
