@@ -7,6 +7,12 @@ in :class:`geolab.viz.view3d.View3D` is a stream of small messages, so it feels 
 every update. Tornado's ``WebSocketHandler.set_nodelay(True)`` turns the algorithm off for one
 connection; this extension calls it as each kernel websocket opens.
 
+The round trip with and without it is measured in the browser by
+``tests/test_browser_view3d.py`` and ``benchmarks/bench_view3d.py --browser``; the text that offers
+the change to jupyter_server (``KernelWebsocketHandler.open`` in
+``jupyter_server/services/kernels/websocket.py`` would call ``set_nodelay(True)``) is in
+``js/README.md``.
+
 Enable it with ``--ServerApp.jpserver_extensions geolab.viz.view3d.nodelay=True`` (``course.py
 lab`` does), or in a server's configuration::
 
@@ -17,10 +23,14 @@ from __future__ import annotations
 
 import functools
 import logging
+import os
 
 __all__ = ["patch_handler", "set_nodelay"]
 
 _MARK = "_geolab_nodelay"
+#: ``GEOLAB_TCP_NODELAY=0`` in the server's environment leaves the socket option alone (the
+#: browser test and the benchmark measure the round trip both ways).
+OFF_VARIABLE = "GEOLAB_TCP_NODELAY"
 log = logging.getLogger(__name__)
 
 
@@ -57,6 +67,11 @@ def _jupyter_server_extension_points():
 def _load_jupyter_server_extension(serverapp):
     from jupyter_server.services.kernels.websocket import KernelWebsocketHandler
 
+    if os.environ.get(OFF_VARIABLE, "") == "0":  # for measuring the round trip without it
+        serverapp.log.info(
+            "geolab: TCP_NODELAY on kernel websockets (disabled by %s=0)", OFF_VARIABLE
+        )
+        return
     patched = patch_handler(KernelWebsocketHandler)
     serverapp.log.info(
         "geolab: TCP_NODELAY on kernel websockets (%s)", "enabled" if patched else "already enabled"
