@@ -311,13 +311,18 @@ def freeze(args):
 #: update check, a file browser that shows the lesson names in full, a quiet server log):
 #: put first on JUPYTER_CONFIG_PATH by `course.py lab`, and by the hub for every student.
 STUDENT_CONFIG = ROOT / "hub" / "student"
+#: The course's server extensions, for students and instructors alike (TCP_NODELAY, saved
+#: notebooks that keep the static pictures of live views): a jupyter_server_config.d folder,
+#: whose extension table jupyter_server merges into the others' (hub/server/README.md).
+SERVER_CONFIG = ROOT / "hub" / "server"
 
 
 def lab_command(args, environ=None, root=None):
     """The command and environment of `course.py lab [--instructor] [JupyterLab arguments]`.
 
     Students (the default) get the configuration of ``STUDENT_CONFIG``; ``--instructor``
-    leaves it out, so nbgrader's menu, sidebar and "Create Assignment" are there.
+    leaves it out, so nbgrader's menu, sidebar and "Create Assignment" are there. Both get
+    ``SERVER_CONFIG`` (geolab's server extensions) on ``JUPYTER_CONFIG_PATH``.
     """
     args = list(args)
     instructor = "--instructor" in args
@@ -336,13 +341,14 @@ def lab_command(args, environ=None, root=None):
     # they work wherever the page does: through an ssh tunnel, in a container, on a hub
     env = dict(os.environ if environ is None else environ)
     env.setdefault("PYVISTA_TRAME_SERVER_PROXY_PREFIX", "/proxy/")
+    ours = [str(root / SERVER_CONFIG.relative_to(ROOT))]
     if instructor:
         # the default settings without the student configuration: no news prompt either
         cmd.append("--LabApp.app_settings_dir={}".format(root / "hub" / "settings"))
     else:
-        student = str(root / STUDENT_CONFIG.relative_to(ROOT))
-        paths = [p for p in env.get("JUPYTER_CONFIG_PATH", "").split(os.pathsep) if p]
-        env["JUPYTER_CONFIG_PATH"] = os.pathsep.join([student] + [p for p in paths if p != student])
+        ours.insert(0, str(root / STUDENT_CONFIG.relative_to(ROOT)))
+    paths = [p for p in env.get("JUPYTER_CONFIG_PATH", "").split(os.pathsep) if p]
+    env["JUPYTER_CONFIG_PATH"] = os.pathsep.join(ours + [p for p in paths if p not in ours])
     return cmd + args, env
 
 

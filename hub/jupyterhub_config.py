@@ -53,10 +53,13 @@ c.Spawner.mem_guarantee = MEM_GUARANTEE
 c.Spawner.mem_limit = MEM_LIMIT
 c.Spawner.default_url = "/lab"
 # the single-user settings travel as config folders on the spawned server's
-# JUPYTER_CONFIG_PATH: hub/singleuser (kernel culling, resource display) and hub/student (the
-# students' JupyterLab, as `python3 course.py lab` opens it); the culling times go with them
+# JUPYTER_CONFIG_PATH: hub/singleuser (kernel culling, resource display), hub/student (the
+# students' JupyterLab, as `python3 course.py lab` opens it) and hub/server (geolab's server
+# extensions: TCP_NODELAY, saved notebooks keep their pictures); the culling times go with them
 c.Spawner.environment = {
-    "JUPYTER_CONFIG_PATH": os.pathsep.join([str(HERE / "singleuser"), str(HERE / "student")]),
+    "JUPYTER_CONFIG_PATH": os.pathsep.join(
+        [str(HERE / "singleuser"), str(HERE / "student"), str(HERE / "server")]
+    ),
     "GEOLAB_KERNEL_CULL_IDLE_TIMEOUT": str(KERNEL_CULL_IDLE_TIMEOUT),
     "GEOLAB_KERNEL_CULL_INTERVAL": str(KERNEL_CULL_INTERVAL),
 }

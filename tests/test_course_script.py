@@ -293,15 +293,16 @@ def test_the_lab_command_for_students_and_for_instructors(course, monkeypatch):
     assert words[0].endswith("jupyter") and words[1] == "lab"
     assert "--allow-root" in words and words[-3:] == ["--no-browser", "--port", "8888"]
     assert "--LabApp.default_url=/lab/tree/notebooks" in words
-    student = str(ROOT / "hub" / "student")
-    assert env["JUPYTER_CONFIG_PATH"].split(course.os.pathsep) == [student, "/elsewhere"]
+    student, server = str(ROOT / "hub" / "student"), str(ROOT / "hub" / "server")
+    assert env["JUPYTER_CONFIG_PATH"].split(course.os.pathsep) == [student, server, "/elsewhere"]
     assert env["PYVISTA_TRAME_SERVER_PROXY_PREFIX"] == "/proxy/"
-    # the instructor's lab: no student configuration, and the flag is not passed on
+    # the instructor's lab: no student configuration (geolab's server extensions all the
+    # same), and the flag is not passed on
     monkeypatch.setattr(course.os, "geteuid", lambda: 1000)
     cmd, env = course.lab_command(["--instructor"], environ={})
     words = [str(c) for c in cmd]
     assert "--instructor" not in words and "--allow-root" not in words
-    assert "JUPYTER_CONFIG_PATH" not in env
+    assert env["JUPYTER_CONFIG_PATH"] == server
     assert "--LabApp.app_settings_dir={}".format(ROOT / "hub" / "settings") in words
 
 

@@ -119,7 +119,10 @@ def test_backend_choice(monkeypatch):
     # pytest is not a Jupyter kernel: pyvista's own window (or off-screen rendering)
     assert scene.choose_backend() is None
     monkeypatch.setattr(scene, "_in_jupyter_kernel", lambda: True)
-    expected = scene.INTERACTIVE_BACKEND if scene._trame_available() else "static"
+    # a live kernel: geolab's own view (anywidget comes with the plot extra)
+    assert scene.choose_backend() == "view3d" == scene.INTERACTIVE_BACKEND
+    monkeypatch.setattr(scene, "_view3d_available", lambda: False)
+    expected = scene.TRAME_INTERACTIVE_BACKEND if scene._trame_available() else "static"
     assert scene.choose_backend() == expected
 
 
@@ -140,7 +143,8 @@ def test_live_backend_with_every_pyvista_layout(monkeypatch, new_package, old_mo
         monkeypatch.setitem(sys.modules, name, types.ModuleType(name) if present else None)
     monkeypatch.delenv("PYVISTA_JUPYTER_BACKEND", raising=False)
     monkeypatch.setattr(scene, "_in_jupyter_kernel", lambda: True)
-    assert scene.INTERACTIVE_BACKEND == "client"
+    monkeypatch.setattr(scene, "_view3d_available", lambda: False)  # the trame fallback
+    assert scene.TRAME_INTERACTIVE_BACKEND == "client"
     assert scene.choose_backend() == expected
 
 

@@ -14,6 +14,7 @@
 // Normals are computed here, after every update; the kernel never sends them.
 import * as THREE from "three";
 import { OrbitControls } from "three/examples/jsm/controls/OrbitControls.js";
+import { renderPanels } from "./panels.js";
 
 const MAX_IN_FLIGHT = 1;
 const ANSWER_TIMEOUT_MS = 10000; // a lost answer (kernel restarted) must not freeze the drag
@@ -38,6 +39,8 @@ function el_(tag, style, parent) {
 }
 
 function render({ model, el }) {
+  // a whole pyvista scene (geolab.viz.view3d.from_plotter): its panels are drawn by panels.js
+  if ((model.get("panels") || []).length) return renderPanels({ model, el });
   const root = el_("div", { position: "relative", width: "100%", overflow: "hidden",
     background: "#ffffff", border: "1px solid #d0d0d0", boxSizing: "border-box" }, el);
   root.className = "geolab-view3d";

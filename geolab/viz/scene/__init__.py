@@ -7,9 +7,11 @@ suits where it runs:
 
 * in the tests and when a notebook is executed for saving (``PYVISTA_JUPYTER_BACKEND=static``),
   a static PNG rendered off screen, through EGL when there is no display;
-* for a person in a live JupyterLab, pyvista's trame-based ``"client"`` backend: the scene is
-  sent to the browser and drawn there by vtk.js, so it can be rotated and zoomed with the
-  mouse. On JupyterHub and Binder pyvista routes it through ``jupyter-server-proxy``;
+* for a person in a live JupyterLab, geolab's own live view
+  (:func:`geolab.viz.view3d.from_plotter.from_plotter`): the plotter's scene (every panel, its
+  titles, legends and labels) is sent to the browser and drawn there by three.js, in one
+  WebGL context per view, with the static picture kept beside it for the saved notebook
+  (``"view3d"``; pyvista's trame ``"client"`` backend where anywidget is missing);
 * in a plain Python script, pyvista's own window.
 
 ``import geolab`` never loads this module (nor pyvista); import it explicitly::
@@ -23,6 +25,7 @@ import contextlib
 import ctypes.util
 import functools
 import importlib
+import importlib.util
 import os
 import sys
 
@@ -75,9 +78,12 @@ _MISSING = object()
 with _without_mypy_plugin():
     pv = _require("pyvista", "plot", "geolab.viz.scene")
 
-#: The backend for a person in a live Jupyter session: trame with client-side (vtk.js)
-#: rendering, which rotates and zooms in the browser without a round trip per frame.
-INTERACTIVE_BACKEND = "client"
+#: The backend for a person in a live Jupyter session: geolab's View3D (three.js in the
+#: browser over anywidget), which rotates and zooms without a round trip per frame, shows the
+#: scene's text, and keeps the static picture in the saved notebook.
+INTERACTIVE_BACKEND = "view3d"
+#: The live backend where anywidget is missing: trame with client-side (vtk.js) rendering.
+TRAME_INTERACTIVE_BACKEND = "client"
 
 #: Colours of a scene, chosen to read well on a projector and on a white page.
 SURFACE_COLOR = "#8fb3de"
@@ -298,7 +304,8 @@ def choose_backend(backend=None):
 
     An explicit ``backend`` wins; then the environment variable ``PYVISTA_JUPYTER_BACKEND``
     (the tests and the saved notebooks set ``static``); then, in a live Jupyter kernel,
-    :data:`INTERACTIVE_BACKEND` when trame is installed and ``"static"`` when it is not.
+    :data:`INTERACTIVE_BACKEND` (``"view3d"``) when anywidget is installed, else
+    :data:`TRAME_INTERACTIVE_BACKEND` when trame is, else ``"static"``.
     Outside Jupyter it returns None (pyvista opens a window, or renders off screen).
 
     Examples
@@ -314,7 +321,14 @@ def choose_backend(backend=None):
         return chosen
     if not _in_jupyter_kernel():
         return None
-    return INTERACTIVE_BACKEND if _trame_available() else "static"
+    if _view3d_available():
+        return INTERACTIVE_BACKEND
+    return TRAME_INTERACTIVE_BACKEND if _trame_available() else "static"
+
+
+def _view3d_available():
+    """True when geolab's live view can be shown (anywidget is installed)."""
+    return importlib.util.find_spec("anywidget") is not None
 
 
 def _trame_available():
@@ -343,18 +357,28 @@ def show(plotter, backend=None, **kwargs):
     plotter : pyvista.Plotter
         A scene, e.g. from :func:`surface_plotter`.
     backend : str, optional
-        ``"static"``, ``"client"``, ``"trame"``, ``"server"``, ``"html"``; chosen for you when
-        None.
+        ``"view3d"``, ``"static"``, ``"client"``, ``"trame"``, ``"server"``, ``"html"``; chosen
+        for you when None.
     **kwargs
-        Passed to :meth:`pyvista.Plotter.show`.
+        Passed to :meth:`pyvista.Plotter.show` (not with ``"view3d"``).
 
     Returns
     -------
     object
-        Whatever :meth:`pyvista.Plotter.show` returns (None in a notebook, where the view has
-        been displayed).
+        With ``"view3d"``, a :class:`geolab.viz.view3d.from_plotter.PlotterView` (displayed
+        when it is a cell's value), the plotter then closed; otherwise whatever
+        :meth:`pyvista.Plotter.show` returns (a picture with ``"static"``).
     """
     chosen = choose_backend(backend)
+    if chosen == INTERACTIVE_BACKEND:
+        if kwargs:
+            raise ValueError(
+                f"show's keyword arguments go to pyvista's own backends, not to "
+                f"{INTERACTIVE_BACKEND!r}: got {', '.join(sorted(kwargs))}"
+            )
+        from ..view3d.from_plotter import from_plotter
+
+        return from_plotter(plotter)  # the plotter is closed: the view needs none of it
     if chosen is None:
         return plotter.show(**kwargs)
     if chosen in TRAME_BACKENDS:
@@ -371,14 +395,15 @@ def show_once(plotter, backend=None, **kwargs):
     keeps its render window, its VTK objects and their buffers (tens of MB each): a lesson
     that shows many views with :func:`show` grows by that much per view. After closing,
     :func:`release_memory` returns the freed heap to the system. A live (trame) view needs
-    its plotter, so with a trame backend the plotter stays open.
+    its plotter, so with a trame backend the plotter stays open; geolab's live view
+    (``"view3d"``) has read the scene and closed the plotter already.
 
     Returns what :func:`show` returns.
     """
     chosen = choose_backend(backend)
     result = show(plotter, backend=backend, **kwargs)
     if chosen not in TRAME_BACKENDS:
-        plotter.close()
+        plotter.close()  # once more is harmless (after "view3d")
         if hasattr(plotter, "deep_clean"):
             plotter.deep_clean()
         release_memory()
