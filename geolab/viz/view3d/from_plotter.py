@@ -265,7 +265,10 @@ def _texts(renderer, prop):
             if text:
                 x = {"left": 0.005, "center": 0.5, "right": 0.995}[h]
                 y = {"bottom": 0.005, "middle": 0.5, "top": 0.995}[v]
-                out.append(dict(_text_style(tp), kind="text", text=text, at=[x, y], h=h, v=v))
+                # VTK scales corner text with the panel, up to about twice the property's size,
+                # and down to fit: "fit" asks the browser to shrink it the same way
+                style = _text_style(tp, scale=2.0)
+                out.append(dict(style, kind="text", text=text, at=[x, y], h=h, v=v, fit=True))
     elif prop.IsA("vtkTextActor"):
         text = prop.GetInput()
         if text:
