@@ -8,8 +8,9 @@ lesson shows as modified in git. This extension registers a ``pre_save`` hook on
 contents manager that, in every output holding both a widget view and a PNG, drops the widget
 view (and that widget's entry in the notebook's saved widget state), so the output on disk is
 the static one: the picture shows without a kernel, and a lesson run live then saved differs
-from the committed one by its execution counts only. Outputs of widgets without a picture (the
-lessons' sliders) are left alone.
+from the committed one by its execution counts only. An output of a widget without a picture
+(a lesson's slider) that is otherwise the same as the one on disk keeps the model id on disk
+(:func:`keep_widget_references`), so that it neither shows in git nor names a missing model.
 
 Enable it with ``jupyter_server_config.d`` (``course.py lab`` and the hub put
 ``hub/server`` on ``JUPYTER_CONFIG_PATH``, whose ``jupyter_server_config.d/geolab.json`` lists
@@ -20,7 +21,7 @@ it), or in a server's configuration::
 
 from __future__ import annotations
 
-__all__ = ["keep_pictures", "pre_save_hook"]
+__all__ = ["keep_pictures", "keep_widget_references", "pre_save_hook"]
 
 WIDGET_VIEW = "application/vnd.jupyter.widget-view+json"
 WIDGET_STATE = "application/vnd.jupyter.widget-state+json"
@@ -60,14 +61,70 @@ def keep_pictures(notebook):
     return len(dropped)
 
 
+def _source(cell):
+    source = cell.get("source", "")
+    return "".join(source) if isinstance(source, list) else source
+
+
+def keep_widget_references(notebook, saved):
+    """Give widget outputs that are the same as the saved ones their saved model ids, in place.
+
+    A widget without a picture (a slider) gets a new model id at every run, so a lesson run
+    and saved would differ from its committed copy in those ids, and its reference would name
+    a model that no saved widget state holds. Where a code cell has the same source as the
+    cell at the same place in ``saved`` (the notebook on disk), and an output there is a
+    widget view with the same text, the saved reference is kept: the saved widget state
+    (committed with the lesson) draws it when no kernel runs. Returns how many were kept.
+    """
+    kept = 0
+    old_cells = saved.get("cells", [])
+    for k, cell in enumerate(notebook.get("cells", [])):
+        if cell.get("cell_type") != "code" or k >= len(old_cells):
+            continue
+        old = old_cells[k]
+        if old.get("cell_type") != "code" or _source(old) != _source(cell):
+            continue
+        for new_output, old_output in zip(cell.get("outputs", []), old.get("outputs", [])):
+            new_data, old_data = new_output.get("data"), old_output.get("data")
+            if not (isinstance(new_data, dict) and isinstance(old_data, dict)):
+                continue
+            if WIDGET_VIEW not in new_data or WIDGET_VIEW not in old_data:
+                continue
+            if set(new_data) != set(old_data) or new_data.get("text/plain") != old_data.get(
+                "text/plain"
+            ):
+                continue
+            if new_data[WIDGET_VIEW] != old_data[WIDGET_VIEW]:
+                new_data[WIDGET_VIEW] = old_data[WIDGET_VIEW]
+                kept += 1
+    return kept
+
+
+def _saved_notebook(contents_manager, path):
+    try:
+        if contents_manager is None or not contents_manager.file_exists(path):
+            return None
+        return contents_manager.get(path, content=True, type="notebook")["content"]
+    except Exception:  # unreadable or not a notebook: nothing to keep
+        return None
+
+
 def pre_save_hook(model, path=None, contents_manager=None, **kwargs):
-    """The contents manager's hook: applies :func:`keep_pictures` to a notebook being saved."""
-    if model.get("type") == "notebook" and isinstance(model.get("content"), dict):
-        changed = keep_pictures(model["content"])
-        if changed and contents_manager is not None:
-            contents_manager.log.debug(
-                "geolab: %s saved with the static pictures of %d live views", path, changed
-            )
+    """The contents manager's hook: :func:`keep_pictures`, then :func:`keep_widget_references`
+    against the copy on disk, on a notebook being saved."""
+    if model.get("type") != "notebook" or not isinstance(model.get("content"), dict):
+        return
+    changed = keep_pictures(model["content"])
+    saved = _saved_notebook(contents_manager, path)
+    kept = 0 if saved is None else keep_widget_references(model["content"], saved)
+    if (changed or kept) and contents_manager is not None:
+        contents_manager.log.debug(
+            "geolab: %s saved with the static pictures of %d live views (%d widget references "
+            "kept)",
+            path,
+            changed,
+            kept,
+        )
 
 
 def _jupyter_server_extension_points():
