@@ -61,9 +61,13 @@ def keep_pictures(notebook):
     return len(dropped)
 
 
+def _text(value):
+    # on disk nbformat stores multi-line text as a list of lines; the browser sends one string
+    return "".join(value) if isinstance(value, list) else value
+
+
 def _source(cell):
-    source = cell.get("source", "")
-    return "".join(source) if isinstance(source, list) else source
+    return _text(cell.get("source", ""))
 
 
 def keep_widget_references(notebook, saved):
@@ -90,9 +94,9 @@ def keep_widget_references(notebook, saved):
                 continue
             if WIDGET_VIEW not in new_data or WIDGET_VIEW not in old_data:
                 continue
-            if set(new_data) != set(old_data) or new_data.get("text/plain") != old_data.get(
-                "text/plain"
-            ):
+            if set(new_data) != set(old_data):
+                continue
+            if _text(new_data.get("text/plain")) != _text(old_data.get("text/plain")):
                 continue
             if new_data[WIDGET_VIEW] != old_data[WIDGET_VIEW]:
                 new_data[WIDGET_VIEW] = old_data[WIDGET_VIEW]
@@ -101,11 +105,19 @@ def keep_widget_references(notebook, saved):
 
 
 def _saved_notebook(contents_manager, path):
+    """The notebook on disk at ``path`` as a dict, or None (read directly: the server's
+    contents manager is asynchronous, and a hook runs synchronously)."""
+    import json
+    import os
+
     try:
-        if contents_manager is None or not contents_manager.file_exists(path):
-            return None
-        return contents_manager.get(path, content=True, type="notebook")["content"]
-    except Exception:  # unreadable or not a notebook: nothing to keep
+        if hasattr(contents_manager, "_get_os_path"):
+            os_path = contents_manager._get_os_path(path)
+        else:
+            os_path = os.path.join(contents_manager.root_dir, path)
+        with open(os_path, encoding="utf-8") as file:
+            return json.load(file)
+    except Exception:  # no such file yet, unreadable, not a notebook: nothing to keep
         return None
 
 

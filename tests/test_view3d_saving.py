@@ -1,0 +1,84 @@
+"""geolab.viz.view3d.saving: a notebook saved after a live run keeps its static pictures.
+
+The hook is run as jupyter_server runs it, on a real FileContentsManager saving a notebook
+whose outputs hold geolab views (widget view + PNG) and a slider (widget view only).
+"""
+
+from __future__ import annotations
+
+import copy
+import json
+
+import nbformat
+import pytest
+
+from geolab.viz.view3d import saving
+
+PNG = "iVBORw0KGgo="  # any base64 text: the hook never decodes it
+
+
+def _notebook(view_id="view-1", slider_id="slider-1", state=True):
+    nb = nbformat.v4.new_notebook()
+    picture = nbformat.v4.new_output(
+        "display_data",
+        data={
+            saving.WIDGET_VIEW: {"model_id": view_id, "version_major": 2, "version_minor": 0},
+            "image/png": PNG,
+            "image/jpeg": "/9j/",
+            "text/plain": "<PIL.Image.Image image mode=RGB size=720x540>",
+        },
+    )
+    slider = nbformat.v4.new_output(
+        "display_data",
+        data={
+            saving.WIDGET_VIEW: {"model_id": slider_id, "version_major": 2, "version_minor": 0},
+            "text/plain": "IntSlider(value=0)",
+        },
+    )
+    nb.cells = [
+        nbformat.v4.new_code_cell("show(plotter)", outputs=[picture]),
+        nbformat.v4.new_code_cell("slider", outputs=[slider]),
+    ]
+    if state:
+        nb.metadata["widgets"] = {
+            saving.WIDGET_STATE: {"state": {view_id: {}, slider_id: {}}, "version_major": 2}
+        }
+    return nb
+
+
+def test_pictures_stay_and_widget_views_go():
+    nb = _notebook()
+    assert saving.keep_pictures(nb) == 1
+    picture, slider = (cell.outputs[0].data for cell in nb.cells)
+    assert saving.WIDGET_VIEW not in picture and picture["image/png"] == PNG
+    assert sorted(picture) == ["image/jpeg", "image/png", "text/plain"]
+    assert saving.WIDGET_VIEW in slider  # a widget without a picture is left alone
+    state = nb.metadata["widgets"][saving.WIDGET_STATE]["state"]
+    assert list(state) == ["slider-1"]
+
+
+def test_a_slider_keeps_the_model_id_on_disk_only_when_otherwise_the_same():
+    on_disk = _notebook(slider_id="committed")
+    run = _notebook(slider_id="new-run")
+    assert saving.keep_widget_references(run, on_disk) == 1
+    assert run.cells[1].outputs[0].data[saving.WIDGET_VIEW]["model_id"] == "committed"
+    changed = _notebook(slider_id="new-run")
+    changed.cells[1].outputs[0].data["text/plain"] = "IntSlider(value=3)"
+    assert saving.keep_widget_references(changed, on_disk) == 0
+    edited = _notebook(slider_id="new-run")
+    edited.cells[1].source = "slider  # edited"
+    assert saving.keep_widget_references(edited, on_disk) == 0
+
+
+def test_the_hook_on_a_contents_manager_save(tmp_path):
+    manager = pytest.importorskip("jupyter_server.services.contents.filemanager")
+    cm = manager.FileContentsManager(root_dir=str(tmp_path))
+    cm.register_pre_save_hook(saving.pre_save_hook)
+    (tmp_path / "lesson.ipynb").write_text(nbformat.writes(_notebook(slider_id="committed")))
+    run = json.loads(nbformat.writes(_notebook(view_id="live", slider_id="new-run")))
+    cm.save({"type": "notebook", "content": copy.deepcopy(run)}, "lesson.ipynb")
+    saved = json.loads((tmp_path / "lesson.ipynb").read_text())
+    picture, slider = (cell["outputs"][0]["data"] for cell in saved["cells"])
+    assert sorted(picture) == ["image/jpeg", "image/png", "text/plain"]
+    assert slider[saving.WIDGET_VIEW]["model_id"] == "committed"
+    assert "live" not in saved["metadata"]["widgets"][saving.WIDGET_STATE]["state"]
