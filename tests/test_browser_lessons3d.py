@@ -130,9 +130,7 @@ def test_thirty_views_each_drawn_when_scrolled_to(tmp_path):
         browser = p.chromium.launch(executable_path=chromium, args=CHROMIUM_ARGS)
         page = browser.new_page(viewport={"width": 1000, "height": 800})
         page.goto("about:blank")
-        count = page.evaluate(
-            JS_PAGE, {"source": BUNDLE.read_text(), "state": state, "n": N_VIEWS}
-        )
+        count = page.evaluate(JS_PAGE, {"source": BUNDLE.read_text(), "state": state, "n": N_VIEWS})
         assert count == N_VIEWS
         most_live = 0
         for k in range(N_VIEWS):
@@ -241,11 +239,7 @@ def _view_drawn(page, k, limit=WAIT):
 def _changed_lines(before, after):
     """The lines of a diff of two texts (git's view of the saved notebook), +/- marked."""
     diff = difflib.unified_diff(before.splitlines(), after.splitlines(), lineterm="", n=0)
-    return [
-        line
-        for line in diff
-        if line[:1] in "+-" and not line.startswith(("+++", "---"))
-    ]
+    return [line for line in diff if line[:1] in "+-" and not line.startswith(("+++", "---"))]
 
 
 def test_lesson7_live_views_drawn_saved_and_reopened(lab):
@@ -260,9 +254,7 @@ def test_lesson7_live_views_drawn_saved_and_reopened(lab):
     n = page.evaluate(JS_NOTEBOOK_VIEWS)
     pictures = json.loads(committed)
     expected = sum(
-        "image/jpeg" in o.get("data", {})
-        for c in pictures["cells"]
-        for o in c.get("outputs", [])
+        "image/jpeg" in o.get("data", {}) for c in pictures["cells"] for o in c.get("outputs", [])
     )  # the lesson's 3D pictures are pyvista's (PNG and JPEG); matplotlib's are PNG only
     assert n == expected >= 13, (n, expected)  # the issue counted 13
     texts = []

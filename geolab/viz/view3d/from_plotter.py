@@ -79,10 +79,18 @@ def _mapped_colors(mapper, data):
     """
     if mapper is None or not mapper.GetScalarVisibility():
         return None, None
-    colors = mapper.MapScalars(1.0)
-    if colors is None or colors.GetNumberOfTuples() == 0:
+    # with interpolation before mapping VTK colours through a texture and MapScalars gives no
+    # colours: ask for them per point (the same table, looked up at the vertices)
+    interpolate = mapper.GetInterpolateScalarsBeforeMapping()
+    mapper.SetInterpolateScalarsBeforeMapping(False)
+    try:
+        colors = mapper.MapScalars(1.0)
+        colors = None if colors is None else _vtk_to_numpy(colors).copy()
+    finally:
+        mapper.SetInterpolateScalarsBeforeMapping(interpolate)
+    if colors is None or len(colors) == 0:
         return None, None
-    rgba = _vtk_to_numpy(colors).reshape(colors.GetNumberOfTuples(), -1)
+    rgba = colors.reshape(len(colors), -1)
     rgb = rgba[:, :3].astype(np.float64) / 255.0
     mode = mapper.GetScalarMode()  # 2, 4: cell data or cell field data
     n_points, n_cells = data.GetNumberOfPoints(), data.GetNumberOfCells()
@@ -204,6 +212,12 @@ def _actor_items(actor):
     return items
 
 
+def _lut_color(lut, value):
+    rgb = [0.0, 0.0, 0.0]
+    lut.GetColor(value, rgb)  # the form every VTK wrapping (and pyvista's subclass) offers
+    return [float(c) for c in rgb]
+
+
 def _format(fmt, value):
     """A number in a VTK label format: printf style ("%.2f") or Python's ("{:.1f}")."""
     fmt = fmt or "%.3g"
@@ -289,7 +303,7 @@ def _texts(renderer, prop):
         if lut is not None:
             lo, hi = lut.GetRange()
             values = np.linspace(lo, hi, _RAMP_STEPS)
-            ramp = [_rgb(lut.GetColor(float(v))) for v in values]
+            ramp = [_lut_color(lut, float(v)) for v in values]
             lower = prop.GetPositionCoordinate().GetComputedDisplayValue(renderer)
             upper = prop.GetPosition2Coordinate().GetComputedDisplayValue(renderer)
             n = max(prop.GetNumberOfLabels(), 2)
