@@ -1,23 +1,23 @@
 """The course's live 3D views (pyvista scenes as geolab View3D panels) in Chromium.
 
-* A page of 30 views, each a two-panel scene from :func:`from_plotter`, drawn by the committed
-  bundle (``vendor/widget.js``) through a stand-in for anywidget's model: scrolled from top to
-  bottom, every view is drawn when it is on screen (its pixels read back from its WebGL context
-  are not one colour), and the page never holds more live WebGL contexts than a few screens of
-  views, far under Chromium's limit of 16, because views off screen give theirs back.
-* Lesson 7 (13 views) run live in JupyterLab (started by course.py lab, tests/browser/server.py):
-  every view is drawn, with its labels (valences "n=...", stencil weights "3/8", titles) in the
-  page; then the notebook is saved, and the saved file differs from the committed lesson in
-  execution counts only (geolab's saving extension keeps each view's static picture, the same
-  bytes as the static run's); reopened, every picture shows and no widget error does.
+A page of 30 views, each a two-panel scene from :func:`from_plotter`, drawn by the committed
+bundle (``vendor/widget.js``) through a stand-in for anywidget's model: scrolled from top to
+bottom, every view is drawn when it is on screen (its pixels read back from its WebGL context
+are not one colour, in both panels, and both panel titles are in the page), and the page never
+holds more live WebGL contexts than a few screens of views, far under Chromium's limit of 16,
+because views off screen give theirs back; the first view, scrolled back to, draws again.
+
+The lessons run live in JupyterLab are checked by the lessons' browser suite, which runs them
+anyway (tests/browser/views3d.py, called from tests/browser/suite.py for every lesson): every
+view drawn with its labels (lesson 7: valences "n=4", stencil weights "3/8", "1/16", "3/32"),
+and lesson 7 saved after its live run equal to the committed lesson but for execution counts,
+then reopened with every picture shown. A second JupyterLab running lesson 7 here took 2.5 min
+(measured), over this module's share of the CI time.
 """
 
 from __future__ import annotations
 
 import base64
-import difflib
-import json
-import re
 import shutil
 import sys
 import time
@@ -26,14 +26,12 @@ from pathlib import Path
 import pytest
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))  # the helpers in tests/browser/
-from browser.page import JS_CLEAR_AND_RUN, JS_MEDIA, JS_OPEN, VIEWPORT, wait_for_run
-from browser.server import ARTIFACTS, ROOT, Lab
+from browser.server import ROOT
 from browser.suite import CHROMIUM_ARGS
 
 pytestmark = pytest.mark.xdist_group("browser-lessons3d")
 
 BUNDLE = ROOT / "geolab" / "viz" / "view3d" / "vendor" / "widget.js"
-LESSON = "notebooks/07_loop_subdivision.ipynb"
 WAIT = 60  # seconds for anything to appear on a loaded 2-core machine (polled, not slept)
 N_VIEWS = 30
 CHROMIUM_CONTEXT_LIMIT = 16
@@ -157,136 +155,3 @@ def test_thirty_views_each_drawn_when_scrolled_to(tmp_path):
         probe, _ = _wait_drawn(page, 0)
         assert probe is not None and all(panel["colours"] >= 3 for panel in probe)
         browser.close()
-
-
-# ---- lesson 7 live in JupyterLab, saved, reopened ------------------------------------------
-COPY = ARTIFACTS / "lessons3d" / Path(LESSON).name
-EXECUTION_COUNT = re.compile(r'^\s*"execution_count": (\d+|null),?$')
-LABELS_EXPECTED = ("3/8", "1/8", "1/16", "3/32", "n=4")  # stencil weights, valences
-
-JS_SAVE = """async () => {
-    const app = window.jupyterapp;
-    await app.commands.execute('docmanager:save');
-}"""
-
-JS_CLOSE = """async () => {
-    const widget = window.jupyterapp.shell.currentWidget;
-    await widget.sessionContext.shutdown();
-    widget.dispose();
-}"""
-
-
-@pytest.fixture(scope="module")
-def lab(tmp_path_factory):
-    chromium, sync_api = _chromium()
-    COPY.parent.mkdir(parents=True, exist_ok=True)
-    shutil.copyfile(ROOT / LESSON, COPY)  # saved over by the test, never the lesson itself
-    server = Lab(tmp_path_factory.mktemp("lab-lessons3d"))
-    try:
-        server.wait_until_up()
-        # a student's JupyterLab records no cell timings (the suite's settings do): a saved
-        # lesson would carry them
-        import urllib.request
-
-        request = urllib.request.Request(
-            f"{server.url}/lab/api/settings/@jupyterlab/notebook-extension:tracker"
-            f"?token={server.token}",
-            data=json.dumps(
-                {"raw": json.dumps({"windowingMode": "none", "recordTiming": False})}
-            ).encode(),
-            method="PUT",
-            headers={"Content-Type": "application/json"},
-        )
-        urllib.request.urlopen(request, timeout=30).close()
-        with sync_api.sync_playwright() as p:
-            browser = p.chromium.launch(executable_path=chromium, args=CHROMIUM_ARGS)
-            page = browser.new_page(viewport=VIEWPORT)
-            page.set_default_timeout(WAIT * 1000)
-            page.goto(f"{server.url}/lab?token={server.token}")
-            page.wait_for_function("window.jupyterapp && window.jupyterapp.shell")
-            page.evaluate("async () => { await window.jupyterapp.restored; }")
-            yield page, server
-            browser.close()
-    finally:
-        server.stop()
-
-
-JS_NOTEBOOK_VIEWS = """() => {
-    const node = window.jupyterapp.shell.currentWidget.node;
-    return [...node.querySelectorAll('.jp-OutputArea-output .geolab-view3d-panels')].length;
-}"""
-
-JS_NOTEBOOK_VIEW = """(k) => {
-    const node = window.jupyterapp.shell.currentWidget.node;
-    const root = node.querySelectorAll('.jp-OutputArea-output .geolab-view3d-panels')[k];
-    root.scrollIntoView({block: 'center'});
-    const probe = root.geolabProbe ? root.geolabProbe() : null;
-    const texts = [...root.querySelectorAll('.geolab-view3d-label, .geolab-view3d-text')]
-        .map(n => n.textContent);
-    return {probe, texts, frames: Number(root.dataset.frames || 0)};
-}"""
-
-
-def _view_drawn(page, k, limit=WAIT):
-    deadline = time.monotonic() + limit
-    while True:
-        view = page.evaluate(JS_NOTEBOOK_VIEW, k)
-        if (view["probe"] and view["frames"] > 0) or time.monotonic() > deadline:
-            return view
-        time.sleep(0.1)
-
-
-def _changed_lines(before, after):
-    """The lines of a diff of two texts (git's view of the saved notebook), +/- marked."""
-    diff = difflib.unified_diff(before.splitlines(), after.splitlines(), lineterm="", n=0)
-    return [line for line in diff if line[:1] in "+-" and not line.startswith(("+++", "---"))]
-
-
-def test_lesson7_live_views_drawn_saved_and_reopened(lab):
-    page, server = lab
-    path = COPY.relative_to(ROOT).as_posix()
-    committed = (ROOT / LESSON).read_text()
-    page.evaluate(JS_OPEN, path)
-    page.evaluate(JS_CLEAR_AND_RUN)
-    state = wait_for_run(page, path)
-    errors = [o["text"] for c in state["cells"] for o in c["outputs"] if o["type"] == "error"]
-    assert not errors, errors
-    n = page.evaluate(JS_NOTEBOOK_VIEWS)
-    pictures = json.loads(committed)
-    expected = sum(
-        "image/jpeg" in o.get("data", {}) for c in pictures["cells"] for o in c.get("outputs", [])
-    )  # the lesson's 3D pictures are pyvista's (PNG and JPEG); matplotlib's are PNG only
-    assert n == expected >= 13, (n, expected)  # the issue counted 13
-    texts = []
-    for k in range(n):
-        view = _view_drawn(page, k)
-        assert view["probe"], f"view {k} of {LESSON} has no live WebGL context on screen"
-        for j, panel in enumerate(view["probe"]):
-            assert panel["colours"] >= 3 and panel["drawn"] > 0.02, (k, j, panel)
-        texts.extend(view["texts"])
-    for label in LABELS_EXPECTED:
-        assert label in texts, f"no label {label!r} in the lesson's views: {sorted(set(texts))}"
-    titles = [t for t in texts if t.startswith("initial mesh")]
-    assert titles, "the first view's title is missing"
-
-    # saved: the file differs from the committed lesson in execution counts only
-    page.evaluate(JS_SAVE)
-    saved = COPY.read_text()
-    changed = _changed_lines(committed, saved)
-    others = [line for line in changed if not EXECUTION_COUNT.match(line[1:])]
-    assert not others, f"{len(others)} changed lines besides execution counts: {others[:6]}"
-    assert "geolab.viz.view3d.saving" in server.log_path.read_text()
-
-    # reopened (a new kernel, which holds none of the run's widgets): every picture shows
-    page.evaluate(JS_CLOSE)
-    page.evaluate(JS_OPEN, path)
-    deadline = time.monotonic() + WAIT
-    while True:
-        media = page.evaluate(JS_MEDIA)
-        loaded = [i for i in media["images"] if i["complete"] and i["width"] > 0]
-        if len(loaded) >= len(media["images"]) > 0 or time.monotonic() > deadline:
-            break
-        time.sleep(0.2)
-    assert not media["widgetErrors"], media["widgetErrors"][:3]
-    assert len(loaded) == len(media["images"]) >= expected, (len(loaded), len(media["images"]))
-    page.evaluate(JS_CLOSE)

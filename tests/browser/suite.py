@@ -30,6 +30,7 @@ from .page import (
     wait_for_media,
 )
 from .server import ARTIFACTS, ROOT, Lab
+from .views3d import LESSON_LABELS, SAVED_LESSON, check_geolab_views, check_saved_and_reopened
 
 NURBS_LESSON = "notebooks/03_nurbs_curves.ipynb"
 
@@ -113,6 +114,11 @@ def browser_tests(LESSONS, part):
         record["memory_mb_server_and_kernel"] = server.memory_mb()
         ran = time.monotonic()
         record["views_3d"] = check_3d_views(page, lesson)
+        # geolab's live views (tests/browser/views3d.py): each drawn, its labels in the page;
+        # one lesson is saved after its live run (onto a copy), compared and reopened
+        record["geolab_views"] = check_geolab_views(page, lesson, LESSON_LABELS.get(lesson, ()))
+        if lesson == SAVED_LESSON:
+            record["saved_and_reopened"] = check_saved_and_reopened(page, lesson)
         # the picture is the scene: every image in the outputs (the 3D views were checked above)
         record["pictures"] = check_pictures(page, lesson)
         record["over_budget"] = record["seconds_to_last_output"] > LESSON_BUDGET

@@ -1,0 +1,160 @@
+"""Checks of geolab's live 3D views (pyvista scenes as View3D panels) in a lesson run live.
+
+Used by the lessons' browser suite (suite.py) on every lesson it runs, and by
+tests/test_browser_lessons3d.py:
+
+* :func:`check_geolab_views`: every view of the current notebook, scrolled to, is drawn (its
+  pixels, read back from its WebGL context, are not one colour in any panel), and the texts
+  of its labels and titles are in the page;
+* :func:`check_saved_and_reopened`: the live notebook saved through the server (as JupyterLab
+  saves it, so geolab's saving hook runs) onto a copy of the committed lesson equals the
+  committed lesson but for execution counts; reopened, every picture shows and no widget
+  error does.
+"""
+
+from __future__ import annotations
+
+import json
+import shutil
+import time
+
+from .server import ARTIFACTS, ROOT
+
+WAIT = 60  # seconds for a view to get its context and draw (polled)
+#: The lesson saved after its live run (a copy of it: the lesson itself is never written).
+SAVED_LESSON = "notebooks/07_loop_subdivision.ipynb"
+#: Labels each lesson's views must show (read from the page, not the pictures).
+LESSON_LABELS = {
+    # the stencil weights and the extraordinary vertices' valence
+    SAVED_LESSON: ("3/8", "1/8", "1/16", "3/32", "n=4"),
+}
+
+JS_COUNT = """() => {
+    const node = window.jupyterapp.shell.currentWidget.node;
+    return node.querySelectorAll('.jp-OutputArea-output .geolab-view3d-panels').length;
+}"""
+
+JS_VIEW = """(k) => {
+    const node = window.jupyterapp.shell.currentWidget.node;
+    const root = node.querySelectorAll('.jp-OutputArea-output .geolab-view3d-panels')[k];
+    root.scrollIntoView({block: 'center'});
+    const probe = root.geolabProbe ? root.geolabProbe() : null;
+    const texts = [...root.querySelectorAll('.geolab-view3d-label, .geolab-view3d-text')]
+        .map(n => n.textContent);
+    return {probe, texts, frames: Number(root.dataset.frames || 0),
+            contexts: Number(document.body.dataset.geolabContexts || 0)};
+}"""
+
+JS_SAVE_AS = """async (path) => {
+    // what JupyterLab's save does (context.save), to another path: the server's save hooks run
+    const app = window.jupyterapp;
+    const model = app.shell.currentWidget.context.model;
+    await app.serviceManager.contents.save(path,
+        {type: 'notebook', format: 'json', content: model.toJSON()});
+}"""
+
+JS_ACTIVATE = """(path) => {
+    const app = window.jupyterapp;
+    for (const widget of app.shell.widgets('main')) {
+        if (widget.context && widget.context.path === path) {
+            app.shell.activateById(widget.id);
+            return true;
+        }
+    }
+    return false;
+}"""
+
+
+def _view(page, k, limit=WAIT):
+    deadline = time.monotonic() + limit
+    while True:
+        view = page.evaluate(JS_VIEW, k)
+        if (view["probe"] and view["frames"] > 0) or time.monotonic() > deadline:
+            return view
+        time.sleep(0.1)
+
+
+def check_geolab_views(page, lesson, labels=()):
+    """Every live view of the current notebook drawn, every panel; ``labels`` among its texts.
+
+    Returns a record: the number of views, panels, distinct texts, and the most WebGL
+    contexts live at once in the page (views off screen give theirs back).
+    """
+    n = page.evaluate(JS_COUNT)
+    texts, panels, most = [], 0, 0
+    for k in range(n):
+        view = _view(page, k)
+        assert view["probe"], f"{lesson}: 3D view {k} has no live WebGL context on screen"
+        for j, panel in enumerate(view["probe"]):
+            assert panel["colours"] >= 3 and panel["drawn"] > 0.02, (
+                f"{lesson}: 3D view {k}, panel {j} is not drawn: {panel}"
+            )
+        panels += len(view["probe"])
+        most = max(most, view["contexts"])
+        texts.extend(view["texts"])
+    missing = [label for label in labels if label not in texts]
+    assert not missing, f"{lesson}: labels {missing} not in its views: {sorted(set(texts))}"
+    return {"views": n, "panels": panels, "texts": len(set(texts)), "most_contexts": most}
+
+
+def _normalised(notebook):
+    """A notebook without what a run always changes: execution counts (and the cell timings
+    that the suite's JupyterLab records, which a student's does not)."""
+    for cell in notebook["cells"]:
+        if cell["cell_type"] == "code":
+            cell["execution_count"] = None
+            for output in cell.get("outputs", []):
+                if "execution_count" in output:
+                    output["execution_count"] = None
+        cell.get("metadata", {}).pop("execution", None)
+    return notebook
+
+
+def check_saved_and_reopened(page, lesson):
+    """Save the live lesson onto a copy of its committed file, compare, reopen, close."""
+    from .page import JS_CLOSE, JS_MEDIA, JS_OPEN
+
+    copy = ARTIFACTS / "saved" / lesson.replace("/", "_")
+    copy.parent.mkdir(parents=True, exist_ok=True)
+    shutil.copyfile(ROOT / lesson, copy)  # the lesson itself is never written
+    path = copy.relative_to(ROOT).as_posix()
+    page.evaluate(JS_SAVE_AS, path)
+    committed = json.loads((ROOT / lesson).read_text())
+    saved = json.loads(copy.read_text())
+    widget_views = [
+        o
+        for c in saved["cells"]
+        for o in c.get("outputs", [])
+        if "application/vnd.jupyter.widget-view+json" in o.get("data", {})
+        and "image/png" in o.get("data", {})
+    ]
+    assert not widget_views, f"{lesson}: {len(widget_views)} saved views kept their widget"
+    differ = [
+        k
+        for k, (a, b) in enumerate(
+            zip(_normalised(saved)["cells"], _normalised(committed)["cells"], strict=True)
+        )
+        if a != b
+    ]
+    assert not differ, f"{lesson} saved after a live run differs from the committed one in {differ}"
+    assert _normalised(saved)["metadata"] == committed["metadata"]
+    # reopened: a new kernel, which holds none of the run's widgets
+    page.evaluate(JS_OPEN, path)
+    deadline = time.monotonic() + WAIT
+    while True:
+        media = page.evaluate(JS_MEDIA)
+        loaded = [i for i in media["images"] if i["complete"] and i["width"] > 0]
+        if len(loaded) >= len(media["images"]) > 0 or time.monotonic() > deadline:
+            break
+        time.sleep(0.2)
+    pictures = sum(
+        "image/png" in o.get("data", {}) for c in committed["cells"] for o in c.get("outputs", [])
+    )
+    page.evaluate(JS_CLOSE)
+    page.evaluate(JS_ACTIVATE, lesson)
+    assert not media["widgetErrors"], f"{lesson} reopened: {media['widgetErrors'][:3]}"
+    assert len(loaded) == len(media["images"]) >= pictures, (
+        f"{lesson} reopened: {len(loaded)} of {len(media['images'])} pictures shown, "
+        f"{pictures} saved"
+    )
+    return {"pictures_reopened": len(loaded), "cells_compared": len(committed["cells"])}
