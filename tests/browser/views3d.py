@@ -53,6 +53,19 @@ JS_SAVE_AS = """async (path) => {
         {type: 'notebook', format: 'json', content: model.toJSON()});
 }"""
 
+JS_REOPEN = """async (path) => {
+    // opened as a student opens a saved lesson, but with no kernel at all: the outputs alone
+    const app = window.jupyterapp;
+    const widget = await app.commands.execute('docmanager:open',
+        {path, kernelPreference: {shouldStart: false, canStart: false}});
+    await widget.context.ready;
+    app.shell.activateById(widget.id);
+    const session = widget.sessionContext.session;
+    return {kernel: !!(session && session.kernel)};
+}"""
+
+JS_DISPOSE = """() => { window.jupyterapp.shell.currentWidget.dispose(); }"""
+
 JS_ACTIVATE = """(path) => {
     const app = window.jupyterapp;
     for (const widget of app.shell.widgets('main')) {
@@ -80,6 +93,7 @@ def check_geolab_views(page, lesson, labels=()):
     Returns a record: the number of views, panels, distinct texts, and the most WebGL
     contexts live at once in the page (views off screen give theirs back).
     """
+    began = time.monotonic()
     n = page.evaluate(JS_COUNT)
     texts, panels, most = [], 0, 0
     for k in range(n):
@@ -94,7 +108,13 @@ def check_geolab_views(page, lesson, labels=()):
         texts.extend(view["texts"])
     missing = [label for label in labels if label not in texts]
     assert not missing, f"{lesson}: labels {missing} not in its views: {sorted(set(texts))}"
-    return {"views": n, "panels": panels, "texts": len(set(texts)), "most_contexts": most}
+    return {
+        "views": n,
+        "panels": panels,
+        "texts": len(set(texts)),
+        "most_contexts": most,
+        "seconds": round(time.monotonic() - began, 1),
+    }
 
 
 def _normalised(notebook):
@@ -112,8 +132,9 @@ def _normalised(notebook):
 
 def check_saved_and_reopened(page, lesson):
     """Save the live lesson onto a copy of its committed file, compare, reopen, close."""
-    from .page import JS_CLOSE, JS_MEDIA, JS_OPEN
+    from .page import JS_MEDIA
 
+    began = time.monotonic()
     copy = ARTIFACTS / "saved" / lesson.replace("/", "_")
     copy.parent.mkdir(parents=True, exist_ok=True)
     shutil.copyfile(ROOT / lesson, copy)  # the lesson itself is never written
@@ -138,8 +159,9 @@ def check_saved_and_reopened(page, lesson):
     ]
     assert not differ, f"{lesson} saved after a live run differs from the committed one in {differ}"
     assert _normalised(saved)["metadata"] == committed["metadata"]
-    # reopened: a new kernel, which holds none of the run's widgets
-    page.evaluate(JS_OPEN, path)
+    saved_at = time.monotonic()
+    # reopened without a kernel: only what the file holds can show
+    opened = page.evaluate(JS_REOPEN, path)
     deadline = time.monotonic() + WAIT
     while True:
         media = page.evaluate(JS_MEDIA)
@@ -150,11 +172,17 @@ def check_saved_and_reopened(page, lesson):
     pictures = sum(
         "image/png" in o.get("data", {}) for c in committed["cells"] for o in c.get("outputs", [])
     )
-    page.evaluate(JS_CLOSE)
+    page.evaluate(JS_DISPOSE)
     page.evaluate(JS_ACTIVATE, lesson)
+    assert not opened["kernel"], f"{lesson} reopened with a kernel: not the check meant"
     assert not media["widgetErrors"], f"{lesson} reopened: {media['widgetErrors'][:3]}"
     assert len(loaded) == len(media["images"]) >= pictures, (
         f"{lesson} reopened: {len(loaded)} of {len(media['images'])} pictures shown, "
         f"{pictures} saved"
     )
-    return {"pictures_reopened": len(loaded), "cells_compared": len(committed["cells"])}
+    return {
+        "pictures_reopened": len(loaded),
+        "cells_compared": len(committed["cells"]),
+        "seconds_save": round(saved_at - began, 1),
+        "seconds_reopen": round(time.monotonic() - saved_at, 1),
+    }
