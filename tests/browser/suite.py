@@ -116,7 +116,9 @@ def browser_tests(LESSONS, part):
         record["views_3d"] = check_3d_views(page, lesson)
         # geolab's live views (tests/browser/views3d.py): each drawn, its labels in the page;
         # one lesson is saved after its live run (onto a copy), compared and reopened
-        record["geolab_views"] = check_geolab_views(page, lesson, LESSON_LABELS.get(lesson, ()))
+        record["geolab_views"] = check_geolab_views(
+            page, lesson, LESSON_LABELS.get(lesson, ()), every=lesson == SAVED_LESSON
+        )
         if lesson == SAVED_LESSON:
             record["saved_and_reopened"] = check_saved_and_reopened(page, lesson)
         # the picture is the scene: every image in the outputs (the 3D views were checked above)

@@ -34,6 +34,13 @@ JS_COUNT = """() => {
     return node.querySelectorAll('.jp-OutputArea-output .geolab-view3d-panels').length;
 }"""
 
+JS_TEXTS = """() => {
+    const node = window.jupyterapp.shell.currentWidget.node;
+    return [...node.querySelectorAll('.jp-OutputArea-output .geolab-view3d-panels')].map(
+        root => [...root.querySelectorAll('.geolab-view3d-label, .geolab-view3d-text')]
+            .map(n => n.textContent));
+}"""
+
 JS_VIEW = """(k) => {
     const node = window.jupyterapp.shell.currentWidget.node;
     const root = node.querySelectorAll('.jp-OutputArea-output .geolab-view3d-panels')[k];
@@ -87,16 +94,20 @@ def _view(page, k, limit=WAIT):
         time.sleep(0.1)
 
 
-def check_geolab_views(page, lesson, labels=()):
-    """Every live view of the current notebook drawn, every panel; ``labels`` among its texts.
+def check_geolab_views(page, lesson, labels=(), every=True):
+    """The live views of the current notebook drawn, every panel; ``labels`` among their texts.
 
-    Returns a record: the number of views, panels, distinct texts, and the most WebGL
-    contexts live at once in the page (views off screen give theirs back).
+    ``every``: each view is scrolled to and read back (about 2 s a view in software WebGL:
+    a new context, its shaders compiled); otherwise the first and the last only (the page of
+    30 views in tests/test_browser_lessons3d.py checks each one). Every view's texts are read.
+    Returns a record: the number of views, panels read back, distinct texts, and the most
+    WebGL contexts live at once in the page (views off screen give theirs back).
     """
     began = time.monotonic()
     n = page.evaluate(JS_COUNT)
-    texts, panels, most = [], 0, 0
-    for k in range(n):
+    texts = [t for view in page.evaluate(JS_TEXTS) for t in view]
+    panels, most = 0, 0
+    for k in range(n) if every else sorted({0, n - 1} if n else set()):
         view = _view(page, k)
         assert view["probe"], f"{lesson}: 3D view {k} has no live WebGL context on screen"
         for j, panel in enumerate(view["probe"]):
@@ -105,7 +116,6 @@ def check_geolab_views(page, lesson, labels=()):
             )
         panels += len(view["probe"])
         most = max(most, view["contexts"])
-        texts.extend(view["texts"])
     missing = [label for label in labels if label not in texts]
     assert not missing, f"{lesson}: labels {missing} not in its views: {sorted(set(texts))}"
     return {

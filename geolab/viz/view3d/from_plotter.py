@@ -279,9 +279,10 @@ def _texts(renderer, prop):
             if text:
                 x = {"left": 0.005, "center": 0.5, "right": 0.995}[h]
                 y = {"bottom": 0.005, "middle": 0.5, "top": 0.995}[v]
-                # VTK scales corner text with the panel, up to about twice the property's size,
-                # and down to fit: "fit" asks the browser to shrink it the same way
-                style = _text_style(tp, scale=2.0)
+                # VTK sizes corner text with the panel (about 1.2 times the property's size in
+                # the course's 720 x 540 windows), and down to fit: "fit" asks the browser to
+                # shrink it the same way
+                style = _text_style(tp, scale=1.2)
                 out.append(dict(style, kind="text", text=text, at=[x, y], h=h, v=v, fit=True))
     elif prop.IsA("vtkTextActor"):
         text = prop.GetInput()
