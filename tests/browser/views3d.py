@@ -111,7 +111,9 @@ def check_geolab_views(page, lesson, labels=(), every=True):
         view = _view(page, k)
         assert view["probe"], f"{lesson}: 3D view {k} has no live WebGL context on screen"
         for j, panel in enumerate(view["probe"]):
-            assert panel["colours"] >= 3 and panel["drawn"] > 0.02, (
+            # a blank panel is one colour with nothing off the background; a thin strip seen
+            # edge on (lesson 9's last view, as in its picture) covers under 1 % of its panel
+            assert panel["colours"] >= 3 and panel["drawn"] > 0.002, (
                 f"{lesson}: 3D view {k}, panel {j} is not drawn: {panel}"
             )
         panels += len(view["probe"])
