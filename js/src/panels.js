@@ -71,9 +71,11 @@ function buildItem(item, disposables) {
   const colors = typed(item.colors, Float32Array);
   const perVertex = colors.length === positions.length && colors.length > 0;
   if (perVertex) geometry.setAttribute("color", new THREE.BufferAttribute(linearColors(colors), 3));
-  const transparent = item.opacity < 1;
+  // WebGL draws every line 1 pixel wide: a thinner VTK line (edges at 0.5) is drawn fainter
+  const opacity = item.kind === "lines" && item.width < 1 ? item.opacity * item.width : item.opacity;
+  const transparent = opacity < 1;
   const common = { color: perVertex ? 0xffffff : srgbColor(item.color), vertexColors: perVertex,
-    transparent, opacity: item.opacity, depthWrite: !transparent };
+    transparent, opacity, depthWrite: !transparent };
   let object;
   if (item.kind === "mesh") {
     geometry.setIndex(new THREE.BufferAttribute(typed(item.faces, Uint32Array), 1));
@@ -113,13 +115,22 @@ function makeCamera(spec) {
   camera.near = Math.max(distance / 1000, 1e-6);
   camera.far = distance * 100;
   camera.userData.scale = spec.scale || 1;
-  // a light at the camera and a key light above it, roughly as VTK's light kit shades
-  const headlight = new THREE.DirectionalLight(0xffffff, 1.3);
-  headlight.position.set(0, 0, 1);
+  return camera;
+}
+
+function lightRig() {
+  // a light at the camera and a key light above it, roughly as VTK's light kit shades; the rig
+  // follows the panel's camera (a camera shared by linked panels can have only one parent)
+  const rig = new THREE.Group();
+  const aim = new THREE.Object3D();
+  const head = new THREE.DirectionalLight(0xffffff, 1.3);
+  head.position.set(0, 0, 1);
   const key = new THREE.DirectionalLight(0xffffff, 1.2);
   key.position.set(-0.4, 1, 0.6);
-  camera.add(headlight, key);
-  return camera;
+  head.target = aim;
+  key.target = aim;
+  rig.add(aim, head, key);
+  return rig;
 }
 
 function axisLabels(axes) {
@@ -210,7 +221,8 @@ export function renderPanels({ model, el }) {
       group = { camera, target: new THREE.Vector3().fromArray(spec.camera.focal), controls: null };
       groups.set(spec.group, group);
     }
-    scene.add(group.camera);
+    const rig = lightRig();
+    scene.add(rig);
     const layer = el_("div", { position: "absolute", overflow: "hidden", pointerEvents: "none" },
       root, "geolab-view3d-panel");
     layer.dataset.panel = String(index);
@@ -236,7 +248,7 @@ export function renderPanels({ model, el }) {
     });
     const textNodes = (spec.texts || []).map((text) => placedText(text, layer));
     const v = spec.viewport;
-    return { spec, scene, group, layer, labels, labelNodes, textNodes, axesLine,
+    return { spec, scene, group, rig, layer, labels, labelNodes, textNodes, axesLine,
       home: { x: v[0], y: 1 - v[3], w: v[2] - v[0], h: v[3] - v[1] }, rect: null, scale: 1 };
   });
   root.dataset.panels = String(panels.length);
@@ -357,6 +369,8 @@ export function renderPanels({ model, el }) {
       renderer.setClearColor(srgbColor(p.spec.background || [1, 1, 1]), 1);
       renderer.clear();
       setProjection(p.group.camera, p);
+      p.rig.position.copy(p.group.camera.position);
+      p.rig.quaternion.copy(p.group.camera.quaternion);
       renderer.render(p.scene, p.group.camera);
     }
     renderer.setScissorTest(false);
