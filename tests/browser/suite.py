@@ -14,6 +14,7 @@ import time
 from pathlib import Path
 
 import pytest
+from _launch import CHROMIUM_ARGS
 
 from .page import (
     JS_CLOSE,
@@ -34,14 +35,6 @@ from .views3d import LESSON_LABELS, SAVED_LESSON, check_geolab_views, check_save
 
 NURBS_LESSON = "notebooks/03_nurbs_curves.ipynb"
 
-CHROMIUM_ARGS = [
-    "--no-sandbox",
-    "--disable-gpu",
-    "--disable-background-networking",
-    "--disable-component-update",
-    "--disable-sync",
-    "--no-first-run",
-]
 LESSON_BUDGET = 30  # seconds; the design's limit for one lesson: reported against, not asserted
 
 
@@ -57,6 +50,22 @@ def lessons_of_part(first, last):
         )
     )
     return sorted(p for p in paths if first <= int(Path(p).name[:2]) <= last)
+
+
+def browser_part(first, last, group):
+    """What the test module of lessons first..last puts into its namespace: ``LESSONS``, its
+    ``pytestmark`` (skipped when no lesson is there; one xdist ``group`` for its server and page)
+    and the tests of :func:`browser_tests`."""
+    lessons = lessons_of_part(first, last)
+    return {
+        "LESSONS": lessons,
+        "pytestmark": [
+            pytest.mark.skipif(not lessons, reason=f"no lessons {first}-{last} in notebooks/"),
+            # one server and one page for the whole module: keep it on one xdist worker
+            pytest.mark.xdist_group(group),
+        ],
+        **browser_tests(lessons, f"lessons{first:02d}-{last:02d}"),
+    }
 
 
 def browser_tests(LESSONS, part):
