@@ -26,8 +26,8 @@ from pathlib import Path
 import pytest
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))  # the helpers in tests/browser/
+from _launch import CHROMIUM_ARGS
 from browser.server import ROOT
-from browser.suite import CHROMIUM_ARGS
 
 pytestmark = pytest.mark.xdist_group("browser-lessons3d")
 

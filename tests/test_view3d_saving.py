@@ -18,16 +18,16 @@ PNG = "iVBORw0KGgo="  # any base64 text: the hook never decodes it
 
 
 def _notebook(view_id="view-1", slider_id="slider-1", state=True):
+    """A live view's output (``view_id`` None: its static form) and a slider's."""
     nb = nbformat.v4.new_notebook()
-    picture = nbformat.v4.new_output(
-        "display_data",
-        data={
-            saving.WIDGET_VIEW: {"model_id": view_id, "version_major": 2, "version_minor": 0},
-            "image/png": PNG,
-            "image/jpeg": "/9j/",
-            "text/plain": "<PIL.Image.Image image mode=RGB size=720x540>",
-        },
-    )
+    data = {
+        "image/png": PNG,
+        "image/jpeg": "/9j/",
+        "text/plain": "<PIL.Image.Image image mode=RGB size=720x540>",
+    }
+    if view_id is not None:
+        data[saving.WIDGET_VIEW] = {"model_id": view_id, "version_major": 2, "version_minor": 0}
+    picture = nbformat.v4.new_output("display_data", data=data)
     slider = nbformat.v4.new_output(
         "display_data",
         data={
@@ -41,7 +41,10 @@ def _notebook(view_id="view-1", slider_id="slider-1", state=True):
     ]
     if state:
         nb.metadata["widgets"] = {
-            saving.WIDGET_STATE: {"state": {view_id: {}, slider_id: {}}, "version_major": 2}
+            saving.WIDGET_STATE: {
+                "state": {i: {} for i in (view_id, slider_id) if i is not None},
+                "version_major": 2,
+            }
         }
     return nb
 
@@ -58,9 +61,9 @@ def test_pictures_stay_and_widget_views_go():
 
 
 def test_a_slider_keeps_the_model_id_on_disk_only_when_otherwise_the_same():
-    on_disk = _notebook(slider_id="committed")
+    on_disk = _notebook(view_id=None, slider_id="committed")
     run = _notebook(slider_id="new-run")
-    assert saving.keep_widget_references(run, on_disk) == 1
+    assert saving.keep_widget_references(run, on_disk) == 1  # the slider; the view has no match
     assert run.cells[1].outputs[0].data[saving.WIDGET_VIEW]["model_id"] == "committed"
     changed = _notebook(slider_id="new-run")
     changed.cells[1].outputs[0].data["text/plain"] = "IntSlider(value=3)"
@@ -70,11 +73,29 @@ def test_a_slider_keeps_the_model_id_on_disk_only_when_otherwise_the_same():
     assert saving.keep_widget_references(edited, on_disk) == 0
 
 
+def test_a_widget_committed_with_its_view_keeps_it(tmp_path):
+    # a lesson may commit a widget's view with its picture (a drag widget): saved after a live
+    # run, the output keeps that form and the committed model id, so git sees no change
+    manager = pytest.importorskip("jupyter_server.services.contents.filemanager")
+    cm = manager.FileContentsManager(root_dir=str(tmp_path))
+    cm.register_pre_save_hook(saving.pre_save_hook)
+    committed = _notebook(view_id="committed-view", slider_id="committed")
+    (tmp_path / "lesson.ipynb").write_text(nbformat.writes(committed))
+    run = json.loads(nbformat.writes(_notebook(view_id="live", slider_id="new-run")))
+    run["metadata"] = json.loads(nbformat.writes(committed))["metadata"]  # JupyterLab keeps it
+    cm.save({"type": "notebook", "content": run}, "lesson.ipynb")
+    saved = json.loads((tmp_path / "lesson.ipynb").read_text())
+    on_disk = json.loads(nbformat.writes(committed))
+    assert [c["outputs"] for c in saved["cells"]] == [c["outputs"] for c in on_disk["cells"]]
+    assert saved["metadata"] == on_disk["metadata"]
+
+
 def test_the_hook_on_a_contents_manager_save(tmp_path):
     manager = pytest.importorskip("jupyter_server.services.contents.filemanager")
     cm = manager.FileContentsManager(root_dir=str(tmp_path))
     cm.register_pre_save_hook(saving.pre_save_hook)
-    (tmp_path / "lesson.ipynb").write_text(nbformat.writes(_notebook(slider_id="committed")))
+    on_disk = _notebook(view_id=None, slider_id="committed")  # a lesson's static picture
+    (tmp_path / "lesson.ipynb").write_text(nbformat.writes(on_disk))
     run = json.loads(nbformat.writes(_notebook(view_id="live", slider_id="new-run")))
     cm.save({"type": "notebook", "content": copy.deepcopy(run)}, "lesson.ipynb")
     saved = json.loads((tmp_path / "lesson.ipynb").read_text())

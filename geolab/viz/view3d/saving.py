@@ -8,9 +8,10 @@ lesson shows as modified in git. This extension registers a ``pre_save`` hook on
 contents manager that, in every output holding both a widget view and a PNG, drops the widget
 view (and that widget's entry in the notebook's saved widget state), so the output on disk is
 the static one: the picture shows without a kernel, and a lesson run live then saved differs
-from the committed one by its execution counts only. An output of a widget without a picture
-(a lesson's slider) that is otherwise the same as the one on disk keeps the model id on disk
-(:func:`keep_widget_references`), so that it neither shows in git nor names a missing model.
+from the committed one by its execution counts only. An output that the file on disk holds as
+a widget view at the same place (a lesson's slider, or a widget committed with its view) keeps
+its form and the model id on disk (:func:`keep_widget_references`), so that it does not show in
+git and names the model the saved widget state holds.
 
 Enable it with ``jupyter_server_config.d`` (``course.py lab`` and the hub put
 ``hub/server`` on ``JUPYTER_CONFIG_PATH``, whose ``jupyter_server_config.d/geolab.json`` lists
@@ -27,18 +28,21 @@ WIDGET_VIEW = "application/vnd.jupyter.widget-view+json"
 WIDGET_STATE = "application/vnd.jupyter.widget-state+json"
 
 
-def keep_pictures(notebook):
+def keep_pictures(notebook, keep=()):
     """Drop the widget view of every output that also holds a PNG, in place.
 
-    ``notebook`` is a notebook as a dict (nbformat 4). Returns the number of outputs changed.
-    The widgets whose views were dropped also leave the notebook's saved widget state (which
-    is dropped when nothing is left in it).
+    ``notebook`` is a notebook as a dict (nbformat 4); outputs in ``keep`` (a collection of
+    ``id()`` of outputs) are left as they are. Returns the number of outputs changed. The
+    widgets whose views were dropped also leave the notebook's saved widget state (which is
+    dropped when nothing is left in it).
     """
     dropped = set()
     for cell in notebook.get("cells", []):
         if cell.get("cell_type") != "code":
             continue
         for output in cell.get("outputs", []):
+            if id(output) in keep:
+                continue
             data = output.get("data")
             if not isinstance(data, dict) or WIDGET_VIEW not in data or "image/png" not in data:
                 continue
@@ -80,7 +84,14 @@ def keep_widget_references(notebook, saved):
     widget view with the same text, the saved reference is kept: the saved widget state
     (committed with the lesson) draws it when no kernel runs. Returns how many were kept.
     """
-    kept = 0
+    return len(_matching_widget_outputs(notebook, saved, restore=True))
+
+
+def _matching_widget_outputs(notebook, saved, restore=False):
+    """The outputs of ``notebook`` that are widget views where ``saved`` has the same widget
+    view output (same cell source and place, same keys and text); with ``restore``, each gets
+    the saved model id. Returns the set of their ``id()``."""
+    matched = set()
     old_cells = saved.get("cells", [])
     for k, cell in enumerate(notebook.get("cells", [])):
         if cell.get("cell_type") != "code" or k >= len(old_cells):
@@ -98,10 +109,10 @@ def keep_widget_references(notebook, saved):
                 continue
             if _text(new_data.get("text/plain")) != _text(old_data.get("text/plain")):
                 continue
-            if new_data[WIDGET_VIEW] != old_data[WIDGET_VIEW]:
+            matched.add(id(new_output))
+            if restore:
                 new_data[WIDGET_VIEW] = old_data[WIDGET_VIEW]
-                kept += 1
-    return kept
+    return matched
 
 
 def _saved_notebook(contents_manager, path):
@@ -126,9 +137,12 @@ def pre_save_hook(model, path=None, contents_manager=None, **kwargs):
     against the copy on disk, on a notebook being saved."""
     if model.get("type") != "notebook" or not isinstance(model.get("content"), dict):
         return
-    changed = keep_pictures(model["content"])
     saved = _saved_notebook(contents_manager, path)
+    # outputs the file on disk holds as widget views at the same place stay so, with its
+    # model ids (a lesson's committed form); elsewhere a picture replaces a widget view
+    matched = set() if saved is None else _matching_widget_outputs(model["content"], saved)
     kept = 0 if saved is None else keep_widget_references(model["content"], saved)
+    changed = keep_pictures(model["content"], keep=matched)
     if (changed or kept) and contents_manager is not None:
         contents_manager.log.debug(
             "geolab: %s saved with the static pictures of %d live views (%d widget references "
