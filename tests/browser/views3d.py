@@ -154,14 +154,21 @@ def check_saved_and_reopened(page, lesson):
     page.evaluate(JS_SAVE_AS, path)
     committed = json.loads((ROOT / lesson).read_text())
     saved = json.loads(copy.read_text())
-    widget_views = [
-        o
-        for c in saved["cells"]
-        for o in c.get("outputs", [])
-        if "application/vnd.jupyter.widget-view+json" in o.get("data", {})
-        and "image/png" in o.get("data", {})
-    ]
-    assert not widget_views, f"{lesson}: {len(widget_views)} saved views kept their widget"
+
+    def widget_pictures(notebook):
+        return sum(
+            "application/vnd.jupyter.widget-view+json" in o.get("data", {})
+            and "image/png" in o.get("data", {})
+            for c in notebook["cells"]
+            for o in c.get("outputs", [])
+        )
+
+    # the live views' outputs are saved as pictures; a widget the lesson commits with its view
+    # (a drag widget) keeps it
+    assert widget_pictures(saved) == widget_pictures(committed), (
+        f"{lesson}: {widget_pictures(saved)} saved outputs hold a widget view and a picture, "
+        f"the committed lesson {widget_pictures(committed)}"
+    )
     differ = [
         k
         for k, (a, b) in enumerate(
