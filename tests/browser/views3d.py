@@ -129,13 +129,35 @@ def check_geolab_views(page, lesson, labels=(), every=True):
     }
 
 
+def _text(value):
+    return "".join(value) if isinstance(value, list) else value
+
+
+def _coalesced(outputs):
+    """Consecutive stream outputs of one name joined into one, as JupyterLab shows and saves
+    them (nbclient, which executes the committed lessons, may keep them apart)."""
+    out = []
+    for output in outputs:
+        if (
+            output.get("output_type") == "stream"
+            and out
+            and out[-1].get("output_type") == "stream"
+            and out[-1].get("name") == output.get("name")
+        ):
+            out[-1] = dict(out[-1], text=_text(out[-1]["text"]) + _text(output["text"]))
+        else:
+            out.append(dict(output, text=_text(output["text"])) if "text" in output else output)
+    return out
+
+
 def _normalised(notebook):
     """A notebook without what a run always changes: execution counts (and the cell timings
-    that the suite's JupyterLab records, which a student's does not)."""
+    that the suite's JupyterLab records, which a student's does not), streams coalesced."""
     for cell in notebook["cells"]:
         if cell["cell_type"] == "code":
             cell["execution_count"] = None
-            for output in cell.get("outputs", []):
+            cell["outputs"] = _coalesced(cell.get("outputs", []))
+            for output in cell["outputs"]:
                 if "execution_count" in output:
                     output["execution_count"] = None
         cell.get("metadata", {}).pop("execution", None)
