@@ -210,9 +210,11 @@ def check_saved_and_reopened(page, lesson):
         if len(loaded) >= len(media["images"]) > 0 or time.monotonic() > deadline:
             break
         time.sleep(0.2)
+    # every picture saved on its own shows; an output the lesson commits as a widget view with
+    # a picture (its drag widget) is drawn by JupyterLab from the saved widget state instead
     pictures = sum(
         "image/png" in o.get("data", {}) for c in committed["cells"] for o in c.get("outputs", [])
-    )
+    ) - widget_pictures(committed)
     page.evaluate(JS_DISPOSE)
     page.evaluate(JS_ACTIVATE, lesson)
     assert not opened["kernel"], f"{lesson} reopened with a kernel: not the check meant"
@@ -223,6 +225,7 @@ def check_saved_and_reopened(page, lesson):
     )
     return {
         "pictures_reopened": len(loaded),
+        "widget_views_with_pictures": widget_pictures(committed),
         "cells_compared": len(committed["cells"]),
         "seconds_save": round(saved_at - began, 1),
         "seconds_reopen": round(time.monotonic() - saved_at, 1),
