@@ -19,6 +19,7 @@ import { FramePacer, MeshDelta, RequestPacer, typedCopy, typedView, uploadRanges
   from "./transport.js";
 import { ReadbackDisplay, wantsReadback } from "./display.js";
 import { installGizmo } from "./gizmo.js";
+import { renderPanels } from "./panels.js";
 
 const MAX_IN_FLIGHT = 1;
 const ANSWER_TIMEOUT_MS = 10000; // a lost answer (kernel restarted) must not freeze the drag
@@ -43,6 +44,8 @@ function el_(tag, style, parent) {
 }
 
 function render({ model, el }) {
+  // a whole pyvista scene (geolab.viz.view3d.from_plotter): its panels are drawn by panels.js
+  if ((model.get("panels") || []).length) return renderPanels({ model, el });
   const root = el_("div", { position: "relative", width: "100%", overflow: "hidden",
     background: "#ffffff", border: "1px solid #d0d0d0", boxSizing: "border-box" }, el);
   root.className = "geolab-view3d";

@@ -1,0 +1,162 @@
+"""A Jupyter server extension: a saved notebook keeps the pictures of its live views.
+
+A live 3D view's output holds a widget reference (``application/vnd.jupyter.widget-view+json``)
+next to the scene's static picture (``image/png``, and ``image/jpeg`` and ``text/plain`` as
+pyvista's static backend writes them: :mod:`geolab.viz.view3d.from_plotter`). Saved as it is,
+the notebook reopened without a kernel reads "model not found" where the widget was, and each
+lesson shows as modified in git. This extension registers a ``pre_save`` hook on the server's
+contents manager that, in every output holding both a widget view and a PNG, drops the widget
+view (and that widget's entry in the notebook's saved widget state), so the output on disk is
+the static one: the picture shows without a kernel, and a lesson run live then saved differs
+from the committed one by its execution counts only. An output that the file on disk holds as
+a widget view at the same place (a lesson's slider, or a widget committed with its view) keeps
+its form and the model id on disk (:func:`keep_widget_references`), so that it does not show in
+git and names the model the saved widget state holds.
+
+Enable it with ``jupyter_server_config.d`` (``course.py lab`` and the hub put
+``hub/server`` on ``JUPYTER_CONFIG_PATH``, whose ``jupyter_server_config.d/geolab.json`` lists
+it), or in a server's configuration::
+
+    c.ServerApp.jpserver_extensions = {"geolab.viz.view3d.saving": True}
+"""
+
+from __future__ import annotations
+
+__all__ = ["keep_pictures", "keep_widget_references", "pre_save_hook"]
+
+WIDGET_VIEW = "application/vnd.jupyter.widget-view+json"
+WIDGET_STATE = "application/vnd.jupyter.widget-state+json"
+
+
+def keep_pictures(notebook, keep=()):
+    """Drop the widget view of every output that also holds a PNG, in place.
+
+    ``notebook`` is a notebook as a dict (nbformat 4); outputs in ``keep`` (a collection of
+    ``id()`` of outputs) are left as they are. Returns the number of outputs changed. The
+    widgets whose views were dropped also leave the notebook's saved widget state (which is
+    dropped when nothing is left in it).
+    """
+    dropped = set()
+    for cell in notebook.get("cells", []):
+        if cell.get("cell_type") != "code":
+            continue
+        for output in cell.get("outputs", []):
+            if id(output) in keep:
+                continue
+            data = output.get("data")
+            if not isinstance(data, dict) or WIDGET_VIEW not in data or "image/png" not in data:
+                continue
+            view = data.pop(WIDGET_VIEW)
+            if isinstance(view, dict) and "model_id" in view:
+                dropped.add(view["model_id"])
+            metadata = output.get("metadata")
+            if isinstance(metadata, dict):
+                metadata.pop(WIDGET_VIEW, None)
+    widgets = notebook.get("metadata", {}).get("widgets")
+    if dropped and isinstance(widgets, dict) and isinstance(widgets.get(WIDGET_STATE), dict):
+        state = widgets[WIDGET_STATE].get("state")
+        if isinstance(state, dict):
+            for model_id in dropped:
+                state.pop(model_id, None)
+            if not state:
+                del widgets[WIDGET_STATE]
+        if not widgets:
+            del notebook["metadata"]["widgets"]
+    return len(dropped)
+
+
+def _text(value):
+    # on disk nbformat stores multi-line text as a list of lines; the browser sends one string
+    return "".join(value) if isinstance(value, list) else value
+
+
+def _source(cell):
+    return _text(cell.get("source", ""))
+
+
+def keep_widget_references(notebook, saved):
+    """Give widget outputs that are the same as the saved ones their saved model ids, in place.
+
+    A widget without a picture (a slider) gets a new model id at every run, so a lesson run
+    and saved would differ from its committed copy in those ids, and its reference would name
+    a model that no saved widget state holds. Where a code cell has the same source as the
+    cell at the same place in ``saved`` (the notebook on disk), and an output there is a
+    widget view with the same text, the saved reference is kept: the saved widget state
+    (committed with the lesson) draws it when no kernel runs. Returns how many were kept.
+    """
+    return len(_matching_widget_outputs(notebook, saved, restore=True))
+
+
+def _matching_widget_outputs(notebook, saved, restore=False):
+    """The outputs of ``notebook`` that are widget views where ``saved`` has the same widget
+    view output (same cell source and place, same keys and text); with ``restore``, each gets
+    the saved model id. Returns the set of their ``id()``."""
+    matched = set()
+    old_cells = saved.get("cells", [])
+    for k, cell in enumerate(notebook.get("cells", [])):
+        if cell.get("cell_type") != "code" or k >= len(old_cells):
+            continue
+        old = old_cells[k]
+        if old.get("cell_type") != "code" or _source(old) != _source(cell):
+            continue
+        for new_output, old_output in zip(cell.get("outputs", []), old.get("outputs", [])):
+            new_data, old_data = new_output.get("data"), old_output.get("data")
+            if not (isinstance(new_data, dict) and isinstance(old_data, dict)):
+                continue
+            if WIDGET_VIEW not in new_data or WIDGET_VIEW not in old_data:
+                continue
+            if set(new_data) != set(old_data):
+                continue
+            if _text(new_data.get("text/plain")) != _text(old_data.get("text/plain")):
+                continue
+            matched.add(id(new_output))
+            if restore:
+                new_data[WIDGET_VIEW] = old_data[WIDGET_VIEW]
+    return matched
+
+
+def _saved_notebook(contents_manager, path):
+    """The notebook on disk at ``path`` as a dict, or None (read directly: the server's
+    contents manager is asynchronous, and a hook runs synchronously)."""
+    import json
+    import os
+
+    try:
+        if hasattr(contents_manager, "_get_os_path"):
+            os_path = contents_manager._get_os_path(path)
+        else:
+            os_path = os.path.join(contents_manager.root_dir, path)
+        with open(os_path, encoding="utf-8") as file:
+            return json.load(file)
+    except Exception:  # no such file yet, unreadable, not a notebook: nothing to keep
+        return None
+
+
+def pre_save_hook(model, path=None, contents_manager=None, **kwargs):
+    """The contents manager's hook: :func:`keep_pictures`, then :func:`keep_widget_references`
+    against the copy on disk, on a notebook being saved."""
+    if model.get("type") != "notebook" or not isinstance(model.get("content"), dict):
+        return
+    saved = _saved_notebook(contents_manager, path)
+    # outputs the file on disk holds as widget views at the same place stay so, with its
+    # model ids (a lesson's committed form); elsewhere a picture replaces a widget view
+    matched = set() if saved is None else _matching_widget_outputs(model["content"], saved)
+    kept = 0 if saved is None else keep_widget_references(model["content"], saved)
+    changed = keep_pictures(model["content"], keep=matched)
+    if (changed or kept) and contents_manager is not None:
+        contents_manager.log.debug(
+            "geolab: %s saved with the static pictures of %d live views (%d widget references "
+            "kept)",
+            path,
+            changed,
+            kept,
+        )
+
+
+def _jupyter_server_extension_points():
+    return [{"module": "geolab.viz.view3d.saving"}]
+
+
+def _load_jupyter_server_extension(serverapp):
+    serverapp.contents_manager.register_pre_save_hook(pre_save_hook)
+    serverapp.log.info("geolab: notebooks are saved with the static pictures of live views")
