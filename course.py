@@ -8,6 +8,8 @@
     python3 course.py test --quick   # the quick tier: no browser, no nbval, no kernels (< 1 min)
     python3 course.py lint     # ruff (lint and format check) and mypy, as CI runs them
     python3 course.py freeze   # developers: rewrite constraints.txt from the .venv's versions
+    python3 course.py execute [NOTEBOOK...]   # developers: re-run lessons (all by default) and
+                               # save them as committed (pictures for 3D views, no timing)
     python3 course.py site     # build the course website into build/site (offline, no kernel)
     python3 course.py links    # print the Binder and nbgitpuller links of the published course
 
@@ -435,6 +437,14 @@ def lint(args):
     say("lint, format and type checks passed")
 
 
+def execute(args):
+    """Developers: run lessons top to bottom, headless, and save them as the course commits them."""
+    ensure_venv()
+    ensure_installed("test")
+    names = list(args) or sorted(str(p) for p in (ROOT / "notebooks").glob("[01][0-9]_*.ipynb"))
+    run([venv_python(), "-m", "geolab.viz.view3d.saving"] + names, cwd=ROOT)
+
+
 # -- the website and the public links --------------------------------------------------------
 SITE_DIR = ROOT / "site"
 SITE_OUT = ROOT / "build" / "site"
@@ -602,6 +612,7 @@ def main(argv):
         "test": test,
         "lint": lint,
         "freeze": freeze,
+        "execute": execute,
         "site": site,
         "links": links,
     }

@@ -196,15 +196,6 @@ JS_ECHO = """async ([k, count]) => {
     return await root.geolabEcho(count);
 }"""
 
-JS_RUN = """async (code) => {
-    const k = window.jupyterapp.shell.currentWidget.sessionContext.session.kernel;
-    const f = k.requestExecute({code});
-    let out = '';
-    f.onIOPub = m => { if (m.header.msg_type === 'stream') out += m.content.text; };
-    await f.done;
-    return out;
-}"""
-
 
 def _quantile(values, q):
     values = sorted(values)
@@ -252,6 +243,8 @@ def _wait_view(page, k, limit=300):
 
 
 def _drag(page, k, n, path, seconds):
+    from browser.page import JS_RUN
+
     page.evaluate(JS_RUN, f"begin({n}, {path!r})")
     page.locator(".geolab-view3d canvas").nth(k).scroll_into_view_if_needed()
     time.sleep(0.5)

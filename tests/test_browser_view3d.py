@@ -21,7 +21,6 @@ import os
 import re
 import secrets
 import shutil
-import signal
 import subprocess
 import sys
 import time
@@ -31,8 +30,8 @@ from pathlib import Path
 import pytest
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))  # the helpers in tests/browser/
-from browser.page import JS_CLEAR_AND_RUN, JS_OPEN, VIEWPORT, wait_for_run
-from browser.server import ARTIFACTS, ROOT, Lab, free_port
+from browser.page import JS_CLEAR_AND_RUN, JS_OPEN, JS_RUN, VIEWPORT, wait_for_run
+from browser.server import ARTIFACTS, ROOT, Lab, free_port, stop_group
 from browser.suite import CHROMIUM_ARGS
 
 pytestmark = pytest.mark.xdist_group("browser-view3d")
@@ -99,16 +98,6 @@ JS_VIEW = """() => {
             picked: root.dataset.picked || null, updates: s.updates, sent: s.sent,
             frames: s.frames, latencies: s.latencies.slice(), dropped: s.dropped,
             answered: s.answered, maxInFlight: s.maxInFlight};
-}"""
-
-
-JS_RUN = """async (code) => {
-    const k = window.jupyterapp.shell.currentWidget.sessionContext.session.kernel;
-    const f = k.requestExecute({code});
-    let out = '';
-    f.onIOPub = m => { if (m.header.msg_type === 'stream') out += m.content.text; };
-    await f.done;
-    return out;
 }"""
 
 
@@ -622,13 +611,7 @@ class _PlainServer:
         raise AssertionError(f"jupyter_server did not answer within {WAIT} s")
 
     def stop(self):
-        if self.process.poll() is None:
-            os.killpg(self.process.pid, signal.SIGTERM)
-            try:
-                self.process.wait(timeout=15)
-            except subprocess.TimeoutExpired:
-                os.killpg(self.process.pid, signal.SIGKILL)
-                self.process.wait()
+        stop_group(self.process)
         self.log.close()
 
 

@@ -135,6 +135,16 @@ JS_OVERFLOW = """() => {
     return {problems, widgets: node.querySelectorAll('.jp-OutputArea-output .jupyter-widgets').length};
 }"""
 
+# run code in the current notebook's kernel; resolves to what it printed
+JS_RUN = """async (code) => {
+    const k = window.jupyterapp.shell.currentWidget.sessionContext.session.kernel;
+    const f = k.requestExecute({code});
+    let out = '';
+    f.onIOPub = m => { if (m.header.msg_type === 'stream') out += m.content.text; };
+    await f.done;
+    return out;
+}"""
+
 JS_CLOSE = """async () => {
     const widget = window.jupyterapp.shell.currentWidget;
     await widget.sessionContext.shutdown();

@@ -55,6 +55,18 @@ def free_port():
         return s.getsockname()[1]
 
 
+def stop_group(process, grace=15):
+    """End a process started with ``start_new_session=True`` and everything it started:
+    SIGTERM to its group, then SIGKILL after ``grace`` seconds."""
+    if process.poll() is None:
+        os.killpg(process.pid, signal.SIGTERM)
+        try:
+            process.wait(timeout=grace)
+        except subprocess.TimeoutExpired:
+            os.killpg(process.pid, signal.SIGKILL)
+            process.wait()
+
+
 class Lab:
     """A JupyterLab server started with course.py, and one Chromium page on it."""
 
@@ -138,11 +150,5 @@ class Lab:
             return None
 
     def stop(self):
-        if self.process.poll() is None:
-            os.killpg(self.process.pid, signal.SIGTERM)  # course.py and the jupyter it started
-            try:
-                self.process.wait(timeout=15)
-            except subprocess.TimeoutExpired:
-                os.killpg(self.process.pid, signal.SIGKILL)
-                self.process.wait()
+        stop_group(self.process)  # course.py and the jupyter it started
         self.log.close()

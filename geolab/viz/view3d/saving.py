@@ -22,7 +22,7 @@ it), or in a server's configuration::
 
 from __future__ import annotations
 
-__all__ = ["keep_pictures", "keep_widget_references", "pre_save_hook"]
+__all__ = ["committed_form", "execute", "keep_pictures", "keep_widget_references", "pre_save_hook"]
 
 WIDGET_VIEW = "application/vnd.jupyter.widget-view+json"
 WIDGET_STATE = "application/vnd.jupyter.widget-state+json"
@@ -153,6 +153,74 @@ def pre_save_hook(model, path=None, contents_manager=None, **kwargs):
         )
 
 
+def committed_form(notebook):
+    """Put an executed lesson into the form the course commits, in place; returns it.
+
+    - every output holding a widget view and a PNG keeps the PNG only (:func:`keep_pictures`):
+      reopened without a kernel it shows the scene, and after a live run the pre-save hook
+      gives the same form back, so git stays clean;
+    - no saved widget state carries an anywidget's ES module (``_esm``: about 0.6 MB each, the
+      whole bundle), which no saved picture needs;
+    - consecutive stream outputs of one name are joined, as JupyterLab joins them on saving;
+    - no cell keeps timing metadata.
+    """
+    keep_pictures(notebook)
+    widgets = notebook.get("metadata", {}).get("widgets", {})
+    state = widgets.get(WIDGET_STATE, {}).get("state", {})
+    for model_id in [k for k, v in state.items() if "_esm" in v.get("state", {})]:
+        del state[model_id]
+    for cell in notebook.get("cells", []):
+        cell.get("metadata", {}).pop("execution", None)
+        if cell.get("cell_type") != "code":
+            continue
+        joined = []
+        for output in cell.get("outputs", []):
+            last = joined[-1] if joined else None
+            if (
+                output.get("output_type") == "stream"
+                and last is not None
+                and last.get("output_type") == "stream"
+                and last.get("name") == output.get("name")
+            ):
+                last["text"] = _text(last["text"]) + _text(output["text"])
+            else:
+                joined.append(output)
+        cell["outputs"] = joined
+    return notebook
+
+
+def execute(path, timeout=900):
+    """Run the lesson at ``path`` top to bottom in a fresh kernel, headless (the settings of
+    the tests and the saved outputs), and save it in :func:`committed_form`.
+
+    ``python -m geolab.viz.view3d.saving NOTEBOOK...`` (or ``python3 course.py execute``) does
+    this for each notebook named.
+    """
+    import os
+    from pathlib import Path
+
+    import nbformat
+    from nbclient import NotebookClient
+
+    from geolab._headless import headless_environ
+
+    path = Path(path)
+    if path.suffix != ".ipynb" or not path.is_file():
+        raise ValueError(f"path must be an existing .ipynb notebook, got {str(path)!r}")
+    os.environ.update(headless_environ(override=True))  # the kernel inherits them
+    nb = nbformat.read(path, as_version=4)
+    client = NotebookClient(
+        nb,
+        timeout=timeout,
+        kernel_name="python3",
+        record_timing=False,
+        resources={"metadata": {"path": str(path.parent)}},
+    )
+    client.execute()
+    committed_form(nb)
+    nbformat.write(nb, path)
+
+
 def _jupyter_server_extension_points():
     return [{"module": "geolab.viz.view3d.saving"}]
 
@@ -160,3 +228,11 @@ def _jupyter_server_extension_points():
 def _load_jupyter_server_extension(serverapp):
     serverapp.contents_manager.register_pre_save_hook(pre_save_hook)
     serverapp.log.info("geolab: notebooks are saved with the static pictures of live views")
+
+
+if __name__ == "__main__":
+    import sys
+
+    for name in sys.argv[1:]:
+        print(f"executing {name}", flush=True)
+        execute(name)
