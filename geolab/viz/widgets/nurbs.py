@@ -270,8 +270,8 @@ class WeightSliders(CurveControl):
         plot.style_axes(
             ax_b,
             xlabel=r"$u$",
-            ylabel=rf"$R_{{j,{p}}}(u)$",
-            title=rf"$R_{{j,{p}}}=w_j N_{{j,{p}}}\,/\,\sum_\ell w_\ell N_{{\ell,{p}}}$",
+            ylabel=rf"$\tilde N_{{j,{p}}}(u)$",
+            title=rf"$\tilde N_{{j,{p}}}=w_j N_{{j,{p}}}\,/\,\sum_{{i'}} w_{{i'}} N_{{i',{p}}}$",
         )
         legend = ax_b.legend(loc="upper right", fontsize=7, ncol=2, framealpha=0.9)
         for line in legend.get_lines():  # the bold line changes with the slider; not its key
