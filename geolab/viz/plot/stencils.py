@@ -135,7 +135,7 @@ def plot_loop_stencil(kind, n=6, rule="warren", ax=None, title=None):
             )
         _dot(ax, (0, 0), NEW_COLOR, size=70)
         ax.annotate(
-            "$v_e'$",
+            "$x_e'$",
             (0, 0),
             xytext=(0, 12),
             textcoords="offset points",
@@ -144,7 +144,7 @@ def plot_loop_stencil(kind, n=6, rule="warren", ax=None, title=None):
             fontsize=12,
             color=STYLE["textcolor"],
         )
-        default = "new vertex $v_e'$ on an interior edge $e = (a, b)$"
+        default = "new vertex $x_e'$ on an interior edge $e = (a, b)$"
     elif kind == "vertex":
         beta = float(loop_beta(n, rule))
         t = 2 * np.pi * np.arange(n) / n + np.pi / 2

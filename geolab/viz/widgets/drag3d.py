@@ -193,7 +193,7 @@ class LoopControlDrag(View3DControl):
         self.V = V
         self.report = {"index": int(k), "changed": changed, "support": int(self.S[:, k].nnz)}
         self._say(
-            f"v_{k} moved {np.linalg.norm(position - self.rest[k]):.3f} from rest; {changed} of "
+            f"x_{k} moved {np.linalg.norm(position - self.rest[k]):.3f} from rest; {changed} of "
             f"{len(V)} vertices of level {self.steps} moved (column {k} of S_{self.steps} has "
             f"{self.report['support']} nonzeros)"
         )
