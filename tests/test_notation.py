@@ -13,9 +13,10 @@ What counts as one meaning: ``MEANINGS`` below gives, for every key that appears
 lesson, a regular expression that each lesson's description of it must contain (the same meaning
 in the lessons' different words). A key listed by two lessons and missing from ``MEANINGS`` fails,
 so a new shared letter has to be stated here once. ``NOTES_OWN`` holds the one letter the lecture
-notes themselves give two meanings; ``PENDING`` the clashes that only a code cell of a lesson can
-remove (a printed label or a figure), each with the cell that holds it; the test fails as soon as
-one of them is resolved, so the entry is removed with it.
+notes themselves give two meanings; ``NOTES_AND_DESIGN`` the one letter the notes and the course
+design give two meanings, told apart in every lesson by how it is written: a function with its
+arguments, S(u, v), a matrix without, S V (read from the markdown maths, the code spans and the
+printed outputs).
 """
 
 from __future__ import annotations
@@ -89,40 +90,14 @@ MEANINGS: dict[str, str] = {
 # the notes themselves use N for the basis functions N_{i,p} and for the one-ring N_i
 NOTES_OWN: dict[str, set[str]] = {"N_": {"basis function", "one-ring"}}
 
-# Clashes that only a code cell can remove: in this change lessons 5, 7, 9 and 10 were edited in
-# their markdown only, and these letters are printed by their code cells (cell indices as in the
-# notebooks). key -> (the lessons it clashes between, what keeps it there and the proposed fix).
-PENDING: dict[str, tuple[set[int], str]] = {
-    "S": (
-        {5, 6, 7},
-        "the surface S(u, v) (the notes') is printed by lesson 5 (cells 6, 8, 15, 22, and the title "
-        "of cell 10); the subdivision matrix S by lesson 7 (cells 14-65: 'row i of S', S_loc)",
-    ),
-    "T": (
-        {7, 9},
-        "lesson 7 prints the tangent masks as 'T' (cell 46), lesson 9 the stacked targets "
-        "('μ² Π^T T', cell 26)",
-    ),
-    "v_": (
-        {5, 7},
-        "lesson 7 prints vertex positions v_a + v_b = v_o1 + v_o2 (cell 17), v_i^l - v_i^inf "
-        "(cell 43), against lesson 5's knots and samples v_j, v_s; lessons 8-9 write x_i",
-    ),
-    "\\mu": (
-        {9, 10},
-        "lesson 9 prints the handles' weight μ (cells 17, 26); lesson 10 prints the taper rate "
-        "'mu' ('sigma(z) = 1 + mu z', cells 18, 41, 47)",
-    ),
-    "n": (
-        {2, 10},
-        "lesson 10 prints a normal as n ('the wrong rule J n', cell 41); n + 1 counts control "
-        "points in lessons 2-6 (and lessons 7-8 write normals ν)",
-    ),
-    "K": (
-        {8, 9},
-        "lesson 8's Gaussian curvature K; lesson 9 prints its normal-equation matrix as "
-        "'K_rigid' (cell 26)",
-    ),
+# The one letter the lecture notes and the course design (COURSE.md) give two meanings, kept apart
+# by how it is written. The notes write the surface S(u, v) (lesson 5); the design fixes S for the
+# subdivision operator, so that code reads as the notes' formulas (`V1 = S @ V`; `loop_matrix`
+# returns S; lessons 6 and 7). A function is always written with its arguments, S(u, v), S(u_r, v_s)
+# (its partial derivatives are S_u, S_v and ∂S/∂u, other keys); a matrix never is: S V, S @ V.
+# key -> ((the word of its meaning as a function, the lessons), (as a matrix, the lessons))
+NOTES_AND_DESIGN: dict[str, tuple[tuple[str, set[int]], tuple[str, set[int]]]] = {
+    "S": (("surface", {5}), ("matrix", {6, 7})),
 }
 
 ACCENTS = ("bar", "hat", "tilde", "check", "dot", "vec")
@@ -258,16 +233,11 @@ def test_letters_are_read_as_the_course_writes_them() -> None:
 
 def test_one_meaning_per_letter() -> None:
     found = clashes(LESSONS)
-    for key, (lessons, where) in PENDING.items():
-        assert key in found and set(found[key]) >= lessons, (
-            f"the clash of {key!r} ({where}) is resolved: remove it from PENDING"
-        )
-    for key in NOTES_OWN:
+    for key in (*NOTES_OWN, *NOTES_AND_DESIGN):
         found.pop(key, None)
-    unexpected = {key: found[key] for key in found if key not in PENDING}
-    assert not unexpected, "letters with two meanings across the lessons:\n" + "\n".join(
+    assert not found, "letters with two meanings across the lessons:\n" + "\n".join(
         f"  {key}: " + "; ".join(f"lesson {n}: {m}" for n, m in sorted(v.items()))
-        for key, v in sorted(unexpected.items())
+        for key, v in sorted(found.items())
     )
 
 
@@ -306,4 +276,63 @@ def test_lessons_name_the_exercises_by_their_titles() -> None:
             for stem in re.findall(r"exercises/lesson\d\d/(\w+)\.ipynb", cell.source):
                 assert f"Exercise {titles[stem]}" in cell.source, (
                     f"{path.name}, cell {index} links {stem} without its title, Exercise {titles[stem]}"
+                )
+
+
+def written(path: Path) -> list[tuple[str, str]]:
+    """(where, text) for the markdown maths, the code spans and the printed outputs of a lesson."""
+    out = []
+    for index, cell in enumerate(nbformat.read(path, as_version=4).cells):
+        if cell.cell_type == "markdown":
+            for match in re.finditer(r"\$\$?[^$]+\$\$?|`[^`]+`", cell.source):
+                out.append((f"{path.name}, cell {index}", match.group(0)))
+        for output in cell.get("outputs", []):
+            text = output.get("text", "") or output.get("data", {}).get("text/plain", "")
+            out.append((f"{path.name}, cell {index} (output)", "".join(text)))
+    return out
+
+
+def uses(key: str, text: str) -> list[str]:
+    """The standalone uses of a capital letter in text, each as the few characters that follow it
+    (S_u, S_loc, ``S_grid`` and ∂S/∂u are not uses of S)."""
+    text = text.replace("\\partial " + key, " ")
+    pattern = r"(?<![A-Za-z\\_])" + key + r"(?![A-Za-z_0-9])(?=(.{0,30}))"
+    return [match.group(1) for match in re.finditer(pattern, text, re.DOTALL)]
+
+
+def with_arguments(after: str) -> bool:
+    """Whether a letter followed by ``after`` is a function of parameters: S(u, v), S(u_r, v_s),
+    S(3.5, 3.25), S(u): an argument list with a comma, or a parameter u or v. A matrix times a
+    bracketed factor, S (V A^T) or S(V + 1 t^T), is a product, not a list of arguments."""
+    return re.match(r"\(\s*(?:[uv](?![A-Za-z])|[^()]*,)", after) is not None
+
+
+def test_letters_are_found_as_the_lessons_write_them() -> None:
+    found = uses("S", r"$S(u, v)$, $S_u \times S_v$, $\partial S / \partial u$, $S(u_r, v_s)$")
+    assert [with_arguments(a) for a in found] == [True, True]
+    found = uses("S", "`S @ V`, row i of S: and `S_grid.reshape`, NURBS(, $S(V + \\mathbf 1 t)$")
+    assert [with_arguments(a) for a in found] == [False, False, False]
+    assert [with_arguments(a) for a in uses("S", "`S.reshape(-1, 3)`, S(3.5, 3.25)")] == [False, True]
+
+
+@pytest.mark.parametrize("key", sorted(NOTES_AND_DESIGN))
+def test_the_notes_and_design_double_meaning_is_kept_apart(key: str) -> None:
+    (function, function_lessons), (matrix, matrix_lessons) = NOTES_AND_DESIGN[key]
+    by_lesson = course_table(LESSONS)[key]
+    assert set(by_lesson) == function_lessons | matrix_lessons, (key, sorted(by_lesson))
+    for lesson, meaning in by_lesson.items():
+        word = function if lesson in function_lessons else matrix
+        assert word in meaning, (key, lesson, meaning)
+    for path in LESSONS:
+        lesson = int(path.name[:2])
+        for where, text in written(path) if lesson in function_lessons | matrix_lessons else []:
+            after = uses(key, text)
+            if lesson in function_lessons:
+                assert all(with_arguments(a) for a in after), (
+                    f"{where}: the {function} {key} written without its arguments: {text[:120]!r}"
+                )
+            else:
+                assert not any(with_arguments(a) for a in after), (
+                    f"{where}: the {matrix} {key} written with arguments, as lesson "
+                    f"{min(function_lessons)}'s {function}: {text[:120]!r}"
                 )
