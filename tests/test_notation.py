@@ -94,7 +94,8 @@ NOTES_OWN: dict[str, set[str]] = {"N_": {"basis function", "one-ring"}}
 # by how it is written. The notes write the surface S(u, v) (lesson 5); the design fixes S for the
 # subdivision operator, so that code reads as the notes' formulas (`V1 = S @ V`; `loop_matrix`
 # returns S; lessons 6 and 7). A function is always written with its arguments, S(u, v), S(u_r, v_s)
-# (its partial derivatives are S_u, S_v and ∂S/∂u, other keys); a matrix never is: S V, S @ V.
+# (its partial derivatives are S_u, S_v and ∂S/∂u, other keys); a matrix is never a function of
+# parameters: S V, S @ V (S(V + 1 t^T) is a product with a bracketed factor, not a list of arguments).
 # key -> ((the word of its meaning as a function, the lessons), (as a matrix, the lessons))
 NOTES_AND_DESIGN: dict[str, tuple[tuple[str, set[int]], tuple[str, set[int]]]] = {
     "S": (("surface", {5}), ("matrix", {6, 7})),
@@ -312,7 +313,8 @@ def test_letters_are_found_as_the_lessons_write_them() -> None:
     assert [with_arguments(a) for a in found] == [True, True]
     found = uses("S", "`S @ V`, row i of S: and `S_grid.reshape`, NURBS(, $S(V + \\mathbf 1 t)$")
     assert [with_arguments(a) for a in found] == [False, False, False]
-    assert [with_arguments(a) for a in uses("S", "`S.reshape(-1, 3)`, S(3.5, 3.25)")] == [False, True]
+    found = uses("S", "`S.reshape(-1, 3)`, S(3.5, 3.25)")
+    assert [with_arguments(a) for a in found] == [False, True]
 
 
 @pytest.mark.parametrize("key", sorted(NOTES_AND_DESIGN))
