@@ -17,7 +17,7 @@ import numpy as np
 
 from ...checks import as_index
 from .curves import plot_control_polygon, plot_curve
-from .style import STYLE, _figure_for, _legend, color, ring, sample_count, style_axes
+from .style import STYLE, _basis_axes, _figure_for, _legend, color, ring, sample_count, style_axes
 
 if TYPE_CHECKING:
     from collections.abc import Sequence
@@ -27,6 +27,16 @@ if TYPE_CHECKING:
 
     from ...splines._curve import Curve
     from ...splines.nurbs_curve import NurbsCurve
+
+
+__all__ = [
+    "weight_label",
+    "rational_label",
+    "plot_nurbs_curve",
+    "plot_rational_basis",
+    "plot_weight_family",
+    "plot_knot_insertion",
+]
 
 
 def weight_label(i: int, j: int | None = None) -> str:
@@ -147,16 +157,8 @@ def plot_rational_basis(
             lw=STYLE["linewidth"] * (2 if bold else 1),
             label=rational_label(i, p) + (rf" ($w_{{{i}}}={curve.w[i]:.3g}$)" if bold else ""),
         )
-    ax.set_xlim(*curve.domain)
-    ax.set_ylim(-0.05, 1.05)
-    style_axes(
-        ax,
-        xlabel=r"$u$",
-        ylabel=rf"$\tilde N_{{i,{p}}}(u)$",
-        title=rf"$\tilde N_{{i,{p}}}(u)=w_i N_{{i,{p}}}(u)\,/\,\sum_{{i'}} w_{{i'}} N_{{i',{p}}}(u)$",
-    )
-    if legend:
-        _legend(ax)
+    title = rf"$\tilde N_{{i,{p}}}(u)=w_i N_{{i,{p}}}(u)\,/\,\sum_{{i'}} w_{{i'}} N_{{i',{p}}}(u)$"
+    _basis_axes(ax, *curve.domain, 1.05, rf"$\tilde N_{{i,{p}}}(u)$", title, legend)
     return fig, ax
 
 
