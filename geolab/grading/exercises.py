@@ -248,22 +248,12 @@ def run_solutions(root=None, notebooks=None, timeout=SOLUTION_CELL_TIMEOUT):
     Outputs are stored (strict nbval compares them); per-cell timing metadata is not, so that
     running twice gives the same file. Returns the paths executed.
     """
-    from nbclient import NotebookClient
+    from .._notebooks import execute_in_place
 
     root = Path(root) if root else course_root()
     paths = [Path(p).resolve() for p in notebooks] if notebooks else solution_notebooks(root)
-    os.environ.update({k: v for k, v in HEADLESS.items() if k not in os.environ})
     for path in paths:
-        nb = nbformat.read(path, as_version=4)
-        client = NotebookClient(
-            nb,
-            timeout=timeout,
-            kernel_name="python3",
-            record_timing=False,
-            coalesce_streams=True,
-            resources={"metadata": {"path": str(path.parent)}},
-        )
-        client.execute()
+        nb = execute_in_place(path, timeout)
         path.write_text(nbformat.writes(nb) + "\n", encoding="utf-8")
     return paths
 

@@ -196,27 +196,16 @@ def execute(path, timeout=900):
     ``python -m geolab.viz.view3d.saving NOTEBOOK...`` (or ``python3 course.py execute``) does
     this for each notebook named.
     """
-    import os
     from pathlib import Path
 
     import nbformat
-    from nbclient import NotebookClient
 
-    from geolab._headless import headless_environ
+    from geolab._notebooks import execute_in_place
 
     path = Path(path)
     if path.suffix != ".ipynb" or not path.is_file():
         raise ValueError(f"path must be an existing .ipynb notebook, got {str(path)!r}")
-    os.environ.update(headless_environ(override=True))  # the kernel inherits them
-    nb = nbformat.read(path, as_version=4)
-    client = NotebookClient(
-        nb,
-        timeout=timeout,
-        kernel_name="python3",
-        record_timing=False,
-        resources={"metadata": {"path": str(path.parent)}},
-    )
-    client.execute()
+    nb = execute_in_place(path, timeout)
     committed_form(nb)
     nbformat.write(nb, path)
 
