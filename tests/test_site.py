@@ -341,15 +341,22 @@ def test_every_page_loads_from_the_site_alone_with_its_images_and_math(site_dir,
             problems.append("{}: {} MathJax errors".format(page, seen["errors"]))
     context.close()
     assert problems == []
-    # the lessons' figures, the widgets' saved pictures and the 3D views' saved pictures
-    figures = sum(
-        1
+    # the lessons' figures and 3D views' saved pictures (their own PNGs), and a picture for
+    # every widget saved without one (the site draws it from the saved widget state)
+    outputs = [
+        o.get("data", {})
         for p in (ROOT / "notebooks").glob("*.ipynb")
         for c in json.loads(p.read_text())["cells"]
         for o in c.get("outputs", [])
-        if "image/png" in o.get("data", {})
+    ]
+    figures = sum(1 for data in outputs if "image/png" in data)
+    widgets = sum(
+        1
+        for data in outputs
+        if "application/vnd.jupyter.widget-view+json" in data and "image/png" not in data
     )
-    assert images >= figures + 10
+    assert widgets >= 5, widgets
+    assert images >= figures + widgets, (images, figures, widgets)
     assert all(typeset[page] > 0 for page in TYPESET), typeset
 
 
