@@ -103,3 +103,22 @@ def test_the_hook_on_a_contents_manager_save(tmp_path):
     assert sorted(picture) == ["image/jpeg", "image/png", "text/plain"]
     assert slider[saving.WIDGET_VIEW]["model_id"] == "committed"
     assert "live" not in saved["metadata"]["widgets"][saving.WIDGET_STATE]["state"]
+
+
+def test_the_course_lab_disables_the_busy_favicon_by_a_plugin_id_jupyterlab_has():
+    """Every kernel message makes JupyterLab's busy favicon swap the tab's icon (a fetch, a
+    layout and a repaint): during a drag that is the page's largest cost after drawing
+    (js/README.md). The course's configuration folder (hub/server, first on
+    JUPYTER_CONFIG_PATH for course.py lab, the hub and Binder) disables that one plugin; the
+    id must be one the installed JupyterLab really has, or the setting does nothing."""
+    import json
+    import sys
+    from pathlib import Path
+
+    root = Path(__file__).resolve().parents[1]
+    config = json.loads((root / "hub" / "server" / "labconfig" / "page_config.json").read_text())
+    disabled = [name for name, off in config["disabledExtensions"].items() if off]
+    assert disabled == ["@jupyterlab/application-extension:faviconbusy"]
+    static = Path(sys.prefix) / "share" / "jupyter" / "lab" / "static"
+    bundles = "".join(p.read_text(errors="ignore") for p in static.glob("*.js"))
+    assert all(name in bundles for name in disabled), "a plugin id JupyterLab does not have"
