@@ -248,7 +248,7 @@ def run_solutions(root=None, notebooks=None, timeout=SOLUTION_CELL_TIMEOUT):
     Outputs are stored (strict nbval compares them); per-cell timing metadata is not, so that
     running twice gives the same file. Returns the paths executed.
     """
-    from .._notebooks import execute_in_place
+    from ._notebooks import execute_in_place
 
     root = Path(root) if root else course_root()
     paths = [Path(p).resolve() for p in notebooks] if notebooks else solution_notebooks(root)

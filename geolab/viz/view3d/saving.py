@@ -200,7 +200,7 @@ def execute(path, timeout=900):
 
     import nbformat
 
-    from geolab._notebooks import execute_in_place
+    from geolab.grading._notebooks import execute_in_place
 
     path = Path(path)
     if path.suffix != ".ipynb" or not path.is_file():

@@ -10,7 +10,7 @@ from __future__ import annotations
 import os
 from pathlib import Path
 
-from ._headless import headless_environ
+from .._headless import headless_environ
 
 
 def execute_in_place(path, timeout):
