@@ -169,5 +169,6 @@ export function installGizmo({ model, root, canvas, camera, scene, requestRender
   canvas.addEventListener("pointerup", release);
   canvas.addEventListener("pointercancel", release);
   refresh();
-  return { dispose: () => ringGeometry.dispose() };
+  // dispose frees the GPU copies only: the ring is uploaded again by a new renderer
+  return { dispose: () => { ringGeometry.dispose(); ring.material.dispose(); } };
 }

@@ -12,6 +12,7 @@
 // one when it comes back, so that a page with many views never exceeds the browser's limit.
 import * as THREE from "three";
 import { OrbitControls } from "three/examples/jsm/controls/OrbitControls.js";
+import { watchVisibility } from "./visibility.js";
 
 const MIN_PANEL_PX = 260; // a row of narrower panels wraps into a grid
 const MIN_FONT_PX = 10;
@@ -476,17 +477,7 @@ export function renderPanels({ model, el }) {
     });
   };
 
-  let visibility = null;
-  if (typeof IntersectionObserver !== "undefined") {
-    visibility = new IntersectionObserver((entries) => {
-      for (const entry of entries) {
-        if (entry.isIntersecting) attach(); else detach();
-      }
-    }, { rootMargin: "200px 0px" });
-    visibility.observe(root);
-  } else {
-    attach();
-  }
+  const unwatch = watchVisibility(root, { show: attach, hide: detach });
   let resizer = null;
   if (typeof ResizeObserver !== "undefined") {
     resizer = new ResizeObserver(() => layout());
@@ -495,7 +486,7 @@ export function renderPanels({ model, el }) {
   requestAnimationFrame(() => { layout(); root.dataset.ready = "1"; });
 
   return () => {
-    if (visibility) visibility.disconnect();
+    unwatch();
     if (resizer) resizer.disconnect();
     detach();
     for (const d of disposables) d.dispose();

@@ -20,6 +20,7 @@ import { FramePacer, MeshDelta, RequestPacer, typedCopy, typedView, uploadRanges
 import { ReadbackDisplay, wantsReadback } from "./display.js";
 import { installGizmo } from "./gizmo.js";
 import { renderPanels } from "./panels.js";
+import { watchVisibility } from "./visibility.js";
 
 const MAX_IN_FLIGHT = 1;
 const ANSWER_TIMEOUT_MS = 10000; // a lost answer (kernel restarted) must not freeze the drag
@@ -60,20 +61,18 @@ function render({ model, el }) {
     dropped: 0, maxInFlight: 0, applyMs: 0, drawMs: 0 };
   root.geolabStats = stats; // read by the browser test and the benchmark
 
-  // no multisampling and no preserved buffer: both cost a lot in software WebGL (SwiftShader),
-  // which is what a CPU-only hub's browsers and the headless test use
-  const renderer = new THREE.WebGLRenderer({ antialias: false, preserveDrawingBuffer: false,
-    powerPreference: "high-performance" });
-  renderer.setPixelRatio(1);
-  renderer.setClearColor(0xffffff, 1);
-  // with software WebGL the frames reach the page through a 2D canvas (display.js), so that
-  // drawing does not block the page; `shown` is the canvas in the page, which gets the mouse
-  const display = wantsReadback(renderer.getContext())
-    ? new ReadbackDisplay(renderer.getContext(), document.createElement("canvas")) : null;
-  const shown = display ? display.element : renderer.domElement;
-  root.appendChild(shown);
-  shown.style.display = "block";
-  stats.readback = display !== null;
+  // The WebGL renderer exists only while the view is on screen (attach / detach below, driven
+  // by visibility.js): the scene, its geometry and the camera live on without it, and a new
+  // renderer uploads them again. `surface` stays in the page throughout and gets the mouse;
+  // it holds the canvas shown: the WebGL one, or with software WebGL a 2D canvas the frames
+  // are copied into (display.js), so that drawing does not block the page.
+  let renderer = null;
+  let display = null;
+  const surface = el_("div", { position: "relative", display: "block" }, root);
+  surface.className = "geolab-view3d-surface";
+  const picture = document.createElement("canvas"); // the 2D canvas, kept across renderers
+  picture.style.display = "block";
+  stats.contexts = 0; stats.released = 0;
 
   const scene = new THREE.Scene();
   const camera = new THREE.PerspectiveCamera(35, 1, 0.01, 1000);
@@ -134,6 +133,7 @@ function render({ model, el }) {
     if (frameWanted) { frameWanted = false; frames.request(); }
   }
   function draw() {
+    if (!renderer) return; // released: drawn again once the view is back on screen
     const began = performance.now();
     renderer.render(scene, camera);
     const waiting = afterFrame.splice(0); // the updates this frame shows
@@ -149,14 +149,17 @@ function render({ model, el }) {
     const height = model.get("height") || 420;
     return [width, height];
   }
+  let drawn = [600, 420]; // the drawing's size in pixels, where labels are placed
   function resize() {
     const [w, h] = size();
+    drawn = [w, h];
     root.style.height = `${h}px`;
     if (model.get("width")) root.style.width = `${w}px`;
-    renderer.setSize(w, h);
+    surface.style.width = `${w}px`; surface.style.height = `${h}px`;
+    if (renderer) renderer.setSize(w, h);
     if (display) {
-      shown.style.width = `${w}px`; shown.style.height = `${h}px`;
-      if (shown.width !== w || shown.height !== h) { shown.width = w; shown.height = h; }
+      picture.style.width = `${w}px`; picture.style.height = `${h}px`;
+      if (picture.width !== w || picture.height !== h) { picture.width = w; picture.height = h; }
     }
     camera.aspect = w / h;
     camera.updateProjectionMatrix();
@@ -178,7 +181,7 @@ function render({ model, el }) {
     return scratch.set(at[0], at[1], at[2]);
   }
   function placeLabels() {
-    const [w, h] = [renderer.domElement.width, renderer.domElement.height]; // drawing pixels
+    const [w, h] = drawn; // drawing pixels
     labels.forEach((label, k) => {
       const p = labelPoint(label).project(camera);
       const node = labelNodes[k];
@@ -376,7 +379,7 @@ function render({ model, el }) {
   const ndc = new THREE.Vector2();
   const plane = new THREE.Plane();
   const hit = new THREE.Vector3();
-  const canvas = shown;
+  const canvas = surface; // what takes the mouse, whichever canvas it holds
 
   function mouseRay(event) {
     const r = canvas.getBoundingClientRect();
@@ -485,10 +488,74 @@ function render({ model, el }) {
     ["change:camera_reset", frameCamera]];
   for (const [event, fn] of listeners) model.on(event, fn);
 
+  // ---- the WebGL context, only while the view is on screen ------------------------------------
+  const materials = [mesh, handleDots, pointDots, netLines, marker].map((o) => o.material);
+  const geometries = [geometry, handleGeometry, pointGeometry, markerGeometry];
+  function attach() {
+    if (renderer) return;
+    // no multisampling and no preserved buffer: both cost a lot in software WebGL
+    // (SwiftShader), which is what a CPU-only hub's browsers and the headless test use
+    renderer = new THREE.WebGLRenderer({ antialias: false, preserveDrawingBuffer: false,
+      powerPreference: "high-performance" });
+    renderer.setPixelRatio(1);
+    renderer.setClearColor(0xffffff, 1);
+    const gl = renderer.getContext();
+    display = wantsReadback(gl) ? new ReadbackDisplay(gl, picture) : null;
+    const shown = display ? picture : renderer.domElement;
+    shown.style.display = "block";
+    surface.replaceChildren(shown);
+    stats.readback = display !== null;
+    stats.contexts += 1;
+    root.dataset.context = "on";
+    frameWanted = false;
+    resize(); // sizes the new renderer and draws: the geometry is uploaded from the CPU arrays
+  }
+  function detach() {
+    if (!renderer) return;
+    if (display) display.dispose();
+    display = null;
+    frameWanted = false;
+    // free the GPU copies (and the old renderer's listeners on them); the arrays stay here
+    for (const g of geometries) g.dispose();
+    for (const m of materials) m.dispose();
+    if (gizmo) gizmo.dispose();
+    if (surface.firstChild !== picture) surface.replaceChildren(); // the WebGL canvas goes
+    renderer.dispose();
+    renderer.forceContextLoss(); // give the WebGL context back: the browser allows only a few
+    renderer = null;
+    stats.released += 1;
+    root.dataset.context = "off";
+  }
+  // what the browser tests read: the drawn picture's distinct colours, the share of pixels
+  // that are not the white background, and their centre (fractions of the width and height)
+  root.geolabProbe = () => {
+    if (!renderer) return null;
+    renderer.render(scene, camera);
+    const gl = renderer.getContext();
+    const w = gl.drawingBufferWidth, h = gl.drawingBufferHeight;
+    const pixels = new Uint8Array(4 * w * h);
+    gl.readPixels(0, 0, w, h, gl.RGBA, gl.UNSIGNED_BYTE, pixels);
+    const seen = new Set();
+    let count = 0, sx = 0, sy = 0, total = 0;
+    for (let y = 0; y < h; y += 3) {
+      for (let x = 0; x < w; x += 3) {
+        const i = 4 * (y * w + x);
+        total += 1;
+        seen.add((pixels[i] << 16) | (pixels[i + 1] << 8) | pixels[i + 2]);
+        if (765 - pixels[i] - pixels[i + 1] - pixels[i + 2] > 30) {
+          count += 1; sx += x / w; sy += 1 - y / h;
+        }
+      }
+    }
+    return { colours: seen.size, drawn: count / total,
+      centre: count ? [sx / count, sy / count] : null };
+  };
+
   setTitle();
   setMesh();
   setPoints();
   setLabels();
+  const unwatch = watchVisibility(root, { show: attach, hide: detach });
   let observer = null;
   if (typeof ResizeObserver !== "undefined") {
     observer = new ResizeObserver(() => { if (!model.get("width")) resize(); });
@@ -498,6 +565,8 @@ function render({ model, el }) {
   requestAnimationFrame(() => { resize(); frameCamera(); framed = true; requestRender(); });
 
   return () => {
+    unwatch();
+    detach();
     if (observer) observer.disconnect();
     model.off("msg:custom", onCustom);
     for (const [event, fn] of listeners) model.off(event, fn);
@@ -505,9 +574,6 @@ function render({ model, el }) {
     if (gizmo) gizmo.dispose();
     orbit.dispose();
     geometry.dispose(); handleGeometry.dispose(); pointGeometry.dispose(); markerGeometry.dispose();
-    if (display) display.dispose();
-    renderer.dispose();
-    renderer.forceContextLoss(); // give the WebGL context back: the browser allows only a few
   };
 }
 
