@@ -11,8 +11,10 @@
 // Without IntersectionObserver (an old browser, jsdom) the element counts as always shown.
 
 function laidOut(element) {
-  return element.isConnected && element.offsetParent !== null
-    && element.clientWidth > 0 && element.clientHeight > 0;
+  if (!element.isConnected || element.offsetParent === null) return false;
+  if (element.clientWidth === 0 || element.clientHeight === 0) return false;
+  const box = element.getBoundingClientRect(); // zero under a scale(0) transform
+  return box.width > 0 && box.height > 0;
 }
 
 export function watchVisibility(element, { show, hide, margin = "200px 0px" }) {

@@ -519,7 +519,7 @@ function render({ model, el }) {
     for (const g of geometries) g.dispose();
     for (const m of materials) m.dispose();
     if (gizmo) gizmo.dispose();
-    if (surface.firstChild !== picture) surface.replaceChildren(); // the WebGL canvas goes
+    // the canvas stays in the page (blank) until a new renderer's replaces it
     renderer.dispose();
     renderer.forceContextLoss(); // give the WebGL context back: the browser allows only a few
     renderer = null;
