@@ -412,6 +412,10 @@ def test(args):
     ensure_installed("test")
     check_system_libraries()
     env = _headless_settings().headless_environ(override=True)
+    if shutil.which("npm") and "--quick" not in args:
+        # three.js and esbuild at the lock's versions, so that the full suite rebuilds the 3D
+        # view's bundle and checks it is the committed one (tests/test_view3d.py)
+        ensure_npm_packages(ROOT / "js", "the 3D view's bundle is built")
     cmd = pytest_command(args)
     say(" ".join(str(c) for c in cmd))
     sys.exit(subprocess.run([str(c) for c in cmd], cwd=ROOT, env=env).returncode)
@@ -562,20 +566,27 @@ def links(args):
         )
 
 
-def ensure_mathjax():
-    """``npm ci`` in site/ (MathJax, at the version of package-lock.json), unless done already."""
+def ensure_npm_packages(folder, purpose):
+    """``npm ci`` in ``folder`` (the versions of its package-lock.json), unless done already.
+
+    ``purpose`` says what needs them, for the message when npm is missing."""
     npm = shutil.which("npm")
     if not npm:
         raise SetupError(
-            "the website bundles MathJax from npm, and npm is missing: install "
-            "Node.js with npm (Debian/Ubuntu: sudo apt-get install npm)"
+            "{} from npm, and npm is missing: install Node.js with npm "
+            "(Debian/Ubuntu: sudo apt-get install npm)".format(purpose)
         )
-    lock = SITE_DIR / "package-lock.json"
-    stamp = SITE_DIR / "node_modules" / ".geolab-lock.sha256"
+    lock = Path(folder) / "package-lock.json"
+    stamp = Path(folder) / "node_modules" / ".geolab-lock.sha256"
     digest = hashlib.sha256(lock.read_bytes()).hexdigest()
     if not (stamp.exists() and stamp.read_text() == digest):
-        run([npm, "ci", "--no-audit", "--no-fund", "--loglevel=error"], cwd=SITE_DIR)
+        run([npm, "ci", "--no-audit", "--no-fund", "--loglevel=error"], cwd=folder)
         stamp.write_text(digest)
+
+
+def ensure_mathjax():
+    """``npm ci`` in site/ (MathJax, at the version of package-lock.json), unless done already."""
+    ensure_npm_packages(SITE_DIR, "the website bundles MathJax")
 
 
 def site(args):
