@@ -67,6 +67,8 @@ PICK_CHOICES = ("vertices", "points", "both", "none")
 #: The camera's direction from the scene's centre, shared by the browser view and the picture.
 VIEW_DIRECTION = (1.0, -1.6, 1.1)
 PICTURE_SIZE = (720, 480)
+#: The picture's zoom after fitting the scene (below 1: room around it for the title and labels).
+PICTURE_ZOOM = 0.8
 
 
 def _example_plate(n=12):
@@ -437,6 +439,7 @@ class View3D(anywidget.AnyWidget):
                 plotter.add_text(self.title, position="upper_edge", font_size=11, color="black")
             plotter.view_vector(VIEW_DIRECTION, viewup=(0, 0, 1))
             plotter.reset_camera()
+            plotter.camera.zoom(PICTURE_ZOOM)  # a margin: a tall scene stays clear of the title
             image = plotter.screenshot(return_img=True)
         finally:
             plotter.close()

@@ -159,6 +159,7 @@ class DeformationSliders(RefusalGuard, _ShownFigure):
         self.preserve_volume = ipywidgets.Checkbox(
             value=False, description="preserve volume", indent=False
         )
+        self._followers = []
         self.reset = ipywidgets.Button(description="reset", layout=ipywidgets.Layout(width="80px"))
         self.status = ipywidgets.HTML()
         self.view = FigureView(figsize=figsize or (6.5, 5.5), subplot_kw={"projection": "3d"})
@@ -347,6 +348,13 @@ class DeformationSliders(RefusalGuard, _ShownFigure):
             self._artists["mesh"].set_facecolor(colors)
             self._blit([self._artists["mesh"]])
         self.redraws += 1
+        for follower in self._followers:
+            follower()
+
+    def follow(self, callback):
+        """Call ``callback()`` after every redraw (a slider, reset, :meth:`set_amounts`), once
+        ``V`` holds the new mesh: how another view of the same deformation keeps up."""
+        self._followers.append(callback)
 
     @property
     def widget(self):

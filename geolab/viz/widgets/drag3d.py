@@ -391,15 +391,7 @@ class DeformerGizmo(View3DControl):
                       title=title or "drag a blue point up or down", picture=picture,
                       height=height)  # fmt: skip
         self._build(view)
-        # follow every redraw of the sliders (a slider, the reset button, set_amounts): the
-        # controls call their update() once V holds the new mesh
-        redraw = controls.update
-
-        def update_and_follow(full=True):
-            redraw(full)
-            self._follow()
-
-        controls.update = update_and_follow
+        controls.follow(self._follow)  # every redraw of the sliders moves the points too
         self._say(self._text())
 
     @property
@@ -437,16 +429,18 @@ class DeformerGizmo(View3DControl):
         finally:
             self._dragging = False
         self.last = (name, float(self.controls.sliders[name].value))
-        self.view.labels = [self.view._label(x, j, len(self.controls.V), len(self.names))
-                            for j, x in enumerate(self._labels())]  # fmt: skip
-        self._say(self._text())
+        self._show_readouts()
         return {"points": self._points(), "mesh": self.controls.V}
 
-    def _follow(self, change=None):
+    def _follow(self):
         if self._dragging:
             return
         self.view.update(self.controls.V)
         self.view.update(self._points(), target="points")
+        self._show_readouts()
+
+    def _show_readouts(self):
+        """The points' labels and the status line, from the sliders' values."""
         self.view.labels = [self.view._label(x, j, len(self.controls.V), len(self.names))
                             for j, x in enumerate(self._labels())]  # fmt: skip
         self._say(self._text())
