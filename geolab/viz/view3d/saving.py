@@ -133,15 +133,19 @@ def _saved_notebook(contents_manager, path):
 
 
 def pre_save_hook(model, path=None, contents_manager=None, **kwargs):
-    """The contents manager's hook: :func:`keep_pictures`, then :func:`keep_widget_references`
-    against the copy on disk, on a notebook being saved."""
+    """The contents manager's hook, on a notebook being saved: the widget outputs the copy on
+    disk holds at the same place keep their saved references (:func:`keep_widget_references`,
+    matched once), and every other widget view with a picture becomes the picture
+    (:func:`keep_pictures`)."""
     if model.get("type") != "notebook" or not isinstance(model.get("content"), dict):
         return
     saved = _saved_notebook(contents_manager, path)
     # outputs the file on disk holds as widget views at the same place stay so, with its
     # model ids (a lesson's committed form); elsewhere a picture replaces a widget view
-    matched = set() if saved is None else _matching_widget_outputs(model["content"], saved)
-    kept = 0 if saved is None else keep_widget_references(model["content"], saved)
+    matched = (
+        set() if saved is None else _matching_widget_outputs(model["content"], saved, restore=True)
+    )
+    kept = len(matched)
     changed = keep_pictures(model["content"], keep=matched)
     if (changed or kept) and contents_manager is not None:
         contents_manager.log.debug(
