@@ -16,12 +16,32 @@ FIT_WIDTHS = (1024, 1920)
 LESSON_LIMIT = 180  # seconds for one lesson to finish running: a guard against a hang
 
 JS_OPEN = """async (path) => {
+    // Open (or reveal) a notebook, wait for its kernel and make it the current tab. The waits
+    // poll on a timer instead of awaiting JupyterLab's own promises: a widget disposed meanwhile
+    // leaves those pending with nothing holding them (playwright reports "Resulting promise was
+    // garbage collected"); here it is reopened instead, and a deadline names what was missing.
     const app = window.jupyterapp;
-    const widget = await app.commands.execute('docmanager:open', {path});
-    await widget.context.ready;
-    await widget.sessionContext.ready;
-    app.shell.activateById(widget.id);
-    return widget.id;
+    const pause = (ms) => new Promise((resolve) => setTimeout(resolve, ms));
+    const deadline = Date.now() + 120000;
+    let widget = null;
+    let opened = 0;
+    while (Date.now() < deadline) {
+        if (!widget || widget.isDisposed) {
+            widget = await app.commands.execute('docmanager:open', {path});
+            opened += 1;
+        }
+        const kernel = widget.sessionContext.session && widget.sessionContext.session.kernel;
+        if (widget.context.isReady && widget.sessionContext.isReady && kernel) {
+            if (app.shell.currentWidget !== widget) app.shell.activateById(widget.id);
+            if (app.shell.currentWidget === widget) return widget.id;
+        }
+        await pause(100);
+    }
+    const session = widget && widget.sessionContext.session;
+    throw new Error(`${path} not ready after 120 s (opened ${opened} times): ` + JSON.stringify({
+        disposed: widget && widget.isDisposed, contextReady: widget && widget.context.isReady,
+        sessionReady: widget && widget.sessionContext.isReady, kernel: !!(session && session.kernel),
+        current: app.shell.currentWidget && app.shell.currentWidget.id}));
 }"""
 
 JS_CLEAR_AND_RUN = """async () => {
@@ -145,10 +165,16 @@ JS_RUN = """async (code) => {
     return out;
 }"""
 
-JS_CLOSE = """async () => {
-    const widget = window.jupyterapp.shell.currentWidget;
-    await widget.sessionContext.shutdown();
-    widget.dispose();
+JS_CLOSE = """async (path) => {
+    // shut the kernel of the notebook at path down and close its tab (the one named, whichever
+    // tab is current)
+    const app = window.jupyterapp;
+    for (const widget of Array.from(app.shell.widgets('main'))) {
+        if (widget.context && widget.context.path === path) {
+            await widget.sessionContext.shutdown();
+            widget.dispose();
+        }
+    }
 }"""
 
 
@@ -189,108 +215,6 @@ def wait_for_media(page, lesson, limit=30):
         if loaded or time.monotonic() > deadline:
             return media
         time.sleep(0.2)
-
-
-#: How many of a lesson's 3D views are waited for and checked one by one: the first and the last
-#: (and evenly spaced ones between if raised). Each costs a scroll, vtk.js loading the scene and a
-#: few screenshots, about 5 s on a slow machine; lesson 7 has 13. Every view's iframe is counted.
-VIEWS_CHECKED = 2
-#: Seconds a view may take for its canvas to appear, then to draw something. Lesson 7's first view
-#: took 19 s in all while the whole suite ran on a slow 2-core machine: these leave a wide margin.
-VIEW_LOAD_LIMIT = 60
-VIEW_DRAW_LIMIT = 30
-
-
-def _spread_indices(count, limit):
-    """``limit`` indices out of range(count), evenly spaced, the first and the last included."""
-    if limit is None or count <= limit:
-        return list(range(count))
-    return sorted({round(i * (count - 1) / (limit - 1)) for i in range(limit)})
-
-
-def check_3d_views(page, lesson, rotate=True, limit=VIEWS_CHECKED):
-    """The interactive 3D views (iframes in outputs) show a drawn canvas; rotate the first.
-
-    Every view's iframe must be there; ``limit`` of them (first, last, evenly spaced between)
-    are waited for until their canvas draws.
-    """
-    frames = page.locator(".jp-NotebookPanel:not(.lm-mod-hidden) .jp-OutputArea-output iframe")
-    views = []
-    for k in _spread_indices(frames.count(), limit):
-        frame = frames.nth(k)
-        began = time.monotonic()
-        frame.scroll_into_view_if_needed()
-        canvas = frame.content_frame.locator("canvas").first
-        try:
-            canvas.wait_for(state="visible", timeout=VIEW_LOAD_LIMIT * 1000)
-        except Exception as exc:  # playwright's TimeoutError: say which view, from where
-            src = frame.get_attribute("src") or "(srcdoc)"
-            raise AssertionError(
-                f"{lesson}: 3D view {k} did not load in {VIEW_LOAD_LIMIT} s; its iframe shows {src}"
-            ) from exc
-        deadline = time.monotonic() + VIEW_DRAW_LIMIT
-        while True:  # vtk.js draws once the scene has arrived over the websocket
-            before = frame.screenshot()
-            if image_spread(before) > 8 or time.monotonic() > deadline:
-                break
-            time.sleep(0.3)
-        assert image_spread(before) > 8, f"{lesson}: 3D view {k} stayed blank"
-        from .pictures import picture_faults
-
-        faults = picture_faults(before)
-        assert not faults, f"{lesson}: 3D view {k} does not show its scene: {faults}"
-        src = (frame.get_attribute("src") or "(srcdoc)").split("?")[0]
-        views.append(
-            {
-                "view": k,
-                "src": src,
-                "spread": round(image_spread(before), 1),
-                "seconds_to_draw": round(time.monotonic() - began, 1),
-            }
-        )
-        if rotate and k == 0:
-            views[-1]["drags_to_rotate"] = _drag_rotates(page, frame, before)
-            views[-1]["rotated"] = views[-1]["drags_to_rotate"] > 0
-            assert views[-1]["rotated"], (
-                f"{lesson}: dragging the 3D view did not rotate it "
-                f"({ROTATE_TRIES} drags, {ROTATE_WAIT} s after each)"
-            )
-    return views
-
-
-#: Dragging a 3D view: how many drags, and how long after each the picture may take to change.
-#: vtk.js redraws on the next animation frame, which on a loaded machine (the other browser test
-#: and the notebook workers share two cores) can come well after the mouse is released, and the
-#: first drag can land before the view's interactor is attached.
-ROTATE_TRIES = 3
-ROTATE_WAIT = 20.0
-
-
-def _drag_rotates(page, frame, before):
-    """Drag across ``frame`` until its picture differs from ``before``: how many drags it took.
-
-    The drag is kept inside the part of the frame that the window shows (a tall view may stick
-    out below it), and each attempt is polled for ``ROTATE_WAIT`` seconds before the next one.
-    Returns 0 when none of the ``ROTATE_TRIES`` drags changed the picture.
-    """
-    for attempt in range(ROTATE_TRIES):
-        frame.scroll_into_view_if_needed()
-        box = frame.bounding_box()
-        top = max(box["y"], 0.0)
-        bottom = min(box["y"] + box["height"], float(page.viewport_size["height"]))
-        x0, x1 = box["x"] + box["width"] * 0.4, box["x"] + box["width"] * 0.6
-        y0 = top + (bottom - top) * (0.5 + 0.05 * attempt)
-        y1 = top + (bottom - top) * (0.4 - 0.05 * attempt)
-        page.mouse.move(x0, y0)
-        page.mouse.down()
-        page.mouse.move(x1, y1, steps=8)
-        page.mouse.up()
-        deadline = time.monotonic() + ROTATE_WAIT
-        while time.monotonic() < deadline:
-            time.sleep(0.25)
-            if frame.screenshot() != before:
-                return attempt + 1
-    return 0
 
 
 def screenshot_notebook(page, path, width=None):

@@ -21,7 +21,6 @@ from .page import (
     JS_FACES,
     JS_OPEN,
     VIEWPORT,
-    check_3d_views,
     check_fit,
     check_pictures,
     drag_weight_slider,
@@ -34,6 +33,12 @@ from .server import ARTIFACTS, ROOT, Lab
 from .views3d import LESSON_LABELS, SAVED_LESSON, check_geolab_views, check_saved_and_reopened
 
 NURBS_LESSON = "notebooks/03_nurbs_curves.ipynb"
+
+#: Chromium's limit of live WebGL contexts in one page: past it, the oldest one is lost.
+CONTEXT_LIMIT = 16
+
+JS_OPEN_NOTEBOOKS = """() => Array.from(window.jupyterapp.shell.widgets('main'))
+    .filter((w) => w.context && w.context.path.endsWith('.ipynb')).map((w) => w.context.path)"""
 
 LESSON_BUDGET = 30  # seconds; the design's limit for one lesson: reported against, not asserted
 
@@ -122,7 +127,8 @@ def browser_tests(LESSONS, part):
         record = run_lesson(page, lesson, "light")
         record["memory_mb_server_and_kernel"] = server.memory_mb()
         ran = time.monotonic()
-        record["views_3d"] = check_3d_views(page, lesson)
+        # every live 3D view is geolab's View3D: no trame/vtk.js view (an iframe) is left
+        assert record["iframes"] == 0, f"{lesson}: {record['iframes']} iframe views in its outputs"
         # geolab's live views (tests/browser/views3d.py): each drawn, its labels in the page;
         # one lesson is saved after its live run (onto a copy), compared and reopened
         record["geolab_views"] = check_geolab_views(
@@ -163,6 +169,30 @@ def browser_tests(LESSONS, part):
         assert report["slider"], "the slider drag did not run: see the failure of the lesson's test"
         assert report["slider"]["figure_changed"]
 
+    def test_every_view_drawn_with_all_lessons_open(lab):
+        """All the lessons run stay open in one tab, each with its kernel: go back to each in turn
+        (JupyterLab hides the others, whose views give their WebGL contexts back) and read every
+        view's panels back from its context, and its labels from the page."""
+        page, report, _ = lab
+        opened = [lesson for lesson in LESSONS if lesson in report["opened"]]
+        if not opened:
+            pytest.skip("no lesson ran in this page (run with the lessons' test)")
+        tabs = page.evaluate(JS_OPEN_NOTEBOOKS)
+        assert sorted(tabs) == sorted(opened), f"open notebook tabs {tabs}, lessons run {opened}"
+        records = []
+        for lesson in opened:
+            page.evaluate(JS_OPEN, lesson)  # revealed, not reopened: its kernel and views live
+            record = check_geolab_views(page, lesson, LESSON_LABELS.get(lesson, ()), every=True)
+            records.append({"lesson": lesson, **record})
+        report["all_open"] = {
+            "tabs": len(tabs),
+            "views": sum(r["views"] for r in records),
+            "panels": sum(r["panels"] for r in records),
+            "most_contexts": max(r["most_contexts"] for r in records),
+            "lessons": records,
+        }
+        assert report["all_open"]["most_contexts"] < CONTEXT_LIMIT
+
     def test_dark_theme_keeps_figures_readable(lab):
         """Switch the open lessons to the dark theme; every figure must keep its white face."""
         page, report, _ = lab
@@ -189,7 +219,7 @@ def browser_tests(LESSONS, part):
             # the window only: the whole-notebook picture (a viewport as tall as the lesson, laid
             # out again) costs seconds a lesson, and the light pass has one of every lesson
             page.screenshot(path=str(ARTIFACTS / f"{Path(lesson).stem}-dark.png"))
-            page.evaluate(JS_CLOSE)
+            page.evaluate(JS_CLOSE, lesson)
             dark = [
                 f for f in faces if any(px[3] < 250 or min(px[:3]) < 230 for px in f["corners"])
             ]
@@ -201,8 +231,9 @@ def browser_tests(LESSONS, part):
     found = {
         "lab": lab,
         "test_lesson_runs_in_the_browser": test_lesson_runs_in_the_browser,
+        "test_every_view_drawn_with_all_lessons_open": test_every_view_drawn_with_all_lessons_open,
         "test_dark_theme_keeps_figures_readable": test_dark_theme_keeps_figures_readable,
     }
-    if part == "lessons01-05":
+    if NURBS_LESSON in LESSONS:
         found["test_nurbs_weight_slider_was_dragged"] = test_nurbs_weight_slider_was_dragged
     return found

@@ -25,8 +25,24 @@ WAIT = 60  # seconds for a view to get its context and draw (polled)
 SAVED_LESSON = "notebooks/07_loop_subdivision.ipynb"
 #: Labels each lesson's views must show (read from the page, not the pictures).
 LESSON_LABELS = {
+    "notebooks/05_nurbs_surfaces.ipynb": ("exact NURBS torus, welded", "step 3: 48 triangles"),
     # the stencil weights and the extraordinary vertices' valence
     SAVED_LESSON: ("3/8", "1/8", "1/16", "3/32", "n=4"),
+    "notebooks/08_differential_coordinates.ipynb": (
+        "ant: angle phi_i between the uniform d_i and the normal nu_i",
+    ),
+    "notebooks/09_laplacian_editing.ipynb": (
+        "fixed ring ∂Ω",
+        "handle x_c and its sphere",
+        "linear, θ = 90°",
+        "rigid (converged), θ = 90°",
+    ),
+    "notebooks/10_procedural_deformation.ipynb": (
+        "twist, 90 degrees",
+        "taper, alpha = 1/Lambda",
+        "bend, half circle",
+        "stretch, delta = 0.4",
+    ),
 }
 
 JS_COUNT = """() => {
@@ -65,23 +81,25 @@ JS_REOPEN = """async (path) => {
     const app = window.jupyterapp;
     const widget = await app.commands.execute('docmanager:open',
         {path, kernelPreference: {shouldStart: false, canStart: false}});
-    await widget.context.ready;
-    app.shell.activateById(widget.id);
+    // polled on a timer, not awaited: see JS_OPEN in page.py
+    const deadline = Date.now() + 60000;
+    while (!(widget.context.isReady && app.shell.currentWidget === widget)) {
+        if (widget.isDisposed || Date.now() > deadline) {
+            throw new Error(`${path}: not shown (disposed: ${widget.isDisposed})`);
+        }
+        if (widget.context.isReady) app.shell.activateById(widget.id);
+        await new Promise((resolve) => setTimeout(resolve, 100));
+    }
     const session = widget.sessionContext.session;
     return {kernel: !!(session && session.kernel)};
 }"""
 
-JS_DISPOSE = """() => { window.jupyterapp.shell.currentWidget.dispose(); }"""
-
-JS_ACTIVATE = """(path) => {
-    const app = window.jupyterapp;
-    for (const widget of app.shell.widgets('main')) {
-        if (widget.context && widget.context.path === path) {
-            app.shell.activateById(widget.id);
-            return true;
-        }
+JS_DISPOSE = """(path) => {
+    // close the tab of the notebook at path without touching its kernel (the reopened copy has
+    // none); by path, since the current tab may not have followed activateById yet
+    for (const widget of Array.from(window.jupyterapp.shell.widgets('main'))) {
+        if (widget.context && widget.context.path === path) widget.dispose();
     }
-    return false;
 }"""
 
 
@@ -124,6 +142,7 @@ def check_geolab_views(page, lesson, labels=(), every=True):
         "views": n,
         "panels": panels,
         "texts": len(set(texts)),
+        "labels": sorted(set(texts))[:40],
         "most_contexts": most,
         "seconds": round(time.monotonic() - began, 1),
     }
@@ -166,7 +185,7 @@ def _normalised(notebook):
 
 def check_saved_and_reopened(page, lesson):
     """Save the live lesson onto a copy of its committed file, compare, reopen, close."""
-    from .page import JS_MEDIA
+    from .page import JS_MEDIA, JS_OPEN
 
     began = time.monotonic()
     copy = ARTIFACTS / "saved" / lesson.replace("/", "_")
@@ -215,8 +234,8 @@ def check_saved_and_reopened(page, lesson):
     pictures = sum(
         "image/png" in o.get("data", {}) for c in committed["cells"] for o in c.get("outputs", [])
     ) - widget_pictures(committed)
-    page.evaluate(JS_DISPOSE)
-    page.evaluate(JS_ACTIVATE, lesson)
+    page.evaluate(JS_DISPOSE, path)
+    page.evaluate(JS_OPEN, lesson)  # the live lesson, current again for the checks after this
     assert not opened["kernel"], f"{lesson} reopened with a kernel: not the check meant"
     assert not media["widgetErrors"], f"{lesson} reopened: {media['widgetErrors'][:3]}"
     assert len(loaded) == len(media["images"]) >= pictures, (
