@@ -12,8 +12,9 @@ size and path: the kernel time per update (best of several, and median), the pay
 update, and those bytes against a full frame (every position as float32).
 
 With ``--browser`` the same drags run in JupyterLab in Chromium (software WebGL; the server
-started by course.py lab, as in tests/test_browser_view3d.py): the handle is grabbed with the
-mouse, then moves are dispatched in the page at 60 per second for a few seconds. Printed are
+started by course.py lab, as in tests/test_browser_view3d.py), one notebook a size, alone in the
+page as a lesson's drag view is (measured with all four views in one notebook, the 50k drag
+applied 24.5 updates a second; alone, 41.8): the handle is grabbed with the mouse, then moves are dispatched in the page at 60 per second for a few seconds. Printed are
 the updates applied per second in the browser (an update is applied when its rows are in the
 geometry's buffers: the next frame drawn shows it), the kernel's time per answered request
 (measured in the kernel, callback and packing), the bytes per update, the latency from a mouse
@@ -215,8 +216,8 @@ def _write_notebook(path, cells):
     nbformat.write(nb, path)
 
 
-def _open_lab(p, server, notebook, root):
-    from browser.page import JS_CLEAR_AND_RUN, JS_OPEN, VIEWPORT, wait_for_run
+def _open_lab(p, server):
+    from browser.page import VIEWPORT
     from browser.suite import CHROMIUM_ARGS
 
     chromium = p.chromium.launch(executable_path=shutil.which("chromium"), args=CHROMIUM_ARGS)
@@ -225,13 +226,21 @@ def _open_lab(p, server, notebook, root):
     page.goto(f"{server.url}/lab?token={server.token}")
     page.wait_for_function("window.jupyterapp && window.jupyterapp.shell")
     page.evaluate("async () => { await window.jupyterapp.restored; }")
-    page.evaluate(JS_OPEN, notebook.relative_to(root).as_posix())
+    return chromium, page
+
+
+def _run_notebook(page, notebook, root):
+    """Open the notebook (the only one open), run it, and return its path as the page has it."""
+    from browser.page import JS_CLEAR_AND_RUN, JS_OPEN, wait_for_run
+
+    path = notebook.relative_to(root).as_posix()
+    page.evaluate(JS_OPEN, path)
     page.evaluate(JS_CLEAR_AND_RUN)
     state = wait_for_run(page, notebook.name)
     errors = [o["text"] for c in state["cells"] for o in c["outputs"] if o["type"] == "error"]
     if errors:
         raise RuntimeError(f"the benchmark's notebook failed: {errors}")
-    return chromium, page
+    return path
 
 
 def _wait_view(page, k, limit=300):
@@ -298,30 +307,38 @@ def _summarise(times):
 def browser(seconds=4.0):
     root = Path(__file__).resolve().parents[1]
     sys.path.insert(0, str(root / "tests"))
+    from browser.page import JS_CLOSE
     from browser.server import ARTIFACTS, Lab
     from playwright.sync_api import sync_playwright
     from test_browser_view3d import JS_RAW_ECHO, _PlainServer
 
     ARTIFACTS.mkdir(parents=True, exist_ok=True)
-    notebook = ARTIFACTS / "bench_view3d.ipynb"
     sizes = sorted({n for _, ns in BROWSER_RUNS for n in ns})
-    _write_notebook(
-        notebook,
-        [NOTEBOOK_SETUP]
-        + [f"make({SIZES[n][0]}, {SIZES[n][1]}, arap={n == 10_000})" for n in sizes],
-    )
     results, echoes = [], {}
     with tempfile.TemporaryDirectory() as tmp, sync_playwright() as p:
         server = Lab(Path(tmp) / "on")
         try:
             server.wait_until_up()
-            chromium, page = _open_lab(p, server, notebook, root)
-            for k in range(len(sizes)):
-                _wait_view(page, k)
-            echoes["view3d comm, on"] = _echo(page)
-            for path, ns in BROWSER_RUNS:
-                for n in ns:
-                    results.append(_drag(page, sizes.index(n), n, path, seconds))
+            chromium, page = _open_lab(p, server)
+            # one notebook a size, alone in the page, as a lesson shows its one drag view: the
+            # other sizes' views (their meshes, their outputs in the page) are not around
+            for n in sizes:
+                notebook = ARTIFACTS / f"bench_view3d_{n}.ipynb"
+                _write_notebook(
+                    notebook,
+                    [NOTEBOOK_SETUP, f"make({SIZES[n][0]}, {SIZES[n][1]}, arap={n == 10_000})"],
+                )
+                path = _run_notebook(page, notebook, root)
+                _wait_view(page, 0)
+                if not echoes:
+                    echoes["view3d comm, on"] = _echo(page)
+                for run, ns in BROWSER_RUNS:
+                    if n in ns:
+                        results.append(_drag(page, 0, n, run, seconds))
+                page.evaluate(JS_CLOSE, path)
+            results.sort(
+                key=lambda r: ([run for run, _ in BROWSER_RUNS].index(r["path"]), r["vertices"])
+            )
             # comm echoes on a new kernel of this server (on) and of a plain jupyter_server
             # without the extension (off), as tests/test_browser_view3d.py measures them
             echoes["raw comm, on"] = _summarise(

@@ -100,6 +100,27 @@ def test_lesson5_the_shown_surface_is_the_nurbs_of_the_dragged_net(nurbs_drag, l
     assert flipped(nurbs_drag.view.vertices, nurbs_drag.F, rest_V) == 0
 
 
+def test_lesson5_a_second_point_moves_the_surface_only_inside_its_own_support():
+    """As in the lesson: its code lifts P_3,2 first, then the student drags P_1,4. The status
+    line must speak of P_1,4's move alone (it once compared with the rest surface, so the
+    earlier lift showed as a move outside P_1,4's support)."""
+    rest = lesson5_surface()
+    drag = drag3d.NurbsSurfaceDrag(rest, 30, 24, picture=False)
+    drag.view.simulate_drag(3 * 5 + 2, rest.P[3, 2] + [0.0, 0.0, 1.0], target="points")
+    target = rest.P[1, 4] + [0.1, -0.2, 0.7]
+    drag.view.simulate_drag(1 * 5 + 4, target, target="points")
+    r = drag.report
+    assert r["index"] == (1, 4) and r["outside_support"] == 0.0
+    # against the formula: the net with both moves, less the net with P_1,4 at rest
+    P = np.array(rest.P)
+    P[3, 2] += [0.0, 0.0, 1.0]
+    after = rational_sum(P, rest.w, 2, 2, rest.knots_u, rest.knots_v, drag.u, drag.v)
+    P[1, 4] = target
+    after, before = rational_sum(P, rest.w, 2, 2, rest.knots_u, rest.knots_v, drag.u, drag.v), after
+    assert abs(r["surface_moved"] - np.linalg.norm(after - before, axis=1).max()) < 1e-12
+    assert abs(drag.view.vertices - after).max() < 1e-12
+
+
 # ---- lesson 7: the subdivided mesh of the dragged control mesh -------------------------------
 @pytest.mark.parametrize("move", [0.0, 0.15, 0.4])
 def test_lesson7_the_shown_surface_is_s_k_v0_and_loop_subdivide(move):

@@ -109,7 +109,11 @@ function render({ model, el }) {
 
   let positions = new Float32Array(0);
   let delta = null; // the mesh's positions and normals, updated row by row (transport.js)
-  let boundsStale = false; // the mesh's bounding sphere, recomputed when picking needs it
+  // the mesh's bounding sphere, recomputed when picking needs it. Its bounding box is dropped
+  // whenever positions change (three makes it again where it needs one): three's raycast tests
+  // a box it finds before the faces, so a stale one made a handle dragged out of the rest
+  // box impossible to grab again, and framed the camera on the rest pose
+  let boundsStale = false;
   let points = new Float32Array(0);
   let handle = new Uint32Array(0);
   let labels = [];
@@ -222,6 +226,7 @@ function render({ model, el }) {
     }
     attribute.needsUpdate = true;
     handleGeometry.computeBoundingSphere();
+    handleGeometry.boundingBox = null;
   }
   function setColors() {
     const n = positions.length / 3;
@@ -248,12 +253,17 @@ function render({ model, el }) {
     geometry.setAttribute("normal", new THREE.BufferAttribute(
       delta ? delta.normals : new Float32Array(positions.length), 3));
     geometry.computeBoundingSphere();
+    geometry.boundingBox = null;
     boundsStale = false;
     mesh.visible = valid && faces.length > 0;
     setColors();
   }
   function refreshBounds() {
-    if (boundsStale) { geometry.computeBoundingSphere(); boundsStale = false; }
+    if (boundsStale) {
+      geometry.computeBoundingSphere();
+      geometry.boundingBox = null;
+      boundsStale = false;
+    }
   }
   function setPoints() {
     points = typed(model.get("points"), Float32Array);
@@ -261,6 +271,7 @@ function render({ model, el }) {
     pointGeometry.setAttribute("position", new THREE.BufferAttribute(points, 3));
     pointGeometry.setIndex(net.length ? new THREE.BufferAttribute(net, 1) : null);
     pointGeometry.computeBoundingSphere();
+    pointGeometry.boundingBox = null;
     pointDots.visible = points.length > 0;
     netLines.visible = net.length > 0;
     requestRender();
@@ -316,6 +327,7 @@ function render({ model, el }) {
       }
       pointGeometry.attributes.position.needsUpdate = true;
       pointGeometry.computeBoundingSphere();
+      pointGeometry.boundingBox = null;
     } else {
       const changed = delta ? delta.apply(indices, values) : null;
       if (!changed) {
@@ -526,6 +538,31 @@ function render({ model, el }) {
     stats.released += 1;
     root.dataset.context = "off";
   }
+  // for the browser tests: where the items a press can pick project (page pixels, and depth:
+  // smaller is nearer the camera), the control points or else the handle's vertices
+  root.geolabTargets = () => {
+    const r = canvas.getBoundingClientRect();
+    const v = new THREE.Vector3();
+    const out = [];
+    const add = (target, array, indices) => {
+      for (const i of indices) {
+        v.set(array[3 * i], array[3 * i + 1], array[3 * i + 2]).project(camera);
+        if (v.z > -1 && v.z < 1) out.push({ target, index: i, depth: v.z,
+          x: r.left + ((v.x + 1) / 2) * r.width, y: r.top + ((1 - v.y) / 2) * r.height });
+      }
+    };
+    const pick = model.get("pick");
+    if (pick === "points" || pick === "both") add("points", points, [...Array(points.length / 3).keys()]);
+    if (pick === "vertices" || pick === "both") add("mesh", positions, handle);
+    return out;
+  };
+  // for the browser tests: SHA-256 of the float32 positions drawn (mesh and points), to compare
+  // with the kernel's own copy bit for bit
+  root.geolabDigest = async () => {
+    const hex = async (array) => [...new Uint8Array(await crypto.subtle.digest("SHA-256",
+      array.slice().buffer))].map((b) => b.toString(16).padStart(2, "0")).join("");
+    return { mesh: await hex(positions), points: await hex(points) };
+  };
   // what the browser tests read: the drawn picture's distinct colours, the share of pixels
   // that are not the white background, and their centre (fractions of the width and height)
   root.geolabProbe = () => {

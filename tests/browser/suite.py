@@ -16,6 +16,7 @@ from pathlib import Path
 import pytest
 from _launch import CHROMIUM_ARGS
 
+from .drags import DRAG_VIEWS, check_lesson_drags
 from .page import (
     JS_CLOSE,
     JS_FACES,
@@ -157,6 +158,11 @@ def browser_tests(LESSONS, part):
         dragged = time.monotonic()
         record["widget_drags"] = drag_widget_sliders(page, lesson, ARTIFACTS)
         record["seconds_of_checks"]["widget_drags"] = round(time.monotonic() - dragged, 1)
+        # the drag views grabbed with the mouse: start, middle and end (browser/drags.py)
+        if lesson in DRAG_VIEWS:
+            dragged = time.monotonic()
+            record["drag_views"] = check_lesson_drags(page, lesson, ARTIFACTS)
+            record["seconds_of_checks"]["drag_views"] = round(time.monotonic() - dragged, 1)
         # the lesson stays open, its kernel alive, for the dark-theme test
 
     def test_nurbs_weight_slider_was_dragged(lab):

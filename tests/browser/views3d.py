@@ -45,28 +45,37 @@ LESSON_LABELS = {
     ),
 }
 
+#: the texts of a view: a scene's labels and panel texts, a plain View3D's labels and title
+_TEXTS = "'.geolab-view3d-label, .geolab-view3d-text, .geolab-view3d-title'"
+
 JS_COUNT = """() => {
     const node = window.jupyterapp.shell.currentWidget.node;
-    return node.querySelectorAll('.jp-OutputArea-output .geolab-view3d-panels').length;
+    return node.querySelectorAll('.jp-OutputArea-output .geolab-view3d').length;
 }"""
 
 JS_TEXTS = """() => {
     const node = window.jupyterapp.shell.currentWidget.node;
-    return [...node.querySelectorAll('.jp-OutputArea-output .geolab-view3d-panels')].map(
-        root => [...root.querySelectorAll('.geolab-view3d-label, .geolab-view3d-text')]
+    return [...node.querySelectorAll('.jp-OutputArea-output .geolab-view3d')].map(
+        root => [...root.querySelectorAll(TEXTS)]
             .map(n => n.textContent));
 }"""
 
 JS_VIEW = """(k) => {
     const node = window.jupyterapp.shell.currentWidget.node;
-    const root = node.querySelectorAll('.jp-OutputArea-output .geolab-view3d-panels')[k];
+    const root = node.querySelectorAll('.jp-OutputArea-output .geolab-view3d')[k];
     root.scrollIntoView({block: 'center'});
     const probe = root.geolabProbe ? root.geolabProbe() : null;
-    const texts = [...root.querySelectorAll('.geolab-view3d-label, .geolab-view3d-text')]
+    const texts = [...root.querySelectorAll(TEXTS)]
         .map(n => n.textContent);
-    return {probe, texts, frames: Number(root.dataset.frames || 0),
+    const frames = root.dataset.frames || (root.geolabStats || {}).frames || 0;
+    // a scene's probe reads each panel; a plain View3D's, its one picture
+    return {probe: probe && !Array.isArray(probe) ? [probe] : probe, texts,
+            frames: Number(frames),
             contexts: Number(document.body.dataset.geolabContexts || 0)};
 }"""
+
+JS_TEXTS = JS_TEXTS.replace("TEXTS", _TEXTS)
+JS_VIEW = JS_VIEW.replace("TEXTS", _TEXTS)
 
 JS_SAVE_AS = """async (path) => {
     // what JupyterLab's save does (context.save), to another path: the server's save hooks run

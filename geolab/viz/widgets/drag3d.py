@@ -85,9 +85,11 @@ class NurbsSurfaceDrag(View3DControl):
     surface : the current surface (its net moved by the drags)
     rest : the surface it was made with
     u, v : the grid's parameters u_r, v_s; ``V`` the vertices shown, S(u_r, v_s) row by row
-    report : the last move's numbers: ``index`` (i, j), ``moved`` |ΔP_ij|, ``surface_moved``
-        (the largest move of a vertex), ``outside_support`` (the largest move of a vertex whose
-        (u, v) lies outside N_i,p(u) N_j,q(v)'s support, [u_i, u_{i+p+1}] × [v_j, v_{j+q+1}])
+    report : the last move's numbers: ``index`` (i, j), ``moved`` |ΔP_ij| from rest,
+        ``surface_moved`` (the largest move of a vertex that ΔP_ij causes: against the same net
+        with P_ij at rest, so that points moved before do not count), ``outside_support`` (the
+        largest such move of a vertex whose (u, v) lies outside N_i,p(u) N_j,q(v)'s support,
+        [u_i, u_{i+p+1}] × [v_j, v_{j+q+1}])
     """
 
     def __init__(self, surface, nu=30, nv=30, title="drag a blue control point", picture=True,
@@ -98,7 +100,6 @@ class NurbsSurfaceDrag(View3DControl):
         self.u, self.v, _ = surface.sample(self.nu, self.nv)
         V, F = surface.tessellate(self.nu, self.nv)
         self.V, self.F = V, F
-        self._rest_V = V.copy()
         n1, m1 = surface.P.shape[:2]
         self.shape = (n1, m1)
         grid = np.arange(n1 * m1).reshape(n1, m1)
@@ -122,12 +123,16 @@ class NurbsSurfaceDrag(View3DControl):
         P[i, j] = position
         self.surface = self.surface.with_points(P)
         V = self.surface.tessellate(self.nu, self.nv)[0]
+        # what this point's move does: against the same net with P_ij back at rest (the other
+        # points stay where earlier drags, or the lesson's code, left them)
+        P[i, j] = self.rest.P[i, j]
+        before = self.surface.with_points(P).tessellate(self.nu, self.nv)[0]
         ku, kv = self.surface.knots_u, self.surface.knots_v
         p, q = self.surface.p, self.surface.q
         inside_u = (self.u >= ku[i]) & (self.u <= ku[i + p + 1])
         inside_v = (self.v >= kv[j]) & (self.v <= kv[j + q + 1])
         inside = (inside_u[:, None] & inside_v[None, :]).ravel()
-        shift = np.linalg.norm(V - self._rest_V, axis=1)
+        shift = np.linalg.norm(V - before, axis=1)
         self.report = {
             "index": (i, j),
             "moved": moved,
