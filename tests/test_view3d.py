@@ -20,7 +20,7 @@ import pytest
 
 pytest.importorskip("anywidget", reason="anywidget is in the plot extra")
 
-from geolab.viz.view3d import View3D, _example_plate, nodelay
+from geolab.viz.view3d import BASE_COLOR, REGION_COLOR, View3D, _example_plate, nodelay
 
 ROOT = Path(__file__).resolve().parents[1]
 JS = ROOT / "js"
@@ -298,6 +298,30 @@ def test_display_carries_a_picture_of_the_scene(plate):
     assert image.getpixel((1, 1)) == (255, 255, 255)
     data, _ = View3D(V, F, picture=False)._repr_mimebundle_()
     assert "image/png" not in data
+
+
+@pytest.mark.slow
+def test_the_picture_tints_the_region_as_the_browser_does(plate):
+    """The saved picture shows the region of influence in the browser's tint (yellow), and its
+    colours are the browser's: the constants of js/src/widget.js."""
+    from PIL import Image
+
+    source = (Path(__file__).resolve().parents[1] / "js" / "src" / "widget.js").read_text()
+    for name, rgb in (("BASE_COLOR", BASE_COLOR), ("REGION_COLOR", REGION_COLOR)):
+        assert f"const {name} = [{', '.join(str(c) for c in rgb)}];" in source
+
+    def yellow_share(view):
+        """Of the pixels the plate covers (not white), the share that is yellow."""
+        image = np.asarray(Image.open(io.BytesIO(view.picture_png())).convert("RGB"), dtype=int)
+        drawn = image.sum(axis=-1) < 720
+        yellow = (image[..., 0] - image[..., 2] > 60) & (image[..., 1] > 90)
+        return np.sum(yellow & drawn) / np.sum(drawn)
+
+    V, F = plate
+    half = np.flatnonzero(V[:, 0] < 0.5)
+    tinted, plain = yellow_share(View3D(V, F, region=half)), yellow_share(View3D(V, F))
+    assert plain == 0.0
+    assert 0.3 < tinted < 0.7, tinted  # about the half of the plate that is the region
 
 
 # ---- the TCP_NODELAY server extension -----------------------------------------------------------

@@ -69,6 +69,10 @@ VIEW_DIRECTION = (1.0, -1.6, 1.1)
 PICTURE_SIZE = (720, 480)
 #: The picture's zoom after fitting the scene (below 1: room around it for the title and labels).
 PICTURE_ZOOM = 0.8
+#: The mesh's colour where none is given, and the tint of the region's vertices: the same in the
+#: browser (BASE_COLOR, REGION_COLOR in js/src/widget.js) and in the saved picture.
+BASE_COLOR = (0.72, 0.78, 0.88)
+REGION_COLOR = (0.98, 0.85, 0.45)
 
 
 def _example_plate(n=12):
@@ -405,11 +409,15 @@ class View3D(anywidget.AnyWidget):
             if len(self._F):
                 faces = np.column_stack([np.full(len(self._F), 3), self._F]).ravel()
                 surface = pv.PolyData(self._V.copy(), faces)
-                if self._rgb is not None:
-                    surface.point_data["rgb"] = (255 * self._rgb).astype(np.uint8)
+                if self._rgb is not None or self.region:
+                    rgb = np.empty((len(self._V), 3))
+                    rgb[:] = BASE_COLOR if self._rgb is None else self._rgb
+                    rgb[np.asarray(self.region, dtype=int)] = REGION_COLOR  # as the browser tints
+                    surface.point_data["rgb"] = np.round(255 * rgb).astype(np.uint8)
                     plotter.add_mesh(surface, scalars="rgb", rgb=True, smooth_shading=True)
                 else:
-                    plotter.add_mesh(surface, color="#b8c7e0", smooth_shading=True)
+                    base = "#" + "".join(f"{round(255 * c):02x}" for c in BASE_COLOR)
+                    plotter.add_mesh(surface, color=base, smooth_shading=True)  # "#b8c7e0"
                 if self.handle:
                     plotter.add_points(
                         self._V[self.handle],
