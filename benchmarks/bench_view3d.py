@@ -155,25 +155,31 @@ def report(n):
     print(json.dumps({"kernel_ms": [1e3 * t for t in v.kernel_s], "bytes": v.sent_bytes - v.bytes0}))
 """.replace("ITERATIONS", str(ARAP_ITERATIONS))
 
+# where to press: the handle's vertex nearest the camera, where it projects now
+_HANDLE = """const t = r.geolabTargets().reduce((a, b) => (b.depth < a.depth ? b : a));"""
+
 JS_STATS = """(k) => { const r = document.querySelectorAll('.geolab-view3d')[k];
     if (!r || r.dataset.ready !== '1') return null;
-    const l = r.querySelector('.geolab-view3d-label').getBoundingClientRect();
+    HANDLE
     const s = r.geolabStats;
-    return {x: l.left - 6, y: l.top + 8, updates: s.updates, sent: s.sent, answered: s.answered,
+    return {x: t.x, y: t.y, updates: s.updates, sent: s.sent, answered: s.answered,
             frames: s.frames, dropped: s.dropped, latencies: s.latencies.slice(),
             applyMs: s.applyMs, readback: s.readback}; }"""
 
 JS_PRESS = """async (k) => { const r = document.querySelectorAll('.geolab-view3d')[k];
-    const l = r.querySelector('.geolab-view3d-label').getBoundingClientRect();
+    HANDLE
     r.geolabStats.picked = null;
-    r.querySelector('canvas').dispatchEvent(new PointerEvent('pointerdown', {clientX: l.left - 6,
-        clientY: l.top + 8, button: 0, buttons: 1, pointerId: 1, pointerType: 'mouse',
+    r.querySelector('canvas').dispatchEvent(new PointerEvent('pointerdown', {clientX: t.x,
+        clientY: t.y, button: 0, buttons: 1, pointerId: 1, pointerType: 'mouse',
         isPrimary: true, bubbles: true, cancelable: true}));
     return r.geolabStats.picked !== null; }"""
 
 JS_RELEASE = """(k) => { const r = document.querySelectorAll('.geolab-view3d')[k];
     r.querySelector('canvas').dispatchEvent(new PointerEvent('pointerup', {button: 0,
         pointerId: 1, pointerType: 'mouse', isPrimary: true, bubbles: true})); }"""
+
+JS_STATS = JS_STATS.replace("HANDLE", _HANDLE)
+JS_PRESS = JS_PRESS.replace("HANDLE", _HANDLE)
 
 JS_MOVES = """async ([k, x, y, seconds]) => {
     const root = document.querySelectorAll('.geolab-view3d')[k];

@@ -324,6 +324,32 @@ def test_the_picture_tints_the_region_as_the_browser_does(plate):
     assert 0.3 < tinted < 0.7, tinted  # about the half of the plate that is the region
 
 
+def test_labels_are_stacked_so_that_none_covers_another():
+    """labels.stack_labels: the browser's rule (widget.js's placeLabels, same offset) for the
+    picture: right of and above the point; an overlapping label moves just below."""
+    from geolab.viz.view3d.labels import LABEL_OFFSET, stack_labels
+
+    source = (ROOT / "js" / "src" / "widget.js").read_text()
+    assert f"const LABEL_OFFSET = [{LABEL_OFFSET[0]}, {LABEL_OFFSET[1]}];" in source
+    # three labels at nearly one point (lesson 10's gizmo seen edge on), one far away
+    corners = stack_labels([(100, 100), (104, 103), (108, 106), (400, 50)], [(80, 16)] * 4)
+    assert corners[0].tolist() == [106, 92] and corners[3].tolist() == [406, 42]
+    assert corners[1].tolist() == [110, 92 + 16 + 1]  # just below the first
+    assert corners[2][1] == corners[1][1] + 17
+    rng = np.random.default_rng(3)
+    anchors, sizes = rng.uniform(0, 200, (40, 2)), rng.uniform(10, 90, (40, 2))
+    corners = stack_labels(anchors, sizes)
+    boxes = np.hstack([corners, corners + sizes])
+    for i in range(len(boxes)):
+        for j in range(i):
+            a, b = boxes[i], boxes[j]
+            assert not (a[0] < b[2] and a[2] > b[0] and a[1] < b[3] and a[3] > b[1]), (i, j)
+    assert np.all(corners[:, 0] == anchors[:, 0] + LABEL_OFFSET[0])  # only moved down
+    assert np.all(corners[:, 1] >= anchors[:, 1] + LABEL_OFFSET[1])
+    with pytest.raises(ValueError, match="anchors and sizes"):
+        stack_labels([(0, 0)], [(1, 1), (2, 2)])
+
+
 # ---- the TCP_NODELAY server extension -----------------------------------------------------------
 class _Stub:
     """A websocket handler's two methods that the extension uses."""

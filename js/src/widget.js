@@ -27,6 +27,7 @@ const ANSWER_TIMEOUT_MS = 10000; // a lost answer (kernel restarted) must not fr
 const PICK_RADIUS_PX = 14;
 const BASE_COLOR = [0.72, 0.78, 0.88];
 const REGION_COLOR = [0.98, 0.85, 0.45];
+const LABEL_OFFSET = [6, -8]; // a label's top left corner from its point, in pixels
 
 function typed(view, Kind) {
   // A trait's or a message's bytes (DataView, ArrayBuffer or null) as a fresh typed array.
@@ -185,14 +186,34 @@ function render({ model, el }) {
     return scratch.set(at[0], at[1], at[2]);
   }
   function placeLabels() {
+    // each label right of and above its point; one that would overlap a label placed before it
+    // goes just below that one (the saved picture places its labels the same way)
     const [w, h] = drawn; // drawing pixels
+    const placed = [];
     labels.forEach((label, k) => {
       const p = labelPoint(label).project(camera);
       const node = labelNodes[k];
       const visible = p.z < 1 && p.z > -1;
       node.style.display = visible ? "block" : "none";
-      node.style.left = `${((p.x + 1) / 2) * w + 6}px`;
-      node.style.top = `${((1 - p.y) / 2) * h - 8}px`;
+      if (!visible) return;
+      if (!node.geolabSize && node.offsetWidth > 0) {
+        node.geolabSize = [node.offsetWidth, node.offsetHeight]; // measured once, when laid out
+      }
+      const [width, height] = node.geolabSize || [0, 0];
+      const left = ((p.x + 1) / 2) * w + LABEL_OFFSET[0];
+      let top = ((1 - p.y) / 2) * h + LABEL_OFFSET[1];
+      for (let moved = true; moved;) {
+        moved = false;
+        for (const b of placed) {
+          if (left < b[2] && left + width > b[0] && top < b[3] && top + height > b[1]) {
+            top = b[3] + 1;
+            moved = true;
+          }
+        }
+      }
+      placed.push([left, top, left + width, top + height]);
+      node.style.left = `${left}px`;
+      node.style.top = `${top}px`;
     });
   }
   function setLabels() {

@@ -60,6 +60,8 @@ _require("anywidget", "plot", "geolab.viz.view3d")  # a clear message when it is
 import anywidget
 import traitlets  # comes with ipywidgets, which anywidget needs
 
+from .labels import stack_labels
+
 __all__ = ["View3D"]
 
 STATIC = Path(__file__).resolve().parent / "vendor"
@@ -432,22 +434,13 @@ class View3D(anywidget.AnyWidget):
                 if len(self._E):
                     lines = np.column_stack([np.full(len(self._E), 2), self._E]).ravel()
                     plotter.add_mesh(pv.PolyData(self._P.copy(), lines=lines), color="#1f77b4")
-            if self.labels:
-                at = np.array([self._label_point(label) for label in self.labels])
-                plotter.add_point_labels(
-                    at,
-                    [label["text"] for label in self.labels],
-                    font_size=12,
-                    text_color="black",
-                    point_size=1,
-                    shape_opacity=0.6,
-                    always_visible=True,
-                )
             if self.title:
                 plotter.add_text(self.title, position="upper_edge", font_size=11, color="black")
             plotter.view_vector(VIEW_DIRECTION, viewup=(0, 0, 1))
             plotter.reset_camera()
             plotter.camera.zoom(PICTURE_ZOOM)  # a margin: a tall scene stays clear of the title
+            if self.labels:
+                self._add_labels(plotter, size)
             image = plotter.screenshot(return_img=True)
         finally:
             plotter.close()
@@ -458,6 +451,36 @@ class View3D(anywidget.AnyWidget):
         out = BytesIO()
         Image.fromarray(image).save(out, format="PNG")
         return out.getvalue()
+
+    def _add_labels(self, plotter, size):
+        """The labels as text on the picture, where the browser puts them (labels.py)."""
+        import vtk  # pyvista's own VTK
+
+        renderer = plotter.renderer
+        height = size[1]
+        to_pixels = vtk.vtkCoordinate()
+        to_pixels.SetCoordinateSystemToWorld()
+        actors, anchors, sizes = [], [], []
+        for label in self.labels:
+            to_pixels.SetValue(*map(float, self._label_point(label)))
+            x, y = to_pixels.GetComputedDoubleDisplayValue(renderer)
+            actor = vtk.vtkTextActor()
+            actor.SetInput(str(label["text"]))
+            text = actor.GetTextProperty()
+            text.SetFontSize(12)
+            text.SetColor(0.07, 0.07, 0.07)
+            text.SetBackgroundColor(1.0, 1.0, 1.0)
+            text.SetBackgroundOpacity(0.75)
+            box = [0.0] * 4
+            actor.GetBoundingBox(renderer, box)  # xmin, xmax, ymin, ymax in pixels
+            actors.append(actor)
+            anchors.append((x, height - y))  # from the top, as in the page
+            sizes.append((box[1] - box[0] + 4, box[3] - box[2] + 2))  # the page's 2 px padding
+        for actor, (left, top), (_w, h) in zip(
+            actors, stack_labels(anchors, sizes), sizes, strict=True
+        ):
+            actor.SetPosition(left + 2, height - top - h + 1)  # VTK counts from the bottom
+            renderer.AddViewProp(actor)
 
     def _label_point(self, label):
         if "vertex" in label:
