@@ -350,6 +350,88 @@ def test_labels_are_stacked_so_that_none_covers_another():
         stack_labels([(0, 0)], [(1, 1), (2, 2)])
 
 
+def _scenes():
+    rng = np.random.default_rng(11)
+    strip = np.column_stack([np.linspace(0, 4, 50), np.zeros(50), 0.1 * np.sin(np.arange(50))])
+    return {
+        "cloud": rng.normal(size=(200, 3)) * [1.0, 0.3, 2.0] + [5.0, -1.0, 0.5],
+        "strip": strip,  # long and flat: a bounding sphere would leave it small
+        "point": np.array([[0.5, 0.5, 0.5]]),
+    }
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize("aspect", [1.5, 848 / 420, 0.75])
+def test_the_fitted_camera_shows_every_point_inside_the_fill_and_one_on_its_edge(aspect):
+    """framing.fit_camera, checked through VTK's own camera (world -> view coordinates): every
+    point projects inside FILL of the view, and the fit is tight (some point on the edge)."""
+    import vtk
+
+    from geolab.viz.view3d.framing import FILL, FOV, fit_camera
+
+    for name, X in _scenes().items():
+        target, position = fit_camera(X, aspect)
+        renderer, window = vtk.vtkRenderer(), vtk.vtkRenderWindow()
+        window.SetOffScreenRendering(True)
+        window.SetSize(round(400 * aspect), 400)
+        window.AddRenderer(renderer)
+        camera = renderer.GetActiveCamera()
+        camera.SetViewAngle(FOV)
+        camera.SetFocalPoint(*target)
+        camera.SetPosition(*position)
+        camera.SetViewUp(0.0, 0.0, 1.0)
+        camera.SetClippingRange(1e-3, 1e4)
+        coords = []
+        for x in X:
+            renderer.SetWorldPoint(*x, 1.0)
+            renderer.WorldToView()
+            coords.append(renderer.GetViewPoint()[:2])
+        coords = np.abs(np.array(coords))
+        assert coords.max() <= FILL + 1e-9, (name, coords.max())
+        if name != "point":  # tight: some point on the edge (the window's whole pixels aside)
+            assert coords.max() > FILL - 2e-3, (name, coords.max())
+        window.Finalize()
+
+
+NODE_FRAMING = r"""
+import { fitCamera } from "./src/framing.js";
+const scenes = JSON.parse(process.argv[2]);
+const out = {};
+for (const [name, [X, aspect]] of Object.entries(scenes)) {
+  out[name] = fitCamera([Float64Array.from(X.flat())], aspect);
+}
+console.log(JSON.stringify(out));
+"""
+
+
+@pytest.mark.slow  # node starts: a second
+def test_the_browser_fits_its_camera_as_the_picture_does(tmp_path):
+    """js/src/framing.js's fitCamera, run by node, agrees with framing.fit_camera."""
+    from geolab.viz.view3d.framing import fit_camera
+
+    node = shutil.which("node")
+    if node is None:
+        pytest.skip("node is needed to run framing.js")
+    scenes = {f"{n}-{a}": (X.tolist(), a) for n, X in _scenes().items() for a in (1.5, 0.75)}
+    script = JS / "node_check_framing.mjs"
+    script.write_text(NODE_FRAMING)
+    try:
+        out = subprocess.run(
+            [node, str(script), json.dumps(scenes)],
+            check=True,
+            capture_output=True,
+            text=True,
+            timeout=60,
+        ).stdout
+    finally:
+        script.unlink()
+    got = json.loads(out)
+    for key, (X, aspect) in scenes.items():
+        target, position = fit_camera(np.array(X), aspect)
+        assert np.allclose(got[key]["target"], target, rtol=0, atol=1e-9), key
+        assert np.allclose(got[key]["position"], position, rtol=0, atol=1e-9), key
+
+
 # ---- the TCP_NODELAY server extension -----------------------------------------------------------
 class _Stub:
     """A websocket handler's two methods that the extension uses."""

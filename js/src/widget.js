@@ -18,6 +18,7 @@ import { OrbitControls } from "three/examples/jsm/controls/OrbitControls.js";
 import { FramePacer, MeshDelta, RequestPacer, typedCopy, typedView, uploadRanges }
   from "./transport.js";
 import { ReadbackDisplay, wantsReadback } from "./display.js";
+import { FOV, fitCamera } from "./framing.js";
 import { installGizmo } from "./gizmo.js";
 import { renderPanels } from "./panels.js";
 import { watchVisibility } from "./visibility.js";
@@ -76,7 +77,7 @@ function render({ model, el }) {
   stats.contexts = 0; stats.released = 0;
 
   const scene = new THREE.Scene();
-  const camera = new THREE.PerspectiveCamera(35, 1, 0.01, 1000);
+  const camera = new THREE.PerspectiveCamera(FOV, 1, 0.01, 1000);
   camera.up.set(0, 0, 1);
   scene.add(camera);
   scene.add(new THREE.HemisphereLight(0xffffff, 0x8090a0, 1.6));
@@ -300,20 +301,15 @@ function render({ model, el }) {
 
   const controls = { target: new THREE.Vector3() }; // replaced by OrbitControls below
   function frameCamera() {
-    refreshBounds();
-    const box = new THREE.Box3();
-    if (positions.length) box.expandByObject(mesh);
-    if (points.length) box.expandByObject(pointDots);
-    if (box.isEmpty()) box.set(new THREE.Vector3(-1, -1, -1), new THREE.Vector3(1, 1, 1));
-    const sphere = box.getBoundingSphere(new THREE.Sphere());
-    const radius = Math.max(sphere.radius, 1e-6);
-    const distance = (1.15 * radius) / Math.sin(THREE.MathUtils.degToRad(camera.fov / 2));
-    const direction = new THREE.Vector3(1.0, -1.6, 1.1).normalize();
-    camera.position.copy(sphere.center).addScaledVector(direction, distance);
+    // framing.js: the rule the saved picture follows too (every point inside 80% of the view)
+    const fit = fitCamera([mesh.visible ? positions : new Float32Array(0), points], camera.aspect);
+    camera.position.fromArray(fit.position);
+    const distance = camera.position.distanceTo(new THREE.Vector3().fromArray(fit.target));
     camera.near = distance / 100;
     camera.far = distance * 100;
     camera.updateProjectionMatrix();
-    controls.target.copy(sphere.center);
+    controls.target.fromArray(fit.target);
+    camera.lookAt(controls.target);
     if (controls.update) controls.update();
     requestRender();
   }

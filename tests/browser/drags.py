@@ -77,6 +77,10 @@ print(_j.dumps({{"mesh": _digest(_w.view.vertices), "points": _digest(_w.view.co
     "sliders": {{n: float(s.value) for n, s in getattr(getattr(_w, "controls", None), "sliders",
                                                         {{}}).items()}},
     "text": getattr(_w, "text", None),
+    "steps": {{n: float(s.step) for n, s in getattr(getattr(_w, "controls", None), "sliders",
+                                                     {{}}).items()}},
+    "mesh_is_the_sliders": bool(hasattr(_w, "controls")
+                                and _np.array_equal(_w.view.vertices, _w.controls.V)),
     "finite": bool(_np.isfinite(_w.view.vertices).all())}}, default=float))
 """
 
@@ -107,7 +111,10 @@ def _claims_handle_drag(state, picked):
 def _claims_gizmo(state, picked):
     name, value = state["last"]
     assert name == state["names"][picked["index"]], (state["last"], picked)
-    assert value != 0.0 and state["sliders"][name] == value, state
+    # the slider in the page snaps the amount the drag set to its step and sends that back; the
+    # mesh then follows the slider: what the page shows is the slider's amount
+    assert value != 0.0 and abs(state["sliders"][name] - value) <= 0.5 * state["steps"][name]
+    assert state["mesh_is_the_sliders"], state
 
 
 CLAIMS = {

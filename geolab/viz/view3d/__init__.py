@@ -60,17 +60,14 @@ _require("anywidget", "plot", "geolab.viz.view3d")  # a clear message when it is
 import anywidget
 import traitlets  # comes with ipywidgets, which anywidget needs
 
+from .framing import FOV, fit_camera
 from .labels import stack_labels
 
 __all__ = ["View3D"]
 
 STATIC = Path(__file__).resolve().parent / "vendor"
 PICK_CHOICES = ("vertices", "points", "both", "none")
-#: The camera's direction from the scene's centre, shared by the browser view and the picture.
-VIEW_DIRECTION = (1.0, -1.6, 1.1)
 PICTURE_SIZE = (720, 480)
-#: The picture's zoom after fitting the scene (below 1: room around it for the title and labels).
-PICTURE_ZOOM = 0.8
 #: The mesh's colour where none is given, and the tint of the region's vertices: the same in the
 #: browser (BASE_COLOR, REGION_COLOR in js/src/widget.js) and in the saved picture.
 BASE_COLOR = (0.72, 0.78, 0.88)
@@ -436,9 +433,13 @@ class View3D(anywidget.AnyWidget):
                     plotter.add_mesh(pv.PolyData(self._P.copy(), lines=lines), color="#1f77b4")
             if self.title:
                 plotter.add_text(self.title, position="upper_edge", font_size=11, color="black")
-            plotter.view_vector(VIEW_DIRECTION, viewup=(0, 0, 1))
-            plotter.reset_camera()
-            plotter.camera.zoom(PICTURE_ZOOM)  # a margin: a tall scene stays clear of the title
+            # the browser's camera (framing.py): same direction, same field of view, same fit
+            shown = [self._V] if len(self._F) else []
+            target, position = fit_camera(np.vstack([*shown, self._P]), size[0] / size[1])
+            camera = plotter.camera
+            camera.view_angle = FOV
+            camera.focal_point, camera.position, camera.up = target, position, (0.0, 0.0, 1.0)
+            plotter.renderer.ResetCameraClippingRange()
             if self.labels:
                 self._add_labels(plotter, size)
             image = plotter.screenshot(return_img=True)
