@@ -5,6 +5,7 @@
 export const VIEW_DIRECTION = [1.0, -1.6, 1.1];
 export const FOV = 35.0; // degrees, vertical
 export const FILL = 0.8;
+export const DRAG_FILL = 0.65; // a view whose points or vertices can be dragged: room to drag
 
 function unit(v) {
   const n = Math.hypot(v[0], v[1], v[2]);

@@ -18,7 +18,7 @@ import { OrbitControls } from "three/examples/jsm/controls/OrbitControls.js";
 import { FramePacer, MeshDelta, RequestPacer, typedCopy, typedView, uploadRanges }
   from "./transport.js";
 import { ReadbackDisplay, wantsReadback } from "./display.js";
-import { FOV, fitCamera } from "./framing.js";
+import { DRAG_FILL, FILL, FOV, fitCamera } from "./framing.js";
 import { installGizmo } from "./gizmo.js";
 import { renderPanels } from "./panels.js";
 import { watchVisibility } from "./visibility.js";
@@ -301,8 +301,11 @@ function render({ model, el }) {
 
   const controls = { target: new THREE.Vector3() }; // replaced by OrbitControls below
   function frameCamera() {
-    // framing.js: the rule the saved picture follows too (every point inside 80% of the view)
-    const fit = fitCamera([mesh.visible ? positions : new Float32Array(0), points], camera.aspect);
+    // framing.js: the rule the saved picture follows too (every point inside 80% of the view,
+    // 65% if it can be dragged)
+    const fill = model.get("pick") === "none" ? FILL : DRAG_FILL;
+    const fit = fitCamera([mesh.visible ? positions : new Float32Array(0), points], camera.aspect,
+      undefined, undefined, fill);
     camera.position.fromArray(fit.position);
     const distance = camera.position.distanceTo(new THREE.Vector3().fromArray(fit.target));
     camera.near = distance / 100;

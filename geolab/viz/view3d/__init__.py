@@ -60,7 +60,7 @@ _require("anywidget", "plot", "geolab.viz.view3d")  # a clear message when it is
 import anywidget
 import traitlets  # comes with ipywidgets, which anywidget needs
 
-from .framing import FOV, fit_camera
+from .framing import DRAG_FILL, FILL, FOV, fit_camera
 from .labels import stack_labels
 
 __all__ = ["View3D"]
@@ -435,7 +435,10 @@ class View3D(anywidget.AnyWidget):
                 plotter.add_text(self.title, position="upper_edge", font_size=11, color="black")
             # the browser's camera (framing.py): same direction, same field of view, same fit
             shown = [self._V] if len(self._F) else []
-            target, position = fit_camera(np.vstack([*shown, self._P]), size[0] / size[1])
+            fill = FILL if self.pick == "none" else DRAG_FILL
+            target, position = fit_camera(
+                np.vstack([*shown, self._P]), size[0] / size[1], fill=fill
+            )
             camera = plotter.camera
             camera.view_angle = FOV
             camera.focal_point, camera.position, camera.up = target, position, (0.0, 0.0, 1.0)

@@ -21,6 +21,8 @@ VIEW_DIRECTION = (1.0, -1.6, 1.1)
 FOV = 35.0
 #: the share of the view's height and width the scene may take
 FILL = 0.8
+#: the same for a view whose points or vertices can be dragged: room to drag them outwards
+DRAG_FILL = 0.65
 
 
 def fit_camera(X, aspect, direction=VIEW_DIRECTION, fov=FOV, fill=FILL):
