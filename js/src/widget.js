@@ -431,14 +431,28 @@ function render({ model, el }) {
     }
     return best;
   }
-  function nearestVertex() {
-    // the corner, nearest the hit, of the first face the ray meets
+  function nearestVertex(event, r) {
+    // a handle vertex (a red dot) within PICK_RADIUS_PX of the mouse on screen, the nearest,
+    // unless the surface under the mouse hides it; else the corner, nearest the hit, of the
+    // first face the ray meets. (The corner alone missed the dot on the handle's rim: the ray
+    // met a face whose nearest corner lies just off the handle.)
     if (!mesh.visible) return -1;
     refreshBounds();
     const hits = raycaster.intersectObject(mesh, false);
-    if (!hits.length || !hits[0].face) return -1;
+    const front = hits.length ? hits[0].distance : Infinity;
+    let best = -1, bestD = PICK_RADIUS_PX * PICK_RADIUS_PX;
+    const v = new THREE.Vector3();
+    for (const i of handle) {
+      v.set(positions[3 * i], positions[3 * i + 1], positions[3 * i + 2]);
+      if (v.distanceTo(camera.position) > front * 1.02 + 1e-9) continue; // behind the surface
+      v.project(camera);
+      const dx = ((v.x + 1) / 2) * r.width - (event.clientX - r.left);
+      const dy = ((1 - v.y) / 2) * r.height - (event.clientY - r.top);
+      if (dx * dx + dy * dy < bestD && v.z < 1) { bestD = dx * dx + dy * dy; best = i; }
+    }
+    if (best >= 0 || !hits.length || !hits[0].face) return best;
     const { a, b, c } = hits[0].face;
-    let best = -1, bestD = Infinity;
+    bestD = Infinity;
     for (const i of [a, b, c]) {
       const d = hit.set(positions[3 * i], positions[3 * i + 1], positions[3 * i + 2])
         .distanceToSquared(hits[0].point);
@@ -460,7 +474,7 @@ function render({ model, el }) {
       if (index >= 0) target = "points";
     }
     if (target === null && (pick === "vertices" || pick === "both")) {
-      index = nearestVertex();
+      index = nearestVertex(event, r);
       if (index >= 0) target = "mesh";
     }
     if (target === null) return; // nothing under the mouse: orbit
