@@ -26,6 +26,11 @@ import { watchVisibility } from "./visibility.js";
 const MAX_IN_FLIGHT = 1;
 const ANSWER_TIMEOUT_MS = 10000; // a lost answer (kernel restarted) must not freeze the drag
 const PICK_RADIUS_PX = 14;
+// While a drag is on, software WebGL draws at half the resolution (a quarter of the pixels) and
+// sharp again on release, as VTK's interactive level of detail does: at 50k vertices on two
+// cores it drew 3.0-4.5 frames a second instead of 2.0-3.5, and the drag applied 34-40 updates
+// a second instead of 28-44 (bench_view3d.py --browser). With a GPU nothing changes.
+const DRAG_PIXEL_RATIO = 0.5;
 const BASE_COLOR = [0.72, 0.78, 0.88];
 const REGION_COLOR = [0.98, 0.85, 0.45];
 const LABEL_OFFSET = [6, -8]; // a label's top left corner from its point, in pixels
@@ -164,8 +169,9 @@ function render({ model, el }) {
     surface.style.width = `${w}px`; surface.style.height = `${h}px`;
     if (renderer) renderer.setSize(w, h);
     if (display) {
+      // the bitmap takes the drawing's size when a frame is shown (display.js): sizing it here
+      // would blank the picture until the next frame (a flash when a drag ends)
       picture.style.width = `${w}px`; picture.style.height = `${h}px`;
-      if (picture.width !== w || picture.height !== h) { picture.width = w; picture.height = h; }
     }
     camera.aspect = w / h;
     camera.updateProjectionMatrix();
@@ -493,6 +499,7 @@ function render({ model, el }) {
     markerGeometry.attributes.position.setXYZ(0, start.x, start.y, start.z);
     markerGeometry.attributes.position.needsUpdate = true;
     marker.visible = true;
+    if (display && renderer) { renderer.setPixelRatio(DRAG_PIXEL_RATIO); resize(); }
     model.send({ type: "pick", target, index });
     requestRender();
   });
@@ -514,6 +521,7 @@ function render({ model, el }) {
     model.send({ type: "release", target: drag.target, index: drag.index });
     drag = null;
     marker.visible = false;
+    if (display && renderer) { renderer.setPixelRatio(1); resize(); }
     requestRender();
   }
   canvas.addEventListener("pointerup", release);
