@@ -147,15 +147,16 @@ def _settled(page, k):
     raise AssertionError(f"drag view {k}: the kernel's answers did not settle in {WAIT} s: {s}")
 
 
-def _changed_near(before, after, x, y, r=40):
-    """The share of pixels that changed in the square of half-side ``r`` around (x, y)."""
+def _changed_near(before, after, x, y, rise, r=40):
+    """The share of pixels that changed within ``r`` of the path the mouse took, from (x, y) up
+    to (x, y - rise): where the dragged item was and where it is now."""
     from PIL import Image, ImageChops
 
     a = Image.open(io.BytesIO(before)).convert("RGB")
     b = Image.open(io.BytesIO(after)).convert("RGB")
     box = (
         max(0, int(x - r)),
-        max(0, int(y - r)),
+        max(0, int(y - rise - r)),
         min(a.width, int(x + r)),
         min(a.height, int(y + r)),
     )
@@ -227,7 +228,7 @@ def _drag_view(page, lesson, k, name, artifacts):
             CLAIMS[name](state, picked)
             pictures[leg] = root.screenshot()
             (artifacts / f"{stem}-{leg}.png").write_bytes(pictures[leg])
-            near = _changed_near(pictures["start"], pictures[leg], x - box["x"], y - box["y"])
+            near = _changed_near(pictures["start"], pictures[leg], x - box["x"], y - box["y"], rise)
             assert near > 0.02, (
                 f"{lesson} {name} at the {leg}: nothing moved under the mouse ({near:.3f} of "
                 f"the pixels around ({x - box['x']:.0f}, {y - box['y']:.0f}) changed): {state}; "
