@@ -10,12 +10,13 @@ y downwards, as in the page.
 from __future__ import annotations
 
 import numpy as np
+from numpy.typing import ArrayLike, NDArray
 
 #: a label's top left corner from its point, in pixels (x right, y down), as in widget.js
 LABEL_OFFSET = (6, -8)
 
 
-def stack_labels(anchors, sizes):
+def stack_labels(anchors: ArrayLike, sizes: ArrayLike) -> NDArray[np.float64]:
     """Top left corners (n, 2) for labels of ``sizes`` (n, 2: width, height) at ``anchors``
     (n, 2: their points' pixels), placed in order; none overlaps one placed before it.
 
