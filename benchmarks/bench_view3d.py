@@ -14,7 +14,8 @@ update, and those bytes against a full frame (every position as float32).
 With ``--browser`` the same drags run in JupyterLab in Chromium (software WebGL; the server
 started by course.py lab, as in tests/test_browser_view3d.py), one notebook a size, alone in the
 page as a lesson's drag view is (measured with all four views in one notebook, the 50k drag
-applied 24.5 updates a second; alone, 41.8): the handle is grabbed with the mouse, then moves are dispatched in the page at 60 per second for a few seconds. Printed are
+applied 24.5 updates a second; alone, 41.8): the handle is grabbed with the mouse, then moves
+are dispatched in the page at 60 per second for a few seconds. Printed are
 the updates applied per second in the browser (an update is applied when its rows are in the
 geometry's buffers: the next frame drawn shows it), the kernel's time per answered request
 (measured in the kernel, callback and packing), the bytes per update, the latency from a mouse

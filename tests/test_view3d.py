@@ -112,6 +112,12 @@ def test_state_round_trips_as_binary_buffers(plate):
     np.testing.assert_array_equal(rows(view.net, "<u4", 2), [[0, 1], [1, 2]])
     assert view.labels == [{"text": "P_0", "point": 0}, {"text": "c", "at": [0.5, 0.5, 0.0]}]
     assert (view.handle, view.region, view.title) == ([3], [3, 4, 9], "a plate")
+    # other labels later, read as the constructor reads them
+    view.set_labels([("P_2", ("point", 2)), ("x_9", ("vertex", 9))])
+    assert view.labels == [{"text": "P_2", "point": 2}, {"text": "x_9", "vertex": 9}]
+    with pytest.raises(ValueError, match=r"labels\[1\]'s point index"):
+        view.set_labels([("P_2", ("point", 2)), ("P_3", ("point", 3))])  # only 3 points
+    assert view.labels[0] == {"text": "P_2", "point": 2}  # a refused set changes nothing
     # what ipywidgets puts on the wire: the arrays travel as binary buffers, not in the JSON
     state, paths, buffers = _remove_buffers(view.get_state())
     for name in ("positions", "faces", "colors", "points", "net"):

@@ -121,6 +121,7 @@ function render({ model, el }) {
   // a box it finds before the faces, so a stale one made a handle dragged out of the rest
   // box impossible to grab again, and framed the camera on the rest pose
   let boundsStale = false;
+  function rebound(g) { g.computeBoundingSphere(); g.boundingBox = null; }
   let points = new Float32Array(0);
   let handle = new Uint32Array(0);
   let labels = [];
@@ -253,8 +254,7 @@ function render({ model, el }) {
       dots[3 * k] = positions[i]; dots[3 * k + 1] = positions[i + 1]; dots[3 * k + 2] = positions[i + 2];
     }
     attribute.needsUpdate = true;
-    handleGeometry.computeBoundingSphere();
-    handleGeometry.boundingBox = null;
+    rebound(handleGeometry);
   }
   function setColors() {
     const n = positions.length / 3;
@@ -280,16 +280,14 @@ function render({ model, el }) {
     geometry.setIndex(new THREE.BufferAttribute(valid ? faces : new Uint32Array(0), 1));
     geometry.setAttribute("normal", new THREE.BufferAttribute(
       delta ? delta.normals : new Float32Array(positions.length), 3));
-    geometry.computeBoundingSphere();
-    geometry.boundingBox = null;
+    rebound(geometry);
     boundsStale = false;
     mesh.visible = valid && faces.length > 0;
     setColors();
   }
   function refreshBounds() {
     if (boundsStale) {
-      geometry.computeBoundingSphere();
-      geometry.boundingBox = null;
+      rebound(geometry);
       boundsStale = false;
     }
   }
@@ -298,8 +296,7 @@ function render({ model, el }) {
     const net = typed(model.get("net"), Uint32Array);
     pointGeometry.setAttribute("position", new THREE.BufferAttribute(points, 3));
     pointGeometry.setIndex(net.length ? new THREE.BufferAttribute(net, 1) : null);
-    pointGeometry.computeBoundingSphere();
-    pointGeometry.boundingBox = null;
+    rebound(pointGeometry);
     pointDots.visible = points.length > 0;
     netLines.visible = net.length > 0;
     requestRender();
@@ -352,8 +349,7 @@ function render({ model, el }) {
         return;
       }
       pointGeometry.attributes.position.needsUpdate = true;
-      pointGeometry.computeBoundingSphere();
-      pointGeometry.boundingBox = null;
+      rebound(pointGeometry);
     } else {
       const changed = delta ? delta.apply(indices, values) : null;
       if (!changed) {
@@ -650,9 +646,7 @@ function render({ model, el }) {
     model.off("msg:custom", onCustom);
     for (const [event, fn] of listeners) model.off(event, fn);
     frames.dispose();
-    if (gizmo) gizmo.dispose();
-    orbit.dispose();
-    geometry.dispose(); handleGeometry.dispose(); pointGeometry.dispose(); markerGeometry.dispose();
+    orbit.dispose(); // detach() above freed the geometries, materials and gizmo
   };
 }
 

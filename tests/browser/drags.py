@@ -252,8 +252,8 @@ def _drag_view(page, lesson, k, name, artifacts):
     page.wait_for_timeout(100)
     page.mouse.up()
     target, _, index = (page.evaluate(JS_SHOW, k)["picked"] or "none:").partition(":")
-    # a control point is picked on screen; a mesh vertex is the nearest corner of the face the
-    # ray meets first: any of the handle's vertices then
+    # a control point is picked on screen; a mesh vertex is the handle vertex nearest the mouse
+    # on screen (within 14 px, in front): any of the handle's vertices, whose dots may overlap
     expected = [picked["index"]] if target == "points" else state["handles"]
     assert target == picked["target"] and index and int(index) in expected, (
         f"{lesson} {name}: pressed where {picked} is now, picked {target}:{index}"

@@ -6,7 +6,6 @@
 
 from __future__ import annotations
 
-import io
 import os
 import time
 
@@ -176,14 +175,6 @@ JS_CLOSE = """async (path) => {
         }
     }
 }"""
-
-
-def image_spread(png_bytes):
-    """How far a picture is from one flat colour: the largest channel's standard deviation."""
-    from PIL import Image, ImageStat  # pillow comes with matplotlib and pyvista
-
-    stat = ImageStat.Stat(Image.open(io.BytesIO(png_bytes)).convert("RGB"))
-    return max(stat.stddev)
 
 
 def wait_for_run(page, lesson):

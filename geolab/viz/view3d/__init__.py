@@ -273,6 +273,12 @@ class View3D(anywidget.AnyWidget):
         out.flags.writeable = False
         return out
 
+    def set_labels(self, labels):
+        """Show other labels: a sequence of ``(text, where)``, checked as the constructor's."""
+        self.labels = [
+            self._label(item, k, len(self._V), len(self._P)) for k, item in enumerate(labels)
+        ]
+
     @staticmethod
     def _label(item, k, n, n_points):
         name = f"labels[{k}]"
@@ -415,8 +421,7 @@ class View3D(anywidget.AnyWidget):
                     surface.point_data["rgb"] = np.round(255 * rgb).astype(np.uint8)
                     plotter.add_mesh(surface, scalars="rgb", rgb=True, smooth_shading=True)
                 else:
-                    base = "#" + "".join(f"{round(255 * c):02x}" for c in BASE_COLOR)
-                    plotter.add_mesh(surface, color=base, smooth_shading=True)  # "#b8c7e0"
+                    plotter.add_mesh(surface, color=BASE_COLOR, smooth_shading=True)
                 if self.handle:
                     plotter.add_points(
                         self._V[self.handle],

@@ -84,13 +84,13 @@ def keep_widget_references(notebook, saved):
     widget view with the same text, the saved reference is kept: the saved widget state
     (committed with the lesson) draws it when no kernel runs. Returns how many were kept.
     """
-    return len(_matching_widget_outputs(notebook, saved, restore=True))
+    return len(_restore_matching_references(notebook, saved))
 
 
-def _matching_widget_outputs(notebook, saved, restore=False):
-    """The outputs of ``notebook`` that are widget views where ``saved`` has the same widget
-    view output (same cell source and place, same keys and text); with ``restore``, each gets
-    the saved model id. Returns the set of their ``id()``."""
+def _restore_matching_references(notebook, saved):
+    """Give each output of ``notebook`` that is a widget view where ``saved`` has the same
+    widget view output (same cell source and place, same keys and text) the saved model id.
+    Returns the set of their ``id()``."""
     matched = set()
     old_cells = saved.get("cells", [])
     for k, cell in enumerate(notebook.get("cells", [])):
@@ -110,8 +110,7 @@ def _matching_widget_outputs(notebook, saved, restore=False):
             if _text(new_data.get("text/plain")) != _text(old_data.get("text/plain")):
                 continue
             matched.add(id(new_output))
-            if restore:
-                new_data[WIDGET_VIEW] = old_data[WIDGET_VIEW]
+            new_data[WIDGET_VIEW] = old_data[WIDGET_VIEW]
     return matched
 
 
@@ -134,17 +133,15 @@ def _saved_notebook(contents_manager, path):
 
 def pre_save_hook(model, path=None, contents_manager=None, **kwargs):
     """The contents manager's hook, on a notebook being saved: the widget outputs the copy on
-    disk holds at the same place keep their saved references (:func:`keep_widget_references`,
-    matched once), and every other widget view with a picture becomes the picture
+    disk holds at the same place keep their saved references (as :func:`keep_widget_references`
+    does; matched once), and every other widget view with a picture becomes the picture
     (:func:`keep_pictures`)."""
     if model.get("type") != "notebook" or not isinstance(model.get("content"), dict):
         return
     saved = _saved_notebook(contents_manager, path)
     # outputs the file on disk holds as widget views at the same place stay so, with its
     # model ids (a lesson's committed form); elsewhere a picture replaces a widget view
-    matched = (
-        set() if saved is None else _matching_widget_outputs(model["content"], saved, restore=True)
-    )
+    matched = set() if saved is None else _restore_matching_references(model["content"], saved)
     kept = len(matched)
     changed = keep_pictures(model["content"], keep=matched)
     if (changed or kept) and contents_manager is not None:

@@ -446,8 +446,7 @@ class DeformerGizmo(View3DControl):
 
     def _show_readouts(self):
         """The points' labels and the status line, from the sliders' values."""
-        self.view.labels = [self.view._label(x, j, len(self.controls.V), len(self.names))
-                            for j, x in enumerate(self._labels())]  # fmt: skip
+        self.view.set_labels(self._labels())
         self._say(self._text())
 
     def __repr__(self):
